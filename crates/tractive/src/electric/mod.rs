@@ -1,0 +1,1 @@
+//! Traction circuit: magnetisation, motor groupings (paper eq. 2.1–2.6).

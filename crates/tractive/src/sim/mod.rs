@@ -1,0 +1,2 @@
+//! Simulation engine: state layout, model assembly, solver, events, recorder.
+pub mod solver;

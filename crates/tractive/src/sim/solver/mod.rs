@@ -1,0 +1,1 @@
+//! Stiff ODE integrator with error control, dense output and event location.
