@@ -1,1 +1,86 @@
-//! scenario.
+//! The scenario: every input of a run, typed and validated, with the EU07 default embedded.
+//!
+//! A scenario file only needs the keys it changes: it is merged over the embedded default
+//! (tables merge key by key, arrays and scalars replace), then `--set path=value` overrides are
+//! applied, then the result is deserialised (unknown keys are errors) and checked for physically
+//! impossible values. Every error names the scenario path of the offending value.
+
+mod error;
+mod merge;
+mod model;
+mod validate;
+
+pub use error::{ScenarioError, ScenarioIssue};
+pub use model::*;
+
+use std::path::Path;
+
+/// The embedded default scenario, with comments and source labels: `tractive scenario default`.
+pub const DEFAULT_SCENARIO_TOML: &str = include_str!("eu07_default.toml");
+
+impl Scenario {
+    /// The embedded EU07 default scenario.
+    pub fn eu07_default() -> Result<Scenario, ScenarioError> {
+        Scenario::from_sources(None, &[])
+    }
+
+    /// Load a scenario file (or the default when `path` is `None`) and apply `path=value` overrides.
+    pub fn load(path: Option<&Path>, overrides: &[String]) -> Result<Scenario, ScenarioError> {
+        let text = match path {
+            Some(p) => Some(std::fs::read_to_string(p).map_err(|e| ScenarioError::Read {
+                path: p.display().to_string(),
+                reason: e.to_string(),
+            })?),
+            None => None,
+        };
+        let origin = path.map(|p| p.display().to_string());
+        Scenario::from_sources(
+            text.as_deref().map(|t| (origin.unwrap_or_default(), t)),
+            overrides,
+        )
+    }
+
+    /// Parse scenario text (with a name for messages) merged over the default, then overrides.
+    pub fn from_sources(
+        user: Option<(String, &str)>,
+        overrides: &[String],
+    ) -> Result<Scenario, ScenarioError> {
+        let mut tree = merge::parse_toml("embedded default scenario", DEFAULT_SCENARIO_TOML)?;
+        if let Some((origin, text)) = user {
+            let user_tree = merge::parse_toml(&origin, text)?;
+            merge::merge_into(&mut tree, user_tree);
+        }
+        for assignment in overrides {
+            merge::apply_override(&mut tree, assignment)?;
+        }
+        let scenario: Scenario = serde_path_to_error::deserialize(tree).map_err(|e| {
+            let path = e.path().to_string();
+            ScenarioError::Invalid(vec![ScenarioIssue {
+                path,
+                rule: first_line(&e.into_inner().to_string()),
+                value: String::new(),
+            }])
+        })?;
+        let issues = validate::check(&scenario);
+        if issues.is_empty() {
+            Ok(scenario)
+        } else {
+            Err(ScenarioError::Invalid(issues))
+        }
+    }
+
+    /// The fully resolved scenario as TOML text (written beside the results of a run).
+    pub fn to_toml(&self) -> String {
+        toml::to_string_pretty(self).unwrap_or_else(|e| format!("# could not serialise: {e}\n"))
+    }
+}
+
+/// The first line of a deserialiser message (the rest repeats the location).
+fn first_line(message: &str) -> String {
+    message
+        .lines()
+        .next()
+        .unwrap_or_default()
+        .trim()
+        .to_string()
+}

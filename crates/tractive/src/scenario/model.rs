@@ -1,0 +1,211 @@
+//! Scenario types: one struct per section of the scenario file. Units are in the field names.
+
+use serde::{Deserialize, Serialize};
+
+/// Every input of a run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scenario {
+    /// A readable title shown in outputs.
+    pub name: String,
+    pub simulation: Simulation,
+    pub line: Line,
+    pub motor: Motor,
+    pub circuit: Circuit,
+    pub control: Control,
+    pub drive: Drive,
+    pub locomotive: Locomotive,
+    pub adhesion: Adhesion,
+    pub train: Train,
+    pub track: Track,
+}
+
+/// Time span, output sampling and solver tolerances.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Simulation {
+    pub duration_s: f64,
+    pub output_interval_s: f64,
+    pub relative_tolerance: f64,
+    pub absolute_tolerance: f64,
+    pub max_step_s: f64,
+}
+
+/// The supply.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Line {
+    pub voltage_v: f64,
+    pub supply_resistance_ohm: f64,
+}
+
+/// One traction motor (all four are alike).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Motor {
+    pub armature_resistance_ohm: f64,
+    pub field_resistance_ohm: f64,
+    pub armature_inductance_h: f64,
+    pub field_inductance_h: f64,
+    pub rotor_inertia_kgm2: f64,
+    pub magnetisation: MagnetisationTable,
+}
+
+/// k(I) = e/ω per motor at full field, as a table.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MagnetisationTable {
+    pub current_a: Vec<f64>,
+    pub k_vs_per_rad: Vec<f64>,
+}
+
+/// Resistances of the controller positions and the field shunts.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Circuit {
+    pub fixed_resistance_ohm: f64,
+    pub series_resistance_ohm: Vec<f64>,
+    pub series_parallel_resistance_ohm: Vec<f64>,
+    pub field_shunt_ohm: Vec<f64>,
+}
+
+/// How the controller is moved.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ControlMode {
+    /// Current-limited automatic notching.
+    Automatic,
+    /// A driver's timetable of positions.
+    Schedule,
+}
+
+/// The controller and its relays.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Control {
+    pub mode: ControlMode,
+    pub overload_current_a: f64,
+    pub automatic: AutomaticNotching,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub schedule: Vec<ScheduleEntry>,
+}
+
+/// Settings of the automatic current-limited start.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AutomaticNotching {
+    pub notching_current_a: f64,
+    pub min_dwell_s: f64,
+    pub target_speed_kmh: f64,
+    pub field_weakening: bool,
+}
+
+/// From `t_s` on, the controller is at `position` with field-weakening step `field_step`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScheduleEntry {
+    pub t_s: f64,
+    pub position: u32,
+    #[serde(default)]
+    pub field_step: u32,
+}
+
+/// Gear and drive between motor and wheelset.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Drive {
+    pub gear_ratio: f64,
+    pub gear_efficiency: f64,
+    pub wheelset_inertia_kgm2: f64,
+    pub flexible: bool,
+    pub torsional_stiffness_nm_per_rad: f64,
+    pub damping_ratio: f64,
+}
+
+/// The locomotive body.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Locomotive {
+    pub mass_t: f64,
+    pub wheel_diameter_m: f64,
+}
+
+/// Wheel–rail adhesion model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum AdhesionModel {
+    /// Polach's creep-force law: the wheels may slip.
+    Polach,
+    /// Rolling without slip.
+    Ideal,
+}
+
+/// Named Polach parameter sets.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RailCondition {
+    Dry,
+    Wet,
+    WetLinearFit,
+}
+
+/// Adhesion settings.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Adhesion {
+    pub model: AdhesionModel,
+    pub rail: RailCondition,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub friction_coefficient: Option<f64>,
+    pub regularisation_speed_m_s: f64,
+    pub rail_crown_radius_m: f64,
+}
+
+/// How the trailing load is attached.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Coupling {
+    /// Added to the locomotive's mass (the paper's simplification).
+    Lumped,
+    /// A separate mass behind a drawbar spring–damper.
+    Drawbar,
+}
+
+/// The trailing load.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Train {
+    pub coupling: Coupling,
+    pub mass_t: f64,
+    pub rotating_mass_factor: f64,
+    pub drawbar_stiffness_n_per_m: f64,
+    pub drawbar_damping_n_s_per_m: f64,
+    pub resistance: RunningResistance,
+}
+
+/// r(v) = a + b·v + c·v² in N per tonne, v in km/h.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RunningResistance {
+    pub a_n_per_t: f64,
+    pub b_n_per_t_per_kmh: f64,
+    pub c_n_per_t_per_kmh2: f64,
+}
+
+/// The track as consecutive segments from `start_m`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Track {
+    pub start_m: f64,
+    pub segments: Vec<TrackSegment>,
+}
+
+/// A stretch of constant gradient and curvature.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TrackSegment {
+    pub length_m: f64,
+    pub gradient_permille: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub curve_radius_m: Option<f64>,
+}

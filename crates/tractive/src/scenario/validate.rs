@@ -1,0 +1,425 @@
+//! Physical plausibility checks of a deserialised scenario; all broken rules are collected.
+
+use super::{ControlMode, Scenario, ScenarioIssue};
+
+/// Collects broken rules with their scenario paths.
+struct Checker {
+    issues: Vec<ScenarioIssue>,
+}
+
+impl Checker {
+    fn fail(&mut self, path: &str, rule: &str, value: impl ToString) {
+        self.issues.push(ScenarioIssue {
+            path: path.to_string(),
+            rule: rule.to_string(),
+            value: value.to_string(),
+        });
+    }
+
+    fn finite(&mut self, path: &str, v: f64) -> bool {
+        if v.is_finite() {
+            true
+        } else {
+            self.fail(path, "must be a finite number", v);
+            false
+        }
+    }
+
+    fn positive(&mut self, path: &str, v: f64) {
+        if self.finite(path, v) && v <= 0.0 {
+            self.fail(path, "must be > 0", v);
+        }
+    }
+
+    fn non_negative(&mut self, path: &str, v: f64) {
+        if self.finite(path, v) && v < 0.0 {
+            self.fail(path, "must be >= 0", v);
+        }
+    }
+
+    fn fraction(&mut self, path: &str, v: f64) {
+        if self.finite(path, v) && !(v > 0.0 && v <= 1.0) {
+            self.fail(path, "must be in (0, 1]", v);
+        }
+    }
+
+    fn resistances(&mut self, path: &str, values: &[f64]) {
+        if values.is_empty() {
+            self.fail(path, "must list at least one resistance", "[]");
+        }
+        for (i, &v) in values.iter().enumerate() {
+            self.non_negative(&format!("{path}[{i}]"), v);
+        }
+    }
+}
+
+/// Every rule a scenario must satisfy beyond its types.
+pub(super) fn check(s: &Scenario) -> Vec<ScenarioIssue> {
+    let mut c = Checker { issues: Vec::new() };
+
+    let sim = &s.simulation;
+    c.positive("simulation.duration_s", sim.duration_s);
+    c.positive("simulation.output_interval_s", sim.output_interval_s);
+    c.positive("simulation.max_step_s", sim.max_step_s);
+    c.positive("simulation.absolute_tolerance", sim.absolute_tolerance);
+    if c.finite("simulation.relative_tolerance", sim.relative_tolerance)
+        && !(sim.relative_tolerance > 0.0 && sim.relative_tolerance < 0.1)
+    {
+        c.fail(
+            "simulation.relative_tolerance",
+            "must be in (0, 0.1)",
+            sim.relative_tolerance,
+        );
+    }
+    if sim.output_interval_s.is_finite()
+        && sim.duration_s.is_finite()
+        && sim.output_interval_s > 0.0
+        && sim.duration_s / sim.output_interval_s > 5.0e6
+    {
+        c.fail(
+            "simulation.output_interval_s",
+            "gives more than 5 million output rows; use a longer interval",
+            sim.output_interval_s,
+        );
+    }
+
+    c.positive("line.voltage_v", s.line.voltage_v);
+    c.non_negative("line.supply_resistance_ohm", s.line.supply_resistance_ohm);
+
+    let m = &s.motor;
+    c.non_negative("motor.armature_resistance_ohm", m.armature_resistance_ohm);
+    c.non_negative("motor.field_resistance_ohm", m.field_resistance_ohm);
+    c.positive("motor.armature_inductance_h", m.armature_inductance_h);
+    c.positive("motor.field_inductance_h", m.field_inductance_h);
+    c.positive("motor.rotor_inertia_kgm2", m.rotor_inertia_kgm2);
+    check_magnetisation(
+        &mut c,
+        &m.magnetisation.current_a,
+        &m.magnetisation.k_vs_per_rad,
+    );
+
+    let circuit = &s.circuit;
+    c.non_negative("circuit.fixed_resistance_ohm", circuit.fixed_resistance_ohm);
+    c.resistances(
+        "circuit.series_resistance_ohm",
+        &circuit.series_resistance_ohm,
+    );
+    c.resistances(
+        "circuit.series_parallel_resistance_ohm",
+        &circuit.series_parallel_resistance_ohm,
+    );
+    for (i, &v) in circuit.field_shunt_ohm.iter().enumerate() {
+        c.positive(&format!("circuit.field_shunt_ohm[{i}]"), v);
+    }
+    let loop_resistance = 4.0 * (m.armature_resistance_ohm + m.field_resistance_ohm)
+        + circuit.fixed_resistance_ohm
+        + s.line.supply_resistance_ohm;
+    if loop_resistance.is_finite() && loop_resistance <= 0.0 {
+        c.fail(
+            "circuit.fixed_resistance_ohm",
+            "the circuit needs some resistance (motor windings, fixed or supply resistance)",
+            loop_resistance,
+        );
+    }
+
+    check_control(&mut c, s);
+
+    let d = &s.drive;
+    c.positive("drive.gear_ratio", d.gear_ratio);
+    c.fraction("drive.gear_efficiency", d.gear_efficiency);
+    c.positive("drive.wheelset_inertia_kgm2", d.wheelset_inertia_kgm2);
+    if d.flexible {
+        c.positive(
+            "drive.torsional_stiffness_nm_per_rad",
+            d.torsional_stiffness_nm_per_rad,
+        );
+        c.non_negative("drive.damping_ratio", d.damping_ratio);
+    }
+
+    c.positive("locomotive.mass_t", s.locomotive.mass_t);
+    c.positive("locomotive.wheel_diameter_m", s.locomotive.wheel_diameter_m);
+
+    let a = &s.adhesion;
+    if let Some(mu) = a.friction_coefficient {
+        if c.finite("adhesion.friction_coefficient", mu) && !(mu > 0.0 && mu <= 1.0) {
+            c.fail("adhesion.friction_coefficient", "must be in (0, 1]", mu);
+        }
+    }
+    c.positive(
+        "adhesion.regularisation_speed_m_s",
+        a.regularisation_speed_m_s,
+    );
+    c.positive("adhesion.rail_crown_radius_m", a.rail_crown_radius_m);
+
+    let t = &s.train;
+    c.non_negative("train.mass_t", t.mass_t);
+    if c.finite("train.rotating_mass_factor", t.rotating_mass_factor)
+        && t.rotating_mass_factor < 1.0
+    {
+        c.fail(
+            "train.rotating_mass_factor",
+            "must be >= 1",
+            t.rotating_mass_factor,
+        );
+    }
+    if t.coupling == super::Coupling::Drawbar {
+        c.positive("train.mass_t", t.mass_t);
+        c.positive(
+            "train.drawbar_stiffness_n_per_m",
+            t.drawbar_stiffness_n_per_m,
+        );
+        c.non_negative(
+            "train.drawbar_damping_n_s_per_m",
+            t.drawbar_damping_n_s_per_m,
+        );
+    }
+    c.non_negative("train.resistance.a_n_per_t", t.resistance.a_n_per_t);
+    c.non_negative(
+        "train.resistance.b_n_per_t_per_kmh",
+        t.resistance.b_n_per_t_per_kmh,
+    );
+    c.non_negative(
+        "train.resistance.c_n_per_t_per_kmh2",
+        t.resistance.c_n_per_t_per_kmh2,
+    );
+
+    c.finite("track.start_m", s.track.start_m);
+    if s.track.segments.is_empty() {
+        c.fail(
+            "track.segments",
+            "the track needs at least one segment",
+            "[]",
+        );
+    }
+    for (i, seg) in s.track.segments.iter().enumerate() {
+        c.positive(&format!("track.segments[{i}].length_m"), seg.length_m);
+        let g = seg.gradient_permille;
+        if c.finite(&format!("track.segments[{i}].gradient_permille"), g) && g.abs() > 100.0 {
+            c.fail(
+                &format!("track.segments[{i}].gradient_permille"),
+                "must be within ±100 ‰ for an adhesion railway",
+                g,
+            );
+        }
+        if let Some(r) = seg.curve_radius_m {
+            if c.finite(&format!("track.segments[{i}].curve_radius_m"), r) && r < 100.0 {
+                c.fail(
+                    &format!("track.segments[{i}].curve_radius_m"),
+                    "must be >= 100 m (omit it for straight track)",
+                    r,
+                );
+            }
+        }
+    }
+    c.issues
+}
+
+/// The magnetisation table: same lengths, starts at 0, currents rising, k non-decreasing.
+fn check_magnetisation(c: &mut Checker, current: &[f64], k: &[f64]) {
+    let base = "motor.magnetisation";
+    if current.len() != k.len() {
+        c.fail(
+            &format!("{base}.k_vs_per_rad"),
+            &format!("must have as many values as current_a ({})", current.len()),
+            k.len(),
+        );
+        return;
+    }
+    if current.len() < 3 {
+        c.fail(
+            &format!("{base}.current_a"),
+            "needs at least 3 points",
+            current.len(),
+        );
+        return;
+    }
+    for i in 0..current.len() {
+        c.finite(&format!("{base}.current_a[{i}]"), current[i]);
+        c.finite(&format!("{base}.k_vs_per_rad[{i}]"), k[i]);
+    }
+    if current[0] != 0.0 || k[0] != 0.0 {
+        c.fail(
+            &format!("{base}.current_a[0]"),
+            "the table must start at I = 0 A with k = 0 (no flux without current)",
+            format!("I = {}, k = {}", current[0], k[0]),
+        );
+    }
+    for i in 1..current.len() {
+        if current[i] <= current[i - 1] {
+            c.fail(
+                &format!("{base}.current_a[{i}]"),
+                &format!("currents must increase (previous {})", current[i - 1]),
+                current[i],
+            );
+        }
+        if k[i] < k[i - 1] {
+            c.fail(
+                &format!("{base}.k_vs_per_rad[{i}]"),
+                &format!("magnetisation must not decrease (previous {})", k[i - 1]),
+                k[i],
+            );
+        }
+    }
+}
+
+/// Relays, automatic settings and the schedule (time-ordered, positions that exist).
+fn check_control(c: &mut Checker, s: &Scenario) {
+    let ctl = &s.control;
+    c.positive("control.overload_current_a", ctl.overload_current_a);
+    let auto = &ctl.automatic;
+    c.positive(
+        "control.automatic.notching_current_a",
+        auto.notching_current_a,
+    );
+    c.non_negative("control.automatic.min_dwell_s", auto.min_dwell_s);
+    c.positive("control.automatic.target_speed_kmh", auto.target_speed_kmh);
+    if auto.notching_current_a.is_finite()
+        && ctl.overload_current_a.is_finite()
+        && auto.notching_current_a >= ctl.overload_current_a
+    {
+        c.fail(
+            "control.automatic.notching_current_a",
+            &format!(
+                "must be below control.overload_current_a ({})",
+                ctl.overload_current_a
+            ),
+            auto.notching_current_a,
+        );
+    }
+    let positions =
+        s.circuit.series_resistance_ohm.len() + s.circuit.series_parallel_resistance_ohm.len();
+    let field_steps = s.circuit.field_shunt_ohm.len();
+    if ctl.mode == ControlMode::Schedule && ctl.schedule.is_empty() {
+        c.fail(
+            "control.schedule",
+            "mode = \"schedule\" needs at least one [[control.schedule]] entry",
+            "[]",
+        );
+    }
+    let mut previous_t = f64::NEG_INFINITY;
+    for (i, e) in ctl.schedule.iter().enumerate() {
+        let path = format!("control.schedule[{i}]");
+        if c.finite(&format!("{path}.t_s"), e.t_s) {
+            if e.t_s < 0.0 {
+                c.fail(&format!("{path}.t_s"), "must be >= 0", e.t_s);
+            } else if e.t_s <= previous_t {
+                c.fail(
+                    &format!("{path}.t_s"),
+                    &format!(
+                        "the schedule must go forward in time (previous entry at {previous_t} s)"
+                    ),
+                    e.t_s,
+                );
+            }
+            previous_t = e.t_s;
+        }
+        if e.position as usize > positions {
+            c.fail(
+                &format!("{path}.position"),
+                &format!("must be 0 (off) to {positions}"),
+                e.position,
+            );
+        }
+        if e.field_step as usize > field_steps {
+            c.fail(
+                &format!("{path}.field_step"),
+                &format!("must be 0 (full field) to {field_steps}"),
+                e.field_step,
+            );
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::scenario::{Scenario, ScenarioError};
+
+    fn issues_of(toml_text: &str) -> String {
+        match Scenario::from_sources(Some(("test.toml".into(), toml_text)), &[]) {
+            Ok(_) => String::new(),
+            Err(e) => e.to_string(),
+        }
+    }
+
+    #[test]
+    fn default_scenario_is_valid() {
+        assert!(Scenario::eu07_default().is_ok());
+    }
+
+    #[test]
+    fn negative_mass_is_named_with_its_path() {
+        let msg = issues_of("[locomotive]\nmass_t = -5");
+        assert_eq!(msg, "locomotive.mass_t: must be > 0, got -5");
+    }
+
+    #[test]
+    fn negative_resistance_and_inductance_are_rejected() {
+        let msg = issues_of("[motor]\narmature_resistance_ohm = -0.1\nfield_inductance_h = -1e-3");
+        assert!(
+            msg.contains("motor.armature_resistance_ohm: must be >= 0, got -0.1"),
+            "{msg}"
+        );
+        assert!(
+            msg.contains("motor.field_inductance_h: must be > 0, got -0.001"),
+            "{msg}"
+        );
+    }
+
+    #[test]
+    fn non_monotone_magnetisation_is_rejected() {
+        let msg = issues_of(
+            "[motor.magnetisation]\ncurrent_a = [0, 100, 200, 300]\nk_vs_per_rad = [0, 8, 7, 9]",
+        );
+        assert!(
+            msg.contains("motor.magnetisation.k_vs_per_rad[2]: magnetisation must not decrease (previous 8), got 7"),
+            "{msg}"
+        );
+    }
+
+    #[test]
+    fn schedule_going_backwards_is_rejected() {
+        let msg = issues_of(
+            "[control]\nmode = \"schedule\"\n[[control.schedule]]\nt_s = 5\nposition = 1\n[[control.schedule]]\nt_s = 3\nposition = 2",
+        );
+        assert!(
+            msg.contains("control.schedule[1].t_s: the schedule must go forward in time (previous entry at 5 s), got 3"),
+            "{msg}"
+        );
+    }
+
+    #[test]
+    fn empty_track_is_rejected() {
+        let msg = issues_of("[track]\nsegments = []");
+        assert_eq!(
+            msg,
+            "track.segments: the track needs at least one segment, got []"
+        );
+    }
+
+    #[test]
+    fn unknown_key_and_wrong_type_name_their_path() {
+        let msg = issues_of("[train]\nmasss_t = 5");
+        assert!(
+            msg.starts_with("train.masss_t: unknown field `masss_t`"),
+            "{msg}"
+        );
+        let msg = issues_of("[train]\nmass_t = \"heavy\"");
+        assert!(
+            msg.starts_with("train.mass_t: invalid type: string \"heavy\""),
+            "{msg}"
+        );
+    }
+
+    #[test]
+    fn every_broken_rule_is_reported_not_only_the_first() {
+        let msg = issues_of("[locomotive]\nmass_t = -1\nwheel_diameter_m = 0");
+        assert_eq!(msg.lines().count(), 2, "{msg}");
+    }
+
+    #[test]
+    fn toml_syntax_error_names_the_file() {
+        let e = Scenario::from_sources(Some(("my.toml".into(), "[train\n")), &[]).unwrap_err();
+        assert!(matches!(e, ScenarioError::Syntax { .. }));
+        assert!(e.to_string().starts_with("my.toml: not valid TOML"), "{e}");
+    }
+}
