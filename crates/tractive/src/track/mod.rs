@@ -1,1 +1,118 @@
-//! track.
+//! The track along its chainage: consecutive segments of constant gradient and curvature.
+
+use crate::scenario;
+
+/// Standard gravity, m/s².
+pub const GRAVITY: f64 = 9.80665;
+
+/// One segment in SI: gradient as rise per length (‰ / 1000), optional curve radius in m.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Segment {
+    /// Chainage where the segment ends, m.
+    pub end_m: f64,
+    /// Rise per unit length (positive uphill), -.
+    pub gradient: f64,
+    /// Curve radius, m; `None` on straight track.
+    pub curve_radius_m: Option<f64>,
+}
+
+/// The track: segments in chainage order; the last one is taken to continue beyond its end.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Track {
+    /// Chainage where the first segment starts, m.
+    pub start_m: f64,
+    segments: Vec<Segment>,
+}
+
+impl Track {
+    /// Build from the scenario's consecutive segments.
+    pub fn from_scenario(track: &scenario::Track) -> Track {
+        let mut end = track.start_m;
+        let segments = track
+            .segments
+            .iter()
+            .map(|s| {
+                end += s.length_m;
+                Segment {
+                    end_m: end,
+                    gradient: s.gradient_permille / 1000.0,
+                    curve_radius_m: s.curve_radius_m,
+                }
+            })
+            .collect();
+        Track {
+            start_m: track.start_m,
+            segments,
+        }
+    }
+
+    /// Index of the segment holding chainage `x` (before the start: the first; beyond: the last).
+    pub fn segment_index_at(&self, x: f64) -> usize {
+        self.segments
+            .iter()
+            .position(|s| x < s.end_m)
+            .unwrap_or(self.segments.len().saturating_sub(1))
+    }
+
+    /// The segment with the given index.
+    pub fn segment(&self, index: usize) -> Segment {
+        self.segments[index.min(self.segments.len() - 1)]
+    }
+
+    /// Chainage of the boundary that ends segment `index`, if another segment follows it.
+    pub fn boundary_after(&self, index: usize) -> Option<f64> {
+        (index + 1 < self.segments.len()).then(|| self.segments[index].end_m)
+    }
+}
+
+/// Curve resistance per unit weight after Röckl [pub]: 650/(R − 55) ‰ for R ≥ 300 m, else 500/(R − 30) ‰.
+pub fn curve_resistance_per_weight(radius_m: f64) -> f64 {
+    let permille = if radius_m >= 300.0 {
+        650.0 / (radius_m - 55.0)
+    } else {
+        500.0 / (radius_m - 30.0)
+    };
+    permille / 1000.0
+}
+
+/// Resistance per unit weight of a segment: gradient (sin θ ≈ gradient) plus curve resistance, N/N.
+pub fn gradient_and_curve_per_weight(segment: &Segment) -> (f64, f64) {
+    let curve = segment.curve_radius_m.map_or(0.0, curve_resistance_per_weight);
+    (segment.gradient, curve)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn track() -> Track {
+        let s = scenario::Track {
+            start_m: 100.0,
+            segments: vec![
+                scenario::TrackSegment { length_m: 50.0, gradient_permille: 5.0, curve_radius_m: None },
+                scenario::TrackSegment { length_m: 25.0, gradient_permille: -2.0, curve_radius_m: Some(500.0) },
+            ],
+        };
+        Track::from_scenario(&s)
+    }
+
+    #[test]
+    fn segments_are_found_by_chainage() {
+        let t = track();
+        assert_eq!(t.segment_index_at(0.0), 0);
+        assert_eq!(t.segment_index_at(149.9), 0);
+        assert_eq!(t.segment_index_at(150.0), 1);
+        assert_eq!(t.segment_index_at(1.0e6), 1);
+        assert_eq!(t.boundary_after(0), Some(150.0));
+        assert_eq!(t.boundary_after(1), None);
+        assert!((t.segment(0).gradient - 0.005).abs() < 1e-15);
+    }
+
+    #[test]
+    fn roeckl_curve_resistance_matches_its_formula_on_both_branches() {
+        assert!((curve_resistance_per_weight(655.0) - 650.0 / 600.0 / 1000.0).abs() < 1e-15);
+        assert!((curve_resistance_per_weight(280.0) - 500.0 / 250.0 / 1000.0).abs() < 1e-15);
+        // Tighter curves resist more.
+        assert!(curve_resistance_per_weight(250.0) > curve_resistance_per_weight(1000.0));
+    }
+}
