@@ -1,0 +1,6 @@
+//! One module per subcommand.
+
+pub mod compare;
+pub mod motor;
+pub mod run;
+pub mod signals;

@@ -1,0 +1,132 @@
+//! `tractive run`: run a scenario and write its results.
+
+use crate::atomic::write_atomically;
+use crate::error::CliError;
+use crate::progress::Progress;
+use crate::table::SignalTable;
+use std::io::Write;
+use std::path::Path;
+use std::time::Instant;
+use tractive::scenario::Scenario;
+use tractive::sim::summary::Summary;
+use tractive::sim::{simulate, EventKind, Simulation};
+
+/// Load, run and write: timeseries.csv, summary.json, events.csv, scenario.toml and the plots.
+pub fn run(
+    scenario_path: Option<&Path>,
+    out: &Path,
+    overrides: &[String],
+    quiet: bool,
+) -> Result<(), CliError> {
+    let scenario =
+        Scenario::load(scenario_path, overrides).map_err(|e| CliError::Input(e.to_string()))?;
+    let mut progress = Progress::new(scenario.simulation.duration_s, quiet);
+    let started = Instant::now();
+    let result = simulate(&scenario, &mut |t| progress.update(t));
+    progress.finish();
+    let sim = result.map_err(|e| CliError::Failure(e.to_string()))?;
+    let wall = started.elapsed();
+    let summary = Summary::of(&scenario.name, scenario.simulation.duration_s, &sim);
+
+    std::fs::create_dir_all(out)
+        .map_err(|e| CliError::Failure(format!("cannot create {}: {e}", out.display())))?;
+    let table = recording_table(&sim);
+    let fail = |what: &str, e: &dyn std::fmt::Display| CliError::Failure(format!("{what}: {e}"));
+    table
+        .write_csv(&out.join("timeseries.csv"))
+        .map_err(|e| fail("timeseries.csv", &e))?;
+    let json = serde_json::to_string_pretty(&summary).map_err(|e| fail("summary.json", &e))?;
+    write_text(&out.join("summary.json"), &(json + "\n"))?;
+    write_text(&out.join("scenario.toml"), &scenario.to_toml())?;
+    write_text(&out.join("events.csv"), &events_csv(&sim))?;
+    let label = scenario_label(scenario_path);
+    let figures = crate::plot::write_figures(&[(label.as_str(), &table)], &out.join("plots"))
+        .map_err(|e| fail("plots", &e))?;
+
+    if !quiet {
+        print_summary(&summary, wall.as_secs_f64(), out, figures.len());
+    }
+    Ok(())
+}
+
+/// A label for plots: the scenario file's stem, or "default".
+fn scenario_label(path: Option<&Path>) -> String {
+    path.and_then(|p| p.file_stem())
+        .map_or_else(|| "default".to_string(), |s| s.to_string_lossy().into_owned())
+}
+
+/// The recording as a table of named columns.
+pub fn recording_table(sim: &Simulation) -> SignalTable {
+    let rec = &sim.recording;
+    let signals = rec.signals();
+    SignalTable {
+        names: signals.iter().map(|s| s.name.to_string()).collect(),
+        units: signals.iter().map(|s| s.unit.to_string()).collect(),
+        columns: signals
+            .iter()
+            .map(|s| rec.column(s.name).unwrap_or_default())
+            .collect(),
+    }
+}
+
+fn events_csv(sim: &Simulation) -> String {
+    let mut text = String::from("t [s],event,position [-],field_step [-],I_t [A]\n");
+    for e in &sim.events {
+        let kind = match e.kind {
+            EventKind::Notch => "notch",
+            EventKind::OverloadTrip => "overload_trip",
+            EventKind::TargetSpeed => "target_speed",
+            EventKind::TrackSegment => "track_segment",
+        };
+        text.push_str(&format!(
+            "{},{kind},{},{},{}\n",
+            e.t, e.controller.position, e.controller.field_step, e.current
+        ));
+    }
+    text
+}
+
+fn write_text(path: &Path, text: &str) -> Result<(), CliError> {
+    write_atomically(path, |w| w.write_all(text.as_bytes()))
+        .map_err(|e| CliError::Failure(format!("cannot write {}: {e}", path.display())))
+}
+
+fn print_summary(s: &Summary, wall_s: f64, out: &Path, figures: usize) {
+    let opt = |v: Option<f64>| v.map_or("not reached".to_string(), |t| format!("{t:.1} s"));
+    println!("{}", s.scenario);
+    println!("  peak main current       {:8.1} A", s.peak_main_current_a);
+    println!("  peak tractive effort    {:8.1} kN", s.peak_tractive_effort_kn);
+    println!(
+        "  to 40 / 60 / 80 km/h    {} / {} / {}",
+        opt(s.time_to_40_kmh_s),
+        opt(s.time_to_60_kmh_s),
+        opt(s.time_to_80_kmh_s)
+    );
+    println!(
+        "  after {:.0} s             {:.1} km/h, {:.0} m",
+        s.duration_s, s.final_speed_kmh, s.final_distance_m
+    );
+    println!(
+        "  energy from the line    {:8.2} MJ ({:.2} MJ in starting resistors)",
+        s.energy_from_line_mj, s.energy_in_starting_resistors_mj
+    );
+    println!("  peak wheel creepage     {:8.4}", s.peak_wheel_creepage);
+    if s.overload_trips > 0 {
+        println!(
+            "  OVERLOAD RELAY TRIPPED at {:.2} s: the controller dropped to off",
+            s.first_overload_trip_s.unwrap_or(0.0)
+        );
+    }
+    println!(
+        "  solver: {} steps ({} rejected), {} events, {:.1} ms wall time",
+        s.solver.steps,
+        s.solver.rejected_steps,
+        s.solver.events,
+        wall_s * 1000.0
+    );
+    println!(
+        "Results in {}: timeseries.csv, summary.json, events.csv, scenario.toml, {} plot files",
+        out.display(),
+        figures
+    );
+}

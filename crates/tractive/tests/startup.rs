@@ -1,0 +1,140 @@
+//! Whole-run checks of the EU07 start-up: energy balance, relays, adhesion, the paper's comparison.
+
+use tractive::scenario::Scenario;
+use tractive::sim::summary::Summary;
+use tractive::sim::{simulate, EventKind, Simulation};
+
+fn run(overrides: &[&str]) -> Simulation {
+    let owned: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
+    let scenario = Scenario::from_sources(None, &owned).expect("valid scenario");
+    simulate(&scenario, &mut |_| {}).expect("run succeeds")
+}
+
+fn run_file(text: &str) -> (Scenario, Simulation) {
+    let scenario = Scenario::from_sources(Some(("example".into(), text)), &[]).expect("valid");
+    let sim = simulate(&scenario, &mut |_| {}).expect("run succeeds");
+    (scenario, sim)
+}
+
+fn column(sim: &Simulation, name: &str) -> Vec<f64> {
+    sim.recording.column(name).expect("known signal")
+}
+
+#[test]
+fn energy_balance_of_the_default_run_closes_within_half_a_percent() {
+    let sim = run(&[]);
+    let e = sim.energy;
+    assert!(e.from_line > 1.0e7, "the run draws energy: {e:?}");
+    assert!(e.creep_losses > 0.0 && e.gear_losses > 0.0 && e.circuit_losses > 0.0);
+    let residual = e.relative_residual();
+    assert!(residual.abs() < 0.005, "residual {residual:e}: {e:?}");
+}
+
+#[test]
+fn energy_balance_closes_with_drawbar_gradient_curve_and_rigid_drive() {
+    let sim = run(&[
+        "train.coupling=drawbar",
+        "drive.flexible=false",
+        "track.segments=[{length_m = 300.0, gradient_permille = 5.0}, {length_m = 5000.0, gradient_permille = -2.0, curve_radius_m = 400.0}]",
+        "simulation.duration_s=60",
+    ]);
+    let e = sim.energy;
+    assert!(e.gradient_work != 0.0 && e.curve_resistance_work > 0.0, "{e:?}");
+    assert!(sim.events.iter().any(|ev| ev.kind == EventKind::TrackSegment));
+    assert!(e.relative_residual().abs() < 0.005, "{e:?}");
+}
+
+#[test]
+fn automatic_start_never_exceeds_the_overload_setting() {
+    let sim = run(&[]);
+    let overload = 600.0;
+    let peak = column(&sim, "I_t")
+        .iter()
+        .chain(column(&sim, "I_t34").iter())
+        .fold(0.0_f64, |m, v| m.max(v.abs()));
+    assert!(peak < overload, "peak {peak} A");
+    assert!(peak > 300.0, "the start is current-limited near the notching current: {peak} A");
+    assert!(sim.events.iter().all(|e| e.kind != EventKind::OverloadTrip));
+    // It went through series, the transition, series-parallel and field weakening.
+    let grouping = column(&sim, "grouping");
+    assert!(grouping.contains(&1.0) && grouping.contains(&2.0));
+    assert!(column(&sim, "field_step").iter().any(|&f| f > 0.0));
+}
+
+#[test]
+fn grouping_transition_keeps_the_current_within_the_relay_limits() {
+    let sim = run(&[]);
+    let t = column(&sim, "t");
+    let grouping = column(&sim, "grouping");
+    let current = column(&sim, "I_t");
+    let k = grouping.iter().position(|&g| g == 2.0).expect("a transition happens");
+    // The two seconds after the transition: no overload, and the motors keep pulling.
+    let window: Vec<f64> = (k..current.len()).take_while(|&i| t[i] < t[k] + 2.0).map(|i| current[i]).collect();
+    assert!(window.iter().all(|&i| i > 0.0 && i < 600.0), "{window:?}");
+}
+
+#[test]
+fn overload_relay_trips_the_controller_and_the_run_records_it() {
+    // Notching at 580 A with a 600 A relay: the next notch overshoots the relay.
+    let sim = run(&["control.automatic.notching_current_a=590", "simulation.duration_s=40"]);
+    let trip = sim.events.iter().find(|e| e.kind == EventKind::OverloadTrip).expect("a trip");
+    assert_eq!(trip.controller.position, 0);
+    let t = column(&sim, "t");
+    let position = column(&sim, "position");
+    let after: Vec<f64> = t.iter().zip(&position).filter(|(ts, _)| **ts > trip.t).map(|(_, p)| *p).collect();
+    assert!(after.iter().all(|&p| p == 0.0));
+}
+
+#[test]
+fn ideal_adhesion_and_dry_polach_agree_while_no_wheel_slips() {
+    let polach = run(&[]);
+    let ideal = run(&["adhesion.model=ideal"]);
+    let (vp, vi) = (column(&polach, "speed"), column(&ideal, "speed"));
+    let creep = column(&polach, "s_1");
+    assert!(creep.iter().all(|s| s.abs() < 0.02), "no slip on a dry rail");
+    for k in (0..vp.len()).step_by(20) {
+        if vi[k] > 5.0 {
+            assert!((vp[k] - vi[k]).abs() < 0.01 * vi[k], "row {k}: {} vs {}", vp[k], vi[k]);
+        }
+    }
+}
+
+#[test]
+fn wet_rail_with_a_high_start_up_current_makes_the_wheels_slip() {
+    let sim = run(&[
+        "adhesion.rail=wet",
+        "control.automatic.notching_current_a=700",
+        "control.overload_current_a=750",
+        "simulation.duration_s=40",
+    ]);
+    let peak_creep = column(&sim, "s_1").iter().fold(0.0_f64, |m, s| m.max(s.abs()));
+    assert!(peak_creep > 0.05, "the wheels slip: peak creepage {peak_creep}");
+    let summary = Summary::of("wet", 40.0, &sim);
+    assert_eq!(summary.peak_wheel_creepage, peak_creep.max(summary.peak_wheel_creepage));
+}
+
+#[test]
+fn tractive_effort_stays_below_the_published_maximum() {
+    let sim = run(&[]);
+    let peak = column(&sim, "F_t").iter().fold(0.0_f64, |m, &f| m.max(f));
+    assert!(peak < 280.0e3, "peak {peak} N");
+    assert!(peak > 100.0e3, "a real start-up: {peak} N");
+}
+
+#[test]
+fn faster_resistance_control_gives_more_torque_and_reaches_40_kmh_sooner() {
+    let (_, slow) = run_file(include_str!("../../../scenarios/paper_slow_control.toml"));
+    let (_, fast) = run_file(include_str!("../../../scenarios/paper_fast_control.toml"));
+    let peak = |s: &Simulation, n: &str| column(s, n).iter().fold(0.0_f64, |m, &v| m.max(v));
+    assert!(peak(&fast, "M_e1") > peak(&slow, "M_e1"));
+    assert!(peak(&fast, "F_t") > peak(&slow, "F_t"));
+    let t40 = |s: &Simulation| Summary::of("", 0.0, s).time_to_40_kmh_s.expect("reaches 40 km/h");
+    assert!(t40(&fast) < t40(&slow), "{} vs {}", t40(&fast), t40(&slow));
+}
+
+#[test]
+fn the_same_scenario_gives_bit_identical_output() {
+    let a = run(&["simulation.duration_s=20"]);
+    let b = run(&["simulation.duration_s=20"]);
+    assert_eq!(a.recording, b.recording);
+}
