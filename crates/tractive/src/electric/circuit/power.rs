@@ -1,0 +1,130 @@
+//! Instantaneous power flows of the circuit (energy balance of eq. 2.1–2.5).
+
+use super::currents::Currents;
+use super::dynamics::{derivatives, emfs, line_current};
+use super::params::CircuitParams;
+use super::setting::{CircuitSetting, Field};
+
+/// Power flows in W; `from_line = supply_loss + resistive_loss + electromechanical + magnetic_rate`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PowerFlows {
+    /// U·I_line delivered by the line (no-load voltage times line current).
+    pub from_line: f64,
+    /// R_s·I_line² lost in the substation and catenary.
+    pub supply_loss: f64,
+    /// Σ R·I² in the loop: starting, fixed, armature, field and shunt resistors.
+    pub resistive_loss: f64,
+    /// Σ e_i·I_a,i = Σ M_i·ω_i converted to mechanical power.
+    pub electromechanical: f64,
+    /// d/dt of the magnetic energy ½ Σ L·I², from the current derivatives.
+    pub magnetic_rate: f64,
+}
+
+/// Power flows in W at one instant (energy balance of paper eq. 2.1–2.5); speeds in rad/s.
+pub fn power(
+    params: &CircuitParams,
+    setting: &CircuitSetting,
+    currents: &Currents,
+    motor_speeds: &[f64; 4],
+) -> PowerFlows {
+    let c = currents.effective(setting);
+    let d = derivatives(params, setting, &c, motor_speeds);
+    let w = &params.windings;
+    let line = line_current(Some(setting), &c);
+    let series_resistance = setting.starting_resistance + params.fixed_resistance;
+    let mut resistive_loss = 0.0;
+    for pairs in setting.grouping.loops() {
+        let i = c.armature[pairs[0]];
+        resistive_loss += series_resistance * i * i;
+    }
+    let mut magnetic_rate = 0.0;
+    for p in 0..2 {
+        let (ia, is) = (c.armature[p], c.field[p]);
+        resistive_loss +=
+            2.0 * w.armature_resistance * ia * ia + 2.0 * w.field_resistance * is * is;
+        if let Field::Shunted { shunt_resistance } = setting.field {
+            resistive_loss += shunt_resistance * (ia - is) * (ia - is);
+        }
+        magnetic_rate += 2.0 * w.armature_inductance * ia * d.armature[p]
+            + 2.0 * w.field_inductance * is * d.field[p];
+    }
+    let e = emfs(params, &c, motor_speeds);
+    let electromechanical = (0..4).map(|m| e[m] * c.armature[m / 2]).sum();
+    PowerFlows {
+        from_line: params.line_voltage * line,
+        supply_loss: params.supply_resistance * line * line,
+        resistive_loss,
+        electromechanical,
+        magnetic_rate,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::test_support::{setting, shunt, Random};
+    use super::super::{torques, Grouping};
+    use super::*;
+
+    #[test]
+    fn power_balance_holds_on_random_states() {
+        let mut random = Random::new(20_140_052);
+        for case in 0..2000 {
+            let params = CircuitParams {
+                supply_resistance: random.uniform(0.0, 1.0),
+                line_voltage: random.uniform(0.0, 4000.0),
+                ..CircuitParams::eu07()
+            };
+            let grouping = if case % 2 == 0 {
+                Grouping::Series
+            } else {
+                Grouping::SeriesParallel
+            };
+            let field = if case % 4 < 2 {
+                Field::Full
+            } else {
+                shunt(random.uniform(0.01, 1.0))
+            };
+            let s = setting(grouping, random.uniform(0.0, 25.0), field);
+            let mut c = Currents {
+                armature: [random.uniform(-200.0, 900.0), random.uniform(-200.0, 900.0)],
+                field: [random.uniform(-200.0, 900.0), random.uniform(-200.0, 900.0)],
+            };
+            if grouping == Grouping::Series {
+                c.armature[1] = c.armature[0];
+            }
+            if matches!(field, Field::Full) {
+                c.field = c.armature;
+            }
+            let w: [f64; 4] = std::array::from_fn(|_| random.uniform(-20.0, 200.0));
+            let p = power(&params, &s, &c, &w);
+            let terms = [
+                p.supply_loss,
+                p.resistive_loss,
+                p.electromechanical,
+                p.magnetic_rate,
+            ];
+            let scale: f64 = terms.iter().map(|t| t.abs()).sum::<f64>() + p.from_line.abs();
+            let imbalance = p.from_line - terms.iter().sum::<f64>();
+            assert!(imbalance.abs() <= 1e-9 * scale, "case {case}: {p:?}");
+            // Σ e·I equals Σ M·ω (torque in the k(I_sz)·I_t form).
+            let m = torques(&params, &c);
+            let mechanical: f64 = (0..4).map(|i| m[i] * w[i]).sum();
+            assert!((mechanical - p.electromechanical).abs() <= 1e-12 * scale);
+        }
+    }
+
+    #[test]
+    fn locked_rotor_steady_state_turns_all_power_into_heat() {
+        let params = CircuitParams {
+            supply_resistance: 0.2,
+            ..CircuitParams::eu07()
+        };
+        let s = setting(Grouping::SeriesParallel, 5.44, shunt(0.098));
+        let c = super::super::steady_state(&params, &s, &[0.0; 4]).unwrap();
+        let p = power(&params, &s, &c, &[0.0; 4]);
+        assert_eq!(p.electromechanical, 0.0);
+        assert!(p.magnetic_rate.abs() <= 1e-9 * p.from_line);
+        let heat = p.supply_loss + p.resistive_loss;
+        assert!((heat - p.from_line).abs() <= 1e-9 * p.from_line);
+    }
+}

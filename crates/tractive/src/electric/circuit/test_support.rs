@@ -1,0 +1,80 @@
+//! Helpers shared by the circuit tests: a fixed-step RK4 integrator and a tiny random source.
+
+use super::{derivatives, CircuitParams, CircuitSetting, Currents, Field, Grouping};
+
+/// Integrates `derivatives` at fixed speeds with classical RK4 for `steps` steps of `step` s.
+pub(super) fn integrate(
+    params: &CircuitParams,
+    setting: &CircuitSetting,
+    start: Currents,
+    speeds: &[f64; 4],
+    step: f64,
+    steps: usize,
+) -> Currents {
+    let f = |c: &Currents| derivatives(params, setting, c, speeds);
+    let mut c = start;
+    for _ in 0..steps {
+        let k1 = f(&c);
+        let k2 = f(&axpy(&c, 0.5 * step, &k1));
+        let k3 = f(&axpy(&c, 0.5 * step, &k2));
+        let k4 = f(&axpy(&c, step, &k3));
+        let slope = Currents {
+            armature: std::array::from_fn(|p| {
+                (k1.armature[p] + 2.0 * k2.armature[p] + 2.0 * k3.armature[p] + k4.armature[p])
+                    / 6.0
+            }),
+            field: std::array::from_fn(|p| {
+                (k1.field[p] + 2.0 * k2.field[p] + 2.0 * k3.field[p] + k4.field[p]) / 6.0
+            }),
+        };
+        c = axpy(&c, step, &slope);
+    }
+    c
+}
+
+/// c + h·d, component-wise.
+pub(super) fn axpy(c: &Currents, h: f64, d: &Currents) -> Currents {
+    Currents {
+        armature: std::array::from_fn(|p| c.armature[p] + h * d.armature[p]),
+        field: std::array::from_fn(|p| c.field[p] + h * d.field[p]),
+    }
+}
+
+/// A setting from its three parts.
+pub(super) fn setting(
+    grouping: Grouping,
+    starting_resistance: f64,
+    field: Field,
+) -> CircuitSetting {
+    CircuitSetting {
+        grouping,
+        starting_resistance,
+        field,
+    }
+}
+
+/// A shunt of `r` Ω.
+pub(super) fn shunt(r: f64) -> Field {
+    Field::Shunted {
+        shunt_resistance: r,
+    }
+}
+
+/// Deterministic xorshift64* generator for reproducible random states.
+pub(super) struct Random(u64);
+
+impl Random {
+    /// A generator with a fixed non-zero seed.
+    pub(super) fn new(seed: u64) -> Self {
+        Self(seed | 1)
+    }
+
+    /// Uniform sample in [lo, hi).
+    pub(super) fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        let bits = self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11;
+        lo + (hi - lo) * (bits as f64 / (1u64 << 53) as f64)
+    }
+}
