@@ -61,8 +61,8 @@ pub fn power(
 
 #[cfg(test)]
 mod tests {
-    use super::super::test_support::{setting, shunt, Random};
-    use super::super::{torques, Grouping};
+    use super::super::test_support::{axpy, setting, shunt, Random};
+    use super::super::{magnetic_energy, torques, Grouping};
     use super::*;
 
     #[test]
@@ -110,6 +110,42 @@ mod tests {
             let m = torques(&params, &c);
             let mechanical: f64 = (0..4).map(|i| m[i] * w[i]).sum();
             assert!((mechanical - p.electromechanical).abs() <= 1e-12 * scale);
+        }
+    }
+
+    #[test]
+    fn magnetic_rate_is_the_time_derivative_of_magnetic_energy() {
+        let params = CircuitParams::eu07();
+        let mut random = Random::new(7);
+        for case in 0..200 {
+            let grouping = if case % 2 == 0 {
+                Grouping::Series
+            } else {
+                Grouping::SeriesParallel
+            };
+            let field = if case % 4 < 2 {
+                Field::Full
+            } else {
+                shunt(random.uniform(0.01, 1.0))
+            };
+            let s = setting(grouping, random.uniform(0.0, 10.0), field);
+            let c = Currents {
+                armature: [random.uniform(0.0, 900.0), random.uniform(0.0, 900.0)],
+                field: [random.uniform(0.0, 900.0), random.uniform(0.0, 900.0)],
+            }
+            .effective(&s);
+            let w: [f64; 4] = std::array::from_fn(|_| random.uniform(0.0, 150.0));
+            let d = derivatives(&params, &s, &c, &w);
+            // E is quadratic in the currents, so the central difference along d is exact up to
+            // rounding.
+            let h = 1e-3;
+            let energy = |t: f64| magnetic_energy(&params, Some(&s), &axpy(&c, t, &d));
+            let numeric = (energy(h) - energy(-h)) / (2.0 * h);
+            let rate = power(&params, &s, &c, &w).magnetic_rate;
+            assert!(
+                (numeric - rate).abs() <= 1e-6 * rate.abs().max(1.0),
+                "case {case}: {numeric} vs {rate}"
+            );
         }
     }
 
