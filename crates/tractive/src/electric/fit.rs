@@ -112,7 +112,7 @@ pub enum FitError {
 }
 
 /// k(I) = (U − I·R)/(2π n/60) per motor in V·s/rad from a full-field characteristic (paper
-/// section 2.1); U in V, R in Ω per motor; returns (I [A], k [V·s/rad]) with (0, 0) first.
+/// section 2.1); U in V, R in Ω per motor; returns (I \[A\], k \[V·s/rad\]) with (0, 0) first.
 pub fn magnetisation_from_characteristic(
     points: &[CharacteristicPoint],
     motor_voltage: f64,

@@ -73,12 +73,12 @@ pub enum MagnetisationError {
     },
 }
 
-/// EU07 full-field table, currents in A [der from [sim]]: see `Magnetisation::eu07`.
+/// EU07 full-field table, currents in A \[der from \[sim\]\]: see `Magnetisation::eu07`.
 const EU07_CURRENT: [f64; 18] = [
     0.0, 25.0, 50.0, 75.0, 100.0, 150.0, 200.0, 250.0, 300.0, 350.0, 400.0, 450.0, 500.0, 600.0,
     700.0, 800.0, 1000.0, 1200.0,
 ];
-/// EU07 full-field k in V·s/rad per motor [der from [sim]]: see `Magnetisation::eu07`.
+/// EU07 full-field k in V·s/rad per motor \[der from \[sim\]\]: see `Magnetisation::eu07`.
 const EU07_K: [f64; 18] = [
     0.0, 2.38, 4.767, 6.877, 8.472, 10.724, 12.238, 13.325, 14.144, 14.783, 15.296, 15.716, 16.066,
     16.618, 17.033, 17.356, 17.827, 18.154,
@@ -147,7 +147,7 @@ impl Magnetisation {
     }
 
     /// EU07 (EE541 motor) full-field curve per motor, k in V·s/rad: the table of eu07.md,
-    /// [der from [sim]] (MaSzyna's fit e = fi·n·(I/(I + I_sat) − fi0), fi = 140.9 V/(rev/s),
+    /// \[der from \[sim\]\] (MaSzyna's fit e = fi·n·(I/(I + I_sat) − fi0), fi = 140.9 V/(rev/s),
     /// I_sat = 105 A, fi0 = 0.11, replaced by a line through the origin below 50 A).
     pub fn eu07() -> Self {
         Self::from_valid_table(EU07_CURRENT.to_vec(), EU07_K.to_vec())

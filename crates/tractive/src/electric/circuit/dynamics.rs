@@ -198,7 +198,7 @@ mod tests {
     }
 
     /// Wheel speed (km/h) and total tractive effort (kN) of 4 motors at motor speed ω (rad/s) and
-    /// torque M (N·m), gear 79:18 [pub], wheel radius 0.625 m [pub], gear efficiency 0.97 [der].
+    /// torque M (N·m), gear 79:18 \[pub\], wheel radius 0.625 m \[pub\], gear efficiency 0.97 \[der\].
     fn at_rail(omega: f64, torque: f64) -> (f64, f64) {
         let gear = 79.0 / 18.0;
         let radius = 0.625;

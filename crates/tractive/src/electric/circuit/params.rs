@@ -38,8 +38,8 @@ pub struct MotorWindings {
 }
 
 impl MotorWindings {
-    /// EE541 windings: R_t = 0.10 Ω, R_sz = 0.04 Ω (0.14 Ω total [sim], split [est]);
-    /// L_t = 4 mH, L_sz = 8 mH [est].
+    /// EE541 windings: R_t = 0.10 Ω, R_sz = 0.04 Ω (0.14 Ω total \[sim\], split \[est\]);
+    /// L_t = 4 mH, L_sz = 8 mH \[est\].
     pub fn eu07() -> Self {
         Self {
             armature_resistance: 0.10,
@@ -66,7 +66,7 @@ pub struct CircuitParams {
 }
 
 impl CircuitParams {
-    /// EU07 on 3000 V DC [pub], fixed resistance 0.5 Ω per branch [sim], supply resistance 0 [est],
+    /// EU07 on 3000 V DC \[pub\], fixed resistance 0.5 Ω per branch \[sim\], supply resistance 0 \[est\],
     /// windings [`MotorWindings::eu07`], magnetisation [`Magnetisation::eu07`].
     pub fn eu07() -> Self {
         Self {

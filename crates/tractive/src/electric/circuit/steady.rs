@@ -10,9 +10,10 @@ use super::setting::CircuitSetting;
 /// In steady state a shunted pair's field carries I_sz = β·I, β = R_b/(R_b + 2R_sz), so each loop
 /// reduces to one equation V = R_loop·I + Σ_pairs k(β·I)·(ω_a + ω_b) at bus voltage V, solved
 /// by safeguarded Newton; in series-parallel with R_s > 0 the line current S solves
-/// S = Σ_branches I(U − R_s·S), again by safeguarded Newton. With negative speeds (a series
-/// motor driven backwards can self-excite) the root found is the one nearest the bracket start
-/// at zero current, or an error if none is bracketed.
+/// S = Σ_branches I(U − R_s·S), again by safeguarded Newton. For speeds >= 0 each equation is
+/// strictly monotone and the solution unique. With negative speeds (a series motor driven
+/// backwards can self-excite) several solutions may exist: the one returned lies in the first
+/// bracket found by widening from zero current, and an error is returned if none is found.
 pub fn steady_state(
     params: &CircuitParams,
     setting: &CircuitSetting,
