@@ -235,10 +235,7 @@ impl Model {
             let ext = y[l.position] - y[xt];
             e += 0.5 * train.inertial_mass * y[vt] * y[vt] + 0.5 * train.stiffness * ext * ext;
         }
-        if let Some(setting) = &self.setting {
-            e += circuit::magnetic_energy(&self.circuit, setting, &self.currents(y));
-        }
-        e
+        e + circuit::magnetic_energy(&self.circuit, self.setting.as_ref(), &self.currents(y))
     }
 
     /// Evaluate every force and write the state derivative into `dy`.
@@ -282,7 +279,7 @@ impl Model {
                     }
                 };
                 starting_loss = setting.starting_resistance * branch_sq;
-                ev.line_current = circuit::line_current(setting, &currents);
+                ev.line_current = circuit::line_current(Some(setting), &currents);
             }
             None => c.iter().for_each(|&k| dy[k] = 0.0),
         }

@@ -300,14 +300,9 @@ fn change_controller(
 ) {
     let to = table.setting(state);
     let before = model.currents(y);
-    let energy_before = model
-        .setting
-        .as_ref()
-        .map_or(0.0, |s| circuit::magnetic_energy(&model.circuit, s, &before));
+    let energy_before = circuit::magnetic_energy(&model.circuit, model.setting.as_ref(), &before);
     let after = circuit::map_currents(&model.circuit, model.setting.as_ref(), to.as_ref(), &before);
-    let energy_after = to
-        .as_ref()
-        .map_or(0.0, |s| circuit::magnetic_energy(&model.circuit, s, &after));
+    let energy_after = circuit::magnetic_energy(&model.circuit, to.as_ref(), &after);
     run.switching_losses += energy_before - energy_after;
     model.set_currents(y, &after);
     model.setting = to;
