@@ -143,7 +143,7 @@ pub fn simulate(scenario: &Scenario, progress: &mut dyn FnMut(f64)) -> Result<Si
         ..SolverOptions::default()
     };
     let mut integrator = Integrator::new(model.layout.len(), options)?;
-    let mut clock = OutputClock::new(sim.output_interval_s);
+    let mut clock = OutputClock::new(sim.output_interval_s)?;
     let mut y = model.initial_state(scenario.track.start_m);
     let y0_stored = model.stored_energy(&y);
     let mut t = 0.0;
