@@ -1,0 +1,245 @@
+//! The table of figures the tool draws, after figures 6–14 of the paper plus two
+//! operating-point views (speed over time, tractive effort over speed).
+
+/// One plotted axis: a readable quantity name and the unit conversion for display.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Axis {
+    /// Quantity as printed on the axis, the unit in brackets is appended.
+    pub label: &'static str,
+    /// Unit the signal is stored in (the table's unit).
+    pub unit: &'static str,
+    /// Unit shown on the axis.
+    pub shown_unit: &'static str,
+    /// Multiplier from `unit` to `shown_unit`.
+    pub factor: f64,
+}
+
+impl Axis {
+    /// An axis shown in the stored unit.
+    const fn plain(label: &'static str, unit: &'static str) -> Axis {
+        Axis {
+            label,
+            unit,
+            shown_unit: unit,
+            factor: 1.0,
+        }
+    }
+
+    /// An axis stored in `unit` and shown in its thousand-fold multiple `shown_unit`.
+    const fn kilo(label: &'static str, unit: &'static str, shown_unit: &'static str) -> Axis {
+        Axis {
+            label,
+            unit,
+            shown_unit,
+            factor: 1e-3,
+        }
+    }
+
+    /// Factor converting a column stored in `unit` for display, if that unit fits this axis.
+    pub fn factor_for(&self, unit: &str) -> Option<f64> {
+        if unit == self.unit {
+            Some(self.factor)
+        } else if unit == self.shown_unit {
+            Some(1.0)
+        } else {
+            None
+        }
+    }
+
+    /// Axis caption, e.g. `Time t [s]`.
+    pub fn caption(&self) -> String {
+        format!("{} [{}]", self.label, self.shown_unit)
+    }
+}
+
+/// How a curve is drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Pattern {
+    /// Continuous line through the samples.
+    Solid,
+    /// Dashed line through the samples.
+    Dashed,
+    /// Each sample held until the next one (piecewise-constant signals).
+    Step,
+}
+
+/// One signal drawn in a panel.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Trace {
+    /// Column name in the table.
+    pub signal: &'static str,
+    /// Line pattern.
+    pub pattern: Pattern,
+}
+
+/// One set of axes; figures stack their panels vertically over a shared x axis.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Panel {
+    /// The y axis.
+    pub y: Axis,
+    /// Signals plotted against the figure's x signal.
+    pub traces: &'static [Trace],
+}
+
+/// One output figure.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FigureSpec {
+    /// File stem of the SVG and PNG outputs.
+    pub stem: &'static str,
+    /// Title printed above the figure.
+    pub title: &'static str,
+    /// Column name of the x signal.
+    pub x_signal: &'static str,
+    /// The x axis.
+    pub x: Axis,
+    /// Panels from top to bottom.
+    pub panels: &'static [Panel],
+}
+
+const TIME: Axis = Axis::plain("Time t", "s");
+
+const fn solid(signal: &'static str) -> Trace {
+    Trace {
+        signal,
+        pattern: Pattern::Solid,
+    }
+}
+
+const fn dashed(signal: &'static str) -> Trace {
+    Trace {
+        signal,
+        pattern: Pattern::Dashed,
+    }
+}
+
+const fn step(signal: &'static str) -> Trace {
+    Trace {
+        signal,
+        pattern: Pattern::Step,
+    }
+}
+
+const fn panel(y: Axis, traces: &'static [Trace]) -> Panel {
+    Panel { y, traces }
+}
+
+/// A figure whose x signal is time.
+const fn over_time(
+    stem: &'static str,
+    title: &'static str,
+    panels: &'static [Panel],
+) -> FigureSpec {
+    FigureSpec {
+        stem,
+        title,
+        x_signal: "t",
+        x: TIME,
+        panels,
+    }
+}
+
+/// Every figure the tool can draw, in output order.
+pub const FIGURES: &[FigureSpec] = &[
+    over_time(
+        "fig06_main_current",
+        "Main circuit current",
+        &[panel(
+            Axis::plain("Current", "A"),
+            &[solid("I_t"), dashed("I_line")],
+        )],
+    ),
+    over_time(
+        "fig07_resistance_control",
+        "Controller position and starting resistance",
+        &[
+            panel(Axis::plain("Controller position", "-"), &[step("position")]),
+            panel(Axis::plain("Starting resistance R_D", "Ω"), &[solid("R_D")]),
+        ],
+    ),
+    over_time(
+        "fig08_field_currents",
+        "Field currents",
+        &[panel(
+            Axis::plain("Field current", "A"),
+            &[solid("I_sz12"), dashed("I_sz34")],
+        )],
+    ),
+    over_time(
+        "fig09_motor_torque",
+        "Electromagnetic torque of motor 1",
+        &[panel(
+            Axis::kilo("Torque M_e1", "N·m", "kN·m"),
+            &[solid("M_e1")],
+        )],
+    ),
+    over_time(
+        "fig10_displacement",
+        "Displacement of the first wheelset",
+        &[panel(
+            Axis::plain("Displacement x_w1", "m"),
+            &[solid("x_w1")],
+        )],
+    ),
+    over_time(
+        "fig11_velocity",
+        "Velocity of the first wheelset",
+        &[panel(Axis::plain("Velocity v_w1", "m/s"), &[solid("v_w1")])],
+    ),
+    over_time(
+        "fig12_longitudinal_contact_force",
+        "Longitudinal contact force, left wheel, wheelset 1",
+        &[panel(
+            Axis::kilo("Longitudinal force F_x1L", "N", "kN"),
+            &[solid("F_x1L")],
+        )],
+    ),
+    over_time(
+        "fig14_traction_torque",
+        "Traction torque at the contact, left wheel, wheelset 1",
+        &[panel(
+            Axis::kilo("Traction torque M_t1L", "N·m", "kN·m"),
+            &[solid("M_t1L")],
+        )],
+    ),
+    over_time(
+        "speed_time",
+        "Speed",
+        &[panel(Axis::plain("Speed", "km/h"), &[solid("speed")])],
+    ),
+    FigureSpec {
+        stem: "tractive_effort_speed",
+        title: "Tractive effort against speed",
+        x_signal: "speed",
+        x: Axis::plain("Speed", "km/h"),
+        panels: &[panel(
+            Axis::kilo("Tractive effort F_t", "N", "kN"),
+            &[solid("F_t")],
+        )],
+    },
+];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn stems_are_unique_and_every_figure_has_traces() {
+        for (i, a) in FIGURES.iter().enumerate() {
+            assert!(
+                FIGURES[i + 1..].iter().all(|b| b.stem != a.stem),
+                "{}",
+                a.stem
+            );
+            assert!(!a.panels.is_empty() && a.panels.iter().all(|p| !p.traces.is_empty()));
+        }
+    }
+
+    #[test]
+    fn kilo_axis_converts_stored_unit_and_accepts_shown_unit() {
+        let axis = Axis::kilo("Torque", "N·m", "kN·m");
+        assert_eq!(axis.factor_for("N·m"), Some(1e-3));
+        assert_eq!(axis.factor_for("kN·m"), Some(1.0));
+        assert_eq!(axis.factor_for("A"), None);
+        assert_eq!(axis.caption(), "Torque [kN·m]");
+    }
+}
