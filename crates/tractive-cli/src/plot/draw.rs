@@ -7,6 +7,7 @@ use plotters::prelude::*;
 use super::figure::{Figure, PanelCurves};
 use super::legend::{place_legend, PixelMap};
 use super::spec::Pattern;
+use super::stroke::{dashes, pieces, Joins};
 
 /// Font family under which the embedded DejaVu Sans is registered.
 pub const FONT_FAMILY: &str = "sans-serif";
@@ -16,7 +17,9 @@ const TICK_LABEL_SIZE: f64 = 15.0;
 const LEGEND_SIZE: f64 = 16.0;
 const LINE_WIDTH: u32 = 2;
 /// Dash and gap lengths of dashed curves in pixels.
-const DASH: (i32, i32) = (12, 7);
+const DASH: (f64, f64) = (12.0, 7.0);
+/// Dash and gap lengths of a dashed legend sample in pixels.
+const LEGEND_DASH: (i32, i32) = (8, 5);
 /// Length of the line sample in a legend entry in pixels.
 const LEGEND_LINE: i32 = 28;
 /// Width reserved for the line sample, including the gap before the text, in pixels.
@@ -24,10 +27,12 @@ const LEGEND_AREA: i32 = LEGEND_LINE + 14;
 /// Padding inside the legend box in pixels.
 const LEGEND_PADDING: i32 = 10;
 
-/// Draws `figure` onto `root`: title, stacked panels sharing the x range, legends.
+/// Draws `figure` onto `root`: title, stacked panels sharing the x range, legends; curves are
+/// handed to the backend as `joins` says.
 pub fn draw_figure<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     figure: &Figure<'_>,
+    joins: Joins,
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     root.fill(&WHITE)?;
     let title_font = FontDesc::new(FontFamily::SansSerif, TITLE_SIZE, FontStyle::Bold);
@@ -36,7 +41,7 @@ pub fn draw_figure<DB: DrawingBackend>(
     let x_range = figure.x_range();
     let x_caption = figure.spec.x.caption();
     for (area, panel) in areas.iter().zip(&figure.panels) {
-        draw_panel(area, panel, x_range, &x_caption)?;
+        draw_panel(area, panel, x_range, &x_caption, joins)?;
     }
     root.present()
 }
@@ -46,6 +51,7 @@ fn draw_panel<DB: DrawingBackend>(
     panel: &PanelCurves<'_>,
     x_range: (f64, f64),
     x_caption: &str,
+    joins: Joins,
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     let y_range = panel.y_range();
     let mut chart = ChartBuilder::on(area)
@@ -64,6 +70,14 @@ fn draw_panel<DB: DrawingBackend>(
         .draw()?;
 
     let (width, height) = chart.plotting_area().dim_in_pixel();
+    let map = PixelMap {
+        x_range,
+        y_range,
+        size: (
+            i32::try_from(width).unwrap_or(i32::MAX),
+            i32::try_from(height).unwrap_or(i32::MAX),
+        ),
+    };
     let columns = usize::try_from(width).unwrap_or(1);
     let drawn: Vec<Vec<(f64, f64)>> = panel
         .curves
@@ -76,25 +90,26 @@ fn draw_panel<DB: DrawingBackend>(
             filled: false,
             stroke_width: LINE_WIDTH,
         };
-        let points = points.iter().copied();
-        match curve.pattern {
-            Pattern::Dashed => {
-                let series = DashedLineSeries::new(points, DASH.0, DASH.1, style);
-                let annotation = chart.draw_series(series)?;
-                if let Some(legend) = &curve.legend {
-                    annotation.label(legend.as_str()).legend(move |(x, y)| {
-                        let line = vec![(x, y), (x + LEGEND_LINE, y)];
-                        DashedPathElement::new(line, DASH.0 / 2, DASH.1 / 2, style)
-                    });
-                }
-            }
-            Pattern::Solid | Pattern::Step => {
-                let annotation = chart.draw_series(LineSeries::new(points, style))?;
-                if let Some(legend) = &curve.legend {
-                    annotation.label(legend.as_str()).legend(move |(x, y)| {
-                        PathElement::new([(x, y), (x + LEGEND_LINE, y)], style)
-                    });
-                }
+        let dashed = curve.pattern == Pattern::Dashed;
+        let strokes = if dashed {
+            dashes(points, map, DASH.0, DASH.1)
+        } else {
+            vec![points.clone()]
+        };
+        let elements = pieces(strokes, joins)
+            .into_iter()
+            .map(|piece| PathElement::new(piece, style));
+        let annotation = chart.draw_series(elements)?;
+        if let Some(legend) = &curve.legend {
+            let entry = annotation.label(legend.as_str());
+            if dashed {
+                // A straight sample line has no folds, so plotters' own dashing is safe here.
+                entry.legend(move |(x, y)| {
+                    let line = [(x, y), (x + LEGEND_LINE, y)];
+                    DashedPathElement::new(line, LEGEND_DASH.0, LEGEND_DASH.1, style)
+                });
+            } else {
+                entry.legend(move |(x, y)| PathElement::new([(x, y), (x + LEGEND_LINE, y)], style));
             }
         }
     }
@@ -118,14 +133,6 @@ fn draw_panel<DB: DrawingBackend>(
             text_w + LEGEND_AREA + 2 * LEGEND_PADDING,
             text_h + 2 * LEGEND_PADDING,
         );
-        let map = PixelMap {
-            x_range,
-            y_range,
-            size: (
-                i32::try_from(width).unwrap_or(i32::MAX),
-                i32::try_from(height).unwrap_or(i32::MAX),
-            ),
-        };
         let (x, y) = place_legend(map, box_size, &drawn);
         chart
             .configure_series_labels()

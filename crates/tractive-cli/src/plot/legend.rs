@@ -18,7 +18,8 @@ pub struct PixelMap {
 }
 
 impl PixelMap {
-    fn to_pixel(self, (x, y): (f64, f64)) -> (f64, f64) {
+    /// Pixel position of a data point, relative to the plot area's top-left corner.
+    pub fn to_pixel(self, (x, y): (f64, f64)) -> (f64, f64) {
         let (w, h) = (f64::from(self.size.0), f64::from(self.size.1));
         let fx = (x - self.x_range.0) / (self.x_range.1 - self.x_range.0);
         let fy = (self.y_range.1 - y) / (self.y_range.1 - self.y_range.0);

@@ -10,6 +10,7 @@ mod legend;
 mod output;
 mod range;
 mod spec;
+mod stroke;
 
 use std::io;
 use std::path::{Path, PathBuf};

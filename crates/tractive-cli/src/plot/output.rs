@@ -7,6 +7,7 @@ use plotters::prelude::*;
 
 use super::draw::draw_figure;
 use super::figure::Figure;
+use super::stroke::Joins;
 use crate::atomic::write_atomically;
 
 /// An output file format.
@@ -60,7 +61,7 @@ fn render_svg(figure: &Figure<'_>) -> Result<String, String> {
     let mut text = String::new();
     {
         let root = SVGBackend::with_string(&mut text, figure.size()).into_drawing_area();
-        draw_figure(&root, figure).map_err(|e| e.to_string())?;
+        draw_figure(&root, figure, Joins::Joined).map_err(|e| e.to_string())?;
     }
     Ok(text)
 }
@@ -71,7 +72,7 @@ fn render_rgb(figure: &Figure<'_>) -> Result<Vec<u8>, String> {
     {
         // The buffer has exactly width × height RGB pixels, as the backend requires.
         let root = BitMapBackend::with_buffer(&mut rgb, (width, height)).into_drawing_area();
-        draw_figure(&root, figure).map_err(|e| e.to_string())?;
+        draw_figure(&root, figure, Joins::Separate).map_err(|e| e.to_string())?;
     }
     Ok(rgb)
 }
@@ -80,6 +81,9 @@ fn encode_png<W: Write>(writer: W, (width, height): (u32, u32), rgb: &[u8]) -> i
     let mut encoder = png::Encoder::new(writer, width, height);
     encoder.set_color(png::ColorType::Rgb);
     encoder.set_depth(png::BitDepth::Eight);
+    // Plots are mostly flat colour: per-row filter choice and strong deflate shrink them a lot.
+    encoder.set_compression(png::Compression::Best);
+    encoder.set_adaptive_filter(png::AdaptiveFilterType::Adaptive);
     let mut png_writer = encoder.write_header().map_err(io::Error::other)?;
     png_writer.write_image_data(rgb).map_err(io::Error::other)?;
     png_writer.finish().map_err(io::Error::other)
