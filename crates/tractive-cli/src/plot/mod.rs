@@ -104,6 +104,9 @@ pub fn write_figures(
 mod tests {
     use super::*;
 
+    /// RGB of the first palette colour, used by a single-signal figure.
+    const PALETTE_FIRST: [u8; 3] = [31, 119, 180];
+
     /// Name, unit and course over time of a synthetic signal.
     type Signal = (&'static str, &'static str, fn(f64) -> f64);
 
@@ -313,6 +316,59 @@ mod tests {
                 .len(),
             2 * FIGURES.len()
         );
+    }
+
+    /// Decodes a PNG into its RGB pixels and size.
+    fn decode_png(path: &Path) -> (Vec<u8>, u32, u32) {
+        let decoder =
+            png::Decoder::new(std::io::BufReader::new(std::fs::File::open(path).unwrap()));
+        let mut reader = decoder.read_info().unwrap();
+        let mut pixels = vec![0; reader.output_buffer_size()];
+        let frame = reader.next_frame(&mut pixels).unwrap();
+        pixels.truncate(frame.buffer_size());
+        (pixels, frame.width, frame.height)
+    }
+
+    #[test]
+    fn noisy_signal_stays_inside_the_axes_in_png() {
+        // A sine under strong pseudo-random noise: after decimation a dense zig-zag of
+        // varying fold angles, the case in which plotters' thick-polyline joins shoot far
+        // out of the plot.
+        let n = 200_000;
+        let mut state: u64 = 0x9E37_79B9_7F4A_7C15;
+        let mut uniform = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        let t: Vec<f64> = (0..n).map(|i| i as f64 * 2e-4).collect();
+        let x: Vec<f64> = t
+            .iter()
+            .map(|&t| 40.0 + 5.0 * (2.0 * t).sin() + 4.0 * (uniform() + uniform() + uniform()))
+            .collect();
+        let table = SignalTable {
+            names: vec!["t".into(), "x_w1".into()],
+            units: vec!["s".into(), "m".into()],
+            columns: vec![t, x],
+        };
+        let dir = tempfile::tempdir().unwrap();
+        write_figures(&[("run", &table)], dir.path()).unwrap();
+        let (pixels, width, height) = decode_png(&dir.path().join("fig10_displacement.png"));
+        let curve = PALETTE_FIRST;
+        let row_has_curve = |row: u32| {
+            let start = (row * width * 3) as usize;
+            pixels[start..start + (width * 3) as usize]
+                .chunks(3)
+                .any(|p| p == curve)
+        };
+        // The plot area of a one-panel figure spans roughly rows 40–574.
+        assert!((50..560).any(row_has_curve), "curve not drawn at all");
+        let outside: Vec<u32> = (0..36)
+            .chain(585..height)
+            .filter(|&r| row_has_curve(r))
+            .collect();
+        assert!(outside.is_empty(), "curve colour in rows {outside:?}");
     }
 
     #[test]
