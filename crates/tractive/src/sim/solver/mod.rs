@@ -1,1 +1,31 @@
 //! Stiff ODE integrator with error control, dense output and event location.
+//!
+//! The method is ROS34PW2, a linearly implicit Rosenbrock-W method of order 3 (Rang &
+//! Angermann 2005): L-stable for the stiff creep and circuit modes, cheap for small dense
+//! systems with an inexpensive right-hand side, and tolerant of an old Jacobian, which is
+//! therefore reused across steps. Integration runs from event to event: [`Integrator::integrate`]
+//! stops exactly at the first event (or at `t_stop`), the caller changes the model and maps the
+//! state, and calls it again.
+
+mod dense_output;
+mod error;
+mod event_location;
+mod integrator;
+mod jacobian;
+mod lu;
+mod options;
+mod output_clock;
+mod stats;
+mod system;
+mod tableau;
+pub mod test_problems;
+
+#[cfg(test)]
+mod tests;
+
+pub use error::SolverError;
+pub use integrator::{Integrator, StopReason};
+pub use options::SolverOptions;
+pub use output_clock::OutputClock;
+pub use stats::SolverStats;
+pub use system::{EventFunctions, NoEvents, OdeSystem};

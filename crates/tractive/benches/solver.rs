@@ -1,0 +1,56 @@
+//! Speed of the stiff integrator on standard problems; the step counts are printed once.
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use tractive::sim::solver::test_problems::{StiffChain, VanDerPol};
+use tractive::sim::solver::{Integrator, NoEvents, OdeSystem, OutputClock, SolverOptions};
+
+/// Integrates `system` from `y0` over [0, t_end] with default options; returns the integrator.
+fn run(system: &mut impl OdeSystem, y0: &[f64], t_end: f64) -> Integrator {
+    let mut integrator = match Integrator::new(y0.len(), SolverOptions::default()) {
+        Ok(integrator) => integrator,
+        Err(error) => panic!("default options rejected: {error}"),
+    };
+    let (mut t, mut y) = (0.0, y0.to_vec());
+    let mut clock = OutputClock::never();
+    if let Err(error) = integrator.integrate(
+        system,
+        &NoEvents,
+        &mut t,
+        &mut y,
+        t_end,
+        &mut |_, _| {},
+        &mut clock,
+    ) {
+        panic!("integration failed: {error}");
+    }
+    integrator
+}
+
+fn van_der_pol(c: &mut Criterion) {
+    let mut system = VanDerPol {
+        mu: 1000.0,
+        analytic_jacobian: false,
+    };
+    println!(
+        "van der pol mu=1000 [0, 2000], FD Jacobian: {:?}",
+        run(&mut system, &[2.0, 0.0], 2000.0).stats()
+    );
+    c.bench_function("van_der_pol_mu1000_0_2000", |b| {
+        b.iter(|| run(&mut system, &[2.0, 0.0], 2000.0))
+    });
+}
+
+fn stiff_chain(c: &mut Criterion) {
+    let mut system = StiffChain::new(20, 1e6, 0.1);
+    let y0 = vec![0.0; 20];
+    println!(
+        "stiff chain n=20, rates 1e6..0.1 1/s, [0, 100], FD Jacobian: {:?}",
+        run(&mut system, &y0, 100.0).stats()
+    );
+    c.bench_function("stiff_chain_20_0_100", |b| {
+        b.iter(|| run(&mut system, &y0, 100.0))
+    });
+}
+
+criterion_group!(benches, van_der_pol, stiff_chain);
+criterion_main!(benches);

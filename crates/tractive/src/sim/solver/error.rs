@@ -1,0 +1,76 @@
+//! Typed errors of the ODE integrator.
+
+use thiserror::Error;
+
+/// Everything that can stop an integration before it reaches its goal.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum SolverError {
+    /// A solver option is out of its valid range.
+    #[error("invalid solver option `{name}` = {value}: {reason}")]
+    InvalidOption {
+        /// Name of the option field.
+        name: &'static str,
+        /// The rejected value.
+        value: f64,
+        /// What the value must satisfy.
+        reason: &'static str,
+    },
+    /// A vector or matrix has the wrong size.
+    #[error("dimension mismatch in {what}: expected {expected}, found {found}")]
+    DimensionMismatch {
+        /// Which quantity has the wrong size.
+        what: &'static str,
+        /// The integrator's dimension.
+        expected: usize,
+        /// The size found.
+        found: usize,
+    },
+    /// The requested end time lies before the current time or is not finite.
+    #[error("invalid integration interval: t = {t} s, t_stop = {t_stop} s")]
+    InvalidInterval {
+        /// Current time, s.
+        t: f64,
+        /// Requested end time, s.
+        t_stop: f64,
+    },
+    /// The step size fell below the resolution of the time axis.
+    #[error("step size underflow at t = {t} s (h = {h} s)")]
+    StepSizeUnderflow {
+        /// Time of the last accepted point, s.
+        t: f64,
+        /// The step size that was too small, s.
+        h: f64,
+    },
+    /// The step budget of one `integrate` call was used up.
+    #[error("more than {max_steps} steps needed; stopped at t = {t} s")]
+    TooManySteps {
+        /// Time of the last accepted point, s.
+        t: f64,
+        /// The budget (`SolverOptions::max_steps`).
+        max_steps: usize,
+    },
+    /// A state component is NaN or infinite.
+    #[error("non-finite state component {index} at t = {t} s")]
+    NonFiniteState {
+        /// Time, s.
+        t: f64,
+        /// Index of the offending component.
+        index: usize,
+    },
+    /// The right-hand side (or its Jacobian) returned NaN or infinity.
+    #[error("non-finite derivative in component {index} at t = {t} s")]
+    NonFiniteDerivative {
+        /// Time, s.
+        t: f64,
+        /// Index of the offending component.
+        index: usize,
+    },
+    /// The iteration matrix I/(hγ) − J stayed singular after step-size reductions.
+    #[error("singular iteration matrix at t = {t} s (h = {h} s)")]
+    SingularMatrix {
+        /// Time of the last accepted point, s.
+        t: f64,
+        /// The last step size tried, s.
+        h: f64,
+    },
+}

@@ -1,0 +1,580 @@
+//! Adaptive ROS34PW2 integrator with Jacobian reuse, dense output, events and output sampling.
+
+use nalgebra::DMatrix;
+
+use super::dense_output::HermiteStep;
+use super::error::SolverError;
+use super::event_location::locate_rising_root;
+use super::jacobian;
+use super::lu::DenseLu;
+use super::options::SolverOptions;
+use super::output_clock::OutputClock;
+use super::stats::SolverStats;
+use super::system::{EventFunctions, OdeSystem};
+use super::tableau::{Tableau, STAGES};
+
+/// Why `Integrator::integrate` returned.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StopReason {
+    /// t reached `t_stop` exactly.
+    ReachedStop,
+    /// Event function `index` rose through zero; t and y are the located event point.
+    Event {
+        /// Index of the event function that fired (the lowest one if several fire together).
+        index: usize,
+    },
+}
+
+/// Safety factor on the optimal step size.
+const SAFETY: f64 = 0.9;
+/// Largest step-size growth per step.
+const MAX_GROWTH: f64 = 6.0;
+/// Largest step-size reduction per step.
+const MAX_SHRINK: f64 = 5.0;
+/// Step reduction after a non-finite stage value or a singular iteration matrix.
+const FAILURE_SHRINK: f64 = 0.25;
+/// Growth factors in [1, KEEP_STEP_BELOW] keep the step, so the LU factors are reused.
+const KEEP_STEP_BELOW: f64 = 1.2;
+/// Consecutive singular iteration matrices tolerated before giving up.
+const MAX_SINGULAR: usize = 5;
+/// Exponent of the step-size controller, 1/(order of the embedded solution + 1).
+const CONTROL_EXPONENT: f64 = 1.0 / 3.0;
+/// Accepted steps after which a Jacobian is refreshed even if the steps went well.
+const MAX_JACOBIAN_AGE: usize = 20;
+/// Relative resolution of the event location.
+const EVENT_RELATIVE_TOLERANCE: f64 = 1e-12;
+
+/// A stage value or the new state is not finite.
+#[derive(Debug, Clone, Copy)]
+struct NonFinite {
+    t: f64,
+    index: usize,
+}
+
+fn first_non_finite(v: &[f64]) -> Option<usize> {
+    v.iter().position(|x| !x.is_finite())
+}
+
+/// Weighted RMS norm ‖v / (atol + rtol·|w|)‖ (Hairer & Wanner 1996, eq. IV.8.20 style).
+fn scaled_rms(v: &[f64], w: &[f64], options: &SolverOptions) -> f64 {
+    let sum: f64 = v
+        .iter()
+        .zip(w)
+        .map(|(x, s)| {
+            let q = x / (options.absolute_tolerance + options.relative_tolerance * s.abs());
+            q * q
+        })
+        .sum();
+    (sum / v.len().max(1) as f64).sqrt()
+}
+
+/// Stiff integrator: the linearly implicit Rosenbrock-W method ROS34PW2 (order 3, L-stable,
+/// embedded order-2 error estimate, cubic Hermite dense output).
+///
+/// Work saving: the Jacobian is kept across steps (the W-method keeps its order with an old
+/// Jacobian) and refreshed when a step with an old one is rejected, when the step size has to
+/// shrink while an old one is in use, and after 20 accepted steps. The LU factors of I/(hγ) − J are kept while the step size does not
+/// change, and step-size growths below 20 % are not taken for that reason.
+///
+/// Restarts: every `integrate` call begins like a new problem, because the caller may have
+/// changed the model at an event: a fresh Jacobian, no step-size history, and the first step from
+/// `SolverOptions::initial_step` or else estimated from f and its change along an Euler step.
+///
+/// All work arrays are allocated in `new`; a step allocates nothing.
+#[derive(Debug, Clone)]
+pub struct Integrator {
+    n: usize,
+    options: SolverOptions,
+    tableau: Tableau,
+    stats: SolverStats,
+    jac: DMatrix<f64>,
+    dfdt: Vec<f64>,
+    lu: DenseLu,
+    stages: Vec<f64>,
+    f0: Vec<f64>,
+    f1: Vec<f64>,
+    y1: Vec<f64>,
+    stage_y: Vec<f64>,
+    work: Vec<f64>,
+    error: Vec<f64>,
+    interpolated: Vec<f64>,
+    g0: Vec<f64>,
+    g1: Vec<f64>,
+    g_work: Vec<f64>,
+}
+
+impl Integrator {
+    /// An integrator for systems of `dimension` states with validated `options`.
+    pub fn new(dimension: usize, options: SolverOptions) -> Result<Self, SolverError> {
+        options.validate()?;
+        let n = dimension;
+        Ok(Self {
+            n,
+            options,
+            tableau: Tableau::ros34pw2(),
+            stats: SolverStats::default(),
+            jac: DMatrix::zeros(n, n),
+            dfdt: vec![0.0; n],
+            lu: DenseLu::new(n),
+            stages: vec![0.0; STAGES * n],
+            f0: vec![0.0; n],
+            f1: vec![0.0; n],
+            y1: vec![0.0; n],
+            stage_y: vec![0.0; n],
+            work: vec![0.0; n],
+            error: vec![0.0; n],
+            interpolated: vec![0.0; n],
+            g0: Vec::new(),
+            g1: Vec::new(),
+            g_work: Vec::new(),
+        })
+    }
+
+    /// Number of states.
+    pub fn dimension(&self) -> usize {
+        self.n
+    }
+
+    /// The options in use.
+    pub fn options(&self) -> &SolverOptions {
+        &self.options
+    }
+
+    /// Work counters since construction.
+    pub fn stats(&self) -> SolverStats {
+        self.stats
+    }
+
+    /// Integrates from (t, y) towards `t_stop` ≥ t. Returns at `t_stop` or at the first event
+    /// (see [`EventFunctions`] for the crossing rule); t and y are updated to the point reached,
+    /// also on error (then to the last accepted point). Samples due on `output_times` in
+    /// [t, reached point] are passed to `output` from the dense output.
+    #[allow(clippy::too_many_arguments)]
+    pub fn integrate(
+        &mut self,
+        system: &mut impl OdeSystem,
+        events: &impl EventFunctions,
+        t: &mut f64,
+        y: &mut [f64],
+        t_stop: f64,
+        output: &mut impl FnMut(f64, &[f64]),
+        output_times: &mut OutputClock,
+    ) -> Result<StopReason, SolverError> {
+        self.check_input(system, *t, y, t_stop)?;
+        let event_count = events.count();
+        for buffer in [&mut self.g0, &mut self.g1, &mut self.g_work] {
+            buffer.resize(event_count, 0.0);
+        }
+        self.evaluate_rhs(system, *t, y, true)?;
+        events.evaluate(*t, y, &mut self.g0);
+        output_times.start(*t);
+        output_times.emit_until(*t, |ts| output(ts, y));
+        if *t == t_stop {
+            return Ok(StopReason::ReachedStop);
+        }
+
+        let max_step = self.options.max_step.unwrap_or(f64::INFINITY);
+        let mut h = match self.options.initial_step {
+            Some(h0) => h0,
+            None => self.initial_step(system, *t, y, t_stop - *t),
+        }
+        .min(max_step);
+        let underflow = 16.0 * f64::EPSILON * t.abs().max(t_stop.abs());
+        let mut need_jacobian = true;
+        let mut jacobian_age = 0_usize;
+        let mut lu_step: Option<f64> = None;
+        let mut history: Option<(f64, f64)> = None;
+        let mut rejected_last = false;
+        let mut failure: Option<NonFinite> = None;
+        let mut singular_count = 0_usize;
+        let mut attempts = 0_usize;
+
+        loop {
+            if attempts >= self.options.max_steps {
+                return Err(SolverError::TooManySteps {
+                    t: *t,
+                    max_steps: self.options.max_steps,
+                });
+            }
+            let remaining = t_stop - *t;
+            let reaches_stop = h >= remaining;
+            let h_try = if reaches_stop { remaining } else { h };
+            if !reaches_stop && h_try <= underflow {
+                return Err(match failure {
+                    Some(f) => SolverError::NonFiniteDerivative {
+                        t: f.t,
+                        index: f.index,
+                    },
+                    None => SolverError::StepSizeUnderflow { t: *t, h: h_try },
+                });
+            }
+            attempts += 1;
+            if need_jacobian {
+                self.update_jacobian(system, *t, y)?;
+                need_jacobian = false;
+                jacobian_age = 0;
+                lu_step = None;
+            }
+            if lu_step != Some(h_try) {
+                self.stats.lu_decompositions += 1;
+                if self.factorize(h_try).is_err() {
+                    self.stats.rejected_steps += 1;
+                    singular_count += 1;
+                    if singular_count >= MAX_SINGULAR {
+                        return Err(SolverError::SingularMatrix { t: *t, h: h_try });
+                    }
+                    lu_step = None;
+                    h = h_try * FAILURE_SHRINK;
+                    rejected_last = true;
+                    continue;
+                }
+                lu_step = Some(h_try);
+            }
+            singular_count = 0;
+
+            let t1 = if reaches_stop { t_stop } else { *t + h_try };
+            let outcome = self
+                .attempt(system, *t, y, h_try)
+                .and_then(|err| self.rhs_at_new_point(system, t1).map(|()| err));
+            let err = match outcome {
+                Err(cause) => {
+                    self.stats.rejected_steps += 1;
+                    failure = Some(cause);
+                    need_jacobian = jacobian_age > 0;
+                    h = h_try * FAILURE_SHRINK;
+                    rejected_last = true;
+                    continue;
+                }
+                Ok(err) if err > 1.0 => {
+                    self.stats.rejected_steps += 1;
+                    failure = None;
+                    need_jacobian = jacobian_age > 0;
+                    h = if history.is_none() && rejected_last {
+                        h_try * 0.1
+                    } else {
+                        h_try / (err.powf(CONTROL_EXPONENT) / SAFETY).clamp(1.0, MAX_SHRINK)
+                    };
+                    rejected_last = true;
+                    continue;
+                }
+                Ok(err) => err,
+            };
+
+            // Accepted.
+            self.stats.steps += 1;
+            failure = None;
+            jacobian_age += 1;
+            let mut quotient =
+                (err.powf(CONTROL_EXPONENT) / SAFETY).clamp(1.0 / MAX_GROWTH, MAX_SHRINK);
+            if let Some((h_previous, err_previous)) = history {
+                // Predictive control (Gustafsson 1994), as in Hairer & Wanner's RODAS.
+                let predictive = (h_previous / h_try)
+                    * (err * err / err_previous).powf(CONTROL_EXPONENT)
+                    / SAFETY;
+                quotient = quotient.max(predictive.clamp(1.0 / MAX_GROWTH, MAX_SHRINK));
+            }
+            history = Some((h_try, err.max(1e-2)));
+            let mut h_next = h_try / quotient;
+            if rejected_last {
+                h_next = h_next.min(h_try);
+            }
+            if (1.0..=KEEP_STEP_BELOW).contains(&(h_next / h_try)) {
+                h_next = h_try;
+            }
+            h = h_next.min(max_step);
+            rejected_last = false;
+            // An old Jacobian may be what limits the step: refresh it when the step has to
+            // shrink, and in any case after MAX_JACOBIAN_AGE steps.
+            if (h_next < h_try && jacobian_age > 1) || jacobian_age >= MAX_JACOBIAN_AGE {
+                need_jacobian = true;
+            }
+
+            let event = self.find_event(events, *t, t1, y);
+            let t_end = event.map_or(t1, |(te, _)| te);
+            {
+                let step = HermiteStep {
+                    t0: *t,
+                    t1,
+                    y0: y,
+                    y1: &self.y1,
+                    f0: &self.f0,
+                    f1: &self.f1,
+                };
+                let interpolated = &mut self.interpolated;
+                output_times.emit_until(t_end, |ts| {
+                    step.evaluate(ts, interpolated);
+                    output(ts, interpolated);
+                });
+                if event.is_some() {
+                    step.evaluate(t_end, interpolated);
+                }
+            }
+            if let Some((te, index)) = event {
+                y.copy_from_slice(&self.interpolated);
+                *t = te;
+                self.stats.events += 1;
+                return Ok(StopReason::Event { index });
+            }
+            y.copy_from_slice(&self.y1);
+            std::mem::swap(&mut self.f0, &mut self.f1);
+            std::mem::swap(&mut self.g0, &mut self.g1);
+            *t = t1;
+            if reaches_stop {
+                return Ok(StopReason::ReachedStop);
+            }
+        }
+    }
+
+    fn check_input(
+        &self,
+        system: &impl OdeSystem,
+        t: f64,
+        y: &[f64],
+        t_stop: f64,
+    ) -> Result<(), SolverError> {
+        for (what, found) in [("system dimension", system.dimension()), ("state", y.len())] {
+            if found != self.n {
+                return Err(SolverError::DimensionMismatch {
+                    what,
+                    expected: self.n,
+                    found,
+                });
+            }
+        }
+        if !(t.is_finite() && t_stop.is_finite() && t_stop >= t) {
+            return Err(SolverError::InvalidInterval { t, t_stop });
+        }
+        if let Some(index) = first_non_finite(y) {
+            return Err(SolverError::NonFiniteState { t, index });
+        }
+        Ok(())
+    }
+
+    /// f(t, y) into `f0`, or into `f1` when `into_f0` is false; non-finite values are an error.
+    fn evaluate_rhs(
+        &mut self,
+        system: &mut impl OdeSystem,
+        t: f64,
+        y: &[f64],
+        into_f0: bool,
+    ) -> Result<(), SolverError> {
+        let target = if into_f0 { &mut self.f0 } else { &mut self.f1 };
+        system.rhs(t, y, target);
+        self.stats.rhs_evaluations += 1;
+        match first_non_finite(target) {
+            Some(index) => Err(SolverError::NonFiniteDerivative { t, index }),
+            None => Ok(()),
+        }
+    }
+
+    /// f at the candidate point (t1, y1) into `f1`: needed for the dense output and as the
+    /// first stage of the next step.
+    fn rhs_at_new_point(&mut self, system: &mut impl OdeSystem, t1: f64) -> Result<(), NonFinite> {
+        system.rhs(t1, &self.y1, &mut self.f1);
+        self.stats.rhs_evaluations += 1;
+        match first_non_finite(&self.f1) {
+            Some(index) => Err(NonFinite { t: t1, index }),
+            None => Ok(()),
+        }
+    }
+
+    /// First step from f and its change along an explicit Euler probe step (Hairer, Nørsett &
+    /// Wanner 1993, §II.4, "starting step size"), for a method of order 3.
+    fn initial_step(
+        &mut self,
+        system: &mut impl OdeSystem,
+        t: f64,
+        y: &[f64],
+        remaining: f64,
+    ) -> f64 {
+        let d0 = scaled_rms(y, y, &self.options);
+        let d1 = scaled_rms(&self.f0, y, &self.options);
+        let h0 = if d0 < 1e-5 || d1 < 1e-5 {
+            1e-6
+        } else {
+            0.01 * d0 / d1
+        }
+        .min(remaining);
+        for (i, s) in self.stage_y.iter_mut().enumerate() {
+            *s = y[i] + h0 * self.f0[i];
+        }
+        system.rhs(t + h0, &self.stage_y, &mut self.work);
+        self.stats.rhs_evaluations += 1;
+        for (w, f) in self.work.iter_mut().zip(&self.f0) {
+            *w -= f;
+        }
+        let d2 = scaled_rms(&self.work, y, &self.options) / h0;
+        let largest = d1.max(d2);
+        let h1 = if !largest.is_finite() {
+            h0 * 1e-3
+        } else if largest <= 1e-15 {
+            (h0 * 1e-3).max(1e-6)
+        } else {
+            (0.01 / largest).powf(0.25)
+        };
+        (100.0 * h0).min(h1).min(remaining)
+    }
+
+    /// Jacobian and ∂f/∂t at (t, y): analytic if the system has one, else finite differences.
+    fn update_jacobian(
+        &mut self,
+        system: &mut impl OdeSystem,
+        t: f64,
+        y: &mut [f64],
+    ) -> Result<(), SolverError> {
+        self.stats.jacobian_evaluations += 1;
+        if system.jacobian(t, y, &mut self.jac) {
+            let (rows, cols) = self.jac.shape();
+            if rows != self.n || cols != self.n {
+                return Err(SolverError::DimensionMismatch {
+                    what: "Jacobian",
+                    expected: self.n,
+                    found: if rows == self.n { cols } else { rows },
+                });
+            }
+        } else {
+            let scale = self.options.absolute_tolerance / self.options.relative_tolerance;
+            jacobian::finite_difference(
+                system,
+                t,
+                y,
+                &self.f0,
+                scale,
+                &mut self.work,
+                &mut self.jac,
+            );
+            self.stats.rhs_evaluations += self.n;
+        }
+        jacobian::time_derivative(system, t, y, &self.f0, &mut self.work, &mut self.dfdt);
+        self.stats.rhs_evaluations += 1;
+        if let Some(k) = first_non_finite(self.jac.as_slice()) {
+            return Err(SolverError::NonFiniteDerivative {
+                t,
+                index: k % self.n,
+            });
+        }
+        if let Some(index) = first_non_finite(&self.dfdt) {
+            return Err(SolverError::NonFiniteDerivative { t, index });
+        }
+        Ok(())
+    }
+
+    /// LU factors of I/(hγ) − J.
+    fn factorize(&mut self, h: f64) -> Result<(), super::lu::Singular> {
+        let n = self.n;
+        let diagonal = 1.0 / (h * self.tableau.gamma);
+        let matrix = self.lu.matrix_mut();
+        for (m, j) in matrix.iter_mut().zip(self.jac.as_slice()) {
+            *m = -j;
+        }
+        for k in 0..n {
+            matrix[k * n + k] += diagonal;
+        }
+        self.lu.factorize()
+    }
+
+    /// One ROS34PW2 step of size h from (t, y) with f(t, y) in `f0`: the new state into `y1`,
+    /// returning the scaled norm of the local error estimate.
+    fn attempt(
+        &mut self,
+        system: &mut impl OdeSystem,
+        t: f64,
+        y: &[f64],
+        h: f64,
+    ) -> Result<f64, NonFinite> {
+        let n = self.n;
+        let tab = self.tableau;
+        let inverse_h = 1.0 / h;
+        for i in 0..STAGES {
+            let (done, rest) = self.stages.split_at_mut(i * n);
+            let u = &mut rest[..n];
+            if i == 0 {
+                u.copy_from_slice(&self.f0);
+            } else {
+                self.stage_y.copy_from_slice(y);
+                for (j, uj) in done.chunks_exact(n).enumerate() {
+                    let a = tab.a[i][j];
+                    if a != 0.0 {
+                        for (s, v) in self.stage_y.iter_mut().zip(uj) {
+                            *s += a * v;
+                        }
+                    }
+                }
+                let stage_t = t + tab.c[i] * h;
+                system.rhs(stage_t, &self.stage_y, u);
+                self.stats.rhs_evaluations += 1;
+                if let Some(index) = first_non_finite(u) {
+                    return Err(NonFinite { t: stage_t, index });
+                }
+                for (j, uj) in done.chunks_exact(n).enumerate() {
+                    let s = tab.s[i][j] * inverse_h;
+                    for (x, v) in u.iter_mut().zip(uj) {
+                        *x += s * v;
+                    }
+                }
+            }
+            let hd = h * tab.d[i];
+            for (x, d) in u.iter_mut().zip(&self.dfdt) {
+                *x += hd * d;
+            }
+            self.lu.solve(u);
+        }
+        self.y1.copy_from_slice(y);
+        self.error.fill(0.0);
+        for (i, ui) in self.stages.chunks_exact(n).enumerate() {
+            let (m, e) = (tab.m[i], tab.e[i]);
+            for ((y1, err), u) in self.y1.iter_mut().zip(self.error.iter_mut()).zip(ui) {
+                *y1 += m * u;
+                *err += e * u;
+            }
+        }
+        if let Some(index) = first_non_finite(&self.y1) {
+            return Err(NonFinite { t: t + h, index });
+        }
+        for (w, (a, b)) in self.work.iter_mut().zip(y.iter().zip(&self.y1)) {
+            *w = a.abs().max(b.abs());
+        }
+        Ok(scaled_rms(&self.error, &self.work, &self.options))
+    }
+
+    /// The earliest event in (t0, t1] located on the dense output, with its index; `g0` holds
+    /// the event functions at t0, and `g1` receives them at t1.
+    fn find_event(
+        &mut self,
+        events: &impl EventFunctions,
+        t0: f64,
+        t1: f64,
+        y0: &[f64],
+    ) -> Option<(f64, usize)> {
+        if self.g0.is_empty() {
+            return None;
+        }
+        events.evaluate(t1, &self.y1, &mut self.g1);
+        let step = HermiteStep {
+            t0,
+            t1,
+            y0,
+            y1: &self.y1,
+            f0: &self.f0,
+            f1: &self.f1,
+        };
+        let tolerance = EVENT_RELATIVE_TOLERANCE * t1.abs().max(1.0);
+        let mut earliest: Option<(f64, usize)> = None;
+        for k in 0..self.g0.len() {
+            let (before, after) = (self.g0[k], self.g1[k]);
+            if !(before < 0.0 && after >= 0.0) {
+                continue;
+            }
+            let (interpolated, g_work) = (&mut self.interpolated, &mut self.g_work);
+            let root = locate_rising_root(t0, before, t1, after, tolerance, |tc| {
+                step.evaluate(tc, interpolated);
+                events.evaluate(tc, interpolated, g_work);
+                g_work[k]
+            });
+            if earliest.is_none_or(|(te, _)| root < te) {
+                earliest = Some((root, k));
+            }
+        }
+        earliest
+    }
+}

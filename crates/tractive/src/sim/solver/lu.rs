@@ -1,0 +1,131 @@
+//! In-place LU factorisation with partial pivoting for small dense systems, without allocation.
+
+/// LU factors of an n×n matrix stored column-major, P·A = L·U with unit lower L.
+#[derive(Debug, Clone)]
+pub(crate) struct DenseLu {
+    n: usize,
+    /// Column-major factors: L below the diagonal, U on and above it.
+    factors: Vec<f64>,
+    /// Row swapped with row k at elimination step k.
+    pivots: Vec<usize>,
+}
+
+/// The matrix has a zero (or non-finite) pivot.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct Singular;
+
+impl DenseLu {
+    /// Workspace for n×n matrices.
+    pub(crate) fn new(n: usize) -> Self {
+        Self {
+            n,
+            factors: vec![0.0; n * n],
+            pivots: vec![0; n],
+        }
+    }
+
+    /// The column-major matrix to be factorised; fill it, then call `factorize`.
+    pub(crate) fn matrix_mut(&mut self) -> &mut [f64] {
+        &mut self.factors
+    }
+
+    /// Gaussian elimination with partial pivoting (Golub & Van Loan 2013, Alg. 3.4.1).
+    pub(crate) fn factorize(&mut self) -> Result<(), Singular> {
+        let n = self.n;
+        let a = &mut self.factors;
+        for k in 0..n {
+            let mut pivot_row = k;
+            let mut pivot_abs = a[k * n + k].abs();
+            for i in k + 1..n {
+                let v = a[k * n + i].abs();
+                if v > pivot_abs {
+                    pivot_abs = v;
+                    pivot_row = i;
+                }
+            }
+            if pivot_abs == 0.0 || !pivot_abs.is_finite() {
+                return Err(Singular);
+            }
+            self.pivots[k] = pivot_row;
+            if pivot_row != k {
+                for j in 0..n {
+                    a.swap(j * n + k, j * n + pivot_row);
+                }
+            }
+            let inv_pivot = 1.0 / a[k * n + k];
+            for i in k + 1..n {
+                a[k * n + i] *= inv_pivot;
+            }
+            for j in k + 1..n {
+                let akj = a[j * n + k];
+                if akj != 0.0 {
+                    let (left, right) = a.split_at_mut(j * n);
+                    let col_k = &left[k * n..k * n + n];
+                    let col_j = &mut right[..n];
+                    for i in k + 1..n {
+                        col_j[i] -= col_k[i] * akj;
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Overwrites b with the solution x of A·x = b.
+    pub(crate) fn solve(&self, b: &mut [f64]) {
+        let n = self.n;
+        let a = &self.factors;
+        for k in 0..n {
+            b.swap(k, self.pivots[k]);
+        }
+        for j in 0..n {
+            let bj = b[j];
+            if bj != 0.0 {
+                for i in j + 1..n {
+                    b[i] -= a[j * n + i] * bj;
+                }
+            }
+        }
+        for j in (0..n).rev() {
+            b[j] /= a[j * n + j];
+            let bj = b[j];
+            for i in 0..j {
+                b[i] -= a[j * n + i] * bj;
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn solves_a_system_that_needs_pivoting() {
+        // A = [[0, 2, 1], [1, 1, 0], [3, 0, 1]] (row-major), x = [1, -2, 3].
+        let rows = [[0.0, 2.0, 1.0], [1.0, 1.0, 0.0], [3.0, 0.0, 1.0]];
+        let x = [1.0, -2.0, 3.0];
+        let mut lu = DenseLu::new(3);
+        for (i, row) in rows.iter().enumerate() {
+            for (j, v) in row.iter().enumerate() {
+                lu.matrix_mut()[j * 3 + i] = *v;
+            }
+        }
+        lu.factorize().expect("regular matrix");
+        let mut b: Vec<f64> = rows
+            .iter()
+            .map(|row| row.iter().zip(&x).map(|(a, b)| a * b).sum())
+            .collect();
+        lu.solve(&mut b);
+        for (got, want) in b.iter().zip(&x) {
+            assert!((got - want).abs() < 1e-14, "{got} vs {want}");
+        }
+    }
+
+    #[test]
+    fn reports_a_singular_matrix() {
+        let mut lu = DenseLu::new(2);
+        lu.matrix_mut().copy_from_slice(&[1.0, 2.0, 2.0, 4.0]);
+        assert_eq!(lu.factorize(), Err(Singular));
+    }
+}

@@ -1,0 +1,46 @@
+//! What the integrator needs from a model: its right-hand side and its event functions.
+
+use nalgebra::DMatrix;
+
+/// An ODE system y' = f(t, y) of fixed dimension.
+pub trait OdeSystem {
+    /// Number of state components.
+    fn dimension(&self) -> usize;
+
+    /// Writes f(t, y) into `dy`.
+    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]);
+
+    /// Writes the Jacobian ∂f/∂y at (t, y) into `jac` (dimension × dimension) and returns true,
+    /// or returns false when no analytic Jacobian exists; the integrator then uses forward
+    /// finite differences with increments scaled to each component.
+    fn jacobian(&mut self, t: f64, y: &[f64], jac: &mut DMatrix<f64>) -> bool {
+        let _ = (t, y, jac);
+        false
+    }
+}
+
+/// Root functions g_k(t, y) that stop the integration.
+///
+/// Only upward crossings fire: event k fires where g_k goes from negative to ≥ 0. Write g so
+/// that the event is g rising through zero (negate it for the opposite direction). A function
+/// that is already ≥ 0 at the start of an `integrate` call must first become negative before it
+/// can fire again, so an event does not re-fire at the point where it was located.
+pub trait EventFunctions {
+    /// Number of event functions.
+    fn count(&self) -> usize;
+
+    /// Writes g_k(t, y) for every k into `out` (length `count()`).
+    fn evaluate(&self, t: f64, y: &[f64], out: &mut [f64]);
+}
+
+/// The empty set of event functions: integrate to `t_stop` without events.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct NoEvents;
+
+impl EventFunctions for NoEvents {
+    fn count(&self) -> usize {
+        0
+    }
+
+    fn evaluate(&self, _t: f64, _y: &[f64], _out: &mut [f64]) {}
+}

@@ -1,0 +1,652 @@
+//! Numerical tests of the integrator against analytic solutions and published reference values.
+
+use nalgebra::DMatrix;
+
+use super::test_problems::{Robertson, VanDerPol};
+use super::*;
+
+/// Integrates without events or output and returns the final state and the work counters.
+fn solve(
+    system: &mut impl OdeSystem,
+    options: SolverOptions,
+    y0: &[f64],
+    t_end: f64,
+) -> (Vec<f64>, SolverStats) {
+    let mut integrator = Integrator::new(y0.len(), options).expect("valid options");
+    let mut t = 0.0;
+    let mut y = y0.to_vec();
+    let reason = integrator
+        .integrate(
+            system,
+            &NoEvents,
+            &mut t,
+            &mut y,
+            t_end,
+            &mut |_, _| {},
+            &mut OutputClock::never(),
+        )
+        .expect("integration succeeds");
+    assert_eq!(reason, StopReason::ReachedStop);
+    assert_eq!(t, t_end);
+    (y, integrator.stats())
+}
+
+/// Options that make every step exactly `h`: the error test always passes and the step is
+/// capped at `h`.
+fn fixed_step(h: f64) -> SolverOptions {
+    SolverOptions {
+        relative_tolerance: 0.5,
+        absolute_tolerance: 1e6,
+        initial_step: Some(h),
+        max_step: Some(h),
+        max_steps: 1_000_000,
+    }
+}
+
+/// Harmonic oscillator y₁' = y₂, y₂' = −y₁ (exact solution cos t, −sin t); the Jacobian it
+/// hands the solver is `jacobian_scale` times the true one, to exercise the W-method property.
+struct Rotation {
+    jacobian_scale: f64,
+}
+
+impl OdeSystem for Rotation {
+    fn dimension(&self) -> usize {
+        2
+    }
+    fn rhs(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) {
+        dy[0] = y[1];
+        dy[1] = -y[0];
+    }
+    fn jacobian(&mut self, _t: f64, _y: &[f64], jac: &mut DMatrix<f64>) -> bool {
+        jac.fill(0.0);
+        jac[(0, 1)] = self.jacobian_scale;
+        jac[(1, 0)] = -self.jacobian_scale;
+        true
+    }
+}
+
+/// Non-autonomous y' = −2ty, y(0) = 1, exact e^(−t²); checks the ∂f/∂t terms.
+struct Gaussian;
+
+impl OdeSystem for Gaussian {
+    fn dimension(&self) -> usize {
+        1
+    }
+    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
+        dy[0] = -2.0 * t * y[0];
+    }
+}
+
+/// Global error at t = 2 with fixed step h.
+fn rotation_error(h: f64, jacobian_scale: f64) -> f64 {
+    let (y, _) = solve(
+        &mut Rotation { jacobian_scale },
+        fixed_step(h),
+        &[1.0, 0.0],
+        2.0,
+    );
+    ((y[0] - 2f64.cos()).powi(2) + (y[1] + 2f64.sin()).powi(2)).sqrt()
+}
+
+fn observed_order(error: impl Fn(f64) -> f64, h: f64) -> f64 {
+    (error(h) / error(h / 2.0)).log2()
+}
+
+#[test]
+fn converges_with_order_three_on_a_rotation() {
+    let order = observed_order(|h| rotation_error(h, 1.0), 0.02);
+    assert!((order - 3.0).abs() < 0.1, "observed order {order}");
+}
+
+/// W-method: the order survives a wrong Jacobian (here half the true one, and none at all).
+#[test]
+fn keeps_order_three_with_a_wrong_jacobian() {
+    for scale in [0.5, 0.0] {
+        let order = observed_order(|h| rotation_error(h, scale), 0.02);
+        assert!((order - 3.0).abs() < 0.15, "J scale {scale}: order {order}");
+    }
+}
+
+/// With at most 20 steps the Jacobian and ∂f/∂t of t = 0 (J = 0, ∂f/∂t = −2) serve the whole
+/// run (see `Integrator`), so the error constants of both runs belong to the same W-method.
+#[test]
+fn converges_with_order_three_on_a_time_dependent_problem() {
+    let error = |h: f64| {
+        let (y, stats) = solve(&mut Gaussian, fixed_step(h), &[1.0], 1.0);
+        assert_eq!(stats.jacobian_evaluations, 1);
+        (y[0] - (-1f64).exp()).abs()
+    };
+    let order = observed_order(error, 0.1);
+    assert!((order - 3.0).abs() < 0.15, "observed order {order}");
+}
+
+/// Tolerance proportionality: with error-per-step control the global error scales like
+/// tol^(p/(p+1)) = tol^(3/4) in theory for order p = 3 with an order-2 estimate driving the step
+/// (local error ∝ h⁴, controlled quantity ∝ h³); observed close to tol¹ here. Two decades of
+/// tolerance must give between 1.2 and 2.8 decades of error.
+#[test]
+fn global_error_follows_the_tolerance() {
+    let error = |rtol: f64| {
+        let options = SolverOptions {
+            relative_tolerance: rtol,
+            absolute_tolerance: rtol,
+            ..SolverOptions::default()
+        };
+        let (y, _) = solve(&mut Gaussian, options, &[1.0], 3.0);
+        (y[0] - (-9f64).exp()).abs()
+    };
+    let (coarse, fine) = (error(1e-5), error(1e-7));
+    let ratio = (coarse / fine).log10() / 2.0;
+    assert!(coarse < 1e-4 && fine < 1e-6, "errors {coarse:e}, {fine:e}");
+    assert!((0.6..1.4).contains(&ratio), "error ∝ tol^{ratio}");
+}
+
+/// Robertson's problem to t = 40 against the reference values of Hairer & Wanner (1996, §IV.10):
+/// y = (0.7158270687, 9.185534764e-6, 0.2841637457). The linear invariant Σy = 1 is kept to
+/// rounding (the analytic Jacobian has zero column sums, which Rosenbrock stages inherit).
+#[test]
+fn robertson_matches_the_reference_with_pinned_work() {
+    let options = SolverOptions {
+        relative_tolerance: 1e-6,
+        absolute_tolerance: 1e-10,
+        ..SolverOptions::default()
+    };
+    let (y, stats) = solve(&mut Robertson, options, &[1.0, 0.0, 0.0], 40.0);
+    let reference = [0.715_827_068_7, 9.185_534_764e-6, 0.284_163_745_7];
+    for (got, want) in y.iter().zip(&reference) {
+        assert!(((got - want) / want).abs() < 1e-5, "{got} vs {want}");
+    }
+    assert!((y.iter().sum::<f64>() - 1.0).abs() < 1e-13);
+    // Snapshot of the work (3 % band): a change shows a performance regression or improvement.
+    assert!((210..=222).contains(&stats.steps), "{stats:?}");
+    assert!(stats.rejected_steps <= 6, "{stats:?}");
+    assert!((34..=36).contains(&stats.jacobian_evaluations), "{stats:?}");
+}
+
+/// Fires when y₁ rises through zero (the upward relaxation jump of Van der Pol).
+struct UpwardZero;
+
+impl EventFunctions for UpwardZero {
+    fn count(&self) -> usize {
+        1
+    }
+    fn evaluate(&self, _t: f64, y: &[f64], out: &mut [f64]) {
+        out[0] = y[0];
+    }
+}
+
+/// Van der Pol μ = 1000: the relaxation period between two upward jumps matches the asymptotic
+/// expansion T = (3 − 2 ln 2)μ + 3a·μ^(−1/3) − (2/3)μ⁻¹ln μ (Dorodnicyn 1947; a = 2.338107,
+/// the first zero of Ai(−x)), 1614.40 s, whose next terms are O(μ⁻¹) ≈ 1e-3 s.
+#[test]
+fn van_der_pol_period_matches_the_asymptotic_formula() {
+    let mu: f64 = 1000.0;
+    let expected = (3.0 - 2.0 * 2f64.ln()) * mu + 3.0 * 2.338_107 * mu.powf(-1.0 / 3.0)
+        - 2.0 / 3.0 * mu.ln() / mu;
+    let options = SolverOptions {
+        relative_tolerance: 1e-7,
+        absolute_tolerance: 1e-8,
+        ..SolverOptions::default()
+    };
+    let mut integrator = Integrator::new(2, options).expect("valid options");
+    let mut system = VanDerPol {
+        mu,
+        analytic_jacobian: false,
+    };
+    let (mut t, mut y) = (0.0, vec![2.0, 0.0]);
+    let mut crossings = Vec::new();
+    while crossings.len() < 2 {
+        let reason = integrator
+            .integrate(
+                &mut system,
+                &UpwardZero,
+                &mut t,
+                &mut y,
+                4000.0,
+                &mut |_, _| {},
+                &mut OutputClock::never(),
+            )
+            .expect("integration succeeds");
+        assert_eq!(reason, StopReason::Event { index: 0 }, "at t = {t}");
+        // Located to 1e-12·t in time, so y₁ ∈ [0, y₂·1e-12·t].
+        assert!(y[0] >= 0.0 && y[0] <= y[1] * 1e-12 * t, "event state {y:?}");
+        crossings.push(t);
+    }
+    let period = crossings[1] - crossings[0];
+    assert!(
+        (period - expected).abs() < 0.01,
+        "T = {period}, expected {expected}"
+    );
+}
+
+/// Van der Pol μ = 1000 over [0, 2000] with default options and finite-difference Jacobians
+/// (the configuration of the traction model): pinned work, and the end state within the
+/// tolerance of a run with 100 times tighter tolerances.
+#[test]
+fn van_der_pol_work_is_pinned() {
+    let mut system = VanDerPol {
+        mu: 1000.0,
+        analytic_jacobian: false,
+    };
+    let (y, stats) = solve(&mut system, SolverOptions::default(), &[2.0, 0.0], 2000.0);
+    let tight = SolverOptions {
+        relative_tolerance: 1e-7,
+        absolute_tolerance: 1e-8,
+        ..SolverOptions::default()
+    };
+    let (reference, _) = solve(&mut system, tight, &[2.0, 0.0], 2000.0);
+    assert!((y[0] - reference[0]).abs() < 1e-4, "{y:?} vs {reference:?}");
+    assert!((y[1] - reference[1]).abs() < 1e-6, "{y:?} vs {reference:?}");
+    assert!((1100..=1168).contains(&stats.steps), "{stats:?}");
+    assert!(stats.rejected_steps <= 120, "{stats:?}");
+    assert!(
+        (401..=427).contains(&stats.jacobian_evaluations),
+        "{stats:?}"
+    );
+}
+
+/// Prothero–Robinson y' = λ(y − cos t) − sin t, λ = −10⁶, y(0) = 1: exact y = cos t. An
+/// explicit method needs h < 2/|λ| = 2 µs; the L-stable method takes large steps and stays on
+/// the solution.
+struct ProtheroRobinson;
+
+impl OdeSystem for ProtheroRobinson {
+    fn dimension(&self) -> usize {
+        1
+    }
+    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
+        dy[0] = -1e6 * (y[0] - t.cos()) - t.sin();
+    }
+}
+
+/// The step points are on the solution to far below the tolerance (stiff accuracy), while the
+/// dense output between them carries the cubic Hermite error, at most h⁴/384·max|y⁗| = h⁴/384
+/// (Burden & Faires, Hermite remainder), here with h capped at 0.25 s.
+#[test]
+fn linear_stiff_problem_takes_large_steps_and_stays_accurate() {
+    let h_max: f64 = 0.25;
+    let options = SolverOptions {
+        max_step: Some(h_max),
+        ..SolverOptions::default()
+    };
+    let mut integrator = Integrator::new(1, options).expect("valid options");
+    let (mut t, mut y) = (0.0, vec![1.0]);
+    let mut worst: f64 = 0.0;
+    let mut clock = OutputClock::new(0.01).expect("valid interval");
+    let mut record = |ts: f64, ys: &[f64]| worst = worst.max((ys[0] - ts.cos()).abs());
+    integrator
+        .integrate(
+            &mut ProtheroRobinson,
+            &NoEvents,
+            &mut t,
+            &mut y,
+            10.0,
+            &mut record,
+            &mut clock,
+        )
+        .expect("integration succeeds");
+    let stats = integrator.stats();
+    assert!(
+        (y[0] - 10f64.cos()).abs() < 1e-9,
+        "end error {}",
+        y[0] - 10f64.cos()
+    );
+    assert!(worst < 1e-4, "worst sampled error {worst}");
+    assert!(stats.steps < 120, "{stats:?}");
+    assert!(
+        10.0 / stats.steps as f64 > 1e4 * 2e-6,
+        "mean step not large: {stats:?}"
+    );
+    let (y_free, free) = solve(
+        &mut ProtheroRobinson,
+        SolverOptions::default(),
+        &[1.0],
+        10.0,
+    );
+    assert!(
+        (y_free[0] - 10f64.cos()).abs() < 1e-9 && free.steps < 100,
+        "{free:?}"
+    );
+}
+
+/// y' = 1 from y(0) = 0; event when y rises through `level`.
+struct Ramp {
+    level: f64,
+}
+
+impl OdeSystem for Ramp {
+    fn dimension(&self) -> usize {
+        1
+    }
+    fn rhs(&mut self, _t: f64, _y: &[f64], dy: &mut [f64]) {
+        dy[0] = 1.0;
+    }
+}
+
+impl EventFunctions for Ramp {
+    fn count(&self) -> usize {
+        1
+    }
+    fn evaluate(&self, _t: f64, y: &[f64], out: &mut [f64]) {
+        out[0] = y[0] - self.level;
+    }
+}
+
+#[test]
+fn ramp_crossing_is_located_and_does_not_refire() {
+    let mut ramp = Ramp { level: 0.731_6 };
+    let events = Ramp { level: ramp.level };
+    let mut integrator = Integrator::new(1, SolverOptions::default()).expect("valid options");
+    let (mut t, mut y) = (0.0, vec![0.0]);
+    let mut clock = OutputClock::never();
+    let reason = integrator
+        .integrate(
+            &mut ramp,
+            &events,
+            &mut t,
+            &mut y,
+            2.0,
+            &mut |_, _| {},
+            &mut clock,
+        )
+        .expect("integration succeeds");
+    assert_eq!(reason, StopReason::Event { index: 0 });
+    assert!((t - 0.731_6).abs() < 1e-9, "t = {t}");
+    assert!((y[0] - t).abs() < 1e-12, "y = {}", y[0]);
+    // Restarting at the event point with an unchanged state must not fire again.
+    let reason = integrator
+        .integrate(
+            &mut ramp,
+            &events,
+            &mut t,
+            &mut y,
+            2.0,
+            &mut |_, _| {},
+            &mut clock,
+        )
+        .expect("integration succeeds");
+    assert_eq!(reason, StopReason::ReachedStop);
+    assert_eq!(t, 2.0);
+    assert!((y[0] - 2.0).abs() < 1e-12);
+    assert_eq!(integrator.stats().events, 1);
+}
+
+/// A ball falling under gravity: height, velocity; y'' = −g.
+struct Ball;
+
+/// Standard gravity, m/s² (CGPM 1901).
+const G: f64 = 9.806_65;
+
+impl OdeSystem for Ball {
+    fn dimension(&self) -> usize {
+        2
+    }
+    fn rhs(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) {
+        dy[0] = y[1];
+        dy[1] = -G;
+    }
+}
+
+/// Impact: the height falls through zero, i.e. −height rises through zero.
+struct Floor;
+
+impl EventFunctions for Floor {
+    fn count(&self) -> usize {
+        1
+    }
+    fn evaluate(&self, _t: f64, y: &[f64], out: &mut [f64]) {
+        out[0] = -y[0];
+    }
+}
+
+/// Bouncing ball with restitution e: impacts at t₁ = √(2h₀/g), t_{k+1} = t_k + 2e^k·v₁/g with
+/// v₁ = g·t₁. Each impact is located to 1e-9 s; output samples are exact multiples of the
+/// interval, increasing, without gaps or duplicates across the restarts.
+#[test]
+fn bouncing_ball_impacts_and_output_samples() {
+    let (h0, restitution, interval) = (10.0, 0.8, 0.01);
+    let mut integrator = Integrator::new(2, SolverOptions::default()).expect("valid options");
+    let mut clock = OutputClock::new(interval).expect("valid interval");
+    let (mut t, mut y) = (0.0, vec![h0, 0.0]);
+    let mut samples: Vec<(f64, f64)> = Vec::new();
+    let mut impacts = Vec::new();
+    let t_end = 5.0;
+    loop {
+        let reason = integrator
+            .integrate(
+                &mut Ball,
+                &Floor,
+                &mut t,
+                &mut y,
+                t_end,
+                &mut |ts, ys| samples.push((ts, ys[0])),
+                &mut clock,
+            )
+            .expect("integration succeeds");
+        match reason {
+            StopReason::ReachedStop => break,
+            StopReason::Event { index } => {
+                assert_eq!(index, 0);
+                impacts.push(t);
+                y[1] *= -restitution;
+            }
+        }
+    }
+    let first = (2.0 * h0 / G).sqrt();
+    let mut expected = vec![first];
+    let mut speed = G * first;
+    while expected.len() < impacts.len() + 1 {
+        speed *= restitution;
+        let next = expected[expected.len() - 1] + 2.0 * speed / G;
+        expected.push(next);
+    }
+    let expected: Vec<f64> = expected.into_iter().filter(|&ti| ti < t_end).collect();
+    assert_eq!(impacts.len(), expected.len(), "{impacts:?} vs {expected:?}");
+    for (got, want) in impacts.iter().zip(&expected) {
+        assert!(
+            (got - want).abs() < 1e-9,
+            "impact at {got}, expected {want}"
+        );
+    }
+    assert_eq!(samples.len(), 501);
+    for (k, (ts, height)) in samples.iter().enumerate() {
+        assert_eq!(*ts, k as f64 * interval, "sample {k}");
+        assert!(*height > -1e-9, "height {height} at {ts}");
+    }
+    // Free flight between impacts is a parabola, reproduced by the dense output.
+    let (ts, height) = samples[50];
+    assert!((height - (h0 - 0.5 * G * ts * ts)).abs() < 1e-9);
+}
+
+/// y' = −k(y − 1) where the caller switches k from 1 to 10⁵ at an event (t = 1): the restart
+/// must not reuse the Jacobian of k = 1, with which large steps would be unstable.
+struct SwitchedLag {
+    rate: f64,
+}
+
+impl OdeSystem for SwitchedLag {
+    fn dimension(&self) -> usize {
+        1
+    }
+    fn rhs(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) {
+        dy[0] = -self.rate * (y[0] - 1.0);
+    }
+}
+
+struct AtTime(f64);
+
+impl EventFunctions for AtTime {
+    fn count(&self) -> usize {
+        1
+    }
+    fn evaluate(&self, t: f64, _y: &[f64], out: &mut [f64]) {
+        out[0] = t - self.0;
+    }
+}
+
+#[test]
+fn restart_after_a_model_change_uses_a_fresh_jacobian() {
+    let mut system = SwitchedLag { rate: 1.0 };
+    let mut integrator = Integrator::new(1, SolverOptions::default()).expect("valid options");
+    let (mut t, mut y) = (0.0, vec![0.0]);
+    let mut clock = OutputClock::never();
+    let reason = integrator
+        .integrate(
+            &mut system,
+            &AtTime(1.0),
+            &mut t,
+            &mut y,
+            10.0,
+            &mut |_, _| {},
+            &mut clock,
+        )
+        .expect("integration succeeds");
+    assert_eq!(reason, StopReason::Event { index: 0 });
+    assert!((y[0] - (1.0 - (-t).exp())).abs() < 1e-5);
+    let before = integrator.stats();
+    system.rate = 1e5;
+    y[0] = 0.5;
+    integrator
+        .integrate(
+            &mut system,
+            &AtTime(1.0),
+            &mut t,
+            &mut y,
+            10.0,
+            &mut |_, _| {},
+            &mut clock,
+        )
+        .expect("integration succeeds");
+    let after = integrator.stats();
+    assert!((y[0] - 1.0).abs() < 1e-9, "y = {}", y[0]);
+    assert!(after.jacobian_evaluations > before.jacobian_evaluations);
+    assert!(
+        after.rejected_steps - before.rejected_steps <= 3,
+        "{after:?}"
+    );
+    assert!(after.steps - before.steps < 60, "{after:?}");
+}
+
+/// Right-hand side that turns NaN for t > `from` (or at once).
+struct PoisonedAfter {
+    from: f64,
+}
+
+impl OdeSystem for PoisonedAfter {
+    fn dimension(&self) -> usize {
+        2
+    }
+    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
+        dy[0] = -y[0];
+        dy[1] = if t > self.from { f64::NAN } else { 1.0 };
+    }
+}
+
+#[test]
+fn non_finite_values_give_errors_not_panics() {
+    let mut integrator = Integrator::new(2, SolverOptions::default()).expect("valid options");
+    let mut clock = OutputClock::never();
+    let mut run = |system: &mut PoisonedAfter, y0: [f64; 2]| {
+        let (mut t, mut y) = (0.0, y0.to_vec());
+        let result = integrator.integrate(
+            system,
+            &NoEvents,
+            &mut t,
+            &mut y,
+            3.0,
+            &mut |_, _| {},
+            &mut clock,
+        );
+        (result, t)
+    };
+    let (result, _) = run(&mut PoisonedAfter { from: -1.0 }, [1.0, 0.0]);
+    assert_eq!(
+        result,
+        Err(SolverError::NonFiniteDerivative { t: 0.0, index: 1 })
+    );
+    let (result, _) = run(&mut PoisonedAfter { from: 10.0 }, [1.0, f64::INFINITY]);
+    assert_eq!(
+        result,
+        Err(SolverError::NonFiniteState { t: 0.0, index: 1 })
+    );
+    let (result, t_reached) = run(&mut PoisonedAfter { from: 1.0 }, [1.0, 0.0]);
+    match result {
+        Err(SolverError::NonFiniteDerivative { t, index }) => {
+            assert_eq!(index, 1);
+            // Found by a stage, or by the ∂f/∂t probe √ε·max(t, 1 s) ≈ 1.5e-8 s ahead of t.
+            assert!((t - 1.0).abs() < 2e-8, "t = {t}");
+            assert!(
+                t_reached <= 1.0 && t_reached > 1.0 - 2e-8,
+                "stopped at {t_reached}"
+            );
+        }
+        other => panic!("expected NonFiniteDerivative, got {other:?}"),
+    }
+}
+
+#[test]
+fn bad_calls_are_typed_errors() {
+    let mut integrator = Integrator::new(2, SolverOptions::default()).expect("valid options");
+    let mut clock = OutputClock::never();
+    let (mut t, mut y) = (0.0, vec![1.0]);
+    let result = integrator.integrate(
+        &mut Ball,
+        &NoEvents,
+        &mut t,
+        &mut y,
+        1.0,
+        &mut |_, _| {},
+        &mut clock,
+    );
+    assert!(matches!(
+        result,
+        Err(SolverError::DimensionMismatch { what: "state", .. })
+    ));
+    let mut y = vec![1.0, 0.0];
+    let result = integrator.integrate(
+        &mut Ball,
+        &NoEvents,
+        &mut t,
+        &mut y,
+        -1.0,
+        &mut |_, _| {},
+        &mut clock,
+    );
+    assert!(matches!(result, Err(SolverError::InvalidInterval { .. })));
+    let options = SolverOptions {
+        max_steps: 10,
+        ..SolverOptions::default()
+    };
+    let mut short = Integrator::new(2, options).expect("valid options");
+    let mut vdp = VanDerPol {
+        mu: 1000.0,
+        analytic_jacobian: true,
+    };
+    let result = short.integrate(
+        &mut vdp,
+        &NoEvents,
+        &mut t,
+        &mut y,
+        2000.0,
+        &mut |_, _| {},
+        &mut clock,
+    );
+    assert!(matches!(
+        result,
+        Err(SolverError::TooManySteps { max_steps: 10, .. })
+    ));
+    assert!(t > 0.0 && t < 2000.0 && y.iter().all(|v| v.is_finite()));
+    assert!(matches!(
+        Integrator::new(
+            2,
+            SolverOptions {
+                absolute_tolerance: -1.0,
+                ..SolverOptions::default()
+            }
+        ),
+        Err(SolverError::InvalidOption {
+            name: "absolute_tolerance",
+            ..
+        })
+    ));
+}
