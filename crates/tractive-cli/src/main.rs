@@ -8,7 +8,6 @@ mod progress;
 mod table;
 
 use clap::{Parser, Subcommand};
-use error::CliError;
 use std::path::PathBuf;
 use std::process::ExitCode;
 

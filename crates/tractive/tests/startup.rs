@@ -39,8 +39,14 @@ fn energy_balance_closes_with_drawbar_gradient_curve_and_rigid_drive() {
         "simulation.duration_s=60",
     ]);
     let e = sim.energy;
-    assert!(e.gradient_work != 0.0 && e.curve_resistance_work > 0.0, "{e:?}");
-    assert!(sim.events.iter().any(|ev| ev.kind == EventKind::TrackSegment));
+    assert!(
+        e.gradient_work != 0.0 && e.curve_resistance_work > 0.0,
+        "{e:?}"
+    );
+    assert!(sim
+        .events
+        .iter()
+        .any(|ev| ev.kind == EventKind::TrackSegment));
     assert!(e.relative_residual().abs() < 0.005, "{e:?}");
 }
 
@@ -53,7 +59,10 @@ fn automatic_start_never_exceeds_the_overload_setting() {
         .chain(column(&sim, "I_t34").iter())
         .fold(0.0_f64, |m, v| m.max(v.abs()));
     assert!(peak < overload, "peak {peak} A");
-    assert!(peak > 300.0, "the start is current-limited near the notching current: {peak} A");
+    assert!(
+        peak > 300.0,
+        "the start is current-limited near the notching current: {peak} A"
+    );
     assert!(sim.events.iter().all(|e| e.kind != EventKind::OverloadTrip));
     // It went through series, the transition, series-parallel and field weakening.
     let grouping = column(&sim, "grouping");
@@ -67,21 +76,40 @@ fn grouping_transition_keeps_the_current_within_the_relay_limits() {
     let t = column(&sim, "t");
     let grouping = column(&sim, "grouping");
     let current = column(&sim, "I_t");
-    let k = grouping.iter().position(|&g| g == 2.0).expect("a transition happens");
+    let k = grouping
+        .iter()
+        .position(|&g| g == 2.0)
+        .expect("a transition happens");
     // The two seconds after the transition: no overload, and the motors keep pulling.
-    let window: Vec<f64> = (k..current.len()).take_while(|&i| t[i] < t[k] + 2.0).map(|i| current[i]).collect();
+    let window: Vec<f64> = (k..current.len())
+        .take_while(|&i| t[i] < t[k] + 2.0)
+        .map(|i| current[i])
+        .collect();
     assert!(window.iter().all(|&i| i > 0.0 && i < 600.0), "{window:?}");
 }
 
 #[test]
 fn overload_relay_trips_the_controller_and_the_run_records_it() {
-    // Notching at 580 A with a 600 A relay: the next notch overshoots the relay.
-    let sim = run(&["control.automatic.notching_current_a=590", "simulation.duration_s=40"]);
-    let trip = sim.events.iter().find(|e| e.kind == EventKind::OverloadTrip).expect("a trip");
+    // Notching up to 590 A every 0.3 s with a 600 A relay: a notch overshoots the relay.
+    let sim = run(&[
+        "control.automatic.notching_current_a=590",
+        "control.automatic.min_dwell_s=0.3",
+        "simulation.duration_s=40",
+    ]);
+    let trip = sim
+        .events
+        .iter()
+        .find(|e| e.kind == EventKind::OverloadTrip)
+        .expect("a trip");
     assert_eq!(trip.controller.position, 0);
     let t = column(&sim, "t");
     let position = column(&sim, "position");
-    let after: Vec<f64> = t.iter().zip(&position).filter(|(ts, _)| **ts > trip.t).map(|(_, p)| *p).collect();
+    let after: Vec<f64> = t
+        .iter()
+        .zip(&position)
+        .filter(|(ts, _)| **ts > trip.t)
+        .map(|(_, p)| *p)
+        .collect();
     assert!(after.iter().all(|&p| p == 0.0));
 }
 
@@ -91,10 +119,18 @@ fn ideal_adhesion_and_dry_polach_agree_while_no_wheel_slips() {
     let ideal = run(&["adhesion.model=ideal"]);
     let (vp, vi) = (column(&polach, "speed"), column(&ideal, "speed"));
     let creep = column(&polach, "s_1");
-    assert!(creep.iter().all(|s| s.abs() < 0.02), "no slip on a dry rail");
+    assert!(
+        creep.iter().all(|s| s.abs() < 0.02),
+        "no slip on a dry rail"
+    );
     for k in (0..vp.len()).step_by(20) {
         if vi[k] > 5.0 {
-            assert!((vp[k] - vi[k]).abs() < 0.01 * vi[k], "row {k}: {} vs {}", vp[k], vi[k]);
+            assert!(
+                (vp[k] - vi[k]).abs() < 0.01 * vi[k],
+                "row {k}: {} vs {}",
+                vp[k],
+                vi[k]
+            );
         }
     }
 }
@@ -105,12 +141,21 @@ fn wet_rail_with_a_high_start_up_current_makes_the_wheels_slip() {
         "adhesion.rail=wet",
         "control.automatic.notching_current_a=700",
         "control.overload_current_a=750",
+        "control.automatic.min_dwell_s=0.3",
         "simulation.duration_s=40",
     ]);
-    let peak_creep = column(&sim, "s_1").iter().fold(0.0_f64, |m, s| m.max(s.abs()));
-    assert!(peak_creep > 0.05, "the wheels slip: peak creepage {peak_creep}");
+    let peak_creep = column(&sim, "s_1")
+        .iter()
+        .fold(0.0_f64, |m, s| m.max(s.abs()));
+    assert!(
+        peak_creep > 0.05,
+        "the wheels slip: peak creepage {peak_creep}"
+    );
     let summary = Summary::of("wet", 40.0, &sim);
-    assert_eq!(summary.peak_wheel_creepage, peak_creep.max(summary.peak_wheel_creepage));
+    assert_eq!(
+        summary.peak_wheel_creepage,
+        peak_creep.max(summary.peak_wheel_creepage)
+    );
 }
 
 #[test]
@@ -128,7 +173,11 @@ fn faster_resistance_control_gives_more_torque_and_reaches_40_kmh_sooner() {
     let peak = |s: &Simulation, n: &str| column(s, n).iter().fold(0.0_f64, |m, &v| m.max(v));
     assert!(peak(&fast, "M_e1") > peak(&slow, "M_e1"));
     assert!(peak(&fast, "F_t") > peak(&slow, "F_t"));
-    let t40 = |s: &Simulation| Summary::of("", 0.0, s).time_to_40_kmh_s.expect("reaches 40 km/h");
+    let t40 = |s: &Simulation| {
+        Summary::of("", 0.0, s)
+            .time_to_40_kmh_s
+            .expect("reaches 40 km/h")
+    };
     assert!(t40(&fast) < t40(&slow), "{} vs {}", t40(&fast), t40(&slow));
 }
 

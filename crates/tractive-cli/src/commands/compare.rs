@@ -10,9 +10,10 @@ pub fn compare(runs: &[PathBuf], out: &Path) -> Result<(), CliError> {
     for dir in runs {
         let table = SignalTable::read_csv(&dir.join("timeseries.csv"))
             .map_err(|e| CliError::Input(e.to_string()))?;
-        let label = dir
-            .file_name()
-            .map_or_else(|| dir.display().to_string(), |n| n.to_string_lossy().into_owned());
+        let label = dir.file_name().map_or_else(
+            || dir.display().to_string(),
+            |n| n.to_string_lossy().into_owned(),
+        );
         tables.push((label, table));
     }
     let refs: Vec<(&str, &SignalTable)> = tables.iter().map(|(l, t)| (l.as_str(), t)).collect();
@@ -20,6 +21,10 @@ pub fn compare(runs: &[PathBuf], out: &Path) -> Result<(), CliError> {
         .map_err(|e| CliError::Failure(format!("cannot create {}: {e}", out.display())))?;
     let figures = crate::plot::write_figures(&refs, out)
         .map_err(|e| CliError::Failure(format!("plots: {e}")))?;
-    println!("{} comparison plot files in {}", figures.len(), out.display());
+    println!(
+        "{} comparison plot files in {}",
+        figures.len(),
+        out.display()
+    );
     Ok(())
 }

@@ -51,8 +51,10 @@ pub fn run(
 
 /// A label for plots: the scenario file's stem, or "default".
 fn scenario_label(path: Option<&Path>) -> String {
-    path.and_then(|p| p.file_stem())
-        .map_or_else(|| "default".to_string(), |s| s.to_string_lossy().into_owned())
+    path.and_then(|p| p.file_stem()).map_or_else(
+        || "default".to_string(),
+        |s| s.to_string_lossy().into_owned(),
+    )
 }
 
 /// The recording as a table of named columns.
@@ -95,7 +97,10 @@ fn print_summary(s: &Summary, wall_s: f64, out: &Path, figures: usize) {
     let opt = |v: Option<f64>| v.map_or("not reached".to_string(), |t| format!("{t:.1} s"));
     println!("{}", s.scenario);
     println!("  peak main current       {:8.1} A", s.peak_main_current_a);
-    println!("  peak tractive effort    {:8.1} kN", s.peak_tractive_effort_kn);
+    println!(
+        "  peak tractive effort    {:8.1} kN",
+        s.peak_tractive_effort_kn
+    );
     println!(
         "  to 40 / 60 / 80 km/h    {} / {} / {}",
         opt(s.time_to_40_kmh_s),

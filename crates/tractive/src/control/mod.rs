@@ -80,7 +80,11 @@ impl PositionTable {
     }
 
     /// The next state of an automatic start: up the positions, then the field steps.
-    pub fn next_notch(&self, state: ControllerState, field_weakening: bool) -> Option<ControllerState> {
+    pub fn next_notch(
+        &self,
+        state: ControllerState,
+        field_weakening: bool,
+    ) -> Option<ControllerState> {
         if state.position < self.last_position() {
             Some(ControllerState {
                 position: state.position + 1,
@@ -150,16 +154,47 @@ mod tests {
     fn positions_map_to_the_eu07_groupings() {
         let t = table();
         assert_eq!(t.last_position(), 43);
-        let p1 = t.setting(ControllerState { position: 1, field_step: 0 }).unwrap();
+        let p1 = t
+            .setting(ControllerState {
+                position: 1,
+                field_step: 0,
+            })
+            .unwrap();
         assert_eq!(p1.grouping, Grouping::Series);
         assert_eq!(p1.starting_resistance, 24.891);
-        let p28 = t.setting(ControllerState { position: 28, field_step: 0 }).unwrap();
-        assert_eq!((p28.grouping, p28.starting_resistance), (Grouping::Series, 0.0));
-        let p29 = t.setting(ControllerState { position: 29, field_step: 0 }).unwrap();
-        assert_eq!((p29.grouping, p29.starting_resistance), (Grouping::SeriesParallel, 5.44));
+        let p28 = t
+            .setting(ControllerState {
+                position: 28,
+                field_step: 0,
+            })
+            .unwrap();
+        assert_eq!(
+            (p28.grouping, p28.starting_resistance),
+            (Grouping::Series, 0.0)
+        );
+        let p29 = t
+            .setting(ControllerState {
+                position: 29,
+                field_step: 0,
+            })
+            .unwrap();
+        assert_eq!(
+            (p29.grouping, p29.starting_resistance),
+            (Grouping::SeriesParallel, 5.44)
+        );
         assert!(t.setting(ControllerState::default()).is_none());
-        let weak = t.setting(ControllerState { position: 43, field_step: 6 }).unwrap();
-        assert_eq!(weak.field, Field::Shunted { shunt_resistance: 0.021 });
+        let weak = t
+            .setting(ControllerState {
+                position: 43,
+                field_step: 6,
+            })
+            .unwrap();
+        assert_eq!(
+            weak.field,
+            Field::Shunted {
+                shunt_resistance: 0.021
+            }
+        );
     }
 
     #[test]
@@ -172,15 +207,38 @@ mod tests {
             count += 1;
         }
         assert_eq!(count, 43 + 6);
-        assert_eq!(s, ControllerState { position: 43, field_step: 6 });
-        assert_eq!(t.next_notch(ControllerState { position: 43, field_step: 0 }, false), None);
+        assert_eq!(
+            s,
+            ControllerState {
+                position: 43,
+                field_step: 6
+            }
+        );
+        assert_eq!(
+            t.next_notch(
+                ControllerState {
+                    position: 43,
+                    field_step: 0
+                },
+                false
+            ),
+            None
+        );
     }
 
     #[test]
     fn schedule_holds_each_entry_until_the_next() {
         let entries = [
-            scenario::ScheduleEntry { t_s: 1.0, position: 1, field_step: 0 },
-            scenario::ScheduleEntry { t_s: 3.0, position: 2, field_step: 0 },
+            scenario::ScheduleEntry {
+                t_s: 1.0,
+                position: 1,
+                field_step: 0,
+            },
+            scenario::ScheduleEntry {
+                t_s: 3.0,
+                position: 2,
+                field_step: 0,
+            },
         ];
         let s = Schedule::from_scenario(&entries);
         assert_eq!(s.state_at(0.5).position, 0);

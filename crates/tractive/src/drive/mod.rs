@@ -58,8 +58,17 @@ mod tests {
 
     #[test]
     fn gear_loss_is_never_negative_and_is_one_minus_eta_of_the_input_when_motoring() {
-        let g = Gear { ratio: 4.3889, efficiency: 0.97 };
-        for &(t, w) in &[(1000.0, 100.0), (-1000.0, 100.0), (1000.0, -100.0), (-500.0, -30.0), (0.0, 5.0)] {
+        let g = Gear {
+            ratio: 4.3889,
+            efficiency: 0.97,
+        };
+        for &(t, w) in &[
+            (1000.0, 100.0),
+            (-1000.0, 100.0),
+            (1000.0, -100.0),
+            (-500.0, -30.0),
+            (0.0, 5.0),
+        ] {
             assert!(g.loss(t, w) >= 0.0);
         }
         let t_in = g.input_torque(1000.0, 100.0);

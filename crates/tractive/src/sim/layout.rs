@@ -74,9 +74,8 @@ impl StateLayout {
             add("I_sz12".into()),
             add("I_sz34".into()),
         ];
-        let mut four = |prefix: &str, on: bool| {
-            on.then(|| [1, 2, 3, 4].map(|j| add(format!("{prefix}{j}"))))
-        };
+        let mut four =
+            |prefix: &str, on: bool| on.then(|| [1, 2, 3, 4].map(|j| add(format!("{prefix}{j}"))));
         let motor_speed = four("omega_m", flexible_drive);
         let twist = four("twist", flexible_drive);
         let wheel_speed = four("omega_w", creep_adhesion);
@@ -84,10 +83,8 @@ impl StateLayout {
         let speed = add("v".into());
         let train_position = drawbar.then(|| add("x_train".into()));
         let train_speed = drawbar.then(|| add("v_train".into()));
-        let energy = names.len();
-        for term in EnergyTerm::ALL {
-            add(format!("E_{term:?}"));
-        }
+        let energy_indices = EnergyTerm::ALL.map(|term| add(format!("E_{term:?}")));
+        let energy = energy_indices[0];
         StateLayout {
             currents,
             motor_speed,
@@ -129,7 +126,11 @@ mod tests {
 
     #[test]
     fn layouts_have_distinct_indices_for_every_option() {
-        for &(f, c, d) in &[(false, false, false), (true, true, true), (true, false, false)] {
+        for &(f, c, d) in &[
+            (false, false, false),
+            (true, true, true),
+            (true, false, false),
+        ] {
             let l = StateLayout::new(f, c, d);
             let mut names = l.names().to_vec();
             names.sort();

@@ -253,7 +253,9 @@ impl Model {
         };
         for j in 0..4 {
             ev.wheel_speeds[j] = l.wheel_speed.map_or(v / r, |w| y[w[j]]);
-            ev.motor_speeds[j] = l.motor_speed.map_or(i_gear * ev.wheel_speeds[j], |m| y[m[j]]);
+            ev.motor_speeds[j] = l
+                .motor_speed
+                .map_or(i_gear * ev.wheel_speeds[j], |m| y[m[j]]);
         }
         ev.emf1 = circuit::emfs(&self.circuit, &currents, &ev.motor_speeds)[0];
 
@@ -317,17 +319,26 @@ impl Model {
         let (gradient, curve) = track::gradient_and_curve_per_weight(&segment);
         let run = self.running_resistance.force(self.resisted_mass, v);
         let grad = self.resisted_mass * GRAVITY * gradient;
-        let curv = self.resisted_mass * GRAVITY * curve * (v / crate::train::RESISTANCE_FADE_SPEED).tanh();
+        let curv =
+            self.resisted_mass * GRAVITY * curve * (v / crate::train::RESISTANCE_FADE_SPEED).tanh();
         let mut running_work = run * v;
         let mut gradient_work = grad * v;
         let mut curve_work = curv * v;
         ev.resistance = run + grad + curv;
         if let (Some(train), Some(xt), Some(vt)) = (self.train, l.train_position, l.train_speed) {
             let vt_val = y[vt];
-            let f = drawbar_force(train.stiffness, train.damping, y[l.position] - y[xt], v - vt_val);
+            let f = drawbar_force(
+                train.stiffness,
+                train.damping,
+                y[l.position] - y[xt],
+                v - vt_val,
+            );
             let t_run = self.running_resistance.force(train.mass, vt_val);
             let t_grad = train.mass * GRAVITY * gradient;
-            let t_curv = train.mass * GRAVITY * curve * (vt_val / crate::train::RESISTANCE_FADE_SPEED).tanh();
+            let t_curv = train.mass
+                * GRAVITY
+                * curve
+                * (vt_val / crate::train::RESISTANCE_FADE_SPEED).tanh();
             dy[xt] = vt_val;
             dy[vt] = (f - t_run - t_grad - t_curv) / train.inertial_mass;
             ev.drawbar_force = f;
@@ -356,7 +367,8 @@ impl Model {
                         let accel = (i_gear * eta * torques[j] - contact_torque) / inertia;
                         let t_in = torques[j] - self.motor_inertia * i_gear * accel;
                         ev.shaft_torques[j] = i_gear * eta * t_in;
-                        gear_loss += t_in * ev.motor_speeds[j] - ev.shaft_torques[j] * ev.wheel_speeds[j];
+                        gear_loss +=
+                            t_in * ev.motor_speeds[j] - ev.shaft_torques[j] * ev.wheel_speeds[j];
                         accel
                     };
                     ev.wheels[j] = wheel;
@@ -375,10 +387,16 @@ impl Model {
                         let eta = motor_reaction[j];
                         let t_in = torques[j] - self.motor_inertia * i_gear * wheel_accel;
                         ev.shaft_torques[j] = i_gear * eta * t_in;
-                        gear_loss += t_in * ev.motor_speeds[j] - ev.shaft_torques[j] * ev.wheel_speeds[j];
+                        gear_loss +=
+                            t_in * ev.motor_speeds[j] - ev.shaft_torques[j] * ev.wheel_speeds[j];
                     }
-                    let force = (ev.shaft_torques[j] - self.wheelset_inertia * wheel_accel) / (2.0 * r);
-                    ev.wheels[j] = WheelContact { creepage: 0.0, force, friction_power: 0.0 };
+                    let force =
+                        (ev.shaft_torques[j] - self.wheelset_inertia * wheel_accel) / (2.0 * r);
+                    ev.wheels[j] = WheelContact {
+                        creepage: 0.0,
+                        force,
+                        friction_power: 0.0,
+                    };
                     ev.tractive_effort += 2.0 * force;
                 }
                 ev.acceleration = accel;

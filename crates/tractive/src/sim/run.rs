@@ -114,7 +114,9 @@ impl EventFunctions for RunEvents {
         let inactive = -1.0;
         out[EVENT_OVERLOAD] = self.overload.map_or(inactive, |limit| current - limit);
         out[EVENT_NOTCH] = self.notch_below.map_or(inactive, |limit| limit - current);
-        out[EVENT_TARGET] = self.target_speed.map_or(inactive, |target| y[self.speed] - target);
+        out[EVENT_TARGET] = self
+            .target_speed
+            .map_or(inactive, |target| y[self.speed] - target);
         out[EVENT_BOUNDARY] = self.boundary.map_or(inactive, |x| y[self.position] - x);
     }
 }
@@ -129,7 +131,10 @@ struct RunState {
 }
 
 /// Run a scenario; `progress` receives the simulated time now and then.
-pub fn simulate(scenario: &Scenario, progress: &mut dyn FnMut(f64)) -> Result<Simulation, SimError> {
+pub fn simulate(
+    scenario: &Scenario,
+    progress: &mut dyn FnMut(f64),
+) -> Result<Simulation, SimError> {
     let mut model = Model::from_scenario(scenario)?;
     let table = PositionTable::from_scenario(&scenario.circuit);
     let schedule = Schedule::from_scenario(&scenario.control.schedule);
@@ -139,7 +144,7 @@ pub fn simulate(scenario: &Scenario, progress: &mut dyn FnMut(f64)) -> Result<Si
     let options = SolverOptions {
         relative_tolerance: sim.relative_tolerance,
         absolute_tolerance: sim.absolute_tolerance,
-        max_step: sim.max_step_s,
+        max_step: Some(sim.max_step_s),
         ..SolverOptions::default()
     };
     let mut integrator = Integrator::new(model.layout.len(), options)?;
@@ -160,7 +165,15 @@ pub fn simulate(scenario: &Scenario, progress: &mut dyn FnMut(f64)) -> Result<Si
         Some(schedule.state_at(0.0))
     };
     if let Some(state) = first {
-        change_controller(&mut model, &table, &mut run, &mut y, t, state, EventKind::Notch);
+        change_controller(
+            &mut model,
+            &table,
+            &mut run,
+            &mut y,
+            t,
+            state,
+            EventKind::Notch,
+        );
     }
 
     let mut recording = Recording::default();
@@ -203,7 +216,15 @@ pub fn simulate(scenario: &Scenario, progress: &mut dyn FnMut(f64)) -> Result<Si
             &mut clock,
         )?;
         for (ts, ys) in samples.drain(..) {
-            record_row(&model, &table, run.controller, ts, &ys, &mut scratch, &mut row);
+            record_row(
+                &model,
+                &table,
+                run.controller,
+                ts,
+                &ys,
+                &mut scratch,
+                &mut row,
+            );
             recording.push_row(&mut row);
         }
         match stop {
@@ -214,12 +235,27 @@ pub fn simulate(scenario: &Scenario, progress: &mut dyn FnMut(f64)) -> Result<Si
                 if !automatic {
                     let state = schedule.state_at(t);
                     if state != run.controller {
-                        change_controller(&mut model, &table, &mut run, &mut y, t, state, EventKind::Notch);
+                        change_controller(
+                            &mut model,
+                            &table,
+                            &mut run,
+                            &mut y,
+                            t,
+                            state,
+                            EventKind::Notch,
+                        );
                     }
                 } else if run.notching && t >= dwell_end {
                     let current = y[l.currents[0]].abs().max(y[l.currents[1]].abs());
                     if current < auto.notching_current_a {
-                        notch_up(&mut model, &table, &mut run, &mut y, t, auto.field_weakening);
+                        notch_up(
+                            &mut model,
+                            &table,
+                            &mut run,
+                            &mut y,
+                            t,
+                            auto.field_weakening,
+                        );
                     }
                 }
             }
@@ -236,7 +272,14 @@ pub fn simulate(scenario: &Scenario, progress: &mut dyn FnMut(f64)) -> Result<Si
                         EventKind::OverloadTrip,
                     );
                 }
-                EVENT_NOTCH => notch_up(&mut model, &table, &mut run, &mut y, t, auto.field_weakening),
+                EVENT_NOTCH => notch_up(
+                    &mut model,
+                    &table,
+                    &mut run,
+                    &mut y,
+                    t,
+                    auto.field_weakening,
+                ),
                 EVENT_TARGET => {
                     run.notching = false;
                     log(&mut run, &model, &y, t, EventKind::TargetSpeed);

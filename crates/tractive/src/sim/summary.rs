@@ -108,7 +108,11 @@ impl Summary {
             energy_in_starting_resistors_mj: e.starting_resistor_losses / MJ,
             peak_tractive_effort_kn: col("F_t").iter().fold(0.0_f64, |m, &v| m.max(v)) / 1000.0,
             peak_wheel_creepage: creep,
-            notches: sim.events.iter().filter(|e| e.kind == EventKind::Notch).count(),
+            notches: sim
+                .events
+                .iter()
+                .filter(|e| e.kind == EventKind::Notch)
+                .count(),
             overload_trips: trips.len(),
             first_overload_trip_s: trips.first().copied(),
             final_position: sim.events.last().map_or(0, |e| e.controller.position),

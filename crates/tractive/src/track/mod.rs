@@ -77,7 +77,9 @@ pub fn curve_resistance_per_weight(radius_m: f64) -> f64 {
 
 /// Resistance per unit weight of a segment: gradient (sin θ ≈ gradient) plus curve resistance, N/N.
 pub fn gradient_and_curve_per_weight(segment: &Segment) -> (f64, f64) {
-    let curve = segment.curve_radius_m.map_or(0.0, curve_resistance_per_weight);
+    let curve = segment
+        .curve_radius_m
+        .map_or(0.0, curve_resistance_per_weight);
     (segment.gradient, curve)
 }
 
@@ -89,8 +91,16 @@ mod tests {
         let s = scenario::Track {
             start_m: 100.0,
             segments: vec![
-                scenario::TrackSegment { length_m: 50.0, gradient_permille: 5.0, curve_radius_m: None },
-                scenario::TrackSegment { length_m: 25.0, gradient_permille: -2.0, curve_radius_m: Some(500.0) },
+                scenario::TrackSegment {
+                    length_m: 50.0,
+                    gradient_permille: 5.0,
+                    curve_radius_m: None,
+                },
+                scenario::TrackSegment {
+                    length_m: 25.0,
+                    gradient_permille: -2.0,
+                    curve_radius_m: Some(500.0),
+                },
             ],
         };
         Track::from_scenario(&s)

@@ -47,7 +47,11 @@ mod tests {
 
     #[test]
     fn running_resistance_reproduces_its_polynomial_and_opposes_motion() {
-        let r = RunningResistance { a_n_per_t: 20.0, b_n_per_t_per_kmh: 0.0635, c_n_per_t_per_kmh2: 0.00268 };
+        let r = RunningResistance {
+            a_n_per_t: 20.0,
+            b_n_per_t_per_kmh: 0.0635,
+            c_n_per_t_per_kmh2: 0.00268,
+        };
         let v = 100.0 / 3.6;
         let expected = (20.0 + 0.0635 * 100.0 + 0.00268 * 1.0e4) * 304.0;
         assert!((r.force(304_000.0, v) - expected).abs() < 1e-9 * expected);

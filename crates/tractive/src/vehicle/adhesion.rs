@@ -63,11 +63,8 @@ impl WheelOnRail {
     /// Creep force of one wheel at vehicle speed v (m/s) and wheel angular velocity ω (rad/s), Polach (1999).
     pub fn contact(&self, vehicle_speed: f64, wheel_speed: f64) -> WheelContact {
         let circumferential = wheel_speed * self.wheel_radius;
-        let reference = creepage::reference_speed(
-            vehicle_speed,
-            circumferential,
-            self.regularisation_speed,
-        );
+        let reference =
+            creepage::reference_speed(vehicle_speed, circumferential, self.regularisation_speed);
         let creep =
             creepage::longitudinal(vehicle_speed, circumferential, self.regularisation_speed);
         let forces = self.law.forces(&self.patch, &creep, reference);
