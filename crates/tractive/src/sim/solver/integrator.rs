@@ -10,6 +10,7 @@ use super::lu::DenseLu;
 use super::options::SolverOptions;
 use super::output_clock::OutputClock;
 use super::stats::SolverStats;
+use super::step_control::StepController;
 use super::system::{EventFunctions, OdeSystem};
 use super::tableau::{Tableau, STAGES};
 
@@ -25,20 +26,8 @@ pub enum StopReason {
     },
 }
 
-/// Safety factor on the optimal step size.
-const SAFETY: f64 = 0.9;
-/// Largest step-size growth per step.
-const MAX_GROWTH: f64 = 6.0;
-/// Largest step-size reduction per step.
-const MAX_SHRINK: f64 = 5.0;
-/// Step reduction after a non-finite stage value or a singular iteration matrix.
-const FAILURE_SHRINK: f64 = 0.25;
-/// Growth factors in [1, KEEP_STEP_BELOW] keep the step, so the LU factors are reused.
-const KEEP_STEP_BELOW: f64 = 1.2;
 /// Consecutive singular iteration matrices tolerated before giving up.
 const MAX_SINGULAR: usize = 5;
-/// Exponent of the step-size controller, 1/(order of the embedded solution + 1).
-const CONTROL_EXPONENT: f64 = 1.0 / 3.0;
 /// Accepted steps after which a Jacobian is refreshed even if the steps went well.
 const MAX_JACOBIAN_AGE: usize = 20;
 /// Relative resolution of the event location.
@@ -183,8 +172,7 @@ impl Integrator {
         let mut need_jacobian = true;
         let mut jacobian_age = 0_usize;
         let mut lu_step: Option<f64> = None;
-        let mut history: Option<(f64, f64)> = None;
-        let mut rejected_last = false;
+        let mut control = StepController::default();
         let mut failure: Option<NonFinite> = None;
         let mut singular_count = 0_usize;
         let mut attempts = 0_usize;
@@ -224,8 +212,7 @@ impl Integrator {
                         return Err(SolverError::SingularMatrix { t: *t, h: h_try });
                     }
                     lu_step = None;
-                    h = h_try * FAILURE_SHRINK;
-                    rejected_last = true;
+                    h = control.failed(h_try);
                     continue;
                 }
                 lu_step = Some(h_try);
@@ -241,20 +228,14 @@ impl Integrator {
                     self.stats.rejected_steps += 1;
                     failure = Some(cause);
                     need_jacobian = jacobian_age > 0;
-                    h = h_try * FAILURE_SHRINK;
-                    rejected_last = true;
+                    h = control.failed(h_try);
                     continue;
                 }
                 Ok(err) if err > 1.0 => {
                     self.stats.rejected_steps += 1;
                     failure = None;
                     need_jacobian = jacobian_age > 0;
-                    h = if history.is_none() && rejected_last {
-                        h_try * 0.1
-                    } else {
-                        h_try / (err.powf(CONTROL_EXPONENT) / SAFETY).clamp(1.0, MAX_SHRINK)
-                    };
-                    rejected_last = true;
+                    h = control.rejected(h_try, err);
                     continue;
                 }
                 Ok(err) => err,
@@ -264,25 +245,8 @@ impl Integrator {
             self.stats.steps += 1;
             failure = None;
             jacobian_age += 1;
-            let mut quotient =
-                (err.powf(CONTROL_EXPONENT) / SAFETY).clamp(1.0 / MAX_GROWTH, MAX_SHRINK);
-            if let Some((h_previous, err_previous)) = history {
-                // Predictive control (Gustafsson 1994), as in Hairer & Wanner's RODAS.
-                let predictive = (h_previous / h_try)
-                    * (err * err / err_previous).powf(CONTROL_EXPONENT)
-                    / SAFETY;
-                quotient = quotient.max(predictive.clamp(1.0 / MAX_GROWTH, MAX_SHRINK));
-            }
-            history = Some((h_try, err.max(1e-2)));
-            let mut h_next = h_try / quotient;
-            if rejected_last {
-                h_next = h_next.min(h_try);
-            }
-            if (1.0..=KEEP_STEP_BELOW).contains(&(h_next / h_try)) {
-                h_next = h_try;
-            }
+            let h_next = control.accepted(h_try, err);
             h = h_next.min(max_step);
-            rejected_last = false;
             // An old Jacobian may be what limits the step: refresh it when the step has to
             // shrink, and in any case after MAX_JACOBIAN_AGE steps.
             if (h_next < h_try && jacobian_age > 1) || jacobian_age >= MAX_JACOBIAN_AGE {

@@ -47,3 +47,33 @@ pub(crate) fn time_derivative(
         *d = (work[i] - f0[i]) / delta_t;
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::solver::test_problems::VanDerPol;
+
+    /// Forward differences agree with the analytic Van der Pol Jacobian to O(√ε) relative.
+    #[test]
+    fn finite_differences_match_the_analytic_jacobian() {
+        let mut system = VanDerPol {
+            mu: 1000.0,
+            analytic_jacobian: true,
+        };
+        let mut y = [1.3, -0.7];
+        let mut f0 = [0.0; 2];
+        system.rhs(0.0, &y, &mut f0);
+        let mut exact = DMatrix::zeros(2, 2);
+        assert!(system.jacobian(0.0, &y, &mut exact));
+        let mut approx = DMatrix::zeros(2, 2);
+        let mut work = [0.0; 2];
+        finite_difference(&mut system, 0.0, &mut y, &f0, 0.1, &mut work, &mut approx);
+        assert_eq!(y, [1.3, -0.7]);
+        for (a, e) in approx.iter().zip(exact.iter()) {
+            assert!((a - e).abs() <= 1e-6 * e.abs().max(1.0), "{a} vs {e}");
+        }
+        let mut dfdt = [1.0; 2];
+        time_derivative(&mut system, 0.0, &y, &f0, &mut work, &mut dfdt);
+        assert_eq!(dfdt, [0.0, 0.0]);
+    }
+}

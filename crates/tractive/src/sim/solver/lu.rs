@@ -8,6 +8,8 @@ pub(crate) struct DenseLu {
     factors: Vec<f64>,
     /// Row swapped with row k at elimination step k.
     pivots: Vec<usize>,
+    /// 1/U_kk, so that back substitution multiplies instead of dividing.
+    inverse_diagonal: Vec<f64>,
 }
 
 /// The matrix has a zero (or non-finite) pivot.
@@ -21,6 +23,7 @@ impl DenseLu {
             n,
             factors: vec![0.0; n * n],
             pivots: vec![0; n],
+            inverse_diagonal: vec![0.0; n],
         }
     }
 
@@ -53,17 +56,17 @@ impl DenseLu {
                 }
             }
             let inv_pivot = 1.0 / a[k * n + k];
-            for i in k + 1..n {
-                a[k * n + i] *= inv_pivot;
+            self.inverse_diagonal[k] = inv_pivot;
+            let (left, right) = a.split_at_mut((k + 1) * n);
+            let multipliers = &mut left[k * n + k + 1..];
+            for m in multipliers.iter_mut() {
+                *m *= inv_pivot;
             }
-            for j in k + 1..n {
-                let akj = a[j * n + k];
+            for col_j in right.chunks_exact_mut(n) {
+                let akj = col_j[k];
                 if akj != 0.0 {
-                    let (left, right) = a.split_at_mut(j * n);
-                    let col_k = &left[k * n..k * n + n];
-                    let col_j = &mut right[..n];
-                    for i in k + 1..n {
-                        col_j[i] -= col_k[i] * akj;
+                    for (x, m) in col_j[k + 1..].iter_mut().zip(multipliers.iter()) {
+                        *x -= m * akj;
                     }
                 }
             }
@@ -71,26 +74,26 @@ impl DenseLu {
         Ok(())
     }
 
-    /// Overwrites b with the solution x of A·x = b.
+    /// Overwrites b with the solution x of A·x = b (forward and back substitution).
     pub(crate) fn solve(&self, b: &mut [f64]) {
         let n = self.n;
-        let a = &self.factors;
-        for k in 0..n {
-            b.swap(k, self.pivots[k]);
+        for (k, &p) in self.pivots.iter().enumerate() {
+            b.swap(k, p);
         }
-        for j in 0..n {
-            let bj = b[j];
-            if bj != 0.0 {
-                for i in j + 1..n {
-                    b[i] -= a[j * n + i] * bj;
-                }
+        for (j, column) in self.factors.chunks_exact(n).enumerate() {
+            let (head, tail) = b.split_at_mut(j + 1);
+            let bj = head[j];
+            for (bi, l) in tail.iter_mut().zip(&column[j + 1..]) {
+                *bi -= l * bj;
             }
         }
-        for j in (0..n).rev() {
-            b[j] /= a[j * n + j];
-            let bj = b[j];
-            for i in 0..j {
-                b[i] -= a[j * n + i] * bj;
+        let columns = self.factors.chunks_exact(n).zip(&self.inverse_diagonal);
+        for (j, (column, inverse)) in columns.enumerate().rev() {
+            let (head, tail) = b.split_at_mut(j);
+            let bj = tail[0] * inverse;
+            tail[0] = bj;
+            for (bi, u) in head.iter_mut().zip(&column[..j]) {
+                *bi -= u * bj;
             }
         }
     }

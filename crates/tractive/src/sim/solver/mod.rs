@@ -16,6 +16,7 @@ mod lu;
 mod options;
 mod output_clock;
 mod stats;
+mod step_control;
 mod system;
 mod tableau;
 pub mod test_problems;

@@ -259,9 +259,11 @@ impl OdeSystem for ProtheroRobinson {
     }
 }
 
-/// The step points are on the solution to far below the tolerance (stiff accuracy), while the
-/// dense output between them carries the cubic Hermite error, at most h⁴/384·max|y⁗| = h⁴/384
-/// (Burden & Faires, Hermite remainder), here with h capped at 0.25 s.
+/// The step points are on the solution to far below the tolerance (stiff accuracy). The dense
+/// output between them carries the cubic Hermite remainder h⁴/384·max|y⁗| (≤ 1.0e-5 with h
+/// capped at 0.25 s) plus the step-point error ε of this stiff component amplified through the
+/// end slopes f(y) by about 0.15·h·|λ| (ε ≈ 1e-10 gives ≈ 4e-6): together within twice the
+/// per-step tolerance atol + rtol·|y| ≤ 1.1e-5.
 #[test]
 fn linear_stiff_problem_takes_large_steps_and_stays_accurate() {
     let h_max: f64 = 0.25;
@@ -291,7 +293,7 @@ fn linear_stiff_problem_takes_large_steps_and_stays_accurate() {
         "end error {}",
         y[0] - 10f64.cos()
     );
-    assert!(worst < 1e-4, "worst sampled error {worst}");
+    assert!(worst < 2.2e-5, "worst sampled error {worst}");
     assert!(stats.steps < 120, "{stats:?}");
     assert!(
         10.0 / stats.steps as f64 > 1e4 * 2e-6,
