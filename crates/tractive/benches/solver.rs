@@ -52,5 +52,42 @@ fn stiff_chain(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, van_der_pol, stiff_chain);
+/// The chain again, restarted 40 times (every 2.5 s) as after controller events: shows the
+/// cost of the fresh Jacobian and step-size estimate at each restart.
+fn stiff_chain_restarted(c: &mut Criterion) {
+    let mut system = StiffChain::new(20, 1e6, 0.1);
+    let y0 = vec![0.0; 20];
+    let restarted = |system: &mut StiffChain| {
+        let mut integrator = match Integrator::new(20, SolverOptions::default()) {
+            Ok(integrator) => integrator,
+            Err(error) => panic!("default options rejected: {error}"),
+        };
+        let (mut t, mut y) = (0.0, y0.clone());
+        let mut clock = OutputClock::never();
+        for k in 1..=40 {
+            let t_stop = 2.5 * f64::from(k);
+            if let Err(error) = integrator.integrate(
+                system,
+                &NoEvents,
+                &mut t,
+                &mut y,
+                t_stop,
+                &mut |_, _| {},
+                &mut clock,
+            ) {
+                panic!("integration failed: {error}");
+            }
+        }
+        integrator
+    };
+    println!(
+        "stiff chain n=20 [0, 100] in 40 segments: {:?}",
+        restarted(&mut system).stats()
+    );
+    c.bench_function("stiff_chain_20_0_100_40_restarts", |b| {
+        b.iter(|| restarted(&mut system))
+    });
+}
+
+criterion_group!(benches, van_der_pol, stiff_chain, stiff_chain_restarted);
 criterion_main!(benches);
