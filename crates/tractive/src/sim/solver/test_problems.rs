@@ -86,11 +86,6 @@ impl StiffChain {
             .collect();
         Self { rates }
     }
-
-    /// The rate constants k_i, 1/s.
-    pub fn rates(&self) -> &[f64] {
-        &self.rates
-    }
 }
 
 impl OdeSystem for StiffChain {
