@@ -5,7 +5,7 @@ use super::error::SolverError;
 /// Emits samples at t = k·interval (k integer, computed as a product, so no drift). It remembers
 /// the next sample across `integrate` calls: a sample is never emitted twice, also not at an
 /// event point where one call stops and the next starts. The first sample is at the start time
-/// when that is a multiple of the interval.
+/// when that is a multiple of the interval. Use a new clock for a new run that starts earlier.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct OutputClock {
     interval: Option<f64>,
