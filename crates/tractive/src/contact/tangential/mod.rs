@@ -17,6 +17,7 @@
 //! non-negative for every law.
 
 pub mod creepage;
+pub mod fastsim;
 
 pub mod kalker;
 pub mod polach;

@@ -1,0 +1,299 @@
+//! FASTSIM: Kalker's simplified-theory strip algorithm for rolling contact (Kalker 1982).
+//!
+//! The ellipse is cut into `grid_y` strips parallel to the rolling direction, each divided into
+//! `grid_x` elements of equal length; material enters at the leading edge x = a(y) free of
+//! traction. In adhesion the traction grows with the rigid slip, ∂p_x/∂x = (ξ − φy)/L,
+//! ∂p_y/∂x = (η + φx)/L; where |p| exceeds the traction bound μ·p_z it is scaled back onto the
+//! bound (slip). Tractions are evaluated at element centres (the adhesion values there are
+//! exact) and summed by the midpoint rule.
+//!
+//! The flexibility L is Kalker's creepage-weighted mean of L1 = 8a/(3 C11 G),
+//! L2 = 8a/(3 C22 G), L3 = πa√(a/b)/(4 C23 G) [pub]:
+//! L = (|ξ|L1 + |η|L2 + c|φ|L3)/√(ξ² + η² + c²φ²), c = √(ab) (Kalker 1982). A single L makes
+//! the surface compliance isotropic, so the radial scaling onto the bound is exactly Coulomb's
+//! law and full sliding opposes the rigid slip; pure ξ, η or φ reproduce Kalker's linear C11,
+//! C22 and C23 (and C33, which is derived from L3) for small creepage, combinations only
+//! approximately (the usual FASTSIM approximation).
+//!
+//! The pressure p_z is either Hertz's elliptic or the parabolic one of the simplified theory,
+//! both separable on this grid; its peak is normalised so that the discrete pressure sums to
+//! exactly the normal force, so full sliding gives |F| = μN on any grid. The parabolic bound
+//! permits more traction at the patch edges and overestimates the partial-slip forces; the
+//! elliptic bound is the usual advice [pub: CONTACT guide].
+
+use super::kalker::KalkerCoefficients;
+use super::{ContactPatch, CreepForceLaw, CreepForces, Creepage};
+use crate::contact::normal::Material;
+
+/// Pressure distribution defining the traction bound μ·p_z.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TractionBound {
+    /// Hertz pressure p_z ∝ √(1 − x²/a² − y²/b²).
+    Elliptic,
+    /// Parabolic pressure p_z ∝ 1 − x²/a² − y²/b² (Kalker's original FASTSIM).
+    Parabolic,
+}
+
+impl TractionBound {
+    /// Pressure shape along a strip at normalised position u = x/a(y) ∈ (−1, 1) (-).
+    fn along_strip(self, u: f64) -> f64 {
+        let r = (1.0 - u) * (1.0 + u);
+        match self {
+            TractionBound::Elliptic => r.sqrt(),
+            TractionBound::Parabolic => r,
+        }
+    }
+
+    /// Pressure shape across strips at normalised lateral position v = y/b ∈ (−1, 1) (-).
+    fn across_strips(self, v: f64) -> f64 {
+        let r = (1.0 - v) * (1.0 + v);
+        match self {
+            TractionBound::Elliptic => r.sqrt(),
+            TractionBound::Parabolic => r,
+        }
+    }
+}
+
+/// FASTSIM creep-force law (Kalker 1982).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Fastsim {
+    /// Material of wheel and rail.
+    pub material: Material,
+    /// Coulomb friction coefficient μ (-).
+    pub friction_coefficient: f64,
+    /// Elements per strip along x (a value of 0 is treated as 1).
+    pub grid_x: usize,
+    /// Number of strips across y (a value of 0 is treated as 1).
+    pub grid_y: usize,
+    /// Pressure shape of the traction bound.
+    pub bound: TractionBound,
+}
+
+impl CreepForceLaw for Fastsim {
+    /// Creep forces by Kalker's FASTSIM (Kalker 1982) (N, N, N·m); `reference_speed` is not used.
+    fn forces(
+        &self,
+        patch: &ContactPatch,
+        creepage: &Creepage,
+        _reference_speed: f64,
+    ) -> CreepForces {
+        let mu = self.friction_coefficient;
+        if !patch.is_loaded() || mu.is_nan() || mu <= 0.0 {
+            return CreepForces::default();
+        }
+        let (a, b) = (patch.a, patch.b);
+        let g = self.material.shear_modulus;
+        let c = KalkerCoefficients::at(a / b, self.material.poisson_ratio);
+        let l1 = 8.0 * a / (3.0 * c.c11 * g);
+        let l2 = 8.0 * a / (3.0 * c.c22 * g);
+        let l3 = std::f64::consts::PI * a * (a / b).sqrt() / (4.0 * c.c23 * g);
+        let (xi, eta, phi) = (creepage.longitudinal, creepage.lateral, creepage.spin);
+        let c_spin = (a * b).sqrt();
+        let weight = xi.hypot(eta).hypot(c_spin * phi);
+        if weight == 0.0 || weight.is_nan() {
+            return CreepForces::default();
+        }
+        let inv_l = weight / (xi.abs() * l1 + eta.abs() * l2 + c_spin * phi.abs() * l3);
+
+        let nx = self.grid_x.max(1);
+        let ny = self.grid_y.max(1);
+        let du = 2.0 / nx as f64;
+        let dv = 2.0 / ny as f64;
+        let u_at = |i: usize| 1.0 - (i as f64 + 0.5) * du;
+        let v_at = |j: usize| -1.0 + (j as f64 + 0.5) * dv;
+        let bound = self.bound;
+
+        // Element area a√(1−v²)du · b dv; the discrete pressure integral is separable.
+        let sum_x: f64 = (0..nx).map(|i| bound.along_strip(u_at(i)) * du).sum();
+        let sum_y: f64 = (0..ny)
+            .map(|j| {
+                let v = v_at(j);
+                bound.across_strips(v) * ((1.0 - v) * (1.0 + v)).sqrt() * dv
+            })
+            .sum();
+        let peak_bound = mu * patch.normal_force / (a * b * sum_x * sum_y);
+
+        let mut forces = CreepForces::default();
+        for j in 0..ny {
+            let v = v_at(j);
+            let y = b * v;
+            let half_length = a * ((1.0 - v) * (1.0 + v)).sqrt();
+            let area = half_length * du * b * dv;
+            let strip_bound = peak_bound * bound.across_strips(v);
+            let slope_x = (xi - phi * y) * inv_l;
+            let (mut px, mut py) = (0.0_f64, 0.0_f64);
+            let mut x_prev = half_length;
+            let (mut sum_px, mut sum_py, mut sum_moment) = (0.0, 0.0, 0.0);
+            for i in 0..nx {
+                let u = u_at(i);
+                let x = half_length * u;
+                let dx = x - x_prev;
+                px += slope_x * dx;
+                py += (eta + phi * 0.5 * (x + x_prev)) * inv_l * dx;
+                let limit = strip_bound * bound.along_strip(u);
+                let magnitude_sq = px * px + py * py;
+                if magnitude_sq > limit * limit {
+                    let scale = limit / magnitude_sq.sqrt();
+                    px *= scale;
+                    py *= scale;
+                }
+                sum_px += px;
+                sum_py += py;
+                sum_moment += x * py - y * px;
+                x_prev = x;
+            }
+            forces.fx += sum_px * area;
+            forces.fy += sum_py * area;
+            forces.mz += sum_moment * area;
+        }
+        forces
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::contact::tangential::friction_power;
+    use crate::contact::tangential::kalker::KalkerLinear;
+
+    const Q: f64 = 1.0e5;
+    const MU: f64 = 0.3;
+
+    fn fastsim(bound: TractionBound, grid: usize) -> Fastsim {
+        Fastsim {
+            material: Material::steel(),
+            friction_coefficient: MU,
+            grid_x: grid,
+            grid_y: grid,
+            bound,
+        }
+    }
+
+    fn patch(a_over_b: f64) -> ContactPatch {
+        let b = 5.0e-3;
+        ContactPatch {
+            a: a_over_b * b,
+            b,
+            normal_force: Q,
+        }
+    }
+
+    fn creep(xi: f64, eta: f64, phi: f64) -> Creepage {
+        Creepage {
+            longitudinal: xi,
+            lateral: eta,
+            spin: phi,
+        }
+    }
+
+    #[test]
+    fn equals_kalker_linear_at_small_creepage_on_20_by_20_grid() {
+        let kalker = KalkerLinear {
+            material: Material::steel(),
+        };
+        for bound in [TractionBound::Elliptic, TractionBound::Parabolic] {
+            let law = fastsim(bound, 20);
+            for g in [0.5, 1.0, 2.0] {
+                let p = patch(g);
+                let cx = creep(1e-7, 0.0, 0.0);
+                let cy = creep(0.0, -1e-7, 0.0);
+                let cs = creep(0.0, 0.0, 1e-5);
+                let (fx, kx) = (law.forces(&p, &cx, 1.0), kalker.forces(&p, &cx, 1.0));
+                let (fy, ky) = (law.forces(&p, &cy, 1.0), kalker.forces(&p, &cy, 1.0));
+                let (fs, ks) = (law.forces(&p, &cs, 1.0), kalker.forces(&p, &cs, 1.0));
+                assert!((fx.fx / kx.fx - 1.0).abs() < 0.02, "x: {fx:?} {kx:?}");
+                assert!((fy.fy / ky.fy - 1.0).abs() < 0.02, "y: {fy:?} {ky:?}");
+                assert!((fs.fy / ks.fy - 1.0).abs() < 0.02, "spin Fy: {fs:?} {ks:?}");
+                assert!((fs.mz / ks.mz - 1.0).abs() < 0.02, "spin Mz: {fs:?} {ks:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn saturates_to_mu_q() {
+        for bound in [TractionBound::Elliptic, TractionBound::Parabolic] {
+            let law = fastsim(bound, 20);
+            for c in [
+                creep(0.5, 0.0, 0.0),
+                creep(0.0, -0.5, 0.0),
+                creep(-0.3, 0.4, 0.0),
+            ] {
+                let f = law.forces(&patch(1.3), &c, 1.0);
+                let ratio = f.tangential_magnitude() / (MU * Q);
+                // The first element of each strip is still in adhesion: error ~1e-3.
+                assert!((ratio - 1.0).abs() < 2e-3, "{bound:?} {c:?}: {ratio}");
+                // Full sliding opposes the creepage direction.
+                let s = c.translational_magnitude();
+                assert!((f.fx / (MU * Q) + c.longitudinal / s).abs() < 2e-3);
+                assert!((f.fy / (MU * Q) + c.lateral / s).abs() < 2e-3);
+            }
+        }
+    }
+
+    #[test]
+    fn parabolic_and_elliptic_bounds_differ_as_documented() {
+        // The published a/b = 2 check (F_y/(μN) = −0.61 exact, −0.64 parabolic, −0.60
+        // elliptic [pub]) does not record its creepage; for pure lateral creepage no single η
+        // reproduces both FASTSIM values here, so the documented behaviour is tested instead.
+        let p = patch(2.0);
+        let elliptic = fastsim(TractionBound::Elliptic, 40);
+        let parabolic = fastsim(TractionBound::Parabolic, 40);
+        let fy = |law: &Fastsim, c: Creepage| law.forces(&p, &c, 1.0).fy / (MU * Q);
+        // Same linear limit.
+        let small = creep(0.0, 1e-8, 0.0);
+        assert!((fy(&parabolic, small) / fy(&elliptic, small) - 1.0).abs() < 0.01);
+        // The parabolic bound vanishes linearly at the leading edge, like the adhesion traction,
+        // so it slides completely at finite creepage; the elliptic one (∝ √distance) keeps an
+        // adhesion zone at the leading edge and approaches μN only asymptotically.
+        let large = creep(0.0, 8e-3, 0.0);
+        assert!((fy(&parabolic, large) + 1.0).abs() < 1e-9);
+        assert!(fy(&elliptic, large) > -0.999);
+        // Its centre peak is 4/3 of Hertz's, so where traction concentrates in the middle, as in
+        // large pure spin, the parabolic bound permits clearly more force.
+        let spin = creep(0.0, 0.0, 0.8);
+        assert!(fy(&parabolic, spin) < 1.1 * fy(&elliptic, spin));
+    }
+
+    #[test]
+    fn forces_are_odd_and_bounded() {
+        let law = fastsim(TractionBound::Elliptic, 20);
+        let p = patch(0.7);
+        let f = law.forces(&p, &creep(2e-3, -1e-3, 0.8), 1.0);
+        let g = law.forces(&p, &creep(-2e-3, 1e-3, -0.8), 1.0);
+        assert!((f.fx + g.fx).abs() < 1e-9 * Q && (f.fy + g.fy).abs() < 1e-9 * Q);
+        assert!((f.mz + g.mz).abs() < 1e-9 * Q * p.a);
+        assert!(f.tangential_magnitude() <= MU * Q * (1.0 + 1e-12));
+    }
+
+    #[test]
+    fn friction_power_non_negative() {
+        for bound in [TractionBound::Elliptic, TractionBound::Parabolic] {
+            let law = fastsim(bound, 20);
+            for g in [0.3, 1.0, 3.0] {
+                for xi in [-0.05, -1e-3, 0.0, 2e-4, 0.01] {
+                    for eta in [-0.02, -1e-4, 0.0, 1e-3, 0.05] {
+                        for phi in [-5.0, -0.3, 0.0, 0.1, 2.0] {
+                            let c = creep(xi, eta, phi);
+                            let f = law.forces(&patch(g), &c, 10.0);
+                            assert!(friction_power(&f, &c, 10.0) >= 0.0, "{c:?} {f:?}");
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn unloaded_or_frictionless_gives_zero() {
+        let mut law = fastsim(TractionBound::Elliptic, 10);
+        let c = creep(1e-3, 1e-3, 0.1);
+        let unloaded = ContactPatch {
+            a: 0.0,
+            b: 0.0,
+            normal_force: 0.0,
+        };
+        assert_eq!(law.forces(&unloaded, &c, 1.0), CreepForces::default());
+        law.friction_coefficient = 0.0;
+        assert_eq!(law.forces(&patch(1.0), &c, 1.0), CreepForces::default());
+    }
+}
