@@ -43,7 +43,9 @@ pub fn complete_elliptic_integrals(k_prime: f64) -> CompleteEllipticIntegrals {
         let next_a = 0.5 * (a + b);
         b = (a * b).sqrt();
         a = next_a;
-        if c.abs() <= 1e-17 * a {
+        // Quadratic convergence: once c ≤ 1e-8·a the next c is ~1e-17·a, below rounding, and
+        // the remaining terms of the sum are negligible; testing smaller c would never stop.
+        if c.abs() <= 1e-8 * a {
             break;
         }
     }
