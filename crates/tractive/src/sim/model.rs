@@ -440,4 +440,14 @@ impl OdeSystem for Model {
     fn rhs(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) {
         self.evaluate(y, dy);
     }
+
+    /// The energy accounts are the last states and feed back into nothing.
+    fn quadrature_count(&self) -> usize {
+        EnergyTerm::ALL.len()
+    }
+
+    /// Nothing depends on time explicitly: controller changes are events between integrations.
+    fn is_autonomous(&self) -> bool {
+        true
+    }
 }

@@ -94,7 +94,8 @@ struct RunEvents {
     speed: usize,
     position: usize,
     overload: Option<f64>,
-    notch_below: Option<f64>,
+    /// Notch when the current is below the limit and the dwell has ended: g = min(I_n − I, t − t_dwell).
+    notch_below: Option<(f64, f64)>,
     target_speed: Option<f64>,
     boundary: Option<f64>,
 }
@@ -109,11 +110,13 @@ impl EventFunctions for RunEvents {
         4
     }
 
-    fn evaluate(&self, _t: f64, y: &[f64], out: &mut [f64]) {
+    fn evaluate(&self, t: f64, y: &[f64], out: &mut [f64]) {
         let current = y[self.current[0]].abs().max(y[self.current[1]].abs());
         let inactive = -1.0;
         out[EVENT_OVERLOAD] = self.overload.map_or(inactive, |limit| current - limit);
-        out[EVENT_NOTCH] = self.notch_below.map_or(inactive, |limit| limit - current);
+        out[EVENT_NOTCH] = self.notch_below.map_or(inactive, |(limit, dwell_end)| {
+            (limit - current).min(t - dwell_end)
+        });
         out[EVENT_TARGET] = self
             .target_speed
             .map_or(inactive, |target| y[self.speed] - target);
@@ -183,15 +186,11 @@ pub fn simulate(
     let l = model.layout.clone();
     loop {
         let dwell_end = run.last_notch + auto.min_dwell_s;
-        let waiting_dwell = run.notching && t < dwell_end;
         let mut t_stop = sim.duration_s;
         if !automatic {
             if let Some(tc) = schedule.next_change_after(t) {
                 t_stop = t_stop.min(tc);
             }
-        }
-        if waiting_dwell {
-            t_stop = t_stop.min(dwell_end);
         }
         let closed = model.setting.is_some();
         let events = RunEvents {
@@ -199,7 +198,7 @@ pub fn simulate(
             speed: l.speed,
             position: l.position,
             overload: closed.then_some(scenario.control.overload_current_a),
-            notch_below: (run.notching && !waiting_dwell).then_some(auto.notching_current_a),
+            notch_below: run.notching.then_some((auto.notching_current_a, dwell_end)),
             target_speed: run.notching.then_some(auto.target_speed_kmh / 3.6),
             boundary: model.track.boundary_after(model.segment),
         };

@@ -398,19 +398,24 @@ impl Integrator {
             }
         } else {
             let scale = self.options.absolute_tolerance / self.options.relative_tolerance;
-            jacobian::finite_difference(
+            let columns = self.n.saturating_sub(system.quadrature_count());
+            self.stats.rhs_evaluations += jacobian::finite_difference(
                 system,
                 t,
                 y,
                 &self.f0,
                 scale,
+                columns,
                 &mut self.work,
                 &mut self.jac,
             );
-            self.stats.rhs_evaluations += self.n;
         }
-        jacobian::time_derivative(system, t, y, &self.f0, &mut self.work, &mut self.dfdt);
-        self.stats.rhs_evaluations += 1;
+        if system.is_autonomous() {
+            self.dfdt.fill(0.0);
+        } else {
+            jacobian::time_derivative(system, t, y, &self.f0, &mut self.work, &mut self.dfdt);
+            self.stats.rhs_evaluations += 1;
+        }
         if let Some(k) = first_non_finite(self.jac.as_slice()) {
             return Err(SolverError::NonFiniteDerivative {
                 t,

@@ -17,6 +17,17 @@ pub trait OdeSystem {
         let _ = (t, y, jac);
         false
     }
+
+    /// Number of trailing states that are quadratures (q' = g(y), q in no right-hand side):
+    /// their Jacobian columns are exactly zero, so finite differences skip them.
+    fn quadrature_count(&self) -> usize {
+        0
+    }
+
+    /// Whether f does not depend on t explicitly: then ∂f/∂t = 0 and costs no evaluation.
+    fn is_autonomous(&self) -> bool {
+        false
+    }
 }
 
 /// Root functions g_k(t, y) that stop the integration.
