@@ -1,1 +1,30 @@
-//! Contact: geometry.
+//! Wheel–rail contact geometry: contact search, contact tables and wheelset geometry functions.
+//!
+//! # Frames
+//! Track axes: x forward, y to the left, z up; origin on the track centre line in the
+//! top-of-rail plane (the highest point of each inclined rail is at z = 0), x = 0 at the axle
+//! centre. The left rail's upright profile frame (see [`crate::contact::profile`]) is turned by
+//! the inclination α (top towards the track centre) and shifted so that its gauge point, at the
+//! measuring depth below the top on the gauge side, lies at y = gauge/2; the right rail is the
+//! mirror image about the centre line. The wheels' profile y runs towards the field side, i.e.
+//! +y for the left wheel and −y for the right one; the tape circles are back-to-back/2 +
+//! tape offset from the centre. The pose is [`WheelsetPose`].
+
+mod conicity;
+mod contact_point;
+mod layout;
+mod rigid;
+mod search;
+mod table;
+
+pub use contact_point::{
+    ContactPoint, PatchKind, PrincipalCurvatures, Side, WheelContacts, WheelsetContacts,
+    WheelsetPose, FLANGE_CONTACT_ANGLE, MAX_CONTACTS_PER_WHEEL,
+};
+pub use layout::{GeometryError, RailPlacement};
+pub use rigid::RIGID_TOLERANCE;
+pub use search::{search, ContactGeometry, COARSE_STEP, REPORT_GAP};
+pub use table::{ContactTable, TableSample};
+
+#[cfg(test)]
+mod tests;
