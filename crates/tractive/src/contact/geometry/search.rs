@@ -22,7 +22,7 @@ use super::contact_point::{
 use super::layout::{check_wheel, GeometryError, RailPlacement};
 
 /// Station spacing of the coarse scan along the wheel profile (m).
-pub const COARSE_STEP: f64 = 1e-3;
+pub const COARSE_STEP: f64 = 2e-3;
 /// Contact points with a larger normal gap are not reported (m).
 pub const REPORT_GAP: f64 = 0.010;
 /// Finite-difference step for d′ and d″ (m).
@@ -176,14 +176,15 @@ impl<'a> ContactGeometry<'a> {
     /// rail profile y where the normal meets the rail.
     #[inline]
     fn normal_distance(&self, st: &Station) -> (f64, f64) {
-        self.ray(st.q, st.m)
+        self.ray(st.q, st.m, 0.0)
     }
 
     /// Distance t from point `q` along unit direction `m` (rail profile frame) to the rail
-    /// curve, by Newton on v(q + t m) − z_rail(u(q + t m)) = 0; returns t and the rail y.
+    /// curve, by Newton on v(q + t m) − z_rail(u(q + t m)) = 0 from `t0`; returns t and the
+    /// rail y.
     #[inline]
-    fn ray(&self, q: (f64, f64), m: (f64, f64)) -> (f64, f64) {
-        let mut t = 0.0;
+    fn ray(&self, q: (f64, f64), m: (f64, f64), t0: f64) -> (f64, f64) {
+        let mut t = t0;
         let mut u = q.0;
         for _ in 0..12 {
             u = q.0 + t * m.0;
@@ -199,8 +200,9 @@ impl<'a> ContactGeometry<'a> {
         (t, u)
     }
 
-    fn distance(&self, frame: &Frame, s: f64) -> f64 {
-        self.normal_distance(&self.station(frame, s)).0
+    fn distance(&self, frame: &Frame, s: f64, t0: f64) -> f64 {
+        let st = self.station(frame, s);
+        self.ray(st.q, st.m, t0).0
     }
 
     /// Stations of the coarse scan for `frame`: first station, spacing and count.
@@ -254,12 +256,12 @@ impl<'a> ContactGeometry<'a> {
     pub(crate) fn vertical_clearance(&self, frame: &Frame) -> Option<f64> {
         let (candidates, step) = self.candidates(frame)?;
         let down = self.placement.dir_to_profile(0.0, -1.0);
-        let dist = |s: f64| self.ray(self.station(frame, s).q, down).0;
+        let dist = |s: f64, t0: f64| self.ray(self.station(frame, s).q, down, t0).0;
         let mut best: Option<f64> = None;
         for &(g, s0) in &candidates {
             if g.is_finite() {
                 if let Some(s) = self.minimise(&dist, s0, step) {
-                    let d = dist(s);
+                    let d = dist(s, 0.0);
                     best = Some(best.map_or(d, |b: f64| b.min(d)));
                 }
             }
@@ -273,7 +275,7 @@ impl<'a> ContactGeometry<'a> {
         let Some((candidates, step)) = self.candidates(frame) else {
             return out;
         };
-        let dist = |s: f64| self.distance(frame, s);
+        let dist = |s: f64, t0: f64| self.distance(frame, s, t0);
         for &(g, s0) in &candidates {
             if !g.is_finite() {
                 continue;
@@ -291,31 +293,43 @@ impl<'a> ContactGeometry<'a> {
         out
     }
 
-    /// Local minimiser of `dist` from the coarse minimum `s0`: safeguarded Newton on the
-    /// derivative (central differences), steps of at most one coarse `step`, within
+    /// Local minimiser of `dist(s, t_guess)` from the coarse minimum `s0`: safeguarded Newton
+    /// on the derivative, d′ by central differences and d″ by a three-point difference at the
+    /// start then by secant updates of d′; steps of at most one coarse `step`, within
     /// [`MAX_WALK`] steps of `s0` (the normal-distance minimum lies away from the vertical-gap
     /// one when the gap is large and the contact conformal). `None` if it runs to that limit.
-    fn minimise(&self, dist: &impl Fn(f64) -> f64, s0: f64, step: f64) -> Option<f64> {
+    fn minimise(&self, dist: &impl Fn(f64, f64) -> f64, s0: f64, step: f64) -> Option<f64> {
         let (w_lo, w_hi) = self.wheel.y_range();
         let lo = (s0 - MAX_WALK * step).max(w_lo + FD_STEP);
         let hi = (s0 + MAX_WALK * step).min(w_hi - FD_STEP);
-        let mut s = s0;
         let h = FD_STEP;
+        let mut s = s0;
+        let d0 = dist(s, 0.0);
+        let (dm, dp) = (dist(s - h, d0), dist(s + h, d0));
+        let mut g1 = (dp - dm) / (2.0 * h);
+        let mut g2 = (dp - 2.0 * d0 + dm) / (h * h);
+        let mut t = d0;
         for _ in 0..60 {
-            let (dm, d0, dp) = (dist(s - h), dist(s), dist(s + h));
-            let g1 = (dp - dm) / (2.0 * h);
-            let g2 = (dp - 2.0 * d0 + dm) / (h * h);
             let delta = if g2 > 0.0 {
                 (-g1 / g2).clamp(-step, step)
             } else {
                 -g1.signum() * 0.25 * step
             };
             let next = (s + delta).clamp(lo, hi);
-            let done = (next - s).abs() < 1e-11;
-            s = next;
-            if done {
+            if (next - s).abs() < 1e-11 {
                 break;
             }
+            let (dm, dp) = (dist(next - h, t), dist(next + h, t));
+            t = 0.5 * (dm + dp);
+            let g_next = (dp - dm) / (2.0 * h);
+            // Secant curvature; a three-point one when the step was too small to tell.
+            g2 = if (next - s).abs() > 10.0 * h {
+                (g_next - g1) / (next - s)
+            } else {
+                (dp - 2.0 * dist(next, t) + dm) / (h * h)
+            };
+            g1 = g_next;
+            s = next;
         }
         (s > lo + 1e-9 && s < hi - 1e-9).then_some(s)
     }
