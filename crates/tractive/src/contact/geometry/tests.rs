@@ -289,3 +289,41 @@ fn table_interpolates_linearly_between_grid_points() {
     assert_eq!(t.at(s[3].lateral).unwrap().roll, s[3].roll);
     assert!(t.at(0.0021).is_none());
 }
+
+#[test]
+fn vertical_equilibrium_carries_the_wheel_loads() {
+    use crate::contact::normal::Material;
+    let (w, r) = s1002_uic60();
+    let g = ContactGeometry::new(&w, &r, &TrackGauge::default(), &WheelsetDims::default()).unwrap();
+    // EU07-like static wheel load ≈ 100 kN, unequal to make the roll work.
+    let loads = WheelLoads {
+        left: 110e3,
+        right: 90e3,
+    };
+    for (lateral, yaw) in [(0.0, 0.0), (0.002, 0.0), (0.003, 0.004)] {
+        let e = g
+            .vertical_equilibrium(lateral, yaw, loads, &Material::steel())
+            .unwrap();
+        for (side, q) in [(0, loads.left), (1, loads.right)] {
+            let f = e.vertical_force(side);
+            assert!(
+                (f / q - 1.0).abs() < 1e-6,
+                "y = {lateral}: side {side} carries {f} of {q}"
+            );
+        }
+        // The heavier left wheel sinks deeper: its penetration is the larger one.
+        let (pl, pr) = (
+            e.contacts.left.deepest().unwrap(),
+            e.contacts.right.deepest().unwrap(),
+        );
+        if lateral == 0.0 {
+            assert!(pl.penetration > pr.penetration && pr.penetration > 0.0);
+            // Hertz approach under ~100 kN on these curvatures: tens of micrometres.
+            assert!(
+                (2e-5..2e-4).contains(&pl.penetration),
+                "δ = {}",
+                pl.penetration
+            );
+        }
+    }
+}
