@@ -1,0 +1,159 @@
+//! Vertical equilibrium: the wheelset height and roll at which the elastic (Hertz) contact
+//! forces carry the given wheel loads.
+
+use crate::contact::normal::hertz::hertz_constant;
+use crate::contact::normal::Material;
+
+use super::contact_point::{
+    ContactPoint, WheelContacts, WheelsetContacts, WheelsetPose, MAX_CONTACTS_PER_WHEEL,
+};
+use super::layout::GeometryError;
+use super::search::ContactGeometry;
+
+/// Relative tolerance on the carried loads; the search's rounding noise in the penetration
+/// (~1e−13 m against ~5e−5 m) limits it to a few 1e−9.
+pub const LOAD_TOLERANCE: f64 = 1e-8;
+
+/// Vertical loads on the wheels, positive downwards onto the rails (N).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WheelLoads {
+    /// Left wheel load (N).
+    pub left: f64,
+    /// Right wheel load (N).
+    pub right: f64,
+}
+
+/// The loaded wheelset: pose, contact points and their normal forces.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Equilibrium {
+    /// Wheelset pose carrying the loads.
+    pub pose: WheelsetPose,
+    /// Contact points at that pose (penetration > 0 where loaded).
+    pub contacts: WheelsetContacts,
+    /// Normal force of each contact, in the order of `contacts.left.iter()` and
+    /// `contacts.right.iter()` (N); zero where not penetrating.
+    pub normal_forces: [[f64; MAX_CONTACTS_PER_WHEEL]; 2],
+}
+
+impl Equilibrium {
+    /// Vertical force carried by the left (index 0) or right (1) wheel, Σ N·cos δ (N).
+    pub fn vertical_force(&self, side: usize) -> f64 {
+        let wheel = if side == 0 {
+            &self.contacts.left
+        } else {
+            &self.contacts.right
+        };
+        wheel
+            .iter()
+            .zip(self.normal_forces[side])
+            .map(|(p, n)| n * p.contact_angle.cos())
+            .sum()
+    }
+}
+
+/// Normal force N = K_H δ^(3/2) (Hertz 1882) with K_H from the contact's principal curvatures,
+/// A = ½κ_wheel,rolling, B = ½(κ_wheel,transverse + κ_rail,transverse) (N), and dN/dδ (N/m).
+fn hertz_force(p: &ContactPoint, material: &Material) -> Result<(f64, f64), GeometryError> {
+    if p.penetration <= 0.0 {
+        return Ok((0.0, 0.0));
+    }
+    let c = &p.curvatures;
+    let k = hertz_constant(
+        0.5 * c.wheel_rolling,
+        0.5 * (c.wheel_transverse + c.rail_transverse),
+        material,
+    )?;
+    let root = p.penetration.sqrt();
+    Ok((k * p.penetration * root, 1.5 * k * root))
+}
+
+/// Vertical force of one wheel and its derivatives with respect to the height and roll of the
+/// wheelset: rigid-body motion moves a contact's wheel point along the common normal by
+/// n·δP with δP = δz e_z + δφ e_x × (P − C), lowering the penetration by as much (N, N/m, N/rad).
+fn wheel_force(
+    wheel: &WheelContacts,
+    pose: &WheelsetPose,
+    r0: f64,
+    material: &Material,
+    forces: &mut [f64; MAX_CONTACTS_PER_WHEEL],
+) -> Result<(f64, f64, f64), GeometryError> {
+    let (mut f, mut df_dz, mut df_dphi) = (0.0, 0.0, 0.0);
+    for (slot, p) in forces.iter_mut().zip(wheel.iter()) {
+        let (n, dn) = hertz_force(p, material)?;
+        *slot = n;
+        let (s, c) = p.contact_angle.sin_cos();
+        let (ny, nz) = (-p.side.sign() * s, c);
+        let dy = p.position[1] - pose.lateral;
+        let dz = p.position[2] - (r0 + pose.vertical);
+        let gap_phi = -ny * dz + nz * dy;
+        f += n * nz;
+        df_dz -= dn * nz * nz;
+        df_dphi -= dn * nz * gap_phi;
+    }
+    Ok((f, df_dz, df_dphi))
+}
+
+impl ContactGeometry<'_> {
+    /// Height and roll at which Hertz contact forces carry `loads` at the given lateral
+    /// displacement and yaw: Newton on (z, φ) for Σ N_k cos δ_k = Q per wheel, starting from the
+    /// rigid contact lowered by the single-contact Hertz approach (N > 0 on both wheels).
+    pub fn vertical_equilibrium(
+        &self,
+        lateral: f64,
+        yaw: f64,
+        loads: WheelLoads,
+        material: &Material,
+    ) -> Result<Equilibrium, GeometryError> {
+        for value in [loads.left, loads.right] {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(GeometryError::Dimension {
+                    name: "wheel load",
+                    value,
+                });
+            }
+        }
+        let r0 = self.nominal_radius();
+        let (mut pose, rigid) = self.rigid_contact(lateral, yaw, None)?;
+        // Start: lower by the approach of the deepest contact carrying the mean load alone.
+        if let Some(p) = rigid.left.deepest() {
+            let probe = ContactPoint {
+                penetration: 1.0,
+                ..*p
+            };
+            let (k, _) = hertz_force(&probe, material)?;
+            pose.vertical -= (0.5 * (loads.left + loads.right) / k).powf(2.0 / 3.0);
+        }
+        let fail = GeometryError::NoEquilibrium { lateral };
+        for _ in 0..100 {
+            let contacts = self.search(&pose);
+            let mut forces = [[0.0; MAX_CONTACTS_PER_WHEEL]; 2];
+            let (fl, al, bl) = wheel_force(&contacts.left, &pose, r0, material, &mut forces[0])?;
+            let (fr, ar, br) = wheel_force(&contacts.right, &pose, r0, material, &mut forces[1])?;
+            let (rl, rr) = (fl - loads.left, fr - loads.right);
+            if rl.abs() <= LOAD_TOLERANCE * loads.left && rr.abs() <= LOAD_TOLERANCE * loads.right {
+                return Ok(Equilibrium {
+                    pose,
+                    contacts,
+                    normal_forces: forces,
+                });
+            }
+            if fl <= 0.0 || fr <= 0.0 {
+                // A wheel is off its rail: lower that side (height and roll).
+                let lift = 1e-5;
+                pose.vertical -= lift;
+                pose.roll += if fl <= 0.0 { -lift } else { lift } / self.half_tape_distance();
+                continue;
+            }
+            let det = al * br - bl * ar;
+            if det.abs() < f64::MIN_POSITIVE {
+                return Err(fail);
+            }
+            let dz = -(rl * br - bl * rr) / det;
+            let dphi = -(al * rr - ar * rl) / det;
+            // Damping: at most a tenth of a millimetre / milliradian per step.
+            pose.vertical += dz.clamp(-1e-4, 1e-4);
+            pose.roll += dphi.clamp(-1e-4, 1e-4);
+        }
+        Err(fail)
+    }
+}
