@@ -81,8 +81,8 @@ fn encode_png<W: Write>(writer: W, (width, height): (u32, u32), rgb: &[u8]) -> i
     let mut encoder = png::Encoder::new(writer, width, height);
     encoder.set_color(png::ColorType::Rgb);
     encoder.set_depth(png::BitDepth::Eight);
-    // Plots are mostly flat colour: per-row filter choice and strong deflate shrink them a lot.
-    encoder.set_compression(png::Compression::Best);
+    // Plots are mostly flat colour: per-row filter choice and default deflate keep them small.
+    encoder.set_compression(png::Compression::Default);
     encoder.set_adaptive_filter(png::AdaptiveFilterType::Adaptive);
     let mut png_writer = encoder.write_header().map_err(io::Error::other)?;
     png_writer.write_image_data(rgb).map_err(io::Error::other)?;

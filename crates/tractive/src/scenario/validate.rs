@@ -214,52 +214,65 @@ pub(super) fn check(s: &Scenario) -> Vec<ScenarioIssue> {
     c.issues
 }
 
-/// The magnetisation table: same lengths, starts at 0, currents rising, k non-decreasing.
+/// The magnetisation table, checked by the library's own rules, reported at its scenario path.
 fn check_magnetisation(c: &mut Checker, current: &[f64], k: &[f64]) {
+    use crate::electric::magnetisation::{Magnetisation, MagnetisationError as E};
+    let Err(error) = Magnetisation::from_table(current, k) else {
+        return;
+    };
     let base = "motor.magnetisation";
-    if current.len() != k.len() {
-        c.fail(
-            &format!("{base}.k_vs_per_rad"),
-            &format!("must have as many values as current_a ({})", current.len()),
-            k.len(),
-        );
-        return;
-    }
-    if current.len() < 3 {
-        c.fail(
-            &format!("{base}.current_a"),
-            "needs at least 3 points",
-            current.len(),
-        );
-        return;
-    }
-    for i in 0..current.len() {
-        c.finite(&format!("{base}.current_a[{i}]"), current[i]);
-        c.finite(&format!("{base}.k_vs_per_rad[{i}]"), k[i]);
-    }
-    if current[0] != 0.0 || k[0] != 0.0 {
-        c.fail(
-            &format!("{base}.current_a[0]"),
-            "the table must start at I = 0 A with k = 0 (no flux without current)",
-            format!("I = {}, k = {}", current[0], k[0]),
-        );
-    }
-    for i in 1..current.len() {
-        if current[i] <= current[i - 1] {
-            c.fail(
-                &format!("{base}.current_a[{i}]"),
-                &format!("currents must increase (previous {})", current[i - 1]),
-                current[i],
-            );
+    let (path, rule, value) = match error {
+        E::TooFewPoints { len } => (
+            format!("{base}.current_a"),
+            "needs at least 2 points".to_string(),
+            len.to_string(),
+        ),
+        E::LengthMismatch { currents, values } => (
+            format!("{base}.k_vs_per_rad"),
+            format!("must have as many values as current_a ({currents})"),
+            values.to_string(),
+        ),
+        E::NotFinite {
+            column,
+            index,
+            value,
+        } => {
+            let key = if column == "current" {
+                "current_a"
+            } else {
+                "k_vs_per_rad"
+            };
+            (
+                format!("{base}.{key}[{index}]"),
+                "must be a finite number".to_string(),
+                value.to_string(),
+            )
         }
-        if k[i] < k[i - 1] {
-            c.fail(
-                &format!("{base}.k_vs_per_rad[{i}]"),
-                &format!("magnetisation must not decrease (previous {})", k[i - 1]),
-                k[i],
-            );
-        }
-    }
+        E::NotThroughOrigin { current, k } => (
+            format!("{base}.current_a[0]"),
+            "the table must start at I = 0 A with k = 0 (no flux without current)".to_string(),
+            format!("I = {current}, k = {k}"),
+        ),
+        E::CurrentNotIncreasing {
+            index,
+            previous,
+            value,
+        } => (
+            format!("{base}.current_a[{index}]"),
+            format!("currents must increase (previous {previous})"),
+            value.to_string(),
+        ),
+        E::KDecreasing {
+            index,
+            previous,
+            value,
+        } => (
+            format!("{base}.k_vs_per_rad[{index}]"),
+            format!("magnetisation must not decrease (previous {previous})"),
+            value.to_string(),
+        ),
+    };
+    c.fail(&path, &rule, value);
 }
 
 /// Relays, automatic settings and the schedule (time-ordered, positions that exist).

@@ -1,0 +1,275 @@
+//! The `tractive` binary end to end: outputs of a run, bad input, the helper commands.
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn tractive(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_tractive"))
+        .args(args)
+        .output()
+        .expect("the binary starts")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn short_run(out: &Path, extra: &[&str]) -> Output {
+    let out = out.to_str().expect("utf-8 path");
+    let mut args = vec![
+        "run",
+        "--quiet",
+        "--out",
+        out,
+        "--set",
+        "simulation.duration_s=8",
+    ];
+    args.extend_from_slice(extra);
+    tractive(&args)
+}
+
+#[test]
+fn a_run_writes_every_output() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = short_run(dir.path(), &[]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let csv = std::fs::read_to_string(dir.path().join("timeseries.csv")).unwrap();
+    let header = csv.lines().next().unwrap();
+    assert!(
+        header.starts_with(
+            "t [s],position [-],field_step [-],grouping [-],R_D [Ω],I_line [A],I_t [A]"
+        ),
+        "{header}"
+    );
+    // 8 s at 0.05 s: 161 samples.
+    assert_eq!(csv.lines().count(), 1 + 161);
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("summary.json")).unwrap())
+            .unwrap();
+    for key in [
+        "peak_main_current_a",
+        "time_to_40_kmh_s",
+        "energy_from_line_mj",
+        "energy_in_starting_resistors_mj",
+        "peak_tractive_effort_kn",
+        "peak_wheel_creepage",
+        "final_speed_kmh",
+        "final_distance_m",
+        "solver",
+    ] {
+        assert!(summary.get(key).is_some(), "summary has {key}");
+    }
+    assert!(summary["solver"]["steps"].as_u64().unwrap() > 0);
+    for file in [
+        "scenario.toml",
+        "events.csv",
+        "plots/fig06_main_current.svg",
+        "plots/fig06_main_current.png",
+        "plots/tractive_effort_speed.svg",
+    ] {
+        assert!(dir.path().join(file).is_file(), "{file} written");
+    }
+}
+
+#[test]
+fn the_resolved_scenario_reproduces_the_run_bit_for_bit() {
+    let first = tempfile::tempdir().unwrap();
+    assert!(short_run(first.path(), &["--set", "train.mass_t=300"])
+        .status
+        .success());
+    let second = tempfile::tempdir().unwrap();
+    let resolved = first.path().join("scenario.toml");
+    let o = tractive(&[
+        "run",
+        resolved.to_str().unwrap(),
+        "--quiet",
+        "--out",
+        second.path().to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let read = |d: &Path| std::fs::read(d.join("timeseries.csv")).unwrap();
+    assert_eq!(read(first.path()), read(second.path()));
+}
+
+/// Each bad input: exit code 2, one clear message naming path, rule and value, earlier results kept.
+#[test]
+fn bad_input_is_reported_with_its_path_and_leaves_earlier_results_untouched() {
+    let dir = tempfile::tempdir().unwrap();
+    let earlier = dir.path().join("timeseries.csv");
+    std::fs::write(&earlier, "earlier results\n").unwrap();
+    let scenario = dir.path().join("bad.toml");
+    let cases: [(&str, &[&str], &str); 8] = [
+        ("[train]\nmasss_t = 5\n", &[], "train.masss_t: unknown field `masss_t`"),
+        ("[train]\nmass_t = \"heavy\"\n", &[], "train.mass_t: invalid type: string \"heavy\""),
+        ("", &["--set", "locomotive.mass_t=-80"], "locomotive.mass_t: must be > 0, got -80"),
+        ("[motor]\nfield_inductance_h = -0.008\n", &[], "motor.field_inductance_h: must be > 0, got -0.008"),
+        ("[circuit]\nfixed_resistance_ohm = -0.5\n", &[], "circuit.fixed_resistance_ohm: must be >= 0, got -0.5"),
+        (
+            "[motor.magnetisation]\ncurrent_a = [0, 100, 200]\nk_vs_per_rad = [0, 9, 8]\n",
+            &[],
+            "motor.magnetisation.k_vs_per_rad[2]: magnetisation must not decrease (previous 9), got 8",
+        ),
+        (
+            "[control]\nmode = \"schedule\"\nschedule = [{ t_s = 2, position = 1 }, { t_s = 1, position = 2 }]\n",
+            &[],
+            "control.schedule[1].t_s: the schedule must go forward in time (previous entry at 2 s), got 1",
+        ),
+        ("[track]\nsegments = []\n", &[], "track.segments: the track needs at least one segment, got []"),
+    ];
+    for (text, extra, expected) in cases {
+        std::fs::write(&scenario, text).unwrap();
+        let mut args = vec![
+            "run",
+            scenario.to_str().unwrap(),
+            "--out",
+            dir.path().to_str().unwrap(),
+        ];
+        args.extend_from_slice(extra);
+        let o = tractive(&args);
+        assert_eq!(o.status.code(), Some(2), "{text}: {}", stderr(&o));
+        let message = stderr(&o);
+        assert!(
+            message.contains(expected),
+            "expected `{expected}` in `{message}`"
+        );
+        assert!(!message.contains("panicked"), "{message}");
+        assert_eq!(
+            std::fs::read_to_string(&earlier).unwrap(),
+            "earlier results\n"
+        );
+        assert!(!dir.path().join("summary.json").exists());
+    }
+}
+
+#[test]
+fn missing_scenario_file_and_malformed_override_exit_with_code_2() {
+    let o = tractive(&["run", "/nonexistent/scenario.toml"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("cannot read scenario file /nonexistent/scenario.toml"),
+        "{}",
+        stderr(&o)
+    );
+    let o = tractive(&["run", "--set", "train.mass_t"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("--set train.mass_t: expected path=value"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
+fn the_printed_default_scenario_is_a_valid_starting_point() {
+    let o = tractive(&["scenario", "default"]);
+    assert!(o.status.success());
+    let text = String::from_utf8(o.stdout).unwrap();
+    assert!(
+        text.contains("[pub]") && text.contains("[est]"),
+        "source labels are printed"
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("mine.toml");
+    std::fs::write(
+        &file,
+        text.replace("duration_s = 120.0", "duration_s = 2.0"),
+    )
+    .unwrap();
+    let o = tractive(&[
+        "run",
+        file.to_str().unwrap(),
+        "--quiet",
+        "--out",
+        dir.path().to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
+#[test]
+fn signals_lists_every_column_with_its_unit() {
+    let o = tractive(&["signals"]);
+    let text = String::from_utf8(o.stdout).unwrap();
+    for s in tractive::sim::SIGNALS {
+        assert!(
+            text.contains(s.name) && text.contains(&format!("[{}]", s.unit)),
+            "{}",
+            s.name
+        );
+    }
+}
+
+#[test]
+fn compare_overlays_two_runs() {
+    let a = tempfile::tempdir().unwrap();
+    let b = tempfile::tempdir().unwrap();
+    assert!(short_run(a.path(), &[]).status.success());
+    assert!(short_run(b.path(), &["--set", "train.mass_t=400"])
+        .status
+        .success());
+    let out = tempfile::tempdir().unwrap();
+    let o = tractive(&[
+        "compare",
+        a.path().to_str().unwrap(),
+        b.path().to_str().unwrap(),
+        "--out",
+        out.path().to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let svg = std::fs::read_to_string(out.path().join("speed_time.svg")).unwrap();
+    let label = |d: &Path| d.file_name().unwrap().to_string_lossy().into_owned();
+    assert!(svg.contains(&label(a.path())) && svg.contains(&label(b.path())));
+    let o = tractive(&[
+        "compare",
+        a.path().to_str().unwrap(),
+        "/nonexistent",
+        "--out",
+        out.path().to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+}
+
+#[test]
+fn fit_magnetisation_recovers_k_from_a_generated_characteristic() {
+    // Speed against current at 1500 V per motor and 0.14 Ω, from the EU07 table: n = (U − IR)/k.
+    let points = [
+        (100.0, 8.472),
+        (200.0, 12.238),
+        (400.0, 15.296),
+        (600.0, 16.618),
+    ];
+    let mut csv = String::from("current_A,speed_rpm\n");
+    for (i, k) in points {
+        let omega = (1500.0 - i * 0.14) / k;
+        csv.push_str(&format!("{i},{}\n", omega * 60.0 / std::f64::consts::TAU));
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("characteristic.csv");
+    std::fs::write(&file, csv).unwrap();
+    let o = tractive(&[
+        "motor",
+        "fit-magnetisation",
+        file.to_str().unwrap(),
+        "--voltage",
+        "1500",
+        "--resistance",
+        "0.14",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8(o.stdout).unwrap();
+    assert!(
+        text.contains("k_vs_per_rad = [0.0000, 8.4720, 12.2380, 15.2960, 16.6180]"),
+        "{text}"
+    );
+    std::fs::write(&file, "current_A,speed_rpm\n100,abc\n").unwrap();
+    let o = tractive(&[
+        "motor",
+        "fit-magnetisation",
+        file.to_str().unwrap(),
+        "--voltage",
+        "1500",
+        "--resistance",
+        "0.14",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("line 2"), "{}", stderr(&o));
+}
