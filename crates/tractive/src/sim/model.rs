@@ -41,8 +41,6 @@ pub struct Evaluation {
     pub wheel_speeds: [f64; 4],
     /// Electromagnetic torques M_e = k(I_sz)·I_t, N·m.
     pub torques: [f64; 4],
-    /// Induced voltage of motor 1, V.
-    pub emf1: f64,
     /// Drive torque delivered to each wheelset, N·m.
     pub shaft_torques: [f64; 4],
     /// Contact state of one wheel of each wheelset (both wheels of a wheelset are alike here).
@@ -257,7 +255,6 @@ impl Model {
                 .motor_speed
                 .map_or(i_gear * ev.wheel_speeds[j], |m| y[m[j]]);
         }
-        ev.emf1 = circuit::emfs(&self.circuit, &currents, &ev.motor_speeds)[0];
 
         // Circuit (eq. 2.1–2.6) and its energy flows.
         let c = l.currents;
@@ -271,9 +268,10 @@ impl Model {
                 dy[c[1]] = d.armature[1];
                 dy[c[2]] = d.field[0];
                 dy[c[3]] = d.field[1];
-                let p = circuit::power(&self.circuit, setting, &currents, &ev.motor_speeds);
-                line_power = p.from_line;
-                circuit_loss = p.supply_loss + p.resistive_loss;
+                let heat = circuit::dissipation(&self.circuit, setting, &currents);
+                ev.line_current = circuit::line_current(Some(setting), &currents);
+                line_power = self.circuit.line_voltage * ev.line_current;
+                circuit_loss = heat.supply + heat.resistive;
                 let branch_sq = match setting.grouping {
                     circuit::Grouping::Series => currents.armature[0].powi(2),
                     circuit::Grouping::SeriesParallel => {
@@ -281,7 +279,6 @@ impl Model {
                     }
                 };
                 starting_loss = setting.starting_resistance * branch_sq;
-                ev.line_current = circuit::line_current(Some(setting), &currents);
             }
             None => c.iter().for_each(|&k| dy[k] = 0.0),
         }

@@ -143,7 +143,7 @@ pub fn record_row(
         ev.currents.armature[1],
         ev.currents.field[0],
         ev.currents.field[1],
-        ev.emf1,
+        crate::electric::circuit::emfs(&model.circuit, &ev.currents, &ev.motor_speeds)[0],
         ev.torques[0],
         ev.torques[1],
         ev.torques[2],

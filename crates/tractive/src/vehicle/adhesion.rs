@@ -3,13 +3,15 @@
 use crate::contact::normal::hertz::{HertzEllipse, HertzError};
 use crate::contact::normal::Material;
 use crate::contact::tangential::creepage;
+use crate::contact::tangential::kalker::KalkerCoefficients;
 use crate::contact::tangential::polach::{Polach, PolachParams};
-use crate::contact::tangential::{friction_power, ContactPatch, CreepForceLaw};
+use crate::contact::tangential::{friction_power, ContactPatch};
 
 /// The wheel–rail pair of a longitudinal vehicle: one Hertz patch under the static wheel load.
 #[derive(Debug, Clone)]
 pub struct WheelOnRail {
     patch: ContactPatch,
+    coefficients: KalkerCoefficients,
     law: Polach,
     wheel_radius: f64,
     regularisation_speed: f64,
@@ -44,6 +46,7 @@ impl WheelOnRail {
             &material,
         )?;
         Ok(WheelOnRail {
+            coefficients: KalkerCoefficients::at(ellipse.a / ellipse.b, material.poisson_ratio),
             patch: ContactPatch {
                 a: ellipse.a,
                 b: ellipse.b,
@@ -67,7 +70,9 @@ impl WheelOnRail {
             creepage::reference_speed(vehicle_speed, circumferential, self.regularisation_speed);
         let creep =
             creepage::longitudinal(vehicle_speed, circumferential, self.regularisation_speed);
-        let forces = self.law.forces(&self.patch, &creep, reference);
+        let forces = self
+            .law
+            .forces_with(&self.patch, &self.coefficients, &creep, reference);
         WheelContact {
             creepage: creep.longitudinal,
             force: forces.fx,

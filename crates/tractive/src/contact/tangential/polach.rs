@@ -126,6 +126,21 @@ impl CreepForceLaw for Polach {
         creepage: &Creepage,
         reference_speed: f64,
     ) -> CreepForces {
+        let coefficients = KalkerCoefficients::at(patch.a / patch.b, self.material.poisson_ratio);
+        self.forces_with(patch, &coefficients, creepage, reference_speed)
+    }
+}
+
+impl Polach {
+    /// Creep forces by Polach's model with Kalker's coefficients already known for this patch's
+    /// a/b (a patch of fixed shape need not look them up at every call) (N, N, N·m).
+    pub fn forces_with(
+        &self,
+        patch: &ContactPatch,
+        c: &KalkerCoefficients,
+        creepage: &Creepage,
+        reference_speed: f64,
+    ) -> CreepForces {
         let p = &self.params;
         if !patch.is_loaded() || p.mu0.is_nan() || p.mu0 <= 0.0 {
             return CreepForces::default();
@@ -133,7 +148,6 @@ impl CreepForceLaw for Polach {
         let (a, b, q) = (patch.a, patch.b, patch.normal_force);
         let (xi, eta, phi) = (creepage.longitudinal, creepage.lateral, creepage.spin);
         let g = self.material.shear_modulus;
-        let c = KalkerCoefficients::at(a / b, self.material.poisson_ratio);
         let s = xi.hypot(eta);
         let mu = p.friction_at(s * reference_speed);
         let mu_q = mu * q;

@@ -27,7 +27,7 @@ mod switching;
 pub use currents::Currents;
 pub use dynamics::{derivatives, emfs, line_current, torques, total_resistance};
 pub use params::{CircuitError, CircuitParams, MotorWindings};
-pub use power::{power, PowerFlows};
+pub use power::{dissipation, power, Dissipation, PowerFlows};
 pub use setting::{CircuitSetting, Field, Grouping};
 pub use steady::steady_state;
 pub use switching::{magnetic_energy, map_currents};

@@ -30,32 +30,56 @@ pub fn power(
     let c = currents.effective(setting);
     let d = derivatives(params, setting, &c, motor_speeds);
     let w = &params.windings;
-    let line = line_current(Some(setting), &c);
-    let series_resistance = setting.starting_resistance + params.fixed_resistance;
-    let mut resistive_loss = 0.0;
-    for pairs in setting.grouping.loops() {
-        let i = c.armature[pairs[0]];
-        resistive_loss += series_resistance * i * i;
-    }
     let mut magnetic_rate = 0.0;
     for p in 0..2 {
-        let (ia, is) = (c.armature[p], c.field[p]);
-        resistive_loss +=
-            2.0 * w.armature_resistance * ia * ia + 2.0 * w.field_resistance * is * is;
-        if let Field::Shunted { shunt_resistance } = setting.field {
-            resistive_loss += shunt_resistance * (ia - is) * (ia - is);
-        }
-        magnetic_rate += 2.0 * w.armature_inductance * ia * d.armature[p]
-            + 2.0 * w.field_inductance * is * d.field[p];
+        magnetic_rate += 2.0 * w.armature_inductance * c.armature[p] * d.armature[p]
+            + 2.0 * w.field_inductance * c.field[p] * d.field[p];
     }
     let e = emfs(params, &c, motor_speeds);
     let electromechanical = (0..4).map(|m| e[m] * c.armature[m / 2]).sum();
+    let losses = dissipation(params, setting, &c);
     PowerFlows {
-        from_line: params.line_voltage * line,
-        supply_loss: params.supply_resistance * line * line,
-        resistive_loss,
+        from_line: params.line_voltage * line_current(Some(setting), &c),
+        supply_loss: losses.supply,
+        resistive_loss: losses.resistive,
         electromechanical,
         magnetic_rate,
+    }
+}
+
+/// Heat in W: R_s·I_line² in the supply, Σ R·I² in the loop resistors (starting, fixed,
+/// windings, shunts), without evaluating the magnetisation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Dissipation {
+    pub supply: f64,
+    pub resistive: f64,
+}
+
+/// Joule heat R·I² of the supply and of every loop resistor, W.
+pub fn dissipation(
+    params: &CircuitParams,
+    setting: &CircuitSetting,
+    currents: &Currents,
+) -> Dissipation {
+    let c = currents.effective(setting);
+    let w = &params.windings;
+    let line = line_current(Some(setting), &c);
+    let series_resistance = setting.starting_resistance + params.fixed_resistance;
+    let mut resistive = 0.0;
+    for pairs in setting.grouping.loops() {
+        let i = c.armature[pairs[0]];
+        resistive += series_resistance * i * i;
+    }
+    for p in 0..2 {
+        let (ia, is) = (c.armature[p], c.field[p]);
+        resistive += 2.0 * w.armature_resistance * ia * ia + 2.0 * w.field_resistance * is * is;
+        if let Field::Shunted { shunt_resistance } = setting.field {
+            resistive += shunt_resistance * (ia - is) * (ia - is);
+        }
+    }
+    Dissipation {
+        supply: params.supply_resistance * line * line,
+        resistive,
     }
 }
 

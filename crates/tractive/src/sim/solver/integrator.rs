@@ -78,6 +78,11 @@ pub struct Integrator {
     stats: SolverStats,
     jac: DMatrix<f64>,
     dfdt: Vec<f64>,
+    /// Trailing quadrature states of the system being integrated (see `OdeSystem::quadrature_count`).
+    quadratures: usize,
+    /// h·γ of the current factorisation.
+    factored_h_gamma: f64,
+    /// LU of the leading (n − quadratures) block of I/(hγ) − J.
     lu: DenseLu,
     stages: Vec<f64>,
     f0: Vec<f64>,
@@ -104,6 +109,8 @@ impl Integrator {
             stats: SolverStats::default(),
             jac: DMatrix::zeros(n, n),
             dfdt: vec![0.0; n],
+            quadratures: 0,
+            factored_h_gamma: 0.0,
             lu: DenseLu::new(n),
             stages: vec![0.0; STAGES * n],
             f0: vec![0.0; n],
@@ -150,6 +157,11 @@ impl Integrator {
         output_times: &mut OutputClock,
     ) -> Result<StopReason, SolverError> {
         self.check_input(system, *t, y, t_stop)?;
+        let quadratures = system.quadrature_count().min(self.n);
+        if quadratures != self.quadratures {
+            self.quadratures = quadratures;
+            self.lu = DenseLu::new(self.n - quadratures);
+        }
         let event_count = events.count();
         for buffer in [&mut self.g0, &mut self.g1, &mut self.g_work] {
             buffer.resize(event_count, 0.0);
@@ -431,15 +443,39 @@ impl Integrator {
     /// LU factors of I/(hγ) − J.
     fn factorize(&mut self, h: f64) -> Result<(), super::lu::Singular> {
         let n = self.n;
-        let diagonal = 1.0 / (h * self.tableau.gamma);
+        let m = n - self.quadratures;
+        self.factored_h_gamma = h * self.tableau.gamma;
+        let diagonal = 1.0 / self.factored_h_gamma;
+        let jac = self.jac.as_slice();
         let matrix = self.lu.matrix_mut();
-        for (m, j) in matrix.iter_mut().zip(self.jac.as_slice()) {
-            *m = -j;
-        }
-        for k in 0..n {
-            matrix[k * n + k] += diagonal;
+        for j in 0..m {
+            for i in 0..m {
+                matrix[j * m + i] = -jac[j * n + i];
+            }
+            matrix[j * m + j] += diagonal;
         }
         self.lu.factorize()
+    }
+
+    /// Solve (I/(hγ) − J)·x = u in place. With the quadratures last, J = [A 0; C 0], so the
+    /// matrix is block lower triangular: x_d = LU⁻¹·u_d, then x_q = hγ·(u_q + C·x_d).
+    fn solve_stage(
+        lu: &DenseLu,
+        jac: &DMatrix<f64>,
+        h_gamma: f64,
+        quadratures: usize,
+        u: &mut [f64],
+    ) {
+        let n = u.len();
+        let m = n - quadratures;
+        let (dynamic, quadrature) = u.split_at_mut(m);
+        lu.solve(dynamic);
+        let jac = jac.as_slice();
+        for (k, x) in quadrature.iter_mut().enumerate() {
+            let i = m + k;
+            let coupling: f64 = (0..m).map(|j| jac[j * n + i] * dynamic[j]).sum();
+            *x = h_gamma * (*x + coupling);
+        }
     }
 
     /// One ROS34PW2 step of size h from (t, y) with f(t, y) in `f0`: the new state into `y1`,
@@ -486,7 +522,13 @@ impl Integrator {
             for (x, d) in u.iter_mut().zip(&self.dfdt) {
                 *x += hd * d;
             }
-            self.lu.solve(u);
+            Self::solve_stage(
+                &self.lu,
+                &self.jac,
+                self.factored_h_gamma,
+                self.quadratures,
+                u,
+            );
         }
         self.y1.copy_from_slice(y);
         self.error.fill(0.0);

@@ -652,3 +652,55 @@ fn bad_calls_are_typed_errors() {
         })
     ));
 }
+
+/// Van der Pol with its energy-like integral q' = y₁² appended as a quadrature, declared or not.
+struct VanDerPolWithIntegral {
+    declared: bool,
+}
+
+impl OdeSystem for VanDerPolWithIntegral {
+    fn dimension(&self) -> usize {
+        3
+    }
+    fn rhs(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) {
+        let mu = 10.0;
+        dy[0] = y[1];
+        dy[1] = mu * ((1.0 - y[0] * y[0]) * y[1] - y[0]);
+        dy[2] = y[0] * y[0];
+    }
+    fn quadrature_count(&self) -> usize {
+        usize::from(self.declared)
+    }
+    fn is_autonomous(&self) -> bool {
+        self.declared
+    }
+}
+
+/// Declaring quadratures and autonomy changes the work, not the solution: the block-triangular
+/// solve is exact, the skipped Jacobian column and ∂f/∂t are exactly zero.
+#[test]
+fn declared_quadratures_give_the_same_solution_with_less_work() {
+    let options = SolverOptions::default();
+    let y0 = [2.0, 0.0, 0.0];
+    let (plain, plain_stats) = solve(
+        &mut VanDerPolWithIntegral { declared: false },
+        options,
+        &y0,
+        20.0,
+    );
+    let (fast, fast_stats) = solve(
+        &mut VanDerPolWithIntegral { declared: true },
+        options,
+        &y0,
+        20.0,
+    );
+    assert_eq!(plain_stats.steps, fast_stats.steps);
+    for (a, b) in plain.iter().zip(&fast) {
+        assert!((a - b).abs() <= 1e-9 * a.abs().max(1.0), "{a} vs {b}");
+    }
+    let jacobians = fast_stats.jacobian_evaluations;
+    assert_eq!(
+        plain_stats.rhs_evaluations - fast_stats.rhs_evaluations,
+        2 * jacobians
+    );
+}
