@@ -187,3 +187,68 @@ fn the_same_scenario_gives_bit_identical_output() {
     let b = run(&["simulation.duration_s=20"]);
     assert_eq!(a.recording, b.recording);
 }
+
+#[test]
+fn tractive_effort_at_600_a_series_full_field_no_resistance_is_the_derived_272_kn() {
+    use tractive::control::{ControllerState, PositionTable};
+    use tractive::electric::circuit;
+    use tractive::sim::model::Model;
+    // A very heavy train keeps the acceleration negligible, so the effort is the steady one.
+    let overrides = [
+        "adhesion.model=ideal",
+        "drive.flexible=false",
+        "train.mass_t=1e7",
+    ]
+    .map(String::from);
+    let scenario = Scenario::from_sources(None, &overrides).unwrap();
+    let mut model = Model::from_scenario(&scenario).unwrap();
+    let table = PositionTable::from_scenario(&scenario.circuit);
+    let setting = table
+        .setting(ControllerState {
+            position: 28,
+            field_step: 0,
+        })
+        .unwrap();
+    assert_eq!(setting.starting_resistance, 0.0);
+    // Find the speed at which the steady main current is 600 A (bisection on the wheel speed).
+    let r = model.wheel_radius();
+    let gear = scenario.drive.gear_ratio;
+    let current_at = |v: f64| {
+        let omega = gear * v / r;
+        circuit::steady_state(&model.circuit, &setting, &[omega; 4])
+            .unwrap()
+            .armature[0]
+    };
+    let (mut lo, mut hi) = (0.1, 40.0);
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if current_at(mid) > 600.0 {
+            lo = mid
+        } else {
+            hi = mid
+        }
+    }
+    let v = 0.5 * (lo + hi);
+    let currents = circuit::steady_state(&model.circuit, &setting, &[gear * v / r; 4]).unwrap();
+    model.setting = Some(setting);
+    let mut y = model.initial_state(0.0);
+    model.set_currents(&mut y, &currents);
+    y[model.layout.speed] = v;
+    let mut dy = vec![0.0; y.len()];
+    let ev = model.evaluate(&y, &mut dy);
+    let effort_kn = ev.tractive_effort / 1000.0;
+    assert!(
+        (effort_kn / 272.0 - 1.0).abs() < 0.03,
+        "{effort_kn} kN at {} km/h",
+        v * 3.6
+    );
+    assert!(
+        effort_kn < 280.0,
+        "the published maximum is not exceeded: {effort_kn} kN"
+    );
+    assert!(
+        (v * 3.6 / 18.0 - 1.0).abs() < 0.03,
+        "about 18 km/h: {}",
+        v * 3.6
+    );
+}
