@@ -1,6 +1,7 @@
 //! Key results of a run, for `summary.json` and the command line.
 
 use super::run::{EventKind, Simulation};
+use super::solver::SolverStats;
 use serde::Serialize;
 
 /// Key results of a run. Units are in the field names.
@@ -26,7 +27,8 @@ pub struct Summary {
     pub final_position: u32,
     pub final_field_step: u32,
     pub energy_balance: EnergyBalance,
-    pub solver: SolverSummary,
+    pub solver: SolverStats,
+    pub output_rows: usize,
 }
 
 /// Where the line's energy went, MJ, and the relative residual of the balance.
@@ -43,18 +45,6 @@ pub struct EnergyBalance {
     pub gear_mj: f64,
     pub damping_mj: f64,
     pub relative_residual: f64,
-}
-
-/// Solver statistics of the run.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct SolverSummary {
-    pub steps: usize,
-    pub rejected_steps: usize,
-    pub rhs_evaluations: usize,
-    pub jacobian_evaluations: usize,
-    pub lu_decompositions: usize,
-    pub events: usize,
-    pub output_rows: usize,
 }
 
 /// First time the series `speed` reaches `level`, interpolated between samples.
@@ -93,7 +83,6 @@ impl Summary {
             .map(|e| e.t)
             .collect();
         let e = &sim.energy;
-        let s = &sim.stats;
         Summary {
             scenario: name.to_string(),
             duration_s,
@@ -130,15 +119,8 @@ impl Summary {
                 damping_mj: e.damping_losses / MJ,
                 relative_residual: e.relative_residual(),
             },
-            solver: SolverSummary {
-                steps: s.steps,
-                rejected_steps: s.rejected_steps,
-                rhs_evaluations: s.rhs_evaluations,
-                jacobian_evaluations: s.jacobian_evaluations,
-                lu_decompositions: s.lu_decompositions,
-                events: s.events,
-                output_rows: rec.len(),
-            },
+            solver: sim.stats,
+            output_rows: rec.len(),
         }
     }
 }

@@ -25,6 +25,15 @@ pub struct Creepage {
 }
 
 impl Creepage {
+    /// Creepages ξ (-), η (-) and spin φ (1/m).
+    pub const fn new(longitudinal: f64, lateral: f64, spin: f64) -> Self {
+        Self {
+            longitudinal,
+            lateral,
+            spin,
+        }
+    }
+
     /// Creepages from the slip velocities of the wheel relative to the rail at the contact:
     /// ξ = w_x/V_ref, η = w_y/V_ref, φ = Ω_z/V_ref (Kalker 1990 definition; m/s, m/s, rad/s).
     ///

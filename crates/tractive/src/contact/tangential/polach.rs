@@ -209,11 +209,7 @@ mod tests {
     }
 
     fn creep(xi: f64, eta: f64, phi: f64) -> Creepage {
-        Creepage {
-            longitudinal: xi,
-            lateral: eta,
-            spin: phi,
-        }
+        Creepage::new(xi, eta, phi)
     }
 
     #[test]

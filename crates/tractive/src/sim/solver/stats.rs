@@ -1,7 +1,7 @@
 //! Work counters of an integrator.
 
 /// Counters accumulated over the whole life of an `Integrator`.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize)]
 pub struct SolverStats {
     /// Accepted steps.
     pub steps: usize,
