@@ -1,11 +1,15 @@
 //! Contact geometry speed: online search of both wheels at a two-point-contact pose, table
-//! build over ±15 mm at 0.1 mm, and table lookup (S1002 on UIC60 1:40, standard gauge).
+//! build over ±15 mm at 0.1 mm, table lookup, and one wheel's contact from the table with Hertz
+//! and Polach (S1002 on UIC60 1:40, standard gauge).
 
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use tractive::contact::geometry::{ContactGeometry, ContactTable, WheelsetPose};
+use tractive::contact::normal::{HertzEllipse, Material};
 use tractive::contact::profile::{s1002, uic60, S1002Params, TrackGauge, WheelsetDims};
+use tractive::contact::tangential::polach::{Polach, PolachParams};
+use tractive::contact::tangential::{ContactPatch, CreepForceLaw, Creepage};
 
 fn bench(c: &mut Criterion) {
     let wheel = s1002::wheel(&S1002Params::default()).expect("S1002");
@@ -46,6 +50,23 @@ fn bench(c: &mut Criterion) {
     });
     let full = ContactTable::from_geometry(&geometry, -0.015, 0.015, 1e-4).expect("table");
     c.bench_function("table_lookup", |b| b.iter(|| full.at(black_box(0.00437))));
+    // One wheel's contact from the table: lookup, Hertz ellipse, Polach creep forces.
+    let material = Material::steel();
+    let law = Polach {
+        params: PolachParams::dry(),
+        material,
+    };
+    let creepage = Creepage::new(-0.002, 0.0005, 0.1);
+    c.bench_function("table_hertz_polach_one_wheel", |b| {
+        b.iter(|| {
+            let sample = full.at(black_box(0.00437)).expect("inside the table");
+            let (curv_a, curv_b) = sample.curvatures[0].relative();
+            let load = black_box(98_000.0);
+            let ellipse =
+                HertzEllipse::from_curvatures(curv_a, curv_b, load, &material).expect("Hertzian");
+            law.forces(&ContactPatch::from_ellipse(&ellipse, load), &creepage, 20.0)
+        })
+    });
 }
 
 criterion_group!(benches, bench);

@@ -68,6 +68,16 @@ pub struct PrincipalCurvatures {
     pub rail_transverse: f64,
 }
 
+impl PrincipalCurvatures {
+    /// Hertz's relative curvatures (A, B) = (½κ_wheel,rolling, ½(κ_wheel,transverse + κ_rail,transverse)) (1/m).
+    pub fn relative(&self) -> (f64, f64) {
+        (
+            0.5 * self.wheel_rolling,
+            0.5 * (self.wheel_transverse + self.rail_transverse),
+        )
+    }
+}
+
 /// One wheel–rail contact point: a local minimum of the wheel–rail distance.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ContactPoint {

@@ -57,12 +57,8 @@ fn hertz_force(p: &ContactPoint, material: &Material) -> Result<(f64, f64), Geom
     if p.penetration <= 0.0 {
         return Ok((0.0, 0.0));
     }
-    let c = &p.curvatures;
-    let k = hertz_constant(
-        0.5 * c.wheel_rolling,
-        0.5 * (c.wheel_transverse + c.rail_transverse),
-        material,
-    )?;
+    let (curv_a, curv_b) = p.curvatures.relative();
+    let k = hertz_constant(curv_a, curv_b, material)?;
     let root = p.penetration.sqrt();
     Ok((k * p.penetration * root, 1.5 * k * root))
 }

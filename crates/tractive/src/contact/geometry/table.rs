@@ -3,7 +3,7 @@
 
 use crate::contact::profile::{Profile, TrackGauge, WheelsetDims};
 
-use super::contact_point::{Side, WheelsetContacts, WheelsetPose};
+use super::contact_point::{PrincipalCurvatures, Side, WheelsetContacts, WheelsetPose};
 use super::layout::GeometryError;
 use super::rigid::active;
 use super::search::ContactGeometry;
@@ -27,6 +27,8 @@ pub struct TableSample {
     pub wheel_y: [f64; 2],
     /// Rail profile y of the active contacts, left and right (m).
     pub rail_y: [f64; 2],
+    /// Principal curvatures at the active contacts, left and right (1/m).
+    pub curvatures: [PrincipalCurvatures; 2],
 }
 
 impl TableSample {
@@ -52,6 +54,14 @@ impl TableSample {
             contact_y: f2(a.contact_y, b.contact_y),
             wheel_y: f2(a.wheel_y, b.wheel_y),
             rail_y: f2(a.rail_y, b.rail_y),
+            curvatures: [0, 1].map(|k| {
+                let (p, q) = (&a.curvatures[k], &b.curvatures[k]);
+                PrincipalCurvatures {
+                    wheel_rolling: f(p.wheel_rolling, q.wheel_rolling),
+                    wheel_transverse: f(p.wheel_transverse, q.wheel_transverse),
+                    rail_transverse: f(p.rail_transverse, q.rail_transverse),
+                }
+            }),
         }
     }
 }
@@ -169,5 +179,6 @@ fn sample(pose: &WheelsetPose, c: &WheelsetContacts, y: f64) -> Result<TableSamp
         contact_y: [l.position[1], r.position[1]],
         wheel_y: [l.wheel_y, r.wheel_y],
         rail_y: [l.rail_y, r.rail_y],
+        curvatures: [l.curvatures, r.curvatures],
     })
 }
