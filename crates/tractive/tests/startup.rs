@@ -137,13 +137,7 @@ fn ideal_adhesion_and_dry_polach_agree_while_no_wheel_slips() {
 
 #[test]
 fn wet_rail_with_a_high_start_up_current_makes_the_wheels_slip() {
-    let sim = run(&[
-        "adhesion.rail=wet",
-        "control.automatic.notching_current_a=700",
-        "control.overload_current_a=750",
-        "control.automatic.min_dwell_s=0.3",
-        "simulation.duration_s=40",
-    ]);
+    let (scenario, sim) = run_file(include_str!("../../../scenarios/wet_rail_wheel_slip.toml"));
     let peak_creep = column(&sim, "s_1")
         .iter()
         .fold(0.0_f64, |m, s| m.max(s.abs()));
@@ -151,11 +145,40 @@ fn wet_rail_with_a_high_start_up_current_makes_the_wheels_slip() {
         peak_creep > 0.05,
         "the wheels slip: peak creepage {peak_creep}"
     );
-    let summary = Summary::of("wet", 40.0, &sim);
-    assert_eq!(
-        summary.peak_wheel_creepage,
-        peak_creep.max(summary.peak_wheel_creepage)
+    let summary = Summary::of(&scenario.name, scenario.simulation.duration_s, &sim);
+    assert!(summary.peak_wheel_creepage >= peak_creep);
+    // The same start on a dry rail does not slip.
+    let dry = run(&[
+        "control.automatic.notching_current_a=700",
+        "control.overload_current_a=750",
+        "control.automatic.min_dwell_s=0.3",
+        "simulation.duration_s=40",
+    ]);
+    let dry_creep = column(&dry, "s_1")
+        .iter()
+        .fold(0.0_f64, |m, s| m.max(s.abs()));
+    assert!(dry_creep < 0.02, "dry rail: {dry_creep}");
+}
+
+#[test]
+fn drawbar_gradient_and_curve_example_closes_its_energy_balance() {
+    let (_, sim) = run_file(include_str!(
+        "../../../scenarios/drawbar_gradient_curve.toml"
+    ));
+    let e = sim.energy;
+    assert!(
+        e.gradient_work > 0.0 && e.curve_resistance_work > 0.0,
+        "{e:?}"
     );
+    assert_eq!(
+        sim.events
+            .iter()
+            .filter(|ev| ev.kind == EventKind::TrackSegment)
+            .count(),
+        2
+    );
+    assert!(column(&sim, "F_drawbar").iter().any(|&f| f > 10.0e3));
+    assert!(e.relative_residual().abs() < 0.005, "{e:?}");
 }
 
 #[test]
