@@ -275,3 +275,16 @@ fn tractive_effort_at_600_a_series_full_field_no_resistance_is_the_derived_272_k
         v * 3.6
     );
 }
+
+/// Solver work of the default run, pinned in a ±5 % band: a performance regression (or a model
+/// change that makes the problem harder) shows here as a changed count.
+#[test]
+fn default_run_solver_work_is_pinned() {
+    let stats = run(&[]).stats;
+    assert!((3077..=3401).contains(&stats.steps), "{stats:?}");
+    assert!(stats.rejected_steps <= 650, "{stats:?}");
+    assert!(
+        (680..=750).contains(&stats.jacobian_evaluations),
+        "{stats:?}"
+    );
+}

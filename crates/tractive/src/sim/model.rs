@@ -12,6 +12,7 @@ use crate::scenario::{AdhesionModel, Coupling, RailCondition, Scenario};
 use crate::track::{self, Track, GRAVITY};
 use crate::train::{drawbar_force, RunningResistance};
 use crate::vehicle::adhesion::{WheelContact, WheelOnRail};
+use std::cell::Cell;
 
 /// Why a scenario could not be built into a model.
 #[derive(Debug, thiserror::Error)]
@@ -71,6 +72,11 @@ pub struct Model {
     wheelset_inertia: f64,
     wheel_radius: f64,
     adhesion: Option<WheelOnRail>,
+    /// The last (v, ω_w) and contact of each wheelset: finite-difference Jacobian columns that
+    /// leave both unchanged reuse the creep force instead of recomputing it (exact reuse).
+    contact_memo: [Cell<Option<(f64, f64, WheelContact)>>; 4],
+    /// The last field currents and their k(I_sz), reused in the same way.
+    field_k_memo: Cell<Option<([f64; 2], [f64; 2])>>,
     /// Locomotive mass with any lumped trailing load (rotating-mass factor applied), kg.
     inertial_mass: f64,
     /// Mass the locomotive's resistance and gradient act on, kg.
@@ -174,6 +180,8 @@ impl Model {
             wheelset_inertia,
             wheel_radius,
             adhesion,
+            contact_memo: Default::default(),
+            field_k_memo: Cell::new(None),
             inertial_mass,
             resisted_mass,
             train,
@@ -242,8 +250,10 @@ impl Model {
         let r = self.wheel_radius;
         let i_gear = self.gear.ratio;
         let v = y[l.speed];
-        let currents = self.currents(y);
-        let torques = circuit::torques(&self.circuit, &currents);
+        let raw = self.currents(y);
+        let currents = self.setting.as_ref().map_or(raw, |s| raw.effective(s));
+        let k = self.field_k(&currents);
+        let torques = circuit::torques_with_field_k(&currents, k);
         let mut ev = Evaluation {
             currents,
             torques,
@@ -263,7 +273,13 @@ impl Model {
         let mut line_power = 0.0;
         match &self.setting {
             Some(setting) => {
-                let d = circuit::derivatives(&self.circuit, setting, &currents, &ev.motor_speeds);
+                let d = circuit::derivatives_with_field_k(
+                    &self.circuit,
+                    setting,
+                    &currents,
+                    k,
+                    &ev.motor_speeds,
+                );
                 dy[c[0]] = d.armature[0];
                 dy[c[1]] = d.armature[1];
                 dy[c[2]] = d.field[0];
@@ -353,7 +369,7 @@ impl Model {
             (Some(adhesion), Some(ws)) => {
                 let mut effort = 0.0;
                 for j in 0..4 {
-                    let wheel = adhesion.contact(v, ev.wheel_speeds[j]);
+                    let wheel = self.wheel_contact(adhesion, j, v, ev.wheel_speeds[j]);
                     let contact_torque = 2.0 * wheel.force * r;
                     dy[ws[j]] = if self.torsion.is_some() {
                         (ev.shaft_torques[j] - contact_torque) / self.wheelset_inertia
@@ -417,6 +433,30 @@ impl Model {
             dy[l.energy_index(*term)] = rate;
         }
         ev
+    }
+
+    /// k(I_sz) of both field pairs, reusing the last result when the field currents are bit-identical.
+    fn field_k(&self, currents: &Currents) -> [f64; 2] {
+        if let Some((field, k)) = self.field_k_memo.get() {
+            if field.map(f64::to_bits) == currents.field.map(f64::to_bits) {
+                return k;
+            }
+        }
+        let k = circuit::field_k(&self.circuit, currents);
+        self.field_k_memo.set(Some((currents.field, k)));
+        k
+    }
+
+    /// Contact of wheelset j at (v, ω), reusing the last result when both are bit-identical.
+    fn wheel_contact(&self, adhesion: &WheelOnRail, j: usize, v: f64, omega: f64) -> WheelContact {
+        if let Some((v0, w0, contact)) = self.contact_memo[j].get() {
+            if v0.to_bits() == v.to_bits() && w0.to_bits() == omega.to_bits() {
+                return contact;
+            }
+        }
+        let contact = adhesion.contact(v, omega);
+        self.contact_memo[j].set(Some((v, omega, contact)));
+        contact
     }
 
     /// Gear efficiency seen by a rigid drive: η while the motor drives, 1/η when driven back.

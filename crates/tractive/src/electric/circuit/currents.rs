@@ -20,7 +20,7 @@ impl Currents {
 
     /// The currents as the setting defines them: in Series the mean of the two armature entries
     /// is the loop current; at full field the field current is the armature current.
-    pub(super) fn effective(&self, setting: &CircuitSetting) -> Currents {
+    pub fn effective(&self, setting: &CircuitSetting) -> Currents {
         let mut c = *self;
         if setting.grouping == Grouping::Series {
             let loop_current = 0.5 * (c.armature[0] + c.armature[1]);

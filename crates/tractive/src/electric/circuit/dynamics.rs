@@ -19,9 +19,21 @@ pub fn derivatives(
     motor_speeds: &[f64; 4],
 ) -> Currents {
     let c = currents.effective(setting);
+    derivatives_with_field_k(params, setting, &c, field_k(params, &c), motor_speeds)
+}
+
+/// `derivatives` for currents already made effective for the setting, with k(I_sz) of each
+/// pair given (V·s/rad), so a caller that knows k need not look it up again (A/s).
+pub fn derivatives_with_field_k(
+    params: &CircuitParams,
+    setting: &CircuitSetting,
+    c: &Currents,
+    field_k: [f64; 2],
+    motor_speeds: &[f64; 4],
+) -> Currents {
     let w = &params.windings;
-    let e = emfs(params, &c, motor_speeds);
-    let bus = params.line_voltage - params.supply_resistance * line_current(Some(setting), &c);
+    let e: [f64; 4] = std::array::from_fn(|m| field_k[m / 2] * motor_speeds[m]);
+    let bus = params.line_voltage - params.supply_resistance * line_current(Some(setting), c);
     let mut d = Currents::ZERO;
     for pairs in setting.grouping.loops() {
         let i = c.armature[pairs[0]];
@@ -63,8 +75,12 @@ pub fn emfs(params: &CircuitParams, currents: &Currents, motor_speeds: &[f64; 4]
 /// Electromagnetic torque of each motor M_i = k(I_sz)·I_t in N·m (paper eq. 2.6 in the form
 /// that stays finite at standstill).
 pub fn torques(params: &CircuitParams, currents: &Currents) -> [f64; 4] {
-    let k = field_k(params, currents);
-    std::array::from_fn(|m| k[m / 2] * currents.armature[m / 2])
+    torques_with_field_k(currents, field_k(params, currents))
+}
+
+/// Torques M_i = k(I_sz)·I_t with k of each pair given (N·m).
+pub fn torques_with_field_k(currents: &Currents, field_k: [f64; 2]) -> [f64; 4] {
+    std::array::from_fn(|m| field_k[m / 2] * currents.armature[m / 2])
 }
 
 /// Current drawn from the line in A: I_t in Series, I₁ + I₂ in SeriesParallel, 0 when open.
@@ -89,7 +105,7 @@ pub fn total_resistance(params: &CircuitParams, setting: &CircuitSetting) -> f64
 }
 
 /// k(I_sz) of each pair in V·s/rad.
-fn field_k(params: &CircuitParams, currents: &Currents) -> [f64; 2] {
+pub fn field_k(params: &CircuitParams, currents: &Currents) -> [f64; 2] {
     currents.field.map(|i| params.magnetisation.k(i))
 }
 

@@ -25,7 +25,10 @@ mod steady;
 mod switching;
 
 pub use currents::Currents;
-pub use dynamics::{derivatives, emfs, line_current, torques, total_resistance};
+pub use dynamics::{
+    derivatives, derivatives_with_field_k, emfs, field_k, line_current, torques,
+    torques_with_field_k, total_resistance,
+};
 pub use params::{CircuitError, CircuitParams, MotorWindings};
 pub use power::{dissipation, power, Dissipation, PowerFlows};
 pub use setting::{CircuitSetting, Field, Grouping};
