@@ -31,8 +31,9 @@ fn energy_balance_of_the_default_run_closes_within_half_a_percent() {
 }
 
 #[test]
-fn energy_balance_closes_with_drawbar_gradient_curve_and_rigid_drive() {
+fn energy_balance_closes_with_drawbar_gradient_curve_rigid_drive_and_supply_resistance() {
     let sim = run(&[
+        "line.supply_resistance_ohm=0.3",
         "train.coupling=drawbar",
         "drive.flexible=false",
         "track.segments=[{length_m = 300.0, gradient_permille = 5.0}, {length_m = 5000.0, gradient_permille = -2.0, curve_radius_m = 400.0}]",
