@@ -27,6 +27,9 @@ pub enum GeometryError {
         /// Its value.
         value: f64,
     },
+    /// A contact's Hertz constant cannot be computed (e.g. conformal contact, B ≤ 0).
+    #[error("Hertz contact: {0}")]
+    Hertz(#[from] crate::contact::normal::HertzError),
     /// The rigid contact equilibrium (both wheels touching) did not converge.
     #[error("rigid contact position not found at lateral {lateral} m")]
     NoEquilibrium {

@@ -9,9 +9,20 @@
 //! mirror image about the centre line. The wheels' profile y runs towards the field side, i.e.
 //! +y for the left wheel and −y for the right one; the tape circles are back-to-back/2 +
 //! tape offset from the centre. The pose is [`WheelsetPose`].
+//!
+//! # Pieces
+//! - [`ContactGeometry::search`]: all local minima of the wheel–rail distance per wheel (tread,
+//!   flange, two-point), with yaw (method in `search.rs`).
+//! - [`ContactGeometry::rigid_contact`]: height and roll with both wheels just touching.
+//! - [`ContactTable`]: rigid contact over a lateral grid (zero yaw), with Δr(y), contact-angle
+//!   difference, roll, [`ContactTable::equivalent_conicity`] (EN 15302 harmonic linearisation)
+//!   and [`ContactTable::kinematic_wavelength`] (Klingel).
+//! - [`ContactGeometry::vertical_equilibrium`]: height and roll carrying given wheel loads with
+//!   Hertz contact forces (`contact::normal`).
 
 mod conicity;
 mod contact_point;
+mod equilibrium;
 mod layout;
 mod rigid;
 mod search;
@@ -21,6 +32,7 @@ pub use contact_point::{
     ContactPoint, PatchKind, PrincipalCurvatures, Side, WheelContacts, WheelsetContacts,
     WheelsetPose, FLANGE_CONTACT_ANGLE, MAX_CONTACTS_PER_WHEEL,
 };
+pub use equilibrium::{Equilibrium, WheelLoads, LOAD_TOLERANCE};
 pub use layout::{GeometryError, RailPlacement};
 pub use rigid::RIGID_TOLERANCE;
 pub use search::{search, ContactGeometry, COARSE_STEP, REPORT_GAP};
