@@ -56,6 +56,11 @@ enum Command {
         #[command(subcommand)]
         action: MotorAction,
     },
+    /// Wheel–rail contact tools: contact patches, wheelset geometry, creep curves.
+    Contact {
+        #[command(subcommand)]
+        action: commands::contact::ContactCommand,
+    },
 }
 
 #[derive(Subcommand, Debug)]
@@ -107,6 +112,7 @@ fn main() -> ExitCode {
                     resistance,
                 },
         } => commands::motor::fit_magnetisation(&characteristic, voltage, resistance),
+        Command::Contact { action } => commands::contact::run(&action),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,6 +1,7 @@
 //! One module per subcommand.
 
 pub mod compare;
+pub mod contact;
 pub mod motor;
 pub mod run;
 pub mod signals;

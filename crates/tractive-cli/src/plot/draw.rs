@@ -16,6 +16,8 @@ const AXIS_CAPTION_SIZE: f64 = 18.0;
 const TICK_LABEL_SIZE: f64 = 15.0;
 const LEGEND_SIZE: f64 = 16.0;
 const LINE_WIDTH: u32 = 2;
+/// Radius of a marker in pixels.
+const MARKER_RADIUS: i32 = 3;
 /// Dash and gap lengths of dashed curves in pixels.
 const DASH: (f64, f64) = (12.0, 7.0);
 /// Dash and gap lengths of a dashed legend sample in pixels.
@@ -90,6 +92,23 @@ fn draw_panel<DB: DrawingBackend>(
             filled: false,
             stroke_width: LINE_WIDTH,
         };
+        if curve.pattern == Pattern::Markers {
+            let marker = ShapeStyle {
+                filled: true,
+                ..style
+            };
+            let annotation = chart.draw_series(
+                points
+                    .iter()
+                    .map(|&p| Circle::new(p, MARKER_RADIUS, marker)),
+            )?;
+            if let Some(legend) = &curve.legend {
+                annotation.label(legend.as_str()).legend(move |(x, y)| {
+                    Circle::new((x + LEGEND_LINE / 2, y), MARKER_RADIUS, marker)
+                });
+            }
+            continue;
+        }
         let dashed = curve.pattern == Pattern::Dashed;
         let strokes = if dashed {
             dashes(points, map, DASH.0, DASH.1)

@@ -57,7 +57,9 @@ impl Curve<'_> {
                 let samples: Vec<(f64, f64)> = self.points().collect();
                 decimate(staircase(&samples), x_range, columns)
             }
-            Pattern::Solid | Pattern::Dashed => decimate(self.points(), x_range, columns),
+            Pattern::Solid | Pattern::Dashed | Pattern::Markers => {
+                decimate(self.points(), x_range, columns)
+            }
         }
     }
 }
@@ -107,10 +109,11 @@ impl<'a> Figure<'a> {
                         let Some(series) = Series::find(table, spec, &panel.y, trace) else {
                             continue;
                         };
+                        let name = trace.legend.unwrap_or(trace.signal);
                         let legend = match (comparing, several_traces) {
-                            (true, true) => Some(format!("{label}: {}", trace.signal)),
+                            (true, true) => Some(format!("{label}: {name}")),
                             (true, false) => Some((*label).to_string()),
-                            (false, true) => Some(trace.signal.to_string()),
+                            (false, true) => Some(name.to_string()),
                             (false, false) => None,
                         };
                         let colour_index = if comparing { run_index } else { trace_index };
@@ -168,10 +171,11 @@ impl<'a> Series<'a> {
         y_axis: &Axis,
         trace: &Trace,
     ) -> Option<Self> {
-        let x_factor = spec.x.factor_for(table.unit(spec.x_signal)?)?;
+        let x_signal = trace.x_signal.unwrap_or(spec.x_signal);
+        let x_factor = spec.x.factor_for(table.unit(x_signal)?)?;
         let y_factor = y_axis.factor_for(table.unit(trace.signal)?)?;
         Some(Series {
-            x: table.column(spec.x_signal)?,
+            x: table.column(x_signal)?,
             y: table.column(trace.signal)?,
             x_factor,
             y_factor,

@@ -3,6 +3,7 @@
 //! What is drawn is described by the table in [`spec`]; [`figure`] matches it against the runs'
 //! tables, [`draw`] renders it and [`output`] writes the files.
 
+mod contact_spec;
 mod decimate;
 mod draw;
 mod figure;
@@ -18,9 +19,10 @@ use std::sync::OnceLock;
 
 use plotters::style::{register_font, FontStyle};
 
+pub use self::contact_spec::{CONTACT_GEOMETRY_FIGURES, CREEP_FIGURES};
 use self::figure::Figure;
 use self::output::{Format, OutputFailure};
-use self::spec::FIGURES;
+use self::spec::{FigureSpec, FIGURES};
 use crate::table::SignalTable;
 
 /// Failure to produce the figures; names the file concerned.
@@ -70,13 +72,22 @@ pub fn write_figures(
     runs: &[(&str, &SignalTable)],
     out_dir: &Path,
 ) -> Result<Vec<PathBuf>, PlotError> {
+    write_figure_set(FIGURES, runs, out_dir)
+}
+
+/// Like [`write_figures`], for the figures of another spec set (e.g. the contact tools').
+pub fn write_figure_set(
+    specs: &'static [FigureSpec],
+    runs: &[(&str, &SignalTable)],
+    out_dir: &Path,
+) -> Result<Vec<PathBuf>, PlotError> {
     register_fonts()?;
     std::fs::create_dir_all(out_dir).map_err(|source| PlotError::OutputDir {
         path: out_dir.to_path_buf(),
         source,
     })?;
     let mut written = Vec::new();
-    for spec in FIGURES {
+    for spec in specs {
         let Some(figure) = Figure::gather(spec, runs) else {
             continue;
         };

@@ -16,7 +16,7 @@ pub struct Axis {
 
 impl Axis {
     /// An axis shown in the stored unit.
-    const fn plain(label: &'static str, unit: &'static str) -> Axis {
+    pub(super) const fn plain(label: &'static str, unit: &'static str) -> Axis {
         Axis {
             label,
             unit,
@@ -26,12 +26,30 @@ impl Axis {
     }
 
     /// An axis stored in `unit` and shown in its thousand-fold multiple `shown_unit`.
-    const fn kilo(label: &'static str, unit: &'static str, shown_unit: &'static str) -> Axis {
+    pub(super) const fn kilo(
+        label: &'static str,
+        unit: &'static str,
+        shown_unit: &'static str,
+    ) -> Axis {
         Axis {
             label,
             unit,
             shown_unit,
             factor: 1e-3,
+        }
+    }
+
+    /// An axis stored in `unit` and shown in its thousandth `shown_unit` (e.g. m as mm).
+    pub(super) const fn milli(
+        label: &'static str,
+        unit: &'static str,
+        shown_unit: &'static str,
+    ) -> Axis {
+        Axis {
+            label,
+            unit,
+            shown_unit,
+            factor: 1e3,
         }
     }
 
@@ -61,6 +79,8 @@ pub enum Pattern {
     Dashed,
     /// Each sample held until the next one (piecewise-constant signals).
     Step,
+    /// A marker at each sample, no line.
+    Markers,
 }
 
 /// One signal drawn in a panel.
@@ -70,6 +90,29 @@ pub struct Trace {
     pub signal: &'static str,
     /// Line pattern.
     pub pattern: Pattern,
+    /// Column of this trace's x values, when it differs from the figure's x signal (a curve
+    /// given parametrically, e.g. a profile in track axes).
+    pub x_signal: Option<&'static str>,
+    /// Legend entry, when it should differ from the signal name.
+    pub legend: Option<&'static str>,
+}
+
+impl Trace {
+    /// The same trace plotted against its own x column `x_signal`.
+    pub(super) const fn against(self, x_signal: &'static str) -> Trace {
+        Trace {
+            x_signal: Some(x_signal),
+            ..self
+        }
+    }
+
+    /// The same trace with the legend entry `legend`.
+    pub(super) const fn named(self, legend: &'static str) -> Trace {
+        Trace {
+            legend: Some(legend),
+            ..self
+        }
+    }
 }
 
 /// One set of axes; figures stack their panels vertically over a shared x axis.
@@ -98,17 +141,30 @@ pub struct FigureSpec {
 
 const TIME: Axis = Axis::plain("Time t", "s");
 
-const fn solid(signal: &'static str) -> Trace {
+pub(super) const fn solid(signal: &'static str) -> Trace {
     Trace {
         signal,
         pattern: Pattern::Solid,
+        x_signal: None,
+        legend: None,
     }
 }
 
-const fn dashed(signal: &'static str) -> Trace {
+pub(super) const fn dashed(signal: &'static str) -> Trace {
     Trace {
         signal,
         pattern: Pattern::Dashed,
+        x_signal: None,
+        legend: None,
+    }
+}
+
+pub(super) const fn markers(signal: &'static str) -> Trace {
+    Trace {
+        signal,
+        pattern: Pattern::Markers,
+        x_signal: None,
+        legend: None,
     }
 }
 
@@ -116,10 +172,12 @@ const fn step(signal: &'static str) -> Trace {
     Trace {
         signal,
         pattern: Pattern::Step,
+        x_signal: None,
+        legend: None,
     }
 }
 
-const fn panel(y: Axis, traces: &'static [Trace]) -> Panel {
+pub(super) const fn panel(y: Axis, traces: &'static [Trace]) -> Panel {
     Panel { y, traces }
 }
 

@@ -1,0 +1,268 @@
+//! `tractive contact creep`: creep force against creepage for several creep-force laws, on the
+//! Hertz patch of the wheel's contact at the given lateral position carrying the wheel load.
+
+use std::path::{Path, PathBuf};
+
+use clap::{Args, ValueEnum};
+use tractive::contact::geometry::{ContactGeometry, GeometryError};
+use tractive::contact::normal::HertzEllipse;
+use tractive::contact::tangential::{ContactPatch, Creepage};
+
+use super::options::{finite, positive, CreepModel, Law, LawArgs, MaterialArgs, ProfileArgs};
+use super::patch::relative_curvatures;
+use crate::error::CliError;
+use crate::table::SignalTable;
+
+/// Which creepage is swept.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Direction {
+    /// ξ along the rolling direction (η = 0).
+    Longitudinal,
+    /// η lateral (ξ = 0).
+    Lateral,
+}
+
+fn points(text: &str) -> Result<usize, String> {
+    match text.trim().parse::<usize>() {
+        Ok(n) if (2..=100_000).contains(&n) => Ok(n),
+        _ => Err(format!("`{text}` is not a whole number from 2 to 100000")),
+    }
+}
+
+fn max_creepage(text: &str) -> Result<f64, String> {
+    let v = positive(text)?;
+    if v <= 1.0 {
+        Ok(v)
+    } else {
+        Err(format!("must not exceed 1, got {v}"))
+    }
+}
+
+/// Options of `tractive contact creep`.
+#[derive(Args, Debug)]
+pub struct CreepArgs {
+    /// Creep-force laws to compare, comma-separated.
+    #[arg(
+        long,
+        value_enum,
+        value_delimiter = ',',
+        default_value = "polach-dry,polach-wet,kalker,fastsim"
+    )]
+    pub models: Vec<CreepModel>,
+    /// Creepage swept: longitudinal ξ or lateral η.
+    #[arg(long, value_enum, default_value = "longitudinal")]
+    pub direction: Direction,
+    /// Largest creepage of the sweep (from 0), -.
+    #[arg(long, value_name = "S", default_value_t = 0.05, value_parser = max_creepage)]
+    pub max_creepage: f64,
+    /// Number of creepage values from 0 to the maximum.
+    #[arg(long, value_name = "N", default_value_t = 200, value_parser = points)]
+    pub points: usize,
+    /// Vertical wheel load, kN; the normal force is Q/cos δ at the contact angle δ.
+    #[arg(long, value_name = "KN", default_value_t = 98.0, value_parser = positive)]
+    pub load_kn: f64,
+    /// Forward speed, km/h; the slip velocity is creepage × speed (falling friction of Polach).
+    #[arg(long, value_name = "KMH", default_value_t = 50.0, value_parser = positive)]
+    pub speed_kmh: f64,
+    /// Spin creepage held during the sweep, 1/m.
+    #[arg(long, value_name = "PER_M", default_value_t = 0.0, value_parser = finite)]
+    pub spin_per_m: f64,
+    /// Lateral wheelset displacement at which the contact patch is taken (rigid contact,
+    /// deepest point of the left wheel), mm.
+    #[arg(long, value_name = "MM", default_value_t = 0.0, value_parser = finite)]
+    pub y_mm: f64,
+    #[command(flatten)]
+    pub law: LawArgs,
+    #[command(flatten)]
+    pub material: MaterialArgs,
+    #[command(flatten)]
+    pub profiles: ProfileArgs,
+    /// Output directory (creep.csv and plots/).
+    #[arg(long, value_name = "DIR", default_value = "contact_creep")]
+    pub out: PathBuf,
+}
+
+/// Kalker's unsaturated line is drawn up to this multiple of the largest μN of the other laws.
+const KALKER_PLOT_LIMIT: f64 = 1.25;
+
+/// Runs `tractive contact creep`.
+pub fn run(args: &CreepArgs) -> Result<(), CliError> {
+    let mut models: Vec<CreepModel> = Vec::new();
+    for &m in &args.models {
+        if !models.contains(&m) {
+            models.push(m);
+        }
+    }
+    if models.is_empty() {
+        return Err(CliError::Input("--models: give at least one model".into()));
+    }
+    let profiles = args.profiles.load()?;
+    let material = args.material.material();
+    let laws = models
+        .iter()
+        .map(|&m| args.law.law(m, material))
+        .collect::<Result<Vec<Law>, CliError>>()?;
+    let geometry = ContactGeometry::new(
+        &profiles.wheel,
+        &profiles.rail,
+        &profiles.track,
+        &profiles.dims,
+    )
+    .map_err(|e| CliError::Input(e.to_string()))?;
+    let (_, contacts) = geometry
+        .rigid_contact(args.y_mm * 1e-3, 0.0, None)
+        .map_err(|e| match e {
+            GeometryError::NoEquilibrium { .. } => CliError::Input(format!(
+                "--y-mm {}: no contact position found (wheelset off its rails or profiles not meeting)",
+                args.y_mm
+            )),
+            other => CliError::Input(other.to_string()),
+        })?;
+    let point = contacts.left.deepest().ok_or_else(|| {
+        CliError::Input(format!(
+            "--y-mm {}: the left wheel has no contact",
+            args.y_mm
+        ))
+    })?;
+    let normal_force = args.load_kn * 1e3 / point.contact_angle.cos();
+    let (curv_a, curv_b) = relative_curvatures(point);
+    let ellipse =
+        HertzEllipse::from_curvatures(curv_a, curv_b, normal_force, &material).map_err(|e| {
+            CliError::Input(format!(
+                "the contact at wheel y = {:.3} mm, rail y = {:.3} mm is not usable: {e}",
+                point.wheel_y * 1e3,
+                point.rail_y * 1e3
+            ))
+        })?;
+    let patch = ContactPatch::from_ellipse(&ellipse, normal_force);
+    let speed = args.speed_kmh / 3.6;
+
+    let table = sweep(args, &laws, &patch, speed);
+    let plot_table = clip_kalker(&table, &laws, normal_force);
+    std::fs::create_dir_all(&args.out)
+        .map_err(|e| CliError::Failure(format!("cannot create {}: {e}", args.out.display())))?;
+    write(&table, &plot_table, &args.out)?;
+    println!(
+        "patch at wheel y {:.3} mm, rail y {:.3} mm, contact angle {:.4} rad: a = {:.3} mm, b = {:.3} mm, N = {:.3} kN, p_max = {:.0} MPa",
+        point.wheel_y * 1e3,
+        point.rail_y * 1e3,
+        point.contact_angle,
+        ellipse.a * 1e3,
+        ellipse.b * 1e3,
+        normal_force * 1e-3,
+        ellipse.max_pressure * 1e-6
+    );
+    for law in &laws {
+        let column = table.column(&format!("f_{}", law.model.ident()));
+        let (at, peak) = column.map_or((0, f64::NAN), |f| {
+            f.iter()
+                .enumerate()
+                .fold((0, f64::NEG_INFINITY), |best, (i, &v)| {
+                    if v > best.1 {
+                        (i, v)
+                    } else {
+                        best
+                    }
+                })
+        });
+        let s = table.columns[0][at];
+        match law.mu {
+            Some(mu) => println!(
+                "  {:15} μ0 {mu:.3}: largest F/N {peak:.4} at creepage {s:.5}",
+                law.model.name()
+            ),
+            None => println!(
+                "  {:15} linear, no saturation (plot clipped at {KALKER_PLOT_LIMIT}·max μN; creep.csv has every value)",
+                law.model.name()
+            ),
+        }
+    }
+    println!("creep.csv and plots in {}", args.out.display());
+    Ok(())
+}
+
+/// The sweep: creepage, slip velocity and, per law, −F along the creepage (N) and −F/N.
+fn sweep(args: &CreepArgs, laws: &[Law], patch: &ContactPatch, speed: f64) -> SignalTable {
+    let n = args.points;
+    let s: Vec<f64> = (0..n)
+        .map(|i| args.max_creepage * i as f64 / (n - 1) as f64)
+        .collect();
+    let (x_name, along) = match args.direction {
+        Direction::Longitudinal => ("xi", 0),
+        Direction::Lateral => ("eta", 1),
+    };
+    let mut names = vec![x_name.to_string(), "slip_velocity".to_string()];
+    let mut units = vec!["-".to_string(), "m/s".to_string()];
+    let mut columns = vec![s.clone(), s.iter().map(|v| v * speed).collect()];
+    for law in laws {
+        let forces: Vec<f64> = s
+            .iter()
+            .map(|&c| {
+                let creepage = if along == 0 {
+                    Creepage {
+                        longitudinal: c,
+                        lateral: 0.0,
+                        spin: args.spin_per_m,
+                    }
+                } else {
+                    Creepage {
+                        longitudinal: 0.0,
+                        lateral: c,
+                        spin: args.spin_per_m,
+                    }
+                };
+                let f = law.law.forces(patch, &creepage, speed);
+                // 0 − F: the force opposing the creepage, +0 (not −0) at zero creepage.
+                0.0 - if along == 0 { f.fx } else { f.fy }
+            })
+            .collect();
+        let ident = law.model.ident();
+        names.push(format!("F_{ident}"));
+        units.push("N".into());
+        names.push(format!("f_{ident}"));
+        units.push("-".into());
+        columns.push(forces.iter().map(|f| f / patch.normal_force).collect());
+        columns.insert(columns.len() - 1, forces);
+    }
+    SignalTable {
+        names,
+        units,
+        columns,
+    }
+}
+
+/// A copy of `table` for plotting, in which Kalker's linear force stops once it exceeds
+/// [`KALKER_PLOT_LIMIT`] times the largest μN of the saturating laws (if there are any).
+fn clip_kalker(table: &SignalTable, laws: &[Law], normal_force: f64) -> SignalTable {
+    let mut plot = table.clone();
+    let Some(mu) = laws.iter().filter_map(|l| l.mu).reduce(f64::max) else {
+        return plot;
+    };
+    let limit = KALKER_PLOT_LIMIT * mu;
+    for (name, column) in plot.names.iter().zip(plot.columns.iter_mut()) {
+        let scale = match name.as_str() {
+            "F_kalker" => normal_force,
+            "f_kalker" => 1.0,
+            _ => continue,
+        };
+        for v in column.iter_mut() {
+            if v.abs() > limit * scale {
+                *v = f64::NAN;
+            }
+        }
+    }
+    plot
+}
+
+fn write(table: &SignalTable, plot_table: &SignalTable, out: &Path) -> Result<(), CliError> {
+    table
+        .write_csv(&out.join("creep.csv"))
+        .map_err(|e| CliError::Failure(e.to_string()))?;
+    crate::plot::write_figure_set(
+        crate::plot::CREEP_FIGURES,
+        &[("creep", plot_table)],
+        &out.join("plots"),
+    )
+    .map_err(|e| CliError::Failure(format!("plots: {e}")))?;
+    Ok(())
+}

@@ -1,0 +1,436 @@
+//! `tractive contact point`: every contact patch of one wheelset state, as JSON or a table.
+
+use clap::Args;
+use serde::Serialize;
+use tractive::contact::geometry::{
+    ContactGeometry, ContactPoint, GeometryError, WheelLoads, WheelsetPose,
+};
+
+use super::kinematics::{Motion, Vec3};
+use super::options::{
+    finite, non_negative, positive, CreepModel, LawArgs, MaterialArgs, ProfileArgs,
+};
+use super::patch::{PatchContext, PatchReport, Status};
+use crate::error::CliError;
+
+/// Wheel loads `Q` (both wheels) or `QL,QR`, kN, positive.
+fn wheel_loads(text: &str) -> Result<(f64, f64), String> {
+    let parts: Vec<&str> = text.split(',').collect();
+    let values = parts
+        .iter()
+        .map(|p| positive(p))
+        .collect::<Result<Vec<f64>, String>>()?;
+    match values[..] {
+        [q] => Ok((q, q)),
+        [l, r] => Ok((l, r)),
+        _ => Err(format!("`{text}` is not one load or two loads LEFT,RIGHT")),
+    }
+}
+
+/// Options of `tractive contact point`.
+#[derive(Args, Debug)]
+pub struct PointArgs {
+    /// Lateral displacement of the wheelset centre, mm, positive to the left.
+    #[arg(long, value_name = "MM", default_value_t = 0.0, value_parser = finite)]
+    pub y_mm: f64,
+    /// Yaw angle, mrad, positive turning the wheelset's front to the left.
+    #[arg(long, value_name = "MRAD", default_value_t = 0.0, value_parser = finite)]
+    pub yaw_mrad: f64,
+    /// Vertical load on each wheel `Q`, or `QL,QR` for left and right, kN; the height and roll
+    /// of the wheelset follow from the vertical equilibrium with Hertz contact stiffness.
+    #[arg(long, value_name = "Q|QL,QR", default_value = "98", value_parser = wheel_loads,
+          conflicts_with_all = ["penetration_mm", "vertical_mm"])]
+    pub load_kn: (f64, f64),
+    /// Instead of loads: lower the wheelset by this much below the position where both wheels
+    /// just touch (rigid contact), mm; each patch's normal force is then Hertz's K_H·δ^1.5.
+    #[arg(long, value_name = "MM", value_parser = non_negative, conflicts_with = "vertical_mm")]
+    pub penetration_mm: Option<f64>,
+    /// Instead of loads: height of the axle centre above its nominal height r₀ over the
+    /// top-of-rail plane, mm (give --roll-mrad too).
+    #[arg(long, value_name = "MM", value_parser = finite, requires = "roll_mrad")]
+    pub vertical_mm: Option<f64>,
+    /// Roll angle, mrad, positive lifting the left wheel (with --vertical-mm).
+    #[arg(long, value_name = "MRAD", value_parser = finite, requires = "vertical_mm")]
+    pub roll_mrad: Option<f64>,
+    /// Forward speed, km/h.
+    #[arg(long, value_name = "KMH", default_value_t = 50.0, value_parser = non_negative)]
+    pub speed_kmh: f64,
+    /// Angular velocity of the wheelset about its axle, rad/s, positive rolling forward.
+    /// Default: pure rolling at the nominal radius, V/r₀.
+    #[arg(long, value_name = "RAD_S", value_parser = finite)]
+    pub omega_rad_s: Option<f64>,
+    /// Lateral velocity of the wheelset centre, m/s, positive to the left.
+    #[arg(long, value_name = "M_S", default_value_t = 0.0, value_parser = finite)]
+    pub lateral_velocity_m_s: f64,
+    /// Regularisation speed v_reg of the creepage reference speed √(((V + ωr)/2)² + v_reg²), m/s.
+    #[arg(long, value_name = "M_S", default_value_t = 0.1, value_parser = positive)]
+    pub regularisation_speed_m_s: f64,
+    /// Creep-force law.
+    #[arg(long, value_enum, default_value = "polach-dry")]
+    pub creep: CreepModel,
+    #[command(flatten)]
+    pub law: LawArgs,
+    #[command(flatten)]
+    pub material: MaterialArgs,
+    #[command(flatten)]
+    pub profiles: ProfileArgs,
+    /// Print JSON instead of the table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// How the vertical position was found.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(tag = "mode", rename_all = "kebab-case")]
+pub enum Support {
+    /// Vertical equilibrium under the wheel loads (N).
+    WheelLoads { left_n: f64, right_n: f64 },
+    /// Rigid contact lowered by the penetration (m).
+    Penetration { penetration_m: f64 },
+    /// Height and roll given.
+    Pose,
+}
+
+/// The wheelset state.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct WheelsetReport {
+    /// Lateral displacement (m).
+    pub lateral_m: f64,
+    /// Axle height above r₀ over the top-of-rail plane (m).
+    pub vertical_m: f64,
+    /// Roll, + lifting the left wheel (rad).
+    pub roll_rad: f64,
+    /// Yaw, + front to the left (rad).
+    pub yaw_rad: f64,
+    /// Forward speed (m/s).
+    pub speed_m_s: f64,
+    /// Angular velocity about the axle (rad/s).
+    pub angular_velocity_rad_s: f64,
+    /// Lateral velocity (m/s).
+    pub lateral_velocity_m_s: f64,
+    /// Nominal rolling radius (m).
+    pub nominal_radius_m: f64,
+}
+
+/// Creep law and material.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ModelReport {
+    /// Creep-force law name.
+    pub creep_law: &'static str,
+    /// Friction coefficient μ0 (null for kalker).
+    pub friction_coefficient: Option<f64>,
+    /// Shear modulus (Pa).
+    pub shear_modulus_pa: f64,
+    /// Poisson ratio (-).
+    pub poisson_ratio: f64,
+}
+
+/// The whole output of `contact point`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PointReport {
+    /// Wheelset state.
+    pub wheelset: WheelsetReport,
+    /// How the vertical position was found.
+    pub support: Support,
+    /// Creep law and material.
+    pub model: ModelReport,
+    /// Patches of the left wheel, increasing wheel profile y.
+    pub left: Vec<PatchReport>,
+    /// Patches of the right wheel, increasing wheel profile y.
+    pub right: Vec<PatchReport>,
+    /// Sum of all contact forces on the wheelset in track axes (N).
+    pub total_force_n: Vec3,
+}
+
+/// Converts a geometry failure for the state asked for into a command error.
+fn geometry_failure(e: GeometryError, lateral_mm: f64) -> CliError {
+    match e {
+        GeometryError::Hertz(h) => CliError::Failure(format!(
+            "the vertical equilibrium needs Hertz contacts, but at --y-mm {lateral_mm} a contact is not Hertzian ({h}); \
+             give --penetration-mm instead of loads to see the patches"
+        )),
+        GeometryError::NoEquilibrium { .. } => CliError::Input(format!(
+            "--y-mm {lateral_mm}: no contact position found (wheelset off its rails or profiles not meeting)"
+        )),
+        other => CliError::Input(other.to_string()),
+    }
+}
+
+/// Runs `tractive contact point`.
+pub fn run(args: &PointArgs) -> Result<(), CliError> {
+    let profiles = args.profiles.load()?;
+    let material = args.material.material();
+    let law = args.law.law(args.creep, material)?;
+    let geometry = ContactGeometry::new(
+        &profiles.wheel,
+        &profiles.rail,
+        &profiles.track,
+        &profiles.dims,
+    )
+    .map_err(|e| CliError::Input(e.to_string()))?;
+    let r0 = profiles.dims.nominal_rolling_radius;
+    let lateral = args.y_mm * 1e-3;
+    let yaw = args.yaw_mrad * 1e-3;
+    let fail = |e| geometry_failure(e, args.y_mm);
+
+    let (pose, contacts, forces, support) =
+        if let (Some(z), Some(roll)) = (args.vertical_mm, args.roll_mrad) {
+            let pose = WheelsetPose {
+                lateral,
+                vertical: z * 1e-3,
+                roll: roll * 1e-3,
+                yaw,
+            };
+            (pose, geometry.search(&pose), None, Support::Pose)
+        } else if let Some(depth) = args.penetration_mm {
+            let (mut pose, _) = geometry.rigid_contact(lateral, yaw, None).map_err(fail)?;
+            pose.vertical -= depth * 1e-3;
+            let support = Support::Penetration {
+                penetration_m: depth * 1e-3,
+            };
+            (pose, geometry.search(&pose), None, support)
+        } else {
+            let loads = WheelLoads {
+                left: args.load_kn.0 * 1e3,
+                right: args.load_kn.1 * 1e3,
+            };
+            let eq = geometry
+                .vertical_equilibrium(lateral, yaw, loads, &material)
+                .map_err(fail)?;
+            let support = Support::WheelLoads {
+                left_n: loads.left,
+                right_n: loads.right,
+            };
+            (eq.pose, eq.contacts, Some(eq.normal_forces), support)
+        };
+
+    let speed = args.speed_kmh / 3.6;
+    let motion = Motion {
+        speed,
+        angular_velocity: args.omega_rad_s.unwrap_or(speed / r0),
+        lateral_velocity: args.lateral_velocity_m_s,
+        regularisation_speed: args.regularisation_speed_m_s,
+    };
+    let context = PatchContext {
+        pose,
+        nominal_radius: r0,
+        motion,
+        material,
+        law: law.law.as_ref(),
+    };
+    let side = |points: &mut dyn Iterator<Item = &ContactPoint>, index: usize| {
+        points
+            .enumerate()
+            .map(|(k, p)| context.evaluate(p, forces.map(|f| f[index][k])))
+            .collect::<Vec<_>>()
+    };
+    let left = side(&mut contacts.left.iter(), 0);
+    let right = side(&mut contacts.right.iter(), 1);
+    let mut total = [0.0; 3];
+    for track in left.iter().chain(&right).filter_map(|p| p.track) {
+        for (t, f) in total.iter_mut().zip(track.force_n) {
+            *t += f;
+        }
+    }
+    let report = PointReport {
+        wheelset: WheelsetReport {
+            lateral_m: pose.lateral,
+            vertical_m: pose.vertical,
+            roll_rad: pose.roll,
+            yaw_rad: pose.yaw,
+            speed_m_s: motion.speed,
+            angular_velocity_rad_s: motion.angular_velocity,
+            lateral_velocity_m_s: motion.lateral_velocity,
+            nominal_radius_m: r0,
+        },
+        support,
+        model: ModelReport {
+            creep_law: law.model.name(),
+            friction_coefficient: law.mu,
+            shear_modulus_pa: material.shear_modulus,
+            poisson_ratio: material.poisson_ratio,
+        },
+        left,
+        right,
+        total_force_n: total,
+    };
+    if args.json {
+        let text = serde_json::to_string_pretty(&report)
+            .map_err(|e| CliError::Failure(format!("JSON output: {e}")))?;
+        println!("{text}");
+    } else {
+        print!("{}", table(&report));
+    }
+    Ok(())
+}
+
+/// One row of the readable table: label with unit, and the value of a patch as text.
+type Row = (&'static str, fn(&PatchReport) -> String);
+
+fn fixed(value: f64, digits: usize) -> String {
+    format!("{value:.digits$}")
+}
+
+fn opt(value: Option<f64>, scale: f64, digits: usize) -> String {
+    value.map_or_else(|| "-".to_string(), |v| fixed(v * scale, digits))
+}
+
+const ROWS: &[Row] = &[
+    ("kind", |p| p.kind.to_string()),
+    ("status", |p| match p.status {
+        Status::Contact => "contact".to_string(),
+        Status::Gap => "gap".to_string(),
+        Status::NonHertzian => "NON-HERTZIAN".to_string(),
+    }),
+    ("wheel profile y [mm]", |p| {
+        fixed(p.wheel_profile_y_m * 1e3, 3)
+    }),
+    ("rail profile y [mm]", |p| {
+        fixed(p.rail_profile_y_m * 1e3, 3)
+    }),
+    ("track x [mm]", |p| fixed(p.position_m[0] * 1e3, 3)),
+    ("track y [mm]", |p| fixed(p.position_m[1] * 1e3, 3)),
+    ("track z [mm]", |p| fixed(p.position_m[2] * 1e3, 4)),
+    ("contact angle [rad]", |p| fixed(p.contact_angle_rad, 5)),
+    ("rolling radius [mm]", |p| {
+        fixed(p.rolling_radius_m * 1e3, 4)
+    }),
+    ("penetration [mm]", |p| fixed(p.penetration_m * 1e3, 5)),
+    ("curvature A [1/m]", |p| fixed(p.curvature_a_per_m, 3)),
+    ("curvature B [1/m]", |p| fixed(p.curvature_b_per_m, 3)),
+    ("semi-axis a [mm]", |p| opt(p.semi_axis_a_m, 1e3, 3)),
+    ("semi-axis b [mm]", |p| opt(p.semi_axis_b_m, 1e3, 3)),
+    ("p_max [MPa]", |p| opt(p.max_pressure_pa, 1e-6, 1)),
+    ("normal force N [kN]", |p| fixed(p.normal_force_n * 1e-3, 3)),
+    ("creepage xi [-]", |p| {
+        format!("{:.4e}", p.creepage.longitudinal)
+    }),
+    ("creepage eta [-]", |p| {
+        format!("{:.4e}", p.creepage.lateral)
+    }),
+    ("spin phi [1/m]", |p| {
+        format!("{:.4e}", p.creepage.spin_per_m)
+    }),
+    ("plane Fx [kN]", |p| {
+        opt(p.contact_plane.map(|f| f.fx_n), 1e-3, 3)
+    }),
+    ("plane Fy [kN]", |p| {
+        opt(p.contact_plane.map(|f| f.fy_n), 1e-3, 3)
+    }),
+    ("plane Mz [N·m]", |p| {
+        opt(p.contact_plane.map(|f| f.mz_nm), 1.0, 2)
+    }),
+    ("track Fx [kN]", |p| {
+        opt(p.track.map(|t| t.force_n[0]), 1e-3, 3)
+    }),
+    ("track Fy [kN]", |p| {
+        opt(p.track.map(|t| t.force_n[1]), 1e-3, 3)
+    }),
+    ("track Fz [kN]", |p| {
+        opt(p.track.map(|t| t.force_n[2]), 1e-3, 3)
+    }),
+    ("track Mx [N·m]", |p| {
+        opt(p.track.map(|t| t.moment_nm[0]), 1.0, 2)
+    }),
+    ("track My [N·m]", |p| {
+        opt(p.track.map(|t| t.moment_nm[1]), 1.0, 2)
+    }),
+    ("track Mz [N·m]", |p| {
+        opt(p.track.map(|t| t.moment_nm[2]), 1.0, 2)
+    }),
+];
+
+/// The readable table: one column per patch (L1, L2, …, R1, …), one row per quantity.
+fn table(r: &PointReport) -> String {
+    let w = &r.wheelset;
+    let mut out = String::new();
+    out.push_str(&format!(
+        "wheelset: y {:.3} mm, z {:.4} mm, roll {:.4} mrad, yaw {:.3} mrad; V {:.3} m/s, ω {:.4} rad/s, ẏ {:.3} m/s\n",
+        w.lateral_m * 1e3,
+        w.vertical_m * 1e3,
+        w.roll_rad * 1e3,
+        w.yaw_rad * 1e3,
+        w.speed_m_s,
+        w.angular_velocity_rad_s,
+        w.lateral_velocity_m_s
+    ));
+    out.push_str(&match r.support {
+        Support::WheelLoads { left_n, right_n } => format!(
+            "support: wheel loads {:.3} kN left, {:.3} kN right (vertical equilibrium)\n",
+            left_n * 1e-3,
+            right_n * 1e-3
+        ),
+        Support::Penetration { penetration_m } => format!(
+            "support: lowered {:.4} mm below rigid contact\n",
+            penetration_m * 1e3
+        ),
+        Support::Pose => "support: height and roll as given\n".to_string(),
+    });
+    out.push_str(&format!(
+        "creep law: {}{}; G {:.1} GPa, ν {}\n",
+        r.model.creep_law,
+        r.model
+            .friction_coefficient
+            .map_or_else(String::new, |mu| format!(", μ {mu}")),
+        r.model.shear_modulus_pa * 1e-9,
+        r.model.poisson_ratio
+    ));
+    let patches: Vec<(String, &PatchReport)> = r
+        .left
+        .iter()
+        .enumerate()
+        .map(|(i, p)| (format!("L{}", i + 1), p))
+        .chain(
+            r.right
+                .iter()
+                .enumerate()
+                .map(|(i, p)| (format!("R{}", i + 1), p)),
+        )
+        .collect();
+    if patches.is_empty() {
+        out.push_str("no contact point within reach\n");
+        return out;
+    }
+    let label_width = ROWS.iter().map(|r| r.0.chars().count()).max().unwrap_or(0);
+    let cells: Vec<Vec<String>> = ROWS
+        .iter()
+        .map(|row| patches.iter().map(|(_, p)| (row.1)(p)).collect())
+        .collect();
+    let width = cells
+        .iter()
+        .flatten()
+        .map(|c| c.chars().count())
+        .max()
+        .unwrap_or(0)
+        .max(4);
+    out.push_str(&format!("{:label_width$}", ""));
+    for (name, _) in &patches {
+        out.push_str(&format!("  {name:>width$}"));
+    }
+    out.push('\n');
+    for (row, values) in ROWS.iter().zip(&cells) {
+        let pad = label_width - row.0.chars().count();
+        out.push_str(row.0);
+        out.push_str(&" ".repeat(pad));
+        for v in values {
+            let pad = width.saturating_sub(v.chars().count());
+            out.push_str("  ");
+            out.push_str(&" ".repeat(pad));
+            out.push_str(v);
+        }
+        out.push('\n');
+    }
+    for (name, p) in &patches {
+        if let Some(m) = &p.message {
+            out.push_str(&format!("{name}: {m}\n"));
+        }
+    }
+    let t = r.total_force_n;
+    out.push_str(&format!(
+        "wheelset total force (track axes): Fx {:.3} kN, Fy {:.3} kN, Fz {:.3} kN\n",
+        t[0] * 1e-3,
+        t[1] * 1e-3,
+        t[2] * 1e-3
+    ));
+    out
+}

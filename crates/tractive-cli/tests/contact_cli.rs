@@ -1,0 +1,466 @@
+//! Integration tests of `tractive contact …`, running the built binary.
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+use serde_json::Value;
+
+fn tractive(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_tractive"))
+        .args(args)
+        .output()
+        .expect("the tractive binary runs")
+}
+
+fn stderr(out: &Output) -> String {
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
+/// Runs `contact point --json` with `args` and parses the report.
+fn point(args: &[&str]) -> Value {
+    let mut all = vec!["contact", "point", "--json"];
+    all.extend_from_slice(args);
+    let out = tractive(&all);
+    assert!(out.status.success(), "{all:?}: {}", stderr(&out));
+    serde_json::from_slice(&out.stdout).expect("valid JSON")
+}
+
+fn num(v: &Value, key: &str) -> f64 {
+    v[key]
+        .as_f64()
+        .unwrap_or_else(|| panic!("{key} missing in {v}"))
+}
+
+fn patches<'a>(report: &'a Value, side: &str) -> &'a Vec<Value> {
+    report[side].as_array().expect("patch list")
+}
+
+fn close(a: f64, b: f64, rel: f64) -> bool {
+    (a - b).abs() <= rel * a.abs().max(b.abs()).max(1e-30)
+}
+
+#[test]
+fn centred_wheelset_patches_mirror_and_carry_the_loads() {
+    let r = point(&["--load-kn", "98"]);
+    let (left, right) = (patches(&r, "left"), patches(&r, "right"));
+    assert!(!left.is_empty());
+    assert_eq!(left.len(), right.len());
+    for (l, rr) in left.iter().zip(right) {
+        assert_eq!(
+            (l["side"].as_str(), rr["side"].as_str()),
+            (Some("left"), Some("right"))
+        );
+        for key in [
+            "semi_axis_a_m",
+            "semi_axis_b_m",
+            "normal_force_n",
+            "wheel_profile_y_m",
+            "rail_profile_y_m",
+            "rolling_radius_m",
+        ] {
+            assert!(close(num(l, key), num(rr, key), 1e-9), "{key}: {l} vs {rr}");
+        }
+        assert!(close(
+            num(l, "contact_angle_rad").abs(),
+            num(rr, "contact_angle_rad").abs(),
+            1e-9
+        ));
+        let (pl, pr) = (&l["position_m"], &rr["position_m"]);
+        assert!(close(
+            pl[1].as_f64().unwrap(),
+            -pr[1].as_f64().unwrap(),
+            1e-12
+        ));
+        assert!(close(
+            pl[2].as_f64().unwrap(),
+            pr[2].as_f64().unwrap(),
+            1e-9
+        ));
+        // Mirror image: lateral creep force and spin moment change sign, Fx does not.
+        let (fl, fr) = (&l["contact_plane"], &rr["contact_plane"]);
+        assert!(close(num(fl, "fx_n"), num(fr, "fx_n"), 1e-9));
+        assert!(close(num(fl, "fy_n"), -num(fr, "fy_n"), 1e-9));
+    }
+    // Vertical equilibrium: Σ N cos δ equals the wheel load on each wheel.
+    for side in ["left", "right"] {
+        let carried: f64 = patches(&r, side)
+            .iter()
+            .map(|p| num(p, "normal_force_n") * num(p, "contact_angle_rad").cos())
+            .sum();
+        assert!(close(carried, 98e3, 1e-6), "{side}: {carried} N");
+    }
+    assert!(r["total_force_n"][1].as_f64().unwrap().abs() < 1e-6);
+}
+
+#[test]
+fn longitudinal_force_opposes_the_longitudinal_creepage() {
+    // 50 km/h on r0 = 0.625 m: pure rolling at 22.22 rad/s; ±1 % drives or brakes.
+    for (omega, driving) in [("22.444", true), ("22.0", false)] {
+        let r = point(&["--omega-rad-s", omega, "--creep", "polach-dry"]);
+        for side in ["left", "right"] {
+            for p in patches(&r, side) {
+                let xi = num(&p["creepage"], "longitudinal");
+                let fx = num(&p["contact_plane"], "fx_n");
+                assert_eq!(xi < 0.0, driving, "{p}");
+                assert!(xi * fx < 0.0, "ξ = {xi}, Fx = {fx}");
+                // ξ is about ∓1 % and Fx below μN.
+                assert!((xi.abs() - 0.01).abs() < 0.003, "ξ = {xi}");
+                assert!(fx.abs() < 0.55 * num(p, "normal_force_n"));
+            }
+        }
+    }
+}
+
+#[test]
+fn large_lateral_shift_brings_the_flange_into_contact() {
+    let centred = point(&[]);
+    let centred_angle = patches(&centred, "left")
+        .iter()
+        .map(|p| num(p, "contact_angle_rad"))
+        .fold(0.0, f64::max);
+    let r = point(&["--y-mm", "8"]);
+    let left = patches(&r, "left");
+    let flange = left
+        .iter()
+        .find(|p| p["kind"] == "flange")
+        .expect("a flange patch on the left wheel");
+    let angle = num(flange, "contact_angle_rad");
+    assert!(angle > 0.6 && angle > 5.0 * centred_angle, "δ = {angle}");
+    // The flange pushes the wheelset back to the right, and the right wheel stays on its tread.
+    assert!(num(flange, "normal_force_n") > 98e3);
+    assert!(flange["track"]["force_n"][1].as_f64().unwrap() < -30e3);
+    assert!(patches(&r, "right")
+        .iter()
+        .all(|p| p["kind"] == "tread" && num(p, "contact_angle_rad") < 0.1));
+}
+
+/// Reads a `name [unit]` CSV into (titles, columns).
+fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
+    let text = std::fs::read_to_string(path).expect("csv written");
+    let mut lines = text.lines();
+    let titles: Vec<String> = lines
+        .next()
+        .expect("header")
+        .split(',')
+        .map(str::to_string)
+        .collect();
+    let mut columns = vec![Vec::new(); titles.len()];
+    for line in lines {
+        for (c, field) in columns.iter_mut().zip(line.split(',')) {
+            c.push(field.parse::<f64>().expect("number"));
+        }
+    }
+    (titles, columns)
+}
+
+fn column<'a>(titles: &[String], columns: &'a [Vec<f64>], title: &str) -> &'a [f64] {
+    let i = titles
+        .iter()
+        .position(|t| t == title)
+        .unwrap_or_else(|| panic!("no column {title} in {titles:?}"));
+    &columns[i]
+}
+
+#[test]
+fn creep_curves_saturate_below_mu_n_and_polach_dry_peaks() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("creep");
+    let run = tractive(&[
+        "contact",
+        "creep",
+        "--models",
+        "polach-dry,polach-wet,kalker,fastsim",
+        "--max-creepage",
+        "0.05",
+        "--points",
+        "200",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(run.status.success(), "{}", stderr(&run));
+    let (titles, columns) = read_csv(&out.join("creep.csv"));
+    for t in [
+        "xi [-]",
+        "slip_velocity [m/s]",
+        "F_polach_dry [N]",
+        "f_polach_dry [-]",
+        "F_polach_wet [N]",
+        "F_kalker [N]",
+        "F_fastsim [N]",
+        "f_fastsim [-]",
+    ] {
+        assert!(titles.iter().any(|x| x == t), "missing {t} in {titles:?}");
+    }
+    let xi = column(&titles, &columns, "xi [-]");
+    assert_eq!(xi.len(), 200);
+    assert_eq!((xi[0], xi[199]), (0.0, 0.05));
+    for (name, mu) in [
+        ("polach_dry", 0.55),
+        ("polach_wet", 0.30),
+        ("fastsim", 0.30),
+    ] {
+        let f = column(&titles, &columns, &format!("f_{name} [-]"));
+        let top = f.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+        assert!(
+            top <= mu * (1.0 + 1e-12),
+            "{name}: F/N up to {top} > μ = {mu}"
+        );
+        assert!(top > 0.5 * mu, "{name}: F/N only {top}");
+        assert!(
+            f.iter().all(|&v| v >= 0.0),
+            "{name}: a force along the creepage"
+        );
+    }
+    // Kalker's linear law does not saturate: its last value exceeds μN many times.
+    let kalker = column(&titles, &columns, "f_kalker [-]");
+    assert!(kalker[199] > 5.0 && (kalker[199] / kalker[100] - 199.0 / 100.0).abs() < 1e-9);
+    // Polach dry: falling friction puts the maximum at a finite creepage, inside the sweep.
+    let dry = column(&titles, &columns, "f_polach_dry [-]");
+    let (peak, &max) = dry
+        .iter()
+        .enumerate()
+        .max_by(|a, b| a.1.total_cmp(b.1))
+        .unwrap();
+    assert!(peak > 5 && peak < 190, "maximum at index {peak}");
+    assert!(dry[199] < 0.97 * max);
+    for stem in ["creep_curves.svg", "creep_curves.png"] {
+        assert!(out.join("plots").join(stem).is_file(), "{stem}");
+    }
+}
+
+/// Asserts a failed run: exit code 2, every needle in the message, no panic.
+fn fails_with(args: &[&str], needles: &[&str]) {
+    let out = tractive(args);
+    let err = stderr(&out);
+    assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+    assert!(!err.contains("panicked"), "{err}");
+    for n in needles {
+        assert!(err.contains(n), "{args:?}: `{n}` not in `{err}`");
+    }
+}
+
+#[test]
+fn bad_values_are_named_and_exit_with_code_2_without_output() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("never");
+    let out = out.to_str().unwrap();
+    fails_with(
+        &["contact", "point", "--load-kn", "-5"],
+        &["--load-kn", "-5"],
+    );
+    fails_with(
+        &["contact", "point", "--speed-kmh", "fast"],
+        &["--speed-kmh", "fast"],
+    );
+    fails_with(
+        &["contact", "point", "--creep", "coulomb"],
+        &["--creep", "coulomb"],
+    );
+    fails_with(
+        &[
+            "contact",
+            "creep",
+            "--models",
+            "polach-dry,foo",
+            "--out",
+            out,
+        ],
+        &["--models", "foo"],
+    );
+    fails_with(
+        &["contact", "creep", "--load-kn", "0", "--out", out],
+        &["--load-kn"],
+    );
+    fails_with(
+        &["contact", "point", "--inclination", "1:30"],
+        &["--inclination", "1:30"],
+    );
+    fails_with(
+        &["contact", "creep", "--poisson", "0.7", "--out", out],
+        &["--poisson", "0.7"],
+    );
+    assert!(!Path::new(out).exists(), "output left behind");
+}
+
+#[test]
+fn invalid_profile_file_is_named_with_its_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let wheel = dir.path().join("worn_wheel.csv");
+    std::fs::write(&wheel, "y z\n-30 1.0\n-20 0.5\n-10 0.2x\n0 0\n").unwrap();
+    let out = dir.path().join("creep_out");
+    let wheel = wheel.to_str().unwrap();
+    fails_with(
+        &["contact", "point", "--wheel", wheel],
+        &["worn_wheel.csv:4", "0.2x"],
+    );
+    fails_with(
+        &[
+            "contact",
+            "creep",
+            "--wheel",
+            wheel,
+            "--out",
+            out.to_str().unwrap(),
+        ],
+        &["worn_wheel.csv:4"],
+    );
+    fails_with(
+        &["contact", "point", "--rail", "no_such_rail.prr"],
+        &["no_such_rail.prr"],
+    );
+    assert!(!out.exists(), "output left behind");
+}
+
+#[test]
+fn geometry_rolling_radius_difference_is_odd_grows_and_conicity_is_positive() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("geometry");
+    let run = tractive(&[
+        "contact",
+        "geometry",
+        "--y-min-mm",
+        "-8",
+        "--y-max-mm",
+        "8",
+        "--step-mm",
+        "0.1",
+        "--amplitudes-mm",
+        "1,2,3,4,5,6",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(run.status.success(), "{}", stderr(&run));
+    let (titles, columns) = read_csv(&out.join("geometry.csv"));
+    let y = column(&titles, &columns, "y [m]");
+    let dr = column(&titles, &columns, "delta_r [m]");
+    let angle_diff = column(&titles, &columns, "contact_angle_diff [rad]");
+    assert_eq!(y.len(), 161);
+    let centre = y.iter().position(|v| v.abs() < 1e-12).expect("y = 0 row");
+    assert!(dr[centre].abs() < 1e-6, "Δr(0) = {}", dr[centre]);
+    assert!(angle_diff[centre].abs() < 1e-6);
+    // Symmetric wheelset and track: Δr is odd in y, and it never decreases as y grows.
+    let n = y.len();
+    for i in 0..n {
+        assert!((y[i] + y[n - 1 - i]).abs() < 1e-12);
+        assert!(
+            (dr[i] + dr[n - 1 - i]).abs() < 1e-6,
+            "Δr not odd at {}",
+            y[i]
+        );
+    }
+    for i in 1..n {
+        assert!(dr[i] >= dr[i - 1] - 1e-9, "Δr falls at y = {}", y[i]);
+    }
+    assert!(dr[n - 1] > 1e-3, "Δr(8 mm) = {}", dr[n - 1]);
+    // Two-point flags are 0 or 1; the wheel-y columns lie on the profile.
+    for side in ["left", "right"] {
+        let flags = column(&titles, &columns, &format!("two_point_{side} [-]"));
+        assert!(flags.iter().all(|&f| f == 0.0 || f == 1.0));
+        let wy = column(&titles, &columns, &format!("wheel_y_{side} [m]"));
+        assert!(wy.iter().all(|&w| (-0.070..=0.060).contains(&w)));
+    }
+
+    let (titles, columns) = read_csv(&out.join("conicity.csv"));
+    let amplitude = column(&titles, &columns, "amplitude [m]");
+    let conicity = column(&titles, &columns, "conicity [-]");
+    assert_eq!(amplitude, &[0.001, 0.002, 0.003, 0.004, 0.005, 0.006]);
+    assert!(conicity.iter().all(|&g| g > 0.0 && g < 1.0), "{conicity:?}");
+    for stem in [
+        "rolling_radius_difference",
+        "contact_angles",
+        "equivalent_conicity",
+        "contact_points",
+    ] {
+        for ext in ["svg", "png"] {
+            let path = out.join("plots").join(format!("{stem}.{ext}"));
+            assert!(path.is_file(), "{}", path.display());
+        }
+    }
+}
+
+#[test]
+fn geometry_of_a_cone_on_a_circular_rail_follows_theory() {
+    // A straight cone of conicity γ = 1:20 on an upright rail head that is one circle of
+    // radius R = 100 mm. With the wheelset's roll the equivalent conicity is
+    // γe = γ(e + γR)/(e − γr₀) (e half the contact distance, r₀ the rolling radius, centred),
+    // the same at every amplitude while the contact stays on the cone and the circle.
+    let (gamma, radius) = (0.05, 0.1);
+    let dir = tempfile::tempdir().unwrap();
+    let wheel = dir.path().join("cone.txt");
+    let mut text = String::from("# y z (mm), conicity 1:20\n");
+    for i in 0..=100 {
+        let y = -50.0 + i as f64;
+        text.push_str(&format!("{y} {}\n", -gamma * y));
+    }
+    std::fs::write(&wheel, text).unwrap();
+    let rail = dir.path().join("circle.csv");
+    let mut text = String::from("y_mm,z_mm\n");
+    for i in 0..=600 {
+        let u: f64 = -30.0 + 0.1 * i as f64;
+        let r = radius * 1e3;
+        text.push_str(&format!("{u},{}\n", (r * r - u * u).sqrt() - r));
+    }
+    std::fs::write(&rail, text).unwrap();
+    let out = dir.path().join("cone");
+    let run = tractive(&[
+        "contact",
+        "geometry",
+        "--wheel",
+        wheel.to_str().unwrap(),
+        "--rail",
+        rail.to_str().unwrap(),
+        "--inclination",
+        "none",
+        "--gauge-depth-mm",
+        "2",
+        "--y-min-mm",
+        "-4",
+        "--y-max-mm",
+        "4",
+        "--amplitudes-mm",
+        "1,3",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(run.status.success(), "{}", stderr(&run));
+    let (titles, columns) = read_csv(&out.join("geometry.csv"));
+    let y = column(&titles, &columns, "y [m]");
+    let centre = y.iter().position(|v| v.abs() < 1e-12).expect("y = 0 row");
+    let at = |name: &str| column(&titles, &columns, name)[centre];
+    let e = 0.5 * (at("contact_y_left [m]") - at("contact_y_right [m]"));
+    let r0 = 0.5 * (at("r_left [m]") + at("r_right [m]"));
+    let want = gamma * (e + gamma * radius) / (e - gamma * r0);
+    // The contact angle is the cone's, atan γ, on both wheels.
+    assert!((at("contact_angle_left [rad]") - gamma.atan()).abs() < 1e-6);
+    let (titles, columns) = read_csv(&out.join("conicity.csv"));
+    for &g in column(&titles, &columns, "conicity [-]") {
+        assert!((g / want - 1.0).abs() < 1e-4, "γe = {g}, theory {want}");
+    }
+}
+
+#[test]
+fn bad_geometry_ranges_are_rejected_before_any_output() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("never");
+    let out = out.to_str().unwrap();
+    fails_with(
+        &[
+            "contact",
+            "geometry",
+            "--amplitudes-mm",
+            "1,12",
+            "--out",
+            out,
+        ],
+        &["--amplitudes-mm", "12"],
+    );
+    fails_with(
+        &["contact", "geometry", "--y-min-mm", "2", "--out", out],
+        &["--y-min-mm"],
+    );
+    fails_with(
+        &["contact", "geometry", "--step-mm", "-0.1", "--out", out],
+        &["--step-mm", "-0.1"],
+    );
+    assert!(!Path::new(out).exists(), "output left behind");
+}
