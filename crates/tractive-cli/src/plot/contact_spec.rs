@@ -118,3 +118,106 @@ pub const CREEP_FIGURES: &[FigureSpec] = &[
         ],
     },
 ];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::plot::write_figure_set;
+    use crate::table::SignalTable;
+
+    fn table(columns: &[(&str, &str, Vec<f64>)]) -> SignalTable {
+        SignalTable {
+            names: columns.iter().map(|c| c.0.to_string()).collect(),
+            units: columns.iter().map(|c| c.1.to_string()).collect(),
+            columns: columns.iter().map(|c| c.2.clone()).collect(),
+        }
+    }
+
+    #[test]
+    fn profile_figure_draws_parametric_curves_and_markers_from_padded_columns() {
+        let n = 50;
+        let t: Vec<f64> = (0..n).map(|i| i as f64 / (n - 1) as f64).collect();
+        let pad = |mut v: Vec<f64>| {
+            v.resize(n, f64::NAN);
+            v
+        };
+        let profiles = table(&[
+            (
+                "wheel_track_y",
+                "m",
+                t.iter().map(|s| 0.70 + 0.1 * s).collect(),
+            ),
+            (
+                "wheel_track_z",
+                "m",
+                t.iter().map(|s| 0.01 * s * s).collect(),
+            ),
+            // The rail is a closed-looking arch: x not monotone, fewer points (NaN padding).
+            (
+                "rail_track_y",
+                "m",
+                pad((0..20).map(|i| 0.72 + 0.003 * i as f64).collect()),
+            ),
+            (
+                "rail_track_z",
+                "m",
+                pad((0..20)
+                    .map(|i| -0.0001 * (i as f64 - 10.0).powi(2))
+                    .collect()),
+            ),
+            ("locus_wheel_y", "m", pad(vec![0.74, 0.75, 0.76])),
+            ("locus_wheel_z", "m", pad(vec![0.0, 0.0001, 0.0002])),
+            ("locus_rail_y", "m", pad(vec![0.74, 0.75])),
+            ("locus_rail_z", "m", pad(vec![0.0, 0.0])),
+        ]);
+        let dir = tempfile::tempdir().unwrap();
+        let written = write_figure_set(
+            CONTACT_GEOMETRY_FIGURES,
+            &[("geometry", &profiles)],
+            dir.path(),
+        )
+        .unwrap();
+        // Only the profile figure has its columns here.
+        assert_eq!(written.len(), 2);
+        let svg = std::fs::read_to_string(dir.path().join("contact_points.svg")).unwrap();
+        let labels: Vec<&str> = svg
+            .split("<text")
+            .skip(1)
+            .filter_map(|e| Some(e[e.find('>')? + 1..e.find("</text>")?].trim()))
+            .collect();
+        for label in [
+            "wheel",
+            "rail",
+            "contact points on the wheel",
+            "contact points on the rail",
+            "Track y [mm]",
+            "Track z [mm]",
+        ] {
+            assert!(labels.contains(&label), "{label} not in {labels:?}");
+        }
+        // Five markers (3 + 2) plus the two legend samples.
+        assert_eq!(svg.matches("<circle").count(), 7);
+    }
+
+    #[test]
+    fn creep_figure_follows_the_swept_creepage() {
+        let s: Vec<f64> = (0..10).map(|i| 0.001 * i as f64).collect();
+        let f: Vec<f64> = s.iter().map(|x| 1e5 * x).collect();
+        let dir = tempfile::tempdir().unwrap();
+        for (x, title) in [
+            ("xi", "Longitudinal creepage ξ [-]"),
+            ("eta", "Lateral creepage η [-]"),
+        ] {
+            let t = table(&[
+                (x, "-", s.clone()),
+                ("F_fastsim", "N", f.clone()),
+                ("f_fastsim", "-", f.iter().map(|v| v / 1e5).collect()),
+            ]);
+            let written = write_figure_set(CREEP_FIGURES, &[("creep", &t)], dir.path()).unwrap();
+            assert_eq!(written.len(), 2, "one figure for {x}");
+            let svg = std::fs::read_to_string(dir.path().join("creep_curves.svg")).unwrap();
+            assert!(svg.contains(title), "{x}: no x caption {title}");
+            assert!(svg.contains("Creep force"));
+        }
+    }
+}

@@ -127,3 +127,109 @@ pub fn creepage(
     );
     (creepage, v_ref)
 }
+
+#[cfg(test)]
+pub(crate) mod tests {
+    use super::*;
+    use tractive::contact::geometry::{PatchKind, PrincipalCurvatures};
+
+    pub(crate) const R0: f64 = 0.625;
+
+    /// A contact point straight below the axle of the centred wheelset, on `side`, with
+    /// contact angle `angle` and rolling radius `radius`.
+    pub(crate) fn point_below_axle(side: Side, angle: f64, radius: f64) -> ContactPoint {
+        ContactPoint {
+            side,
+            kind: PatchKind::Tread,
+            wheel_y: 0.0,
+            rail_y: 0.0,
+            position: [0.0, 0.75 * side.sign(), R0 - radius],
+            contact_angle: angle,
+            rolling_radius: radius,
+            curvatures: PrincipalCurvatures {
+                wheel_rolling: 1.0 / radius,
+                wheel_transverse: 0.0,
+                rail_transverse: 1.0 / 0.3,
+            },
+            penetration: 1e-4,
+        }
+    }
+
+    fn rolling(speed: f64) -> Motion {
+        Motion {
+            speed,
+            angular_velocity: speed / R0,
+            lateral_velocity: 0.0,
+            regularisation_speed: 1e-3,
+        }
+    }
+
+    fn creep(p: &ContactPoint, pose: &WheelsetPose, m: &Motion) -> Creepage {
+        creepage(p, pose, R0, m, &ContactFrame::at(p, pose)).0
+    }
+
+    #[test]
+    fn frame_is_orthonormal_and_right_handed() {
+        let pose = WheelsetPose {
+            yaw: 0.01,
+            roll: 0.004,
+            ..WheelsetPose::default()
+        };
+        for side in [Side::Left, Side::Right] {
+            let f = ContactFrame::at(&point_below_axle(side, 0.9, R0), &pose);
+            for (a, b, want) in [
+                (f.x, f.x, 1.0),
+                (f.y, f.y, 1.0),
+                (f.n, f.n, 1.0),
+                (f.x, f.y, 0.0),
+                (f.x, f.n, 0.0),
+                (f.y, f.n, 0.0),
+            ] {
+                assert!((dot(a, b) - want).abs() < 1e-14);
+            }
+            let z = cross(f.x, f.y);
+            assert!((0..3).all(|i| (z[i] - f.n[i]).abs() < 1e-14));
+            assert!(f.x[0] > 0.99, "x points forward");
+        }
+    }
+
+    #[test]
+    fn pure_rolling_on_the_tape_circle_has_only_the_conical_spin() {
+        // Classical result: φ = ∓ sin δ / r₀ on the left/right wheel, ξ = η = 0.
+        let pose = WheelsetPose::default();
+        let delta = 0.05;
+        for side in [Side::Left, Side::Right] {
+            let c = creep(&point_below_axle(side, delta, R0), &pose, &rolling(20.0));
+            assert!(c.longitudinal.abs() < 1e-12 && c.lateral.abs() < 1e-12);
+            let want = -side.sign() * delta.sin() / R0;
+            assert!((c.spin / want - 1.0).abs() < 1e-6, "{side:?}: {}", c.spin);
+        }
+    }
+
+    #[test]
+    fn longitudinal_creepage_follows_the_rolling_radius_and_yaw_gives_lateral_creepage() {
+        // A larger rolling radius than r₀ at the same ω: ξ = (V − ωr)/V_ref.
+        let pose = WheelsetPose::default();
+        let m = rolling(20.0);
+        let r = R0 + 0.005;
+        let c = creep(&point_below_axle(Side::Left, 0.0, r), &pose, &m);
+        let wr = m.angular_velocity * r;
+        let want = (m.speed - wr) / (0.5 * (m.speed + wr)).hypot(1e-3);
+        assert!((c.longitudinal / want - 1.0).abs() < 1e-12);
+        // Yaw ψ: η = −V sin ψ / V_ref (Kalker: η = ẏ/V − ψ); lateral velocity adds ẏ/V.
+        let yawed = WheelsetPose { yaw: 0.003, ..pose };
+        let p = point_below_axle(Side::Right, 0.0, R0);
+        let c = creep(&p, &yawed, &m);
+        assert!(
+            (c.lateral + 0.003f64.sin()).abs() < 1e-9,
+            "η = {}",
+            c.lateral
+        );
+        let drifting = Motion {
+            lateral_velocity: 0.1,
+            ..m
+        };
+        let c = creep(&p, &pose, &drifting);
+        assert!((c.lateral - 0.1 / 20.0).abs() < 1e-9, "η = {}", c.lateral);
+    }
+}

@@ -233,3 +233,88 @@ impl PatchContext<'_> {
         report
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::kinematics::tests::{point_below_axle, R0};
+    use super::*;
+    use tractive::contact::tangential::kalker::KalkerLinear;
+
+    fn context(law: &dyn CreepForceLaw, omega: f64) -> PatchContext<'_> {
+        PatchContext {
+            pose: WheelsetPose::default(),
+            nominal_radius: R0,
+            motion: Motion {
+                speed: 20.0,
+                angular_velocity: omega,
+                lateral_velocity: 0.0,
+                regularisation_speed: 0.1,
+            },
+            material: Material::steel(),
+            law,
+        }
+    }
+
+    #[test]
+    fn force_from_penetration_is_the_hertz_force_of_that_approach() {
+        let law = KalkerLinear {
+            material: Material::steel(),
+        };
+        let p = point_below_axle(Side::Left, 0.0, R0);
+        let r = context(&law, 20.0 / R0).evaluate(&p, None);
+        assert_eq!(r.status, Status::Contact);
+        // The Hertz approach of the computed force is the penetration again.
+        let (a, b) = relative_curvatures(&p);
+        let e = HertzEllipse::from_curvatures(a, b, r.normal_force_n, &Material::steel()).unwrap();
+        assert!((e.approach / p.penetration - 1.0).abs() < 1e-9);
+        // Pure rolling on a flat contact: no creep force; the track force is N straight up.
+        let t = r.track.unwrap();
+        assert!(t.creep_force_n.iter().all(|f| f.abs() < 1e-6));
+        assert!((t.force_n[2] - r.normal_force_n).abs() < 1e-6);
+    }
+
+    #[test]
+    fn braking_wheel_gets_a_backward_force_in_both_frames() {
+        let law = KalkerLinear {
+            material: Material::steel(),
+        };
+        let p = point_below_axle(Side::Right, 0.0, R0);
+        let r = context(&law, 0.99 * 20.0 / R0).evaluate(&p, Some(80e3));
+        assert!(r.creepage.longitudinal > 0.0);
+        let plane = r.contact_plane.unwrap();
+        assert!(plane.fx_n < 0.0);
+        assert!((r.track.unwrap().force_n[0] - plane.fx_n).abs() < 1e-9 * plane.fx_n.abs());
+        assert_eq!(r.normal_force_n, 80e3);
+    }
+
+    #[test]
+    fn non_hertzian_patch_is_reported_without_forces() {
+        let law = KalkerLinear {
+            material: Material::steel(),
+        };
+        let mut p = point_below_axle(Side::Left, 0.2, R0);
+        // Hollow wheel more curved than the rail crown: B < 0.
+        p.curvatures.wheel_transverse = -8.0;
+        p.curvatures.rail_transverse = 3.0;
+        for force in [None, Some(50e3)] {
+            let r = context(&law, 20.0 / R0).evaluate(&p, force);
+            assert_eq!(r.status, Status::NonHertzian);
+            assert!(r.contact_plane.is_none() && r.track.is_none() && r.semi_axis_a_m.is_none());
+            let message = r.message.unwrap();
+            assert!(message.contains("non-Hertzian"), "{message}");
+        }
+    }
+
+    #[test]
+    fn gap_has_creepages_but_no_forces() {
+        let law = KalkerLinear {
+            material: Material::steel(),
+        };
+        let mut p = point_below_axle(Side::Left, 0.0, R0);
+        p.penetration = -2e-4;
+        let r = context(&law, 1.02 * 20.0 / R0).evaluate(&p, None);
+        assert_eq!(r.status, Status::Gap);
+        assert!(r.creepage.longitudinal < 0.0 && r.normal_force_n == 0.0);
+        assert!(r.contact_plane.is_none());
+    }
+}
