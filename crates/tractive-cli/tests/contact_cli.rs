@@ -464,3 +464,38 @@ fn bad_geometry_ranges_are_rejected_before_any_output() {
     );
     assert!(!Path::new(out).exists(), "output left behind");
 }
+
+/// Every key of an object tree, recursively.
+fn keys(v: &Value, out: &mut Vec<String>) {
+    match v {
+        Value::Object(map) => {
+            for (k, child) in map {
+                out.push(k.clone());
+                keys(child, out);
+            }
+        }
+        Value::Array(items) => items.iter().for_each(|i| keys(i, out)),
+        _ => {}
+    }
+}
+
+#[test]
+fn every_json_field_is_documented_in_the_help() {
+    let help = tractive(&["contact", "point", "--help"]);
+    let help = String::from_utf8_lossy(&help.stdout).into_owned();
+    let mut all = Vec::new();
+    keys(&point(&["--y-mm", "8"]), &mut all);
+    keys(
+        &point(&["--penetration-mm", "0.05", "--creep", "kalker"]),
+        &mut all,
+    );
+    all.sort();
+    all.dedup();
+    assert!(all.len() > 30, "{all:?}");
+    for k in &all {
+        assert!(
+            help.contains(k.as_str()),
+            "`{k}` is not documented in --help"
+        );
+    }
+}

@@ -25,7 +25,7 @@ pub enum ContactCommand {
     /// φ = ω·n/V_ref (1/m); forces are those of the rail on the wheel (they oppose the slip).
     /// JSON fields carry their SI unit in the name (m, N, Pa, rad, N·m); the table shows mm,
     /// kN, MPa. Non-Hertzian patches are reported with status non-hertzian and no forces.
-    #[command(allow_negative_numbers = true)]
+    #[command(allow_negative_numbers = true, after_long_help = point::FIELDS)]
     Point(Box<point::PointArgs>),
     /// Rigid-contact geometry over the lateral displacement y and the equivalent conicity,
     /// written to DIR/geometry.csv, DIR/conicity.csv, DIR/profiles.csv and DIR/plots/.

@@ -27,6 +27,37 @@ fn wheel_loads(text: &str) -> Result<(f64, f64), String> {
     }
 }
 
+/// The JSON fields of `contact point --json`, printed after `--help`.
+pub const FIELDS: &str = "\
+JSON output (SI units, named in the field; vectors [x, y, z] in track axes: x forward, y left, z up,
+origin on the track centre line in the top-of-rail plane):
+  wheelset: lateral_m, vertical_m (axle height above r0 over the top-of-rail plane), roll_rad
+    (+ lifts the left wheel), yaw_rad (+ front to the left), speed_m_s, angular_velocity_rad_s
+    (+ rolling forward), lateral_velocity_m_s, nominal_radius_m
+  support: mode = wheel-loads (left_n, right_n) | penetration (penetration_m) | pose
+  model: creep_law, friction_coefficient (null for kalker), shear_modulus_pa, poisson_ratio
+  left, right: the wheel's contact patches, increasing wheel profile y, each with
+    side, kind (tread | flange: contact angle >= 30 deg), status (contact | gap | non-hertzian)
+    wheel_profile_y_m   wheel profile y, from the tape circle, + towards the field side
+    rail_profile_y_m    upright rail profile y, from the head centre, + towards the field side
+    position_m          contact point on the rail surface (x from the axle centre)
+    contact_angle_rad   normal from the vertical, + leaning towards the track centre
+    rolling_radius_m    distance from the axle to the wheel's contact point
+    penetration_m       overlap along the normal, + penetration, - gap
+    curvature_a_per_m, curvature_b_per_m   Hertz relative curvatures A (rolling), B (lateral)
+    semi_axis_a_m, semi_axis_b_m, max_pressure_pa   Hertz ellipse (null unless status contact)
+    normal_force_n      normal force
+    reference_speed_m_s V_ref of the creepages
+    creepage: longitudinal (xi, -), lateral (eta, -), spin_per_m (phi, 1/m)
+    contact_plane: fx_n, fy_n, mz_nm   creep forces of the rail on the wheel along the contact
+                        frame x (rolling direction), y = n x x, and the spin moment about n
+    track: creep_force_n, force_n (creep + normal force), moment_nm (spin moment), track axes
+    contact_frame: x, y, n   the contact frame's unit vectors in track axes
+    message             why a patch has no forces (non-Hertzian)
+  total_force_n: sum of the contact forces on the wheelset, track axes.
+A non-Hertzian patch (a relative curvature <= 0) gets no ellipse and no forces, never an
+approximation; with --load-kn the vertical equilibrium then fails with a message.";
+
 /// Options of `tractive contact point`.
 #[derive(Args, Debug)]
 pub struct PointArgs {
