@@ -264,6 +264,14 @@ pub const FIGURES: &[FigureSpec] = &[
         "Speed",
         &[panel(Axis::plain("Speed", "km/h"), &[solid("speed")])],
     ),
+    over_time(
+        "wheel_creepage",
+        "Longitudinal creepage of the wheelsets",
+        &[panel(
+            Axis::plain("Creepage (v − ωr)/V_ref", "-"),
+            &[solid("s_1"), solid("s_2"), solid("s_3"), solid("s_4")],
+        )],
+    ),
     FigureSpec {
         stem: "tractive_effort_speed",
         title: "Tractive effort against speed",
