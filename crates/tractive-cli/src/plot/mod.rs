@@ -123,7 +123,7 @@ mod tests {
 
     /// A start-up-like run: every signal the figures use, `n` samples over 40 s.
     fn synthetic_run(n: usize, gain: f64) -> SignalTable {
-        let signals: [Signal; 14] = [
+        let signals: [Signal; 18] = [
             ("t", "s", |t| t),
             ("I_t", "A", |t| {
                 600.0 + 150.0 * (t * 1.3).sin() * (-t / 20.0).exp()
@@ -140,6 +140,10 @@ mod tests {
             ("M_t1L", "N·m", |t| 25_000.0 + 3000.0 * (t * 2.0).sin()),
             ("speed", "km/h", |t| 0.72 * t),
             ("F_t", "N", |t| 250_000.0 - 2000.0 * t),
+            ("s_1", "-", |t| -0.002 - 0.001 * (t * 0.5).sin()),
+            ("s_2", "-", |t| -0.002 - 0.001 * (t * 0.6).sin()),
+            ("s_3", "-", |t| -0.002 - 0.001 * (t * 0.7).sin()),
+            ("s_4", "-", |t| -0.002 - 0.001 * (t * 0.8).sin()),
         ];
         let time: Vec<f64> = (0..n).map(|i| 40.0 * i as f64 / (n - 1) as f64).collect();
         SignalTable {
