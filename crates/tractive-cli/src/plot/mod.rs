@@ -22,7 +22,8 @@ use plotters::style::{register_font, FontStyle};
 pub use self::contact_spec::{CONTACT_GEOMETRY_FIGURES, CREEP_FIGURES};
 use self::figure::Figure;
 use self::output::{Format, OutputFailure};
-use self::spec::{FigureSpec, FIGURES};
+pub use self::spec::FigureSpec;
+use self::spec::FIGURES;
 use crate::table::SignalTable;
 
 /// Failure to produce the figures; names the file concerned.

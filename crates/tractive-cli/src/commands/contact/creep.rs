@@ -1,10 +1,10 @@
 //! `tractive contact creep`: creep force against creepage for several creep-force laws, on the
 //! Hertz patch of the wheel's contact at the given lateral position carrying the wheel load.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
-use tractive::contact::geometry::{ContactGeometry, GeometryError};
+use tractive::contact::geometry::GeometryError;
 use tractive::contact::normal::HertzEllipse;
 use tractive::contact::tangential::{ContactPatch, Creepage};
 
@@ -102,13 +102,7 @@ pub fn run(args: &CreepArgs) -> Result<(), CliError> {
         .iter()
         .map(|&m| args.law.law(m, material))
         .collect::<Result<Vec<Law>, CliError>>()?;
-    let geometry = ContactGeometry::new(
-        &profiles.wheel,
-        &profiles.rail,
-        &profiles.track,
-        &profiles.dims,
-    )
-    .map_err(|e| CliError::Input(e.to_string()))?;
+    let geometry = profiles.geometry()?;
     let (_, contacts) = geometry
         .rigid_contact(args.y_mm * 1e-3, 0.0, None)
         .map_err(|e| match e {
@@ -139,9 +133,14 @@ pub fn run(args: &CreepArgs) -> Result<(), CliError> {
 
     let table = sweep(args, &laws, &patch, speed);
     let plot_table = clip_kalker(&table, &laws, normal_force);
-    std::fs::create_dir_all(&args.out)
-        .map_err(|e| CliError::Failure(format!("cannot create {}: {e}", args.out.display())))?;
-    write(&table, &plot_table, &args.out)?;
+    super::write_results(
+        &args.out,
+        "creep.csv",
+        &table,
+        &plot_table,
+        crate::plot::CREEP_FIGURES,
+        "creep",
+    )?;
     println!(
         "patch at wheel y {:.3} mm, rail y {:.3} mm, contact angle {:.4} rad: a = {:.3} mm, b = {:.3} mm, N = {:.3} kN, p_max = {:.0} MPa",
         point.wheel_y * 1e3,
@@ -252,17 +251,4 @@ fn clip_kalker(table: &SignalTable, laws: &[Law], normal_force: f64) -> SignalTa
         }
     }
     plot
-}
-
-fn write(table: &SignalTable, plot_table: &SignalTable, out: &Path) -> Result<(), CliError> {
-    table
-        .write_csv(&out.join("creep.csv"))
-        .map_err(|e| CliError::Failure(e.to_string()))?;
-    crate::plot::write_figure_set(
-        crate::plot::CREEP_FIGURES,
-        &[("creep", plot_table)],
-        &out.join("plots"),
-    )
-    .map_err(|e| CliError::Failure(format!("plots: {e}")))?;
-    Ok(())
 }

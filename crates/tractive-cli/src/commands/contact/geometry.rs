@@ -240,13 +240,7 @@ fn profile_table(
 pub fn run(args: &GeometryArgs) -> Result<(), CliError> {
     args.check()?;
     let profiles = args.profiles.load()?;
-    let geometry = ContactGeometry::new(
-        &profiles.wheel,
-        &profiles.rail,
-        &profiles.track,
-        &profiles.dims,
-    )
-    .map_err(|e| CliError::Input(e.to_string()))?;
+    let geometry = profiles.geometry()?;
     let table = ContactTable::from_geometry(
         &geometry,
         args.y_min_mm * 1e-3,
@@ -263,32 +257,21 @@ pub fn run(args: &GeometryArgs) -> Result<(), CliError> {
     let geometry_csv = geometry_table(&table, two_point_gap);
     let profile_csv = profile_table(&geometry, &profiles, &centred, &table, two_point_gap);
 
-    write(
-        &args.out,
-        &[
-            ("geometry.csv", &geometry_csv),
-            ("conicity.csv", &conicity),
-            ("profiles.csv", &profile_csv),
-        ],
-    )?;
-    print_summary(&geometry_csv, &conicity, &args.out);
-    Ok(())
-}
-
-fn write(out: &Path, tables: &[(&str, &SignalTable)]) -> Result<(), CliError> {
-    std::fs::create_dir_all(out)
-        .map_err(|e| CliError::Failure(format!("cannot create {}: {e}", out.display())))?;
-    for (name, table) in tables {
-        table
-            .write_csv(&out.join(name))
-            .map_err(|e| CliError::Failure(e.to_string()))?;
-        crate::plot::write_figure_set(
+    for (name, table) in [
+        ("geometry.csv", &geometry_csv),
+        ("conicity.csv", &conicity),
+        ("profiles.csv", &profile_csv),
+    ] {
+        super::write_results(
+            &args.out,
+            name,
+            table,
+            table,
             crate::plot::CONTACT_GEOMETRY_FIGURES,
-            &[("geometry", table)],
-            &out.join("plots"),
-        )
-        .map_err(|e| CliError::Failure(format!("plots: {e}")))?;
+            "geometry",
+        )?;
     }
+    print_summary(&geometry_csv, &conicity, &args.out);
     Ok(())
 }
 

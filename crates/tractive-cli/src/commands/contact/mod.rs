@@ -11,6 +11,29 @@ mod point;
 use clap::Subcommand;
 
 use crate::error::CliError;
+use crate::plot::FigureSpec;
+use crate::table::SignalTable;
+use std::path::Path;
+
+/// Write `table` as `out/csv_name` and the figures of `specs` that `plot_table` feeds into
+/// `out/plots` (every file through a temporary file and a rename).
+fn write_results(
+    out: &Path,
+    csv_name: &str,
+    table: &SignalTable,
+    plot_table: &SignalTable,
+    specs: &'static [FigureSpec],
+    label: &str,
+) -> Result<(), CliError> {
+    std::fs::create_dir_all(out)
+        .map_err(|e| CliError::Failure(format!("cannot create {}: {e}", out.display())))?;
+    table
+        .write_csv(&out.join(csv_name))
+        .map_err(|e| CliError::Failure(e.to_string()))?;
+    crate::plot::write_figure_set(specs, &[(label, plot_table)], &out.join("plots"))
+        .map_err(|e| CliError::Failure(format!("plots: {e}")))?;
+    Ok(())
+}
 
 /// The contact subcommands.
 #[derive(Subcommand, Debug)]

@@ -4,6 +4,7 @@
 use std::path::{Path, PathBuf};
 
 use clap::{Args, ValueEnum};
+use tractive::contact::geometry::ContactGeometry;
 use tractive::contact::normal::Material;
 use tractive::contact::profile::import::{self, TextOptions};
 use tractive::contact::profile::{
@@ -135,6 +136,14 @@ pub struct Profiles {
     pub track: TrackGauge,
     /// Wheelset dimensions.
     pub dims: WheelsetDims,
+}
+
+impl Profiles {
+    /// The contact geometry of these profiles and dimensions.
+    pub fn geometry(&self) -> Result<ContactGeometry<'_>, CliError> {
+        ContactGeometry::new(&self.wheel, &self.rail, &self.track, &self.dims)
+            .map_err(|e| CliError::Input(e.to_string()))
+    }
 }
 
 fn read_profile(path: &Path, kind: ProfileKind) -> Result<Profile, CliError> {

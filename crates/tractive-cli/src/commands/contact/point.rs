@@ -2,9 +2,7 @@
 
 use clap::Args;
 use serde::Serialize;
-use tractive::contact::geometry::{
-    ContactGeometry, ContactPoint, GeometryError, WheelLoads, WheelsetPose,
-};
+use tractive::contact::geometry::{ContactPoint, GeometryError, WheelLoads, WheelsetPose};
 
 use super::kinematics::{Motion, Vec3};
 use super::options::{
@@ -192,13 +190,7 @@ pub fn run(args: &PointArgs) -> Result<(), CliError> {
     let profiles = args.profiles.load()?;
     let material = args.material.material();
     let law = args.law.law(args.creep, material)?;
-    let geometry = ContactGeometry::new(
-        &profiles.wheel,
-        &profiles.rail,
-        &profiles.track,
-        &profiles.dims,
-    )
-    .map_err(|e| CliError::Input(e.to_string()))?;
+    let geometry = profiles.geometry()?;
     let r0 = profiles.dims.nominal_rolling_radius;
     let lateral = args.y_mm * 1e-3;
     let yaw = args.yaw_mrad * 1e-3;
