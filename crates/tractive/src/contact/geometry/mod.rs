@@ -27,6 +27,7 @@ mod layout;
 mod rigid;
 mod search;
 mod table;
+mod yaw_table;
 
 pub use contact_point::{
     ContactPoint, PatchKind, PrincipalCurvatures, Side, WheelContacts, WheelsetContacts,
@@ -37,6 +38,7 @@ pub use layout::{GeometryError, RailPlacement};
 pub use rigid::RIGID_TOLERANCE;
 pub use search::{search, ContactGeometry, COARSE_STEP, REPORT_GAP};
 pub use table::{ContactTable, TableSample};
+pub use yaw_table::YawContactTable;
 
 #[cfg(test)]
 mod tests;

@@ -21,6 +21,9 @@ pub struct TableSample {
     pub rolling_radius: [f64; 2],
     /// Contact angles of the active contacts, left and right (rad).
     pub contact_angle: [f64; 2],
+    /// Track x of the active contact points, left and right (m): under yaw ψ each wheel centre
+    /// moves by ∓e·sin ψ along x and its contact point leads or lags that centre.
+    pub contact_x: [f64; 2],
     /// Track y of the active contact points, left and right (m).
     pub contact_y: [f64; 2],
     /// Wheel profile y of the active contacts, left and right (m).
@@ -42,7 +45,7 @@ impl TableSample {
         self.contact_angle[0] - self.contact_angle[1]
     }
 
-    fn lerp(a: &Self, b: &Self, t: f64) -> Self {
+    pub(super) fn lerp(a: &Self, b: &Self, t: f64) -> Self {
         let f = |x: f64, y: f64| x + t * (y - x);
         let f2 = |x: [f64; 2], y: [f64; 2]| [f(x[0], y[0]), f(x[1], y[1])];
         Self {
@@ -51,6 +54,7 @@ impl TableSample {
             roll: f(a.roll, b.roll),
             rolling_radius: f2(a.rolling_radius, b.rolling_radius),
             contact_angle: f2(a.contact_angle, b.contact_angle),
+            contact_x: f2(a.contact_x, b.contact_x),
             contact_y: f2(a.contact_y, b.contact_y),
             wheel_y: f2(a.wheel_y, b.wheel_y),
             rail_y: f2(a.rail_y, b.rail_y),
@@ -66,7 +70,7 @@ impl TableSample {
     }
 }
 
-/// Rigid-contact table over a uniform grid of lateral displacements (zero yaw). Between grid
+/// Rigid-contact table over a uniform grid of lateral displacements at one yaw angle. Between grid
 /// points every quantity is interpolated linearly, so a jump of the contact (tread to flange)
 /// is resolved to one grid step.
 #[derive(Debug, Clone)]
@@ -92,9 +96,20 @@ impl ContactTable {
         Self::from_geometry(&geometry, y_min, y_max, step)
     }
 
-    /// Builds the table with an already placed geometry.
+    /// Builds the table with an already placed geometry (zero yaw).
     pub fn from_geometry(
         geometry: &ContactGeometry<'_>,
+        y_min: f64,
+        y_max: f64,
+        step: f64,
+    ) -> Result<Self, GeometryError> {
+        Self::from_geometry_at_yaw(geometry, 0.0, y_min, y_max, step)
+    }
+
+    /// Builds the table at yaw angle `yaw` (rad) with an already placed geometry.
+    pub fn from_geometry_at_yaw(
+        geometry: &ContactGeometry<'_>,
+        yaw: f64,
         y_min: f64,
         y_max: f64,
         step: f64,
@@ -113,7 +128,7 @@ impl ContactTable {
         let mut solve =
             |i: usize, start: Option<(f64, f64)>| -> Result<(f64, f64), GeometryError> {
                 let y = y_min + i as f64 * step;
-                let (pose, c) = geometry.rigid_contact(y, 0.0, start)?;
+                let (pose, c) = geometry.rigid_contact(y, yaw, start)?;
                 samples[i] = Some(sample(&pose, &c, y)?);
                 contacts[i] = c;
                 Ok((pose.vertical, pose.roll))
@@ -176,6 +191,7 @@ fn sample(pose: &WheelsetPose, c: &WheelsetContacts, y: f64) -> Result<TableSamp
         roll: pose.roll,
         rolling_radius: [l.rolling_radius, r.rolling_radius],
         contact_angle: [l.contact_angle, r.contact_angle],
+        contact_x: [l.position[0], r.position[0]],
         contact_y: [l.position[1], r.position[1]],
         wheel_y: [l.wheel_y, r.wheel_y],
         rail_y: [l.rail_y, r.rail_y],
