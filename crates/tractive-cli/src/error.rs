@@ -28,3 +28,13 @@ impl fmt::Display for CliError {
         }
     }
 }
+
+/// Create the output directory given with `--out`; failing that is bad input (exit code 2).
+pub fn create_output_dir(path: &std::path::Path) -> Result<(), CliError> {
+    std::fs::create_dir_all(path).map_err(|e| {
+        CliError::Input(format!(
+            "--out {}: cannot create the directory: {e}",
+            path.display()
+        ))
+    })
+}

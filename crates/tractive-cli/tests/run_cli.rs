@@ -142,11 +142,19 @@ fn bad_input_is_reported_with_its_path_and_leaves_earlier_results_untouched() {
 }
 
 #[test]
-fn missing_scenario_file_and_malformed_override_exit_with_code_2() {
+fn missing_scenario_file_unusable_out_and_malformed_override_exit_with_code_2() {
     let o = tractive(&["run", "/nonexistent/scenario.toml"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(
         stderr(&o).contains("cannot read scenario file /nonexistent/scenario.toml"),
+        "{}",
+        stderr(&o)
+    );
+    let file = tempfile::NamedTempFile::new().unwrap();
+    let o = tractive(&["run", "--quiet", "--out", file.path().to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("cannot create the directory"),
         "{}",
         stderr(&o)
     );

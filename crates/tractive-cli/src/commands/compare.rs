@@ -17,8 +17,7 @@ pub fn compare(runs: &[PathBuf], out: &Path) -> Result<(), CliError> {
         tables.push((label, table));
     }
     let refs: Vec<(&str, &SignalTable)> = tables.iter().map(|(l, t)| (l.as_str(), t)).collect();
-    std::fs::create_dir_all(out)
-        .map_err(|e| CliError::Failure(format!("cannot create {}: {e}", out.display())))?;
+    crate::error::create_output_dir(out)?;
     let figures = crate::plot::write_figures(&refs, out)
         .map_err(|e| CliError::Failure(format!("plots: {e}")))?;
     println!(

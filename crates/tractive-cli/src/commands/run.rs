@@ -20,6 +20,7 @@ pub fn run(
 ) -> Result<(), CliError> {
     let scenario =
         Scenario::load(scenario_path, overrides).map_err(|e| CliError::Input(e.to_string()))?;
+    crate::error::create_output_dir(out)?;
     let mut progress = Progress::new(scenario.simulation.duration_s, quiet);
     let started = Instant::now();
     let result = simulate(&scenario, &mut |t| progress.update(t));
@@ -28,8 +29,6 @@ pub fn run(
     let wall = started.elapsed();
     let summary = Summary::of(&scenario.name, scenario.simulation.duration_s, &sim);
 
-    std::fs::create_dir_all(out)
-        .map_err(|e| CliError::Failure(format!("cannot create {}: {e}", out.display())))?;
     let table = recording_table(&sim);
     let fail = |what: &str, e: &dyn std::fmt::Display| CliError::Failure(format!("{what}: {e}"));
     table

@@ -25,8 +25,7 @@ fn write_results(
     specs: &'static [FigureSpec],
     label: &str,
 ) -> Result<(), CliError> {
-    std::fs::create_dir_all(out)
-        .map_err(|e| CliError::Failure(format!("cannot create {}: {e}", out.display())))?;
+    crate::error::create_output_dir(out)?;
     table
         .write_csv(&out.join(csv_name))
         .map_err(|e| CliError::Failure(e.to_string()))?;
