@@ -56,6 +56,48 @@ pub struct Evaluation {
     pub acceleration: f64,
 }
 
+/// Power flows of one evaluation, W: the rates of the energy accounts.
+#[derive(Debug, Clone, Copy, Default)]
+struct PowerRates {
+    line: f64,
+    circuit_loss: f64,
+    starting_loss: f64,
+    creep_loss: f64,
+    gear_loss: f64,
+    damping_loss: f64,
+    running_work: f64,
+    gradient_work: f64,
+    curve_work: f64,
+}
+
+impl PowerRates {
+    /// The rates in the order of `EnergyTerm::ALL`.
+    fn in_term_order(&self) -> [f64; 9] {
+        [
+            self.line,
+            self.circuit_loss,
+            self.starting_loss,
+            self.creep_loss,
+            self.gear_loss,
+            self.damping_loss,
+            self.running_work,
+            self.gradient_work,
+            self.curve_work,
+        ]
+    }
+}
+
+/// What rigid drives give the wheelsets (and, with a flexible drive, the shaft torques summed).
+#[derive(Debug, Clone, Copy, Default)]
+struct RigidDrives {
+    /// Gear efficiency each rigid drive sees (η motoring, 1/η driven back).
+    efficiency: [f64; 4],
+    /// Σ drive torque / r, N.
+    drive_force: f64,
+    /// Σ rotating inertia / r², kg.
+    equivalent_mass: f64,
+}
+
 /// The assembled model with its discrete state (circuit setting, track segment).
 #[derive(Debug, Clone)]
 pub struct Model {
@@ -247,192 +289,236 @@ impl Model {
     /// Evaluate every force and write the state derivative into `dy`.
     pub fn evaluate(&self, y: &[f64], dy: &mut [f64]) -> Evaluation {
         let l = &self.layout;
-        let r = self.wheel_radius;
-        let i_gear = self.gear.ratio;
         let v = y[l.speed];
         let raw = self.currents(y);
         let currents = self.setting.as_ref().map_or(raw, |s| raw.effective(s));
         let k = self.field_k(&currents);
-        let torques = circuit::torques_with_field_k(&currents, k);
         let mut ev = Evaluation {
             currents,
-            torques,
+            torques: circuit::torques_with_field_k(&currents, k),
             ..Evaluation::default()
         };
         for j in 0..4 {
-            ev.wheel_speeds[j] = l.wheel_speed.map_or(v / r, |w| y[w[j]]);
+            ev.wheel_speeds[j] = l.wheel_speed.map_or(v / self.wheel_radius, |w| y[w[j]]);
             ev.motor_speeds[j] = l
                 .motor_speed
-                .map_or(i_gear * ev.wheel_speeds[j], |m| y[m[j]]);
+                .map_or(self.gear.ratio * ev.wheel_speeds[j], |m| y[m[j]]);
         }
-
-        // Circuit (eq. 2.1–2.6) and its energy flows.
-        let c = l.currents;
-        let mut circuit_loss = 0.0;
-        let mut starting_loss = 0.0;
-        let mut line_power = 0.0;
-        match &self.setting {
-            Some(setting) => {
-                let d = circuit::derivatives_with_field_k(
-                    &self.circuit,
-                    setting,
-                    &currents,
-                    k,
-                    &ev.motor_speeds,
-                );
-                dy[c[0]] = d.armature[0];
-                dy[c[1]] = d.armature[1];
-                dy[c[2]] = d.field[0];
-                dy[c[3]] = d.field[1];
-                let heat = circuit::dissipation(&self.circuit, setting, &currents);
-                ev.line_current = circuit::line_current(Some(setting), &currents);
-                line_power = self.circuit.line_voltage * ev.line_current;
-                circuit_loss = heat.supply + heat.resistive;
-                let branch_sq = match setting.grouping {
-                    circuit::Grouping::Series => currents.armature[0].powi(2),
-                    circuit::Grouping::SeriesParallel => {
-                        currents.armature[0].powi(2) + currents.armature[1].powi(2)
-                    }
-                };
-                starting_loss = setting.starting_resistance * branch_sq;
-            }
-            None => c.iter().for_each(|&k| dy[k] = 0.0),
-        }
-
-        // Drives and wheelsets (eq. 2.7 with M_ob from the drive).
-        let mut gear_loss = 0.0;
-        let mut damping_loss = 0.0;
-        let mut ideal_drive_force = 0.0;
-        let mut ideal_equivalent_mass = 0.0;
-        let mut motor_reaction = [0.0; 4];
-        for j in 0..4 {
-            let (wm, ww, me) = (ev.motor_speeds[j], ev.wheel_speeds[j], torques[j]);
-            if let (Some(k), Some(tw), Some(ms)) = (self.torsion, l.twist, l.motor_speed) {
-                let rate = wm / i_gear - ww;
-                let ts = k.torque(y[tw[j]], rate);
-                let t_in = self.gear.input_torque(ts, wm);
-                dy[tw[j]] = rate;
-                dy[ms[j]] = (me - t_in) / self.motor_inertia;
-                ev.shaft_torques[j] = ts;
-                gear_loss += self.gear.loss(ts, wm);
-                damping_loss += k.damping * rate * rate;
-                ideal_drive_force += ts / r;
-                ideal_equivalent_mass += self.wheelset_inertia / (r * r);
-            } else {
-                let eta = self.effective_efficiency(me, wm);
-                let inertia = self.wheelset_inertia + eta * i_gear * i_gear * self.motor_inertia;
-                motor_reaction[j] = eta;
-                ideal_drive_force += i_gear * eta * me / r;
-                ideal_equivalent_mass += inertia / (r * r);
-            }
-        }
-
-        // Resistance of what the locomotive carries, and the drawbar.
-        let segment = self.track.segment(self.segment);
-        let (gradient, curve) = track::gradient_and_curve_per_weight(&segment);
-        let run = self.running_resistance.force(self.resisted_mass, v);
-        let grad = self.resisted_mass * GRAVITY * gradient;
-        let curv =
-            self.resisted_mass * GRAVITY * curve * (v / crate::train::RESISTANCE_FADE_SPEED).tanh();
-        let mut running_work = run * v;
-        let mut gradient_work = grad * v;
-        let mut curve_work = curv * v;
-        ev.resistance = run + grad + curv;
-        if let (Some(train), Some(xt), Some(vt)) = (self.train, l.train_position, l.train_speed) {
-            let vt_val = y[vt];
-            let f = drawbar_force(
-                train.stiffness,
-                train.damping,
-                y[l.position] - y[xt],
-                v - vt_val,
-            );
-            let t_run = self.running_resistance.force(train.mass, vt_val);
-            let t_grad = train.mass * GRAVITY * gradient;
-            let t_curv = train.mass
-                * GRAVITY
-                * curve
-                * (vt_val / crate::train::RESISTANCE_FADE_SPEED).tanh();
-            dy[xt] = vt_val;
-            dy[vt] = (f - t_run - t_grad - t_curv) / train.inertial_mass;
-            ev.drawbar_force = f;
-            ev.resistance += t_run + t_grad + t_curv;
-            running_work += t_run * vt_val;
-            gradient_work += t_grad * vt_val;
-            curve_work += t_curv * vt_val;
-            damping_loss += train.damping * (v - vt_val).powi(2);
-        }
-        let loco_resistance = run + grad + curv + ev.drawbar_force;
-
-        // Wheel–rail contact and the locomotive's motion.
-        let mut creep_loss = 0.0;
+        let mut power = PowerRates::default();
+        self.circuit_rates(&mut ev, k, dy, &mut power);
+        let rigid = self.flexible_drive_rates(y, &mut ev, dy, &mut power);
+        let loco_resistance = self.resistance_rates(y, &mut ev, dy, &mut power);
         match (&self.adhesion, l.wheel_speed) {
             (Some(adhesion), Some(ws)) => {
-                let mut effort = 0.0;
-                for j in 0..4 {
-                    let wheel = self.wheel_contact(adhesion, j, v, ev.wheel_speeds[j]);
-                    let contact_torque = 2.0 * wheel.force * r;
-                    dy[ws[j]] = if self.torsion.is_some() {
-                        (ev.shaft_torques[j] - contact_torque) / self.wheelset_inertia
-                    } else {
-                        let eta = motor_reaction[j];
-                        let inertia =
-                            self.wheelset_inertia + eta * i_gear * i_gear * self.motor_inertia;
-                        let accel = (i_gear * eta * torques[j] - contact_torque) / inertia;
-                        let t_in = torques[j] - self.motor_inertia * i_gear * accel;
-                        ev.shaft_torques[j] = i_gear * eta * t_in;
-                        gear_loss +=
-                            t_in * ev.motor_speeds[j] - ev.shaft_torques[j] * ev.wheel_speeds[j];
-                        accel
-                    };
-                    ev.wheels[j] = wheel;
-                    effort += 2.0 * wheel.force;
-                    creep_loss += 2.0 * wheel.friction_power;
-                }
-                ev.tractive_effort = effort;
-                ev.acceleration = (effort - loco_resistance) / self.inertial_mass;
+                self.creep_motion(adhesion, ws, v, &rigid, &mut ev, dy, &mut power);
+                ev.acceleration = (ev.tractive_effort - loco_resistance) / self.inertial_mass;
             }
-            _ => {
-                let accel = (ideal_drive_force - loco_resistance)
-                    / (self.inertial_mass + ideal_equivalent_mass);
-                let wheel_accel = accel / r;
-                for j in 0..4 {
-                    if self.torsion.is_none() {
-                        let eta = motor_reaction[j];
-                        let t_in = torques[j] - self.motor_inertia * i_gear * wheel_accel;
-                        ev.shaft_torques[j] = i_gear * eta * t_in;
-                        gear_loss +=
-                            t_in * ev.motor_speeds[j] - ev.shaft_torques[j] * ev.wheel_speeds[j];
-                    }
-                    let force =
-                        (ev.shaft_torques[j] - self.wheelset_inertia * wheel_accel) / (2.0 * r);
-                    ev.wheels[j] = WheelContact {
-                        creepage: 0.0,
-                        force,
-                        friction_power: 0.0,
-                    };
-                    ev.tractive_effort += 2.0 * force;
-                }
-                ev.acceleration = accel;
-            }
+            _ => self.rolling_motion(loco_resistance, &rigid, &mut ev, &mut power),
         }
         dy[l.position] = v;
         dy[l.speed] = ev.acceleration;
-
-        let rates = [
-            line_power,
-            circuit_loss,
-            starting_loss,
-            creep_loss,
-            gear_loss,
-            damping_loss,
-            running_work,
-            gradient_work,
-            curve_work,
-        ];
-        for (term, rate) in EnergyTerm::ALL.iter().zip(rates) {
+        for (term, rate) in EnergyTerm::ALL.iter().zip(power.in_term_order()) {
             dy[l.energy_index(*term)] = rate;
         }
         ev
+    }
+
+    /// Circuit derivatives (paper eq. 2.1–2.6), line current and Joule heat.
+    fn circuit_rates(
+        &self,
+        ev: &mut Evaluation,
+        k: [f64; 2],
+        dy: &mut [f64],
+        power: &mut PowerRates,
+    ) {
+        let c = self.layout.currents;
+        let Some(setting) = &self.setting else {
+            c.iter().for_each(|&i| dy[i] = 0.0);
+            return;
+        };
+        let currents = &ev.currents;
+        let d = circuit::derivatives_with_field_k(
+            &self.circuit,
+            setting,
+            currents,
+            k,
+            &ev.motor_speeds,
+        );
+        dy[c[0]] = d.armature[0];
+        dy[c[1]] = d.armature[1];
+        dy[c[2]] = d.field[0];
+        dy[c[3]] = d.field[1];
+        let heat = circuit::dissipation(&self.circuit, setting, currents);
+        ev.line_current = circuit::line_current(Some(setting), currents);
+        power.line = self.circuit.line_voltage * ev.line_current;
+        power.circuit_loss = heat.supply + heat.resistive;
+        let branch_current_squared = match setting.grouping {
+            circuit::Grouping::Series => currents.armature[0].powi(2),
+            circuit::Grouping::SeriesParallel => {
+                currents.armature[0].powi(2) + currents.armature[1].powi(2)
+            }
+        };
+        power.starting_loss = setting.starting_resistance * branch_current_squared;
+    }
+
+    /// Torsional drives (eq. 2.7 with M_ob the shaft torque); for rigid drives, what the
+    /// wheelset sees instead: η_eff, the drive force Σ i·η·M_e/r and the equivalent mass.
+    fn flexible_drive_rates(
+        &self,
+        y: &[f64],
+        ev: &mut Evaluation,
+        dy: &mut [f64],
+        power: &mut PowerRates,
+    ) -> RigidDrives {
+        let l = &self.layout;
+        let (r, i) = (self.wheel_radius, self.gear.ratio);
+        let mut rigid = RigidDrives::default();
+        for j in 0..4 {
+            let (wm, ww, me) = (ev.motor_speeds[j], ev.wheel_speeds[j], ev.torques[j]);
+            if let (Some(k), Some(tw), Some(ms)) = (self.torsion, l.twist, l.motor_speed) {
+                let rate = wm / i - ww;
+                let ts = k.torque(y[tw[j]], rate);
+                dy[tw[j]] = rate;
+                dy[ms[j]] = (me - self.gear.input_torque(ts, wm)) / self.motor_inertia;
+                ev.shaft_torques[j] = ts;
+                power.gear_loss += self.gear.loss(ts, wm);
+                power.damping_loss += k.damping * rate * rate;
+                rigid.drive_force += ts / r;
+                rigid.equivalent_mass += self.wheelset_inertia / (r * r);
+            } else {
+                let eta = self.effective_efficiency(me, wm);
+                rigid.efficiency[j] = eta;
+                rigid.drive_force += i * eta * me / r;
+                rigid.equivalent_mass += self.rigid_inertia(eta) / (r * r);
+            }
+        }
+        rigid
+    }
+
+    /// Running, gradient and curve resistance and the drawbar; returns what holds the
+    /// locomotive back, N.
+    fn resistance_rates(
+        &self,
+        y: &[f64],
+        ev: &mut Evaluation,
+        dy: &mut [f64],
+        power: &mut PowerRates,
+    ) -> f64 {
+        let l = &self.layout;
+        let v = y[l.speed];
+        let (gradient, curve) =
+            track::gradient_and_curve_per_weight(&self.track.segment(self.segment));
+        let loco = self.resistance_of(self.resisted_mass, v, gradient, curve, power);
+        ev.resistance = loco;
+        let (Some(train), Some(xt), Some(vt)) = (self.train, l.train_position, l.train_speed)
+        else {
+            return loco;
+        };
+        let v_train = y[vt];
+        let pull = drawbar_force(
+            train.stiffness,
+            train.damping,
+            y[l.position] - y[xt],
+            v - v_train,
+        );
+        let behind = self.resistance_of(train.mass, v_train, gradient, curve, power);
+        dy[xt] = v_train;
+        dy[vt] = (pull - behind) / train.inertial_mass;
+        ev.drawbar_force = pull;
+        ev.resistance += behind;
+        power.damping_loss += train.damping * (v - v_train).powi(2);
+        loco + pull
+    }
+
+    /// Resistance of a mass at speed v: running + gradient + curve (Röckl), booking their power, N.
+    fn resistance_of(
+        &self,
+        mass: f64,
+        v: f64,
+        gradient: f64,
+        curve: f64,
+        power: &mut PowerRates,
+    ) -> f64 {
+        let running = self.running_resistance.force(mass, v);
+        let grade = mass * GRAVITY * gradient;
+        let curving = mass * GRAVITY * curve * (v / crate::train::RESISTANCE_FADE_SPEED).tanh();
+        power.running_work += running * v;
+        power.gradient_work += grade * v;
+        power.curve_work += curving * v;
+        running + grade + curving
+    }
+
+    /// Wheelsets turning on their own, held by Polach creep forces at each wheel.
+    #[allow(clippy::too_many_arguments)]
+    fn creep_motion(
+        &self,
+        adhesion: &WheelOnRail,
+        wheel_states: [usize; 4],
+        v: f64,
+        rigid: &RigidDrives,
+        ev: &mut Evaluation,
+        dy: &mut [f64],
+        power: &mut PowerRates,
+    ) {
+        let r = self.wheel_radius;
+        for j in 0..4 {
+            let wheel = self.wheel_contact(adhesion, j, v, ev.wheel_speeds[j]);
+            let contact_torque = 2.0 * wheel.force * r;
+            dy[wheel_states[j]] = if self.torsion.is_some() {
+                (ev.shaft_torques[j] - contact_torque) / self.wheelset_inertia
+            } else {
+                let eta = rigid.efficiency[j];
+                let accel = (self.gear.ratio * eta * ev.torques[j] - contact_torque)
+                    / self.rigid_inertia(eta);
+                power.gear_loss += self.rigid_shaft(j, eta, accel, ev);
+                accel
+            };
+            ev.wheels[j] = wheel;
+            ev.tractive_effort += 2.0 * wheel.force;
+            power.creep_loss += 2.0 * wheel.friction_power;
+        }
+    }
+
+    /// Wheelsets rolling without slip (ideal adhesion): one equation for the whole locomotive.
+    fn rolling_motion(
+        &self,
+        loco_resistance: f64,
+        rigid: &RigidDrives,
+        ev: &mut Evaluation,
+        power: &mut PowerRates,
+    ) {
+        let r = self.wheel_radius;
+        let accel =
+            (rigid.drive_force - loco_resistance) / (self.inertial_mass + rigid.equivalent_mass);
+        let wheel_accel = accel / r;
+        for j in 0..4 {
+            if self.torsion.is_none() {
+                power.gear_loss += self.rigid_shaft(j, rigid.efficiency[j], wheel_accel, ev);
+            }
+            let force = (ev.shaft_torques[j] - self.wheelset_inertia * wheel_accel) / (2.0 * r);
+            ev.wheels[j] = WheelContact {
+                creepage: 0.0,
+                force,
+                friction_power: 0.0,
+            };
+            ev.tractive_effort += 2.0 * force;
+        }
+        ev.acceleration = accel;
+    }
+
+    /// Inertia at the wheelset of a rigid drive, J_w + η·i²·J_m, kg·m².
+    fn rigid_inertia(&self, efficiency: f64) -> f64 {
+        let i = self.gear.ratio;
+        self.wheelset_inertia + efficiency * i * i * self.motor_inertia
+    }
+
+    /// Shaft torque of rigid drive j at wheelset acceleration ω̇_w: T = i·η·(M_e − J_m·i·ω̇_w);
+    /// records it and returns the gear loss T_in·ω_m − T·ω_w, W.
+    fn rigid_shaft(&self, j: usize, efficiency: f64, wheel_accel: f64, ev: &mut Evaluation) -> f64 {
+        let i = self.gear.ratio;
+        let t_in = ev.torques[j] - self.motor_inertia * i * wheel_accel;
+        ev.shaft_torques[j] = i * efficiency * t_in;
+        t_in * ev.motor_speeds[j] - ev.shaft_torques[j] * ev.wheel_speeds[j]
     }
 
     /// k(I_sz) of both field pairs, reusing the last result when the field currents are bit-identical.
