@@ -124,13 +124,74 @@ impl EventFunctions for RunEvents {
     }
 }
 
-/// Discrete state of the run between events.
-struct RunState {
+/// A run in progress: the model, its state and the discrete state between events.
+struct Runner {
+    model: Model,
+    table: PositionTable,
+    y: Vec<f64>,
+    t: f64,
     controller: ControllerState,
+    /// Whether the automatic start still notches up.
     notching: bool,
     last_notch: f64,
     switching_losses: f64,
     events: Vec<LoggedEvent>,
+}
+
+impl Runner {
+    /// Change the circuit: map the currents (flux-conserving), book the magnetic energy lost at the switch.
+    fn change_controller(&mut self, state: ControllerState, kind: EventKind) {
+        let model = &mut self.model;
+        let to = self.table.setting(state);
+        let before = model.currents(&self.y);
+        let energy_before =
+            circuit::magnetic_energy(&model.circuit, model.setting.as_ref(), &before);
+        let after =
+            circuit::map_currents(&model.circuit, model.setting.as_ref(), to.as_ref(), &before);
+        let energy_after = circuit::magnetic_energy(&model.circuit, to.as_ref(), &after);
+        self.switching_losses += energy_before - energy_after;
+        model.set_currents(&mut self.y, &after);
+        model.setting = to;
+        self.controller = state;
+        self.last_notch = self.t;
+        self.log(kind);
+    }
+
+    /// Move the automatic controller one notch up, or stop notching at the top.
+    fn notch_up(&mut self, field_weakening: bool) {
+        match self.table.next_notch(self.controller, field_weakening) {
+            Some(next) => self.change_controller(next, EventKind::Notch),
+            None => self.notching = false,
+        }
+    }
+
+    fn log(&mut self, kind: EventKind) {
+        self.events.push(LoggedEvent {
+            t: self.t,
+            kind,
+            controller: self.controller,
+            current: self.model.currents(&self.y).armature[0],
+        });
+    }
+
+    /// The energy accounts at the end, with the stored energy counted from `stored_at_start`.
+    fn energy(&self, stored_at_start: f64) -> EnergyAccount {
+        let l = &self.model.layout;
+        let e = |term| self.y[l.energy_index(term)];
+        EnergyAccount {
+            from_line: e(EnergyTerm::Line),
+            circuit_losses: e(EnergyTerm::CircuitLoss),
+            starting_resistor_losses: e(EnergyTerm::StartingLoss),
+            switching_losses: self.switching_losses,
+            creep_losses: e(EnergyTerm::CreepLoss),
+            gear_losses: e(EnergyTerm::GearLoss),
+            damping_losses: e(EnergyTerm::DampingLoss),
+            running_resistance_work: e(EnergyTerm::RunningWork),
+            gradient_work: e(EnergyTerm::GradientWork),
+            curve_resistance_work: e(EnergyTerm::CurveWork),
+            stored: self.model.stored_energy(&self.y) - stored_at_start,
+        }
+    }
 }
 
 /// Run a scenario; `progress` receives the simulated time now and then.
@@ -138,8 +199,7 @@ pub fn simulate(
     scenario: &Scenario,
     progress: &mut dyn FnMut(f64),
 ) -> Result<Simulation, SimError> {
-    let mut model = Model::from_scenario(scenario)?;
-    let table = PositionTable::from_scenario(&scenario.circuit);
+    let model = Model::from_scenario(scenario)?;
     let schedule = Schedule::from_scenario(&scenario.control.schedule);
     let automatic = scenario.control.mode == ControlMode::Automatic;
     let auto = &scenario.control.automatic;
@@ -152,10 +212,14 @@ pub fn simulate(
     };
     let mut integrator = Integrator::new(model.layout.len(), options)?;
     let mut clock = OutputClock::new(sim.output_interval_s)?;
-    let mut y = model.initial_state(scenario.track.start_m);
-    let y0_stored = model.stored_energy(&y);
-    let mut t = 0.0;
-    let mut run = RunState {
+    let y = model.initial_state(scenario.track.start_m);
+    let stored_at_start = model.stored_energy(&y);
+    let l = model.layout.clone();
+    let mut run = Runner {
+        model,
+        table: PositionTable::from_scenario(&scenario.circuit),
+        y,
+        t: 0.0,
         controller: ControllerState::default(),
         notching: automatic,
         last_notch: 0.0,
@@ -163,50 +227,44 @@ pub fn simulate(
         events: Vec::new(),
     };
     let first = if automatic {
-        table.next_notch(ControllerState::default(), auto.field_weakening)
+        run.table
+            .next_notch(ControllerState::default(), auto.field_weakening)
     } else {
         Some(schedule.state_at(0.0))
     };
     if let Some(state) = first {
-        change_controller(
-            &mut model,
-            &table,
-            &mut run,
-            &mut y,
-            t,
-            state,
-            EventKind::Notch,
-        );
+        run.change_controller(state, EventKind::Notch);
     }
 
     let mut recording = Recording::default();
     let mut samples: Vec<(f64, Vec<f64>)> = Vec::new();
-    let mut scratch = vec![0.0; model.layout.len()];
+    let mut scratch = vec![0.0; l.len()];
     let mut row = Vec::new();
-    let l = model.layout.clone();
     loop {
-        let dwell_end = run.last_notch + auto.min_dwell_s;
-        let mut t_stop = sim.duration_s;
-        if !automatic {
-            if let Some(tc) = schedule.next_change_after(t) {
-                t_stop = t_stop.min(tc);
-            }
-        }
-        let closed = model.setting.is_some();
+        let t_stop = match schedule.next_change_after(run.t) {
+            Some(change) if !automatic => change.min(sim.duration_s),
+            _ => sim.duration_s,
+        };
         let events = RunEvents {
             current: [l.currents[0], l.currents[1]],
             speed: l.speed,
             position: l.position,
-            overload: closed.then_some(scenario.control.overload_current_a),
-            notch_below: run.notching.then_some((auto.notching_current_a, dwell_end)),
+            overload: run
+                .model
+                .setting
+                .is_some()
+                .then_some(scenario.control.overload_current_a),
+            notch_below: run
+                .notching
+                .then_some((auto.notching_current_a, run.last_notch + auto.min_dwell_s)),
             target_speed: run.notching.then_some(auto.target_speed_kmh / 3.6),
-            boundary: model.track.boundary_after(model.segment),
+            boundary: run.model.track.boundary_after(run.model.segment),
         };
         let stop = integrator.integrate(
-            &mut model,
+            &mut run.model,
             &events,
-            &mut t,
-            &mut y,
+            &mut run.t,
+            &mut run.y,
             t_stop,
             &mut |ts, ys| {
                 samples.push((ts, ys.to_vec()));
@@ -216,8 +274,8 @@ pub fn simulate(
         )?;
         for (ts, ys) in samples.drain(..) {
             record_row(
-                &model,
-                &table,
+                &run.model,
+                &run.table,
                 run.controller,
                 ts,
                 &ys,
@@ -227,137 +285,38 @@ pub fn simulate(
             recording.push_row(&mut row);
         }
         match stop {
+            StopReason::ReachedStop if run.t >= sim.duration_s => break,
             StopReason::ReachedStop => {
-                if t >= sim.duration_s {
-                    break;
-                }
-                if !automatic {
-                    let state = schedule.state_at(t);
-                    if state != run.controller {
-                        change_controller(
-                            &mut model,
-                            &table,
-                            &mut run,
-                            &mut y,
-                            t,
-                            state,
-                            EventKind::Notch,
-                        );
-                    }
-                } else if run.notching && t >= dwell_end {
-                    let current = y[l.currents[0]].abs().max(y[l.currents[1]].abs());
-                    if current < auto.notching_current_a {
-                        notch_up(
-                            &mut model,
-                            &table,
-                            &mut run,
-                            &mut y,
-                            t,
-                            auto.field_weakening,
-                        );
-                    }
+                let state = schedule.state_at(run.t);
+                if state != run.controller {
+                    run.change_controller(state, EventKind::Notch);
                 }
             }
-            StopReason::Event { index } => match index {
-                EVENT_OVERLOAD => {
-                    run.notching = false;
-                    change_controller(
-                        &mut model,
-                        &table,
-                        &mut run,
-                        &mut y,
-                        t,
-                        ControllerState::default(),
-                        EventKind::OverloadTrip,
-                    );
-                }
-                EVENT_NOTCH => notch_up(
-                    &mut model,
-                    &table,
-                    &mut run,
-                    &mut y,
-                    t,
-                    auto.field_weakening,
-                ),
-                EVENT_TARGET => {
-                    run.notching = false;
-                    log(&mut run, &model, &y, t, EventKind::TargetSpeed);
-                }
-                _ => {
-                    model.segment += 1;
-                    log(&mut run, &model, &y, t, EventKind::TrackSegment);
-                }
-            },
+            StopReason::Event {
+                index: EVENT_OVERLOAD,
+            } => {
+                run.notching = false;
+                run.change_controller(ControllerState::default(), EventKind::OverloadTrip);
+            }
+            StopReason::Event { index: EVENT_NOTCH } => run.notch_up(auto.field_weakening),
+            StopReason::Event {
+                index: EVENT_TARGET,
+            } => {
+                run.notching = false;
+                run.log(EventKind::TargetSpeed);
+            }
+            StopReason::Event { .. } => {
+                run.model.segment += 1;
+                run.log(EventKind::TrackSegment);
+            }
         }
     }
-    progress(t);
-
-    let e = |term| y[l.energy_index(term)];
-    let energy = EnergyAccount {
-        from_line: e(EnergyTerm::Line),
-        circuit_losses: e(EnergyTerm::CircuitLoss),
-        starting_resistor_losses: e(EnergyTerm::StartingLoss),
-        switching_losses: run.switching_losses,
-        creep_losses: e(EnergyTerm::CreepLoss),
-        gear_losses: e(EnergyTerm::GearLoss),
-        damping_losses: e(EnergyTerm::DampingLoss),
-        running_resistance_work: e(EnergyTerm::RunningWork),
-        gradient_work: e(EnergyTerm::GradientWork),
-        curve_resistance_work: e(EnergyTerm::CurveWork),
-        stored: model.stored_energy(&y) - y0_stored,
-    };
+    progress(run.t);
     Ok(Simulation {
         recording,
+        energy: run.energy(stored_at_start),
         events: run.events,
-        energy,
         stats: integrator.stats(),
-        final_state: y,
+        final_state: run.y,
     })
-}
-
-/// Move the automatic controller one notch up, or stop notching at the top.
-fn notch_up(
-    model: &mut Model,
-    table: &PositionTable,
-    run: &mut RunState,
-    y: &mut [f64],
-    t: f64,
-    field_weakening: bool,
-) {
-    match table.next_notch(run.controller, field_weakening) {
-        Some(next) => change_controller(model, table, run, y, t, next, EventKind::Notch),
-        None => run.notching = false,
-    }
-}
-
-/// Change the circuit: map the currents (flux-conserving), book the magnetic energy lost at the switch.
-fn change_controller(
-    model: &mut Model,
-    table: &PositionTable,
-    run: &mut RunState,
-    y: &mut [f64],
-    t: f64,
-    state: ControllerState,
-    kind: EventKind,
-) {
-    let to = table.setting(state);
-    let before = model.currents(y);
-    let energy_before = circuit::magnetic_energy(&model.circuit, model.setting.as_ref(), &before);
-    let after = circuit::map_currents(&model.circuit, model.setting.as_ref(), to.as_ref(), &before);
-    let energy_after = circuit::magnetic_energy(&model.circuit, to.as_ref(), &after);
-    run.switching_losses += energy_before - energy_after;
-    model.set_currents(y, &after);
-    model.setting = to;
-    run.controller = state;
-    run.last_notch = t;
-    log(run, model, y, t, kind);
-}
-
-fn log(run: &mut RunState, model: &Model, y: &[f64], t: f64, kind: EventKind) {
-    run.events.push(LoggedEvent {
-        t,
-        kind,
-        controller: run.controller,
-        current: model.currents(y).armature[0],
-    });
 }
