@@ -499,3 +499,58 @@ fn every_json_field_is_documented_in_the_help() {
         );
     }
 }
+
+/// A noisy measured wheel (S1002 at 0.5 mm spacing with ±20 µm noise) smoothed by
+/// `--smooth-points` gives nearly the contact of the exact S1002; unsmoothed, the noise shows.
+#[test]
+fn smoothing_a_noisy_measured_profile_recovers_the_contact() {
+    use tractive::contact::profile::{s1002, S1002Params};
+    let exact = s1002::wheel(&S1002Params::default()).unwrap();
+    let mut state = 12_345_u64;
+    let mut noise = || {
+        state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1);
+        ((state >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 0.04
+    };
+    let mut text = String::from("y_mm z_mm\n");
+    let mut y = -69.5;
+    while y <= 59.5 {
+        text.push_str(&format!("{y} {}\n", exact.value(y * 1e-3) * 1e3 + noise()));
+        y += 0.5;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("measured.txt");
+    std::fs::write(&file, text).unwrap();
+    let file = file.to_str().unwrap();
+    let radius = |r: &Value| num(&patches(r, "left")[0], "rolling_radius_m");
+    let angle = |r: &Value| num(&patches(r, "left")[0], "contact_angle_rad");
+    let reference = point(&["--y-mm", "3"]);
+    let smoothed = point(&["--y-mm", "3", "--wheel", file, "--smooth-points", "8"]);
+    assert!(
+        (radius(&smoothed) - radius(&reference)).abs() < 0.1e-3,
+        "{smoothed}"
+    );
+    assert!(
+        (angle(&smoothed) - angle(&reference)).abs() < 0.01,
+        "{smoothed}"
+    );
+    let resampled = point(&[
+        "--y-mm",
+        "3",
+        "--wheel",
+        file,
+        "--resample-mm",
+        "0.25",
+        "--smooth-points",
+        "16",
+    ]);
+    assert!(
+        (radius(&resampled) - radius(&reference)).abs() < 0.1e-3,
+        "{resampled}"
+    );
+    fails_with(
+        &["contact", "point", "--wheel", file, "--smooth-points", "0"],
+        &["half-window 0"],
+    );
+}

@@ -84,8 +84,6 @@ pub struct Simulation {
     pub events: Vec<LoggedEvent>,
     pub energy: EnergyAccount,
     pub stats: SolverStats,
-    /// The final state and its layout names.
-    pub final_state: Vec<f64>,
 }
 
 /// Root functions of the run: overload, notching current, target speed, next track boundary.
@@ -317,6 +315,5 @@ pub fn simulate(
         energy: run.energy(stored_at_start),
         events: run.events,
         stats: integrator.stats(),
-        final_state: run.y,
     })
 }

@@ -8,7 +8,8 @@ use tractive::contact::geometry::ContactGeometry;
 use tractive::contact::normal::Material;
 use tractive::contact::profile::import::{self, TextOptions};
 use tractive::contact::profile::{
-    s1002, uic60, Inclination, Profile, ProfileKind, S1002Params, TrackGauge, WheelsetDims,
+    s1002, smoothing, uic60, Inclination, Profile, ProfileError, ProfileKind, S1002Params,
+    TrackGauge, WheelsetDims,
 };
 use tractive::contact::tangential::fastsim::{Fastsim, TractionBound};
 use tractive::contact::tangential::kalker::KalkerLinear;
@@ -124,6 +125,14 @@ pub struct ProfileArgs {
     /// Lateral distance of the tape circle from the flange back, mm.
     #[arg(long, value_name = "MM", default_value_t = WheelsetDims::default().tape_circle_from_flange_back * 1e3, value_parser = positive)]
     pub tape_offset_mm: f64,
+    /// Resample profile files to this uniform spacing before use, mm (e.g. 0.5 for a measured
+    /// profile with uneven point spacing).
+    #[arg(long, value_name = "MM", value_parser = positive)]
+    pub resample_mm: Option<f64>,
+    /// Smooth profile files by a local quadratic least-squares fit over N points on each side
+    /// (Savitzky–Golay, degree 2), after any resampling; for noisy measured profiles.
+    #[arg(long, value_name = "N")]
+    pub smooth_points: Option<usize>,
 }
 
 /// Profiles and dimensions ready for a contact geometry.
@@ -152,16 +161,30 @@ fn read_profile(path: &Path, kind: ProfileKind) -> Result<Profile, CliError> {
 }
 
 impl ProfileArgs {
+    /// Read a profile file, then resample and smooth it as the options ask.
+    fn prepare(&self, path: &Path, kind: ProfileKind) -> Result<Profile, CliError> {
+        let mut profile = read_profile(path, kind)?;
+        let fail =
+            |e: ProfileError| CliError::Input(format!("{kind} profile {}: {e}", path.display()));
+        if let Some(spacing_mm) = self.resample_mm {
+            profile = smoothing::resample(&profile, spacing_mm * 1e-3).map_err(fail)?;
+        }
+        if let Some(half_window) = self.smooth_points {
+            profile = smoothing::smooth(&profile, half_window).map_err(fail)?;
+        }
+        Ok(profile)
+    }
+
     /// Generates or reads the profiles; file errors name the file and line.
     pub fn load(&self) -> Result<Profiles, CliError> {
         let wheel = match &self.wheel {
             ProfileSource::Builtin => s1002::wheel(&S1002Params::default())
                 .map_err(|e| CliError::Failure(format!("S1002 wheel profile: {e}")))?,
-            ProfileSource::File(path) => read_profile(path, ProfileKind::Wheel)?,
+            ProfileSource::File(path) => self.prepare(path, ProfileKind::Wheel)?,
         };
         let rail = match &self.rail {
             ProfileSource::Builtin => uic60::rail(),
-            ProfileSource::File(path) => read_profile(path, ProfileKind::Rail)?,
+            ProfileSource::File(path) => self.prepare(path, ProfileKind::Rail)?,
         };
         Ok(Profiles {
             wheel,
