@@ -452,7 +452,8 @@ fn bouncing_ball_impacts_and_output_samples() {
     }
     assert_eq!(samples.len(), 501);
     for (k, (ts, height)) in samples.iter().enumerate() {
-        assert_eq!(*ts, k as f64 * interval, "sample {k}");
+        // 0.01 s = 1/100: the clock gives the correctly rounded decimal k/100.
+        assert_eq!(*ts, k as f64 / 100.0, "sample {k} (interval {interval})");
         assert!(*height > -1e-9, "height {height} at {ts}");
     }
     // Free flight between impacts is a parabola, reproduced by the dense output.
