@@ -22,7 +22,7 @@ fn decimal_form(interval: f64) -> Option<(f64, f64)> {
         let scale = 10f64.powi(d);
         let m = (interval * scale).round();
         let exact = (m / scale - interval).abs() <= 1e-12 * interval;
-        (m >= 1.0 && m < 2_147_483_648.0 && exact).then_some((m, scale))
+        ((1.0..2_147_483_648.0).contains(&m) && exact).then_some((m, scale))
     })
 }
 
