@@ -85,7 +85,7 @@ pub fn dissipation(
 
 #[cfg(test)]
 mod tests {
-    use super::super::test_support::{axpy, setting, shunt, Random};
+    use super::super::test_support::{axpy, setting, setting_of_case, shunt, Random};
     use super::super::{magnetic_energy, torques, Grouping};
     use super::*;
 
@@ -98,17 +98,8 @@ mod tests {
                 line_voltage: random.uniform(0.0, 4000.0),
                 ..CircuitParams::eu07()
             };
-            let grouping = if case % 2 == 0 {
-                Grouping::Series
-            } else {
-                Grouping::SeriesParallel
-            };
-            let field = if case % 4 < 2 {
-                Field::Full
-            } else {
-                shunt(random.uniform(0.01, 1.0))
-            };
-            let s = setting(grouping, random.uniform(0.0, 25.0), field);
+            let s = setting_of_case(&mut random, case, 25.0);
+            let (grouping, field) = (s.grouping, s.field);
             let mut c = Currents {
                 armature: [random.uniform(-200.0, 900.0), random.uniform(-200.0, 900.0)],
                 field: [random.uniform(-200.0, 900.0), random.uniform(-200.0, 900.0)],
@@ -142,17 +133,7 @@ mod tests {
         let params = CircuitParams::eu07();
         let mut random = Random::new(7);
         for case in 0..200 {
-            let grouping = if case % 2 == 0 {
-                Grouping::Series
-            } else {
-                Grouping::SeriesParallel
-            };
-            let field = if case % 4 < 2 {
-                Field::Full
-            } else {
-                shunt(random.uniform(0.01, 1.0))
-            };
-            let s = setting(grouping, random.uniform(0.0, 10.0), field);
+            let s = setting_of_case(&mut random, case, 10.0);
             let c = Currents {
                 armature: [random.uniform(0.0, 900.0), random.uniform(0.0, 900.0)],
                 field: [random.uniform(0.0, 900.0), random.uniform(0.0, 900.0)],

@@ -60,6 +60,26 @@ pub(super) fn shunt(r: f64) -> Field {
     }
 }
 
+/// Case k of a sweep over every grouping and field: even k series, odd series-parallel; k mod 4
+/// below 2 full field, else a random shunt; a random starting resistance up to `max_starting` Ω.
+pub(super) fn setting_of_case(
+    random: &mut Random,
+    case: usize,
+    max_starting: f64,
+) -> CircuitSetting {
+    let grouping = if case % 2 == 0 {
+        Grouping::Series
+    } else {
+        Grouping::SeriesParallel
+    };
+    let field = if case % 4 < 2 {
+        Field::Full
+    } else {
+        shunt(random.uniform(0.01, 1.0))
+    };
+    setting(grouping, random.uniform(0.0, max_starting), field)
+}
+
 /// Deterministic xorshift64* generator for reproducible random states.
 pub(super) struct Random(u64);
 
