@@ -282,10 +282,10 @@ fn tractive_effort_at_600_a_series_full_field_no_resistance_is_the_derived_272_k
 #[test]
 fn default_run_solver_work_is_pinned() {
     let stats = run(&[]).stats;
-    assert!((3077..=3401).contains(&stats.steps), "{stats:?}");
-    assert!(stats.rejected_steps <= 650, "{stats:?}");
+    assert!((2537..=2805).contains(&stats.steps), "{stats:?}");
+    assert!(stats.rejected_steps <= 480, "{stats:?}");
     assert!(
-        (680..=750).contains(&stats.jacobian_evaluations),
+        (553..=611).contains(&stats.jacobian_evaluations),
         "{stats:?}"
     );
 }
