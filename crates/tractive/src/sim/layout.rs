@@ -79,10 +79,12 @@ impl StateLayout {
         let motor_speed = four("omega_m", flexible_drive);
         let twist = four("twist", flexible_drive);
         let wheel_speed = four("omega_w", creep_adhesion);
-        let position = add("x".into());
         let speed = add("v".into());
         let train_position = drawbar.then(|| add("x_train".into()));
         let train_speed = drawbar.then(|| add("v_train".into()));
+        // Last before the energies: without a drawbar nothing depends on the chainage (the
+        // track segment is discrete state), so it joins the trailing quadratures.
+        let position = add("x".into());
         let energy_indices = EnergyTerm::ALL.map(|term| add(format!("E_{term:?}")));
         let energy = energy_indices[0];
         StateLayout {
@@ -107,6 +109,12 @@ impl StateLayout {
     /// Whether the layout is empty (never: there are always currents).
     pub fn is_empty(&self) -> bool {
         self.names.is_empty()
+    }
+
+    /// Number of trailing states that feed back into no derivative: the energies, and the
+    /// chainage unless a drawbar reads it.
+    pub fn quadratures(&self) -> usize {
+        EnergyTerm::ALL.len() + usize::from(self.train_position.is_none())
     }
 
     /// Index of an energy quadrature.
@@ -137,6 +145,8 @@ mod tests {
             names.dedup();
             assert_eq!(names.len(), l.len());
             assert_eq!(l.energy_index(EnergyTerm::CurveWork), l.len() - 1);
+            assert_eq!(l.position, l.energy - 1);
+            assert_eq!(l.quadratures(), 9 + usize::from(!d));
         }
         assert_eq!(StateLayout::new(true, true, true).len(), 4 + 12 + 4 + 9);
     }

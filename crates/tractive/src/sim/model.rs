@@ -564,9 +564,9 @@ impl OdeSystem for Model {
         self.evaluate(y, dy);
     }
 
-    /// The energy accounts are the last states and feed back into nothing.
+    /// The energy accounts (and the chainage without a drawbar) are last and feed back into nothing.
     fn quadrature_count(&self) -> usize {
-        EnergyTerm::ALL.len()
+        self.layout.quadratures()
     }
 
     /// Nothing depends on time explicitly: controller changes are events between integrations.
