@@ -1,8 +1,19 @@
-//! The driver's controller: positions, field-weakening steps, schedules and automatic notching.
+//! The driver's controller: positions, field-weakening steps, schedules and automatic notching,
+//! and the [`Controller`] trait the run drives them through.
 //!
 //! Positions 1..=S are the series grouping with the series starting resistances, S+1..=S+P the
 //! series-parallel grouping with its own; position 0 is off (the line contactor open). A
 //! field-weakening step f ≥ 1 closes shunt f across each pair of fields.
+
+mod automatic;
+mod controller;
+mod relay;
+mod timetable;
+
+pub use automatic::AutomaticStart;
+pub use controller::{ControlEvent, Controller, Decision, Measured};
+pub use relay::OverloadRelay;
+pub use timetable::Timetable;
 
 use crate::electric::circuit::{CircuitSetting, Field, Grouping};
 use crate::scenario;
@@ -142,6 +153,32 @@ impl Schedule {
     }
 }
 
+/// The controller a scenario asks for.
+pub fn from_scenario(s: &scenario::Scenario) -> Box<dyn Controller> {
+    let table = PositionTable::from_scenario(&s.circuit);
+    let relay = OverloadRelay {
+        setting_a: s.control.overload_current_a,
+    };
+    match s.control.mode {
+        scenario::ControlMode::Automatic => {
+            let a = &s.control.automatic;
+            Box::new(AutomaticStart::new(
+                table,
+                relay,
+                a.notching_current_a,
+                a.min_dwell_s,
+                a.target_speed_kmh / 3.6,
+                a.field_weakening,
+            ))
+        }
+        scenario::ControlMode::Schedule => Box::new(Timetable::new(
+            table,
+            Schedule::from_scenario(&s.control.schedule),
+            relay,
+        )),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -249,3 +286,4 @@ mod tests {
         assert_eq!(s.next_change_after(3.0), None);
     }
 }
+

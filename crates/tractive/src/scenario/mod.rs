@@ -61,9 +61,16 @@ impl Scenario {
                 value: String::new(),
             }])
         })?;
-        let issues = validate::check(&scenario);
+        scenario.validate()?;
+        Ok(scenario)
+    }
+
+    /// Check every rule a scenario must satisfy beyond its types, collecting all broken ones.
+    /// `simulate` calls it, so a scenario built in code is held to the same rules as a file.
+    pub fn validate(&self) -> Result<(), ScenarioError> {
+        let issues = validate::check(self);
         if issues.is_empty() {
-            Ok(scenario)
+            Ok(())
         } else {
             Err(ScenarioError::Invalid(issues))
         }

@@ -29,6 +29,9 @@ pub struct Simulation {
     pub relative_tolerance: f64,
     pub absolute_tolerance: f64,
     pub max_step_s: f64,
+    /// Which signals the time series holds.
+    #[serde(default)]
+    pub signals: SignalSet,
 }
 
 /// The supply.
@@ -178,6 +181,9 @@ pub struct Train {
     pub coupling: Coupling,
     pub mass_t: f64,
     pub rotating_mass_factor: f64,
+    /// Number of coaches behind the drawbar, each of mass_t / coaches (drawbar coupling only).
+    #[serde(default = "one_coach")]
+    pub coaches: usize,
     pub drawbar_stiffness_n_per_m: f64,
     pub drawbar_damping_n_s_per_m: f64,
     pub resistance: RunningResistance,
@@ -208,4 +214,21 @@ pub struct TrackSegment {
     pub gradient_permille: f64,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub curve_radius_m: Option<f64>,
+}
+
+/// Which signals a run records (`simulation.signals`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SignalSet {
+    /// Every signal of every component.
+    #[default]
+    All,
+    /// The signals the paper's figures and the standard plots need.
+    Figures,
+    /// No time series: the summary only (for sweeps).
+    SummaryOnly,
+}
+
+fn one_coach() -> usize {
+    1
 }

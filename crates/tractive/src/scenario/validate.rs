@@ -2,6 +2,9 @@
 
 use super::{ControlMode, Scenario, ScenarioIssue};
 
+/// Most coaches a drawbar train may have.
+const MAX_COACHES: usize = 100;
+
 /// Collects broken rules with their scenario paths.
 struct Checker {
     issues: Vec<ScenarioIssue>,
@@ -164,6 +167,13 @@ pub(super) fn check(s: &Scenario) -> Vec<ScenarioIssue> {
     }
     if t.coupling == super::Coupling::Drawbar {
         c.positive("train.mass_t", t.mass_t);
+        if !(1..=MAX_COACHES).contains(&t.coaches) {
+            c.fail(
+                "train.coaches",
+                &format!("must be from 1 to {MAX_COACHES}"),
+                t.coaches,
+            );
+        }
         c.positive(
             "train.drawbar_stiffness_n_per_m",
             t.drawbar_stiffness_n_per_m,
@@ -284,7 +294,13 @@ fn check_control(c: &mut Checker, s: &Scenario) {
         "control.automatic.notching_current_a",
         auto.notching_current_a,
     );
-    c.non_negative("control.automatic.min_dwell_s", auto.min_dwell_s);
+    if c.finite("control.automatic.min_dwell_s", auto.min_dwell_s) && auto.min_dwell_s <= 0.0 {
+        c.fail(
+            "control.automatic.min_dwell_s",
+            "must be > 0: the start-up relay notches only after the current had time to rise",
+            auto.min_dwell_s,
+        );
+    }
     c.positive("control.automatic.target_speed_kmh", auto.target_speed_kmh);
     if auto.notching_current_a.is_finite()
         && ctl.overload_current_a.is_finite()

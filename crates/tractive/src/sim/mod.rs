@@ -1,13 +1,21 @@
-//! Simulation engine: state layout, model assembly, solver, events, recorder.
+//! Simulation engine: components and their assembly into a system, controller events, solver,
+//! recorder and summary.
 
-pub mod layout;
-pub mod model;
+pub mod component;
+pub mod components;
+pub mod dependencies;
+pub mod ledger;
+pub mod ports;
 pub mod recording;
 pub mod run;
 pub mod signals;
 pub mod solver;
+pub mod states;
 pub mod summary;
+pub mod system;
+pub mod tracker;
 
 pub use recording::Recording;
-pub use run::{simulate, EventKind, LoggedEvent, SimError, Simulation};
-pub use signals::{Signal, SIGNALS};
+pub use run::{recorded_signals, simulate, EventKind, LoggedEvent, SimError, Simulation};
+pub use signals::{Signal, SignalSet};
+pub use system::{BuildError, System};

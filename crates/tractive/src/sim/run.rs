@@ -1,19 +1,22 @@
-//! Running a scenario: integrate between controller events, act on each event, record.
+//! Running a scenario: integrate between events, let the controller act on each, record.
 
-use super::layout::EnergyTerm;
-use super::model::{BuildError, Model};
+use super::ledger::EnergyTerm;
 use super::recording::Recording;
-use super::signals::record_row;
+use super::signals::{Signal, SignalSet};
 use super::solver::{
-    EventFunctions, Integrator, OutputClock, SolverError, SolverOptions, SolverStats, StopReason,
+    EventFunctions, Integrator, Observer, OutputClock, Solver, SolverError, SolverOptions,
+    SolverStats, StopReason,
 };
-use crate::control::{ControllerState, PositionTable, Schedule};
-use crate::electric::circuit;
-use crate::scenario::{ControlMode, Scenario};
+use super::system::{BuildError, Probe, System};
+use super::tracker::Tracked;
+use crate::control::{self, ControlEvent, Controller, ControllerState, Decision, Measured};
+use crate::scenario::{Scenario, ScenarioError};
 
 /// Why a run failed.
 #[derive(Debug, thiserror::Error)]
 pub enum SimError {
+    #[error(transparent)]
+    Invalid(#[from] ScenarioError),
     #[error(transparent)]
     Build(#[from] BuildError),
     #[error("the solver failed: {0}")]
@@ -29,8 +32,20 @@ pub enum EventKind {
     OverloadTrip,
     /// The automatic start reached its target speed and stopped notching.
     TargetSpeed,
-    /// The locomotive entered the next track segment.
+    /// The locomotive passed a point where the gradient or curvature changes.
     TrackSegment,
+    /// The locomotive passed the end of the track data; the last segment is continued.
+    EndOfTrack,
+}
+
+impl From<ControlEvent> for EventKind {
+    fn from(e: ControlEvent) -> EventKind {
+        match e {
+            ControlEvent::Notch => EventKind::Notch,
+            ControlEvent::OverloadTrip => EventKind::OverloadTrip,
+            ControlEvent::TargetSpeed => EventKind::TargetSpeed,
+        }
+    }
 }
 
 /// One logged event.
@@ -84,99 +99,195 @@ pub struct Simulation {
     pub events: Vec<LoggedEvent>,
     pub energy: EnergyAccount,
     pub stats: SolverStats,
+    /// Peaks and milestones over every accepted step and event.
+    pub tracked: Tracked,
+    /// Chainage at the start, m.
+    pub start_position: f64,
+    /// The watched values at the end of the run.
+    pub end: Measured,
+    /// Controller state at the end.
+    pub final_controller: ControllerState,
 }
 
-/// Root functions of the run: overload, notching current, target speed, next track boundary.
-struct RunEvents {
-    current: [usize; 2],
-    speed: usize,
-    position: usize,
-    overload: Option<f64>,
-    /// Notch when the current is below the limit and the dwell has ended: g = min(I_n − I, t − t_dwell).
-    notch_below: Option<(f64, f64)>,
-    target_speed: Option<f64>,
-    boundary: Option<f64>,
+/// A track point the next integration watches.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum TrackWatch {
+    /// Gradient or curvature changes at this chainage, m.
+    Jump(f64),
+    /// The track data end at this chainage, m.
+    End(f64),
 }
 
-const EVENT_OVERLOAD: usize = 0;
-const EVENT_NOTCH: usize = 1;
-const EVENT_TARGET: usize = 2;
-const EVENT_BOUNDARY: usize = 3;
+impl TrackWatch {
+    fn chainage(self) -> f64 {
+        match self {
+            TrackWatch::Jump(x) | TrackWatch::End(x) => x,
+        }
+    }
 
-impl EventFunctions for RunEvents {
+    fn event(self) -> EventKind {
+        match self {
+            TrackWatch::Jump(_) => EventKind::TrackSegment,
+            TrackWatch::End(_) => EventKind::EndOfTrack,
+        }
+    }
+}
+
+/// Event functions of one integration: the controller's, then the track's (x − x_k).
+struct RunEvents<'a> {
+    controller: &'a dyn Controller,
+    probe: Probe,
+    track: &'a [TrackWatch],
+}
+
+impl EventFunctions for RunEvents<'_> {
     fn count(&self) -> usize {
-        4
+        self.controller.event_count() + self.track.len()
     }
 
     fn evaluate(&self, t: f64, y: &[f64], out: &mut [f64]) {
-        let current = y[self.current[0]].abs().max(y[self.current[1]].abs());
-        let inactive = -1.0;
-        out[EVENT_OVERLOAD] = self.overload.map_or(inactive, |limit| current - limit);
-        out[EVENT_NOTCH] = self.notch_below.map_or(inactive, |(limit, dwell_end)| {
-            (limit - current).min(t - dwell_end)
-        });
-        out[EVENT_TARGET] = self
-            .target_speed
-            .map_or(inactive, |target| y[self.speed] - target);
-        out[EVENT_BOUNDARY] = self.boundary.map_or(inactive, |x| y[self.position] - x);
+        let m = self.probe.measure(y);
+        let (control, track) = out.split_at_mut(self.controller.event_count());
+        self.controller.event_functions(t, &m, control);
+        for (g, w) in track.iter_mut().zip(self.track) {
+            *g = m.position - w.chainage();
+        }
     }
 }
 
-/// A run in progress: the model, its state and the discrete state between events.
+/// The points the solver reports during one integration, kept until it returns.
+#[derive(Default)]
+struct Collected {
+    samples: Vec<(f64, Vec<f64>)>,
+    accepted: Vec<(f64, Vec<f64>)>,
+}
+
+impl Observer for Collected {
+    fn sample(&mut self, t: f64, y: &[f64]) {
+        self.samples.push((t, y.to_vec()));
+    }
+
+    fn accepted(&mut self, t: f64, y: &[f64]) {
+        self.accepted.push((t, y.to_vec()));
+    }
+}
+
+/// The controller's recorded signals: position, field step, grouping, starting resistance.
+fn controller_signals() -> [Signal; 4] {
+    [
+        Signal::new(
+            "position",
+            "-",
+            "controller position (0 = off; 1-28 series, 29-43 series-parallel for the EU07)",
+        ),
+        Signal::new("field_step", "-", "field-weakening step (0 = full field)"),
+        Signal::new(
+            "grouping",
+            "-",
+            "motor grouping: 0 off, 1 series, 2 series-parallel",
+        ),
+        Signal::new("R_D", "Ω", "starting resistance in each branch"),
+    ]
+}
+
+/// Every column of the time series a scenario records, in order.
+pub fn recorded_signals(system: &mut System, set: SignalSet) -> Vec<Signal> {
+    if set == SignalSet::SummaryOnly {
+        return Vec::new();
+    }
+    let mut signals = vec![Signal::new("t", "s", "time")];
+    signals.extend(controller_signals());
+    signals.extend(system.signals(set));
+    signals
+}
+
+/// A run in progress.
 struct Runner {
-    model: Model,
-    table: PositionTable,
+    system: System,
+    controller: Box<dyn Controller>,
     y: Vec<f64>,
     t: f64,
-    controller: ControllerState,
-    /// Whether the automatic start still notches up.
-    notching: bool,
-    last_notch: f64,
     switching_losses: f64,
     events: Vec<LoggedEvent>,
+    tracked: Tracked,
+    set: SignalSet,
+    recording: Recording,
+    scratch: Vec<f64>,
+    row: Vec<f64>,
 }
 
 impl Runner {
-    /// Change the circuit: map the currents (flux-conserving), book the magnetic energy lost at the switch.
-    fn change_controller(&mut self, state: ControllerState, kind: EventKind) {
-        let model = &mut self.model;
-        let to = self.table.setting(state);
-        let before = model.currents(&self.y);
-        let energy_before =
-            circuit::magnetic_energy(&model.circuit, model.setting.as_ref(), &before);
-        let after =
-            circuit::map_currents(&model.circuit, model.setting.as_ref(), to.as_ref(), &before);
-        let energy_after = circuit::magnetic_energy(&model.circuit, to.as_ref(), &after);
-        self.switching_losses += energy_before - energy_after;
-        model.set_currents(&mut self.y, &after);
-        model.setting = to;
-        self.controller = state;
-        self.last_notch = self.t;
-        self.log(kind);
-    }
-
-    /// Move the automatic controller one notch up, or stop notching at the top.
-    fn notch_up(&mut self, field_weakening: bool) {
-        match self.table.next_notch(self.controller, field_weakening) {
-            Some(next) => self.change_controller(next, EventKind::Notch),
-            None => self.notching = false,
+    /// Carry out a decision of the controller at the current point and log it.
+    fn apply(&mut self, decision: Option<Decision>) {
+        let Some(decision) = decision else {
+            return;
+        };
+        if decision.switched {
+            let to = self.controller.setting();
+            self.switching_losses += self.system.switch_circuit(&mut self.y, to);
         }
+        self.log(decision.event.into());
+        self.observe_now();
     }
 
     fn log(&mut self, kind: EventKind) {
         self.events.push(LoggedEvent {
             t: self.t,
             kind,
-            controller: self.controller,
-            current: self.model.currents(&self.y).armature[0],
+            controller: self.controller.state(),
+            current: self.system.probe().main_armature(&self.y),
         });
     }
 
+    /// Track the summary figures at the current point.
+    fn observe_now(&mut self) {
+        let (t, y) = (self.t, std::mem::take(&mut self.y));
+        self.observe(t, &y);
+        self.y = y;
+    }
+
+    fn observe(&mut self, t: f64, y: &[f64]) {
+        self.system.evaluate(y, &mut self.scratch);
+        let measured = self.system.probe().measure(y);
+        self.tracked.observe(t, &measured, self.system.ports());
+    }
+
+    /// Append one output row at (t, y).
+    fn record(&mut self, t: f64, y: &[f64]) {
+        if self.set == SignalSet::SummaryOnly {
+            return;
+        }
+        let state = self.controller.state();
+        let setting = self.controller.setting();
+        let table = self.controller.table();
+        self.row.extend_from_slice(&[
+            t,
+            state.position as f64,
+            state.field_step as f64,
+            table.grouping_code(state),
+            setting.map_or(0.0, |s| s.starting_resistance),
+        ]);
+        self.system
+            .record(y, self.set, &mut self.scratch, &mut self.row);
+        self.recording.push_row(&mut self.row);
+    }
+
+    /// The track points ahead of the vehicle.
+    fn track_watch(&self) -> Vec<TrackWatch> {
+        let x = self.system.probe().measure(&self.y).position;
+        let track = self.system.track();
+        let mut watch: Vec<TrackWatch> = track.next_jump_after(x).map(TrackWatch::Jump).into_iter().collect();
+        if x < track.end_m() {
+            watch.push(TrackWatch::End(track.end_m()));
+        }
+        watch
+    }
+
     /// The energy accounts at the end, with the stored energy counted from `stored_at_start`.
-    fn energy(&self, stored_at_start: f64) -> EnergyAccount {
-        let l = &self.model.layout;
-        let e = |term| self.y[l.energy_index(term)];
-        EnergyAccount {
+    fn energy(&mut self, stored_at_start: f64) -> EnergyAccount {
+        let y = &self.y;
+        let e = |term| self.system.energy(y, term);
+        let account = EnergyAccount {
             from_line: e(EnergyTerm::Line),
             circuit_losses: e(EnergyTerm::CircuitLoss),
             starting_resistor_losses: e(EnergyTerm::StartingLoss),
@@ -187,7 +298,12 @@ impl Runner {
             running_resistance_work: e(EnergyTerm::RunningWork),
             gradient_work: e(EnergyTerm::GradientWork),
             curve_resistance_work: e(EnergyTerm::CurveWork),
-            stored: self.model.stored_energy(&self.y) - stored_at_start,
+            stored: 0.0,
+        };
+        let y = self.y.clone();
+        EnergyAccount {
+            stored: self.system.stored_energy(&y) - stored_at_start,
+            ..account
         }
     }
 }
@@ -197,10 +313,8 @@ pub fn simulate(
     scenario: &Scenario,
     progress: &mut dyn FnMut(f64),
 ) -> Result<Simulation, SimError> {
-    let model = Model::from_scenario(scenario)?;
-    let schedule = Schedule::from_scenario(&scenario.control.schedule);
-    let automatic = scenario.control.mode == ControlMode::Automatic;
-    let auto = &scenario.control.automatic;
+    scenario.validate()?;
+    let mut system = System::from_scenario(scenario)?;
     let sim = &scenario.simulation;
     let options = SolverOptions {
         relative_tolerance: sim.relative_tolerance,
@@ -208,112 +322,90 @@ pub fn simulate(
         max_step: Some(sim.max_step_s),
         ..SolverOptions::default()
     };
-    let mut integrator = Integrator::new(model.layout.len(), options)?;
+    let mut integrator = Integrator::new(system.layout().len(), options)?;
     let mut clock = OutputClock::new(sim.output_interval_s)?;
-    let y = model.initial_state(scenario.track.start_m);
-    let stored_at_start = model.stored_energy(&y);
-    let l = model.layout.clone();
+    let y = system.initial_state();
+    let stored_at_start = system.stored_energy(&y);
+    let start_position = system.probe().measure(&y).position;
+    let set = sim.signals;
+    let signals = recorded_signals(&mut system, set);
+    let n = y.len();
     let mut run = Runner {
-        model,
-        table: PositionTable::from_scenario(&scenario.circuit),
+        system,
+        controller: control::from_scenario(scenario),
         y,
         t: 0.0,
-        controller: ControllerState::default(),
-        notching: automatic,
-        last_notch: 0.0,
         switching_losses: 0.0,
         events: Vec::new(),
+        tracked: Tracked::default(),
+        set,
+        recording: Recording::new(signals),
+        scratch: vec![0.0; n],
+        row: Vec::new(),
     };
-    let first = if automatic {
-        run.table
-            .next_notch(ControllerState::default(), auto.field_weakening)
-    } else {
-        Some(schedule.state_at(0.0))
-    };
-    if let Some(state) = first {
-        run.change_controller(state, EventKind::Notch);
-    }
+    let first = run.controller.start();
+    run.apply(first);
+    run.observe_now();
 
-    let mut recording = Recording::default();
-    let mut samples: Vec<(f64, Vec<f64>)> = Vec::new();
-    let mut scratch = vec![0.0; l.len()];
-    let mut row = Vec::new();
     loop {
-        let t_stop = match schedule.next_change_after(run.t) {
-            Some(change) if !automatic => change.min(sim.duration_s),
-            _ => sim.duration_s,
+        let t_stop = run
+            .controller
+            .next_time(run.t)
+            .map_or(sim.duration_s, |t| t.min(sim.duration_s));
+        run.controller.watch(run.t);
+        let track = run.track_watch();
+        let mut collected = Collected::default();
+        let stop = {
+            let events = RunEvents {
+                controller: run.controller.as_ref(),
+                probe: run.system.probe(),
+                track: &track,
+            };
+            integrator.integrate(
+                &mut run.system,
+                &events,
+                &mut run.t,
+                &mut run.y,
+                t_stop,
+                &mut collected,
+                &mut clock,
+            )?
         };
-        let events = RunEvents {
-            current: [l.currents[0], l.currents[1]],
-            speed: l.speed,
-            position: l.position,
-            overload: run
-                .model
-                .setting
-                .is_some()
-                .then_some(scenario.control.overload_current_a),
-            notch_below: run
-                .notching
-                .then_some((auto.notching_current_a, run.last_notch + auto.min_dwell_s)),
-            target_speed: run.notching.then_some(auto.target_speed_kmh / 3.6),
-            boundary: run.model.track.boundary_after(run.model.segment),
-        };
-        let stop = integrator.integrate(
-            &mut run.model,
-            &events,
-            &mut run.t,
-            &mut run.y,
-            t_stop,
-            &mut |ts, ys| {
-                samples.push((ts, ys.to_vec()));
-                progress(ts);
-            },
-            &mut clock,
-        )?;
-        for (ts, ys) in samples.drain(..) {
-            record_row(
-                &run.model,
-                &run.table,
-                run.controller,
-                ts,
-                &ys,
-                &mut scratch,
-                &mut row,
-            );
-            recording.push_row(&mut row);
+        for (ts, ys) in &collected.accepted {
+            run.observe(*ts, ys);
+        }
+        for (ts, ys) in &collected.samples {
+            run.record(*ts, ys);
+            progress(*ts);
         }
         match stop {
             StopReason::ReachedStop if run.t >= sim.duration_s => break,
             StopReason::ReachedStop => {
-                let state = schedule.state_at(run.t);
-                if state != run.controller {
-                    run.change_controller(state, EventKind::Notch);
+                let decision = run.controller.at_time(run.t);
+                run.apply(decision);
+            }
+            StopReason::Event { index } => {
+                let control_events = run.controller.event_count();
+                match index.checked_sub(control_events) {
+                    None => {
+                        let decision = run.controller.on_event(index, run.t);
+                        run.apply(decision);
+                    }
+                    Some(k) => run.log(track[k].event()),
                 }
-            }
-            StopReason::Event {
-                index: EVENT_OVERLOAD,
-            } => {
-                run.notching = false;
-                run.change_controller(ControllerState::default(), EventKind::OverloadTrip);
-            }
-            StopReason::Event { index: EVENT_NOTCH } => run.notch_up(auto.field_weakening),
-            StopReason::Event {
-                index: EVENT_TARGET,
-            } => {
-                run.notching = false;
-                run.log(EventKind::TargetSpeed);
-            }
-            StopReason::Event { .. } => {
-                run.model.segment += 1;
-                run.log(EventKind::TrackSegment);
             }
         }
     }
     progress(run.t);
+    let energy = run.energy(stored_at_start);
     Ok(Simulation {
-        recording,
-        energy: run.energy(stored_at_start),
+        end: run.system.probe().measure(&run.y),
+        final_controller: run.controller.state(),
+        recording: run.recording,
+        energy,
         events: run.events,
         stats: integrator.stats(),
+        tracked: run.tracked,
+        start_position,
     })
 }

@@ -47,35 +47,12 @@ pub struct EnergyBalance {
     pub relative_residual: f64,
 }
 
-/// First time the series `speed` reaches `level`, interpolated between samples.
-pub fn first_crossing(time: &[f64], values: &[f64], level: f64) -> Option<f64> {
-    let k = values.iter().position(|&v| v >= level)?;
-    if k == 0 {
-        return Some(time[0]);
-    }
-    let (t0, t1, v0, v1) = (time[k - 1], time[k], values[k - 1], values[k]);
-    Some(t0 + (level - v0) / (v1 - v0) * (t1 - t0))
-}
-
-fn peak_abs(values: &[f64]) -> f64 {
-    values.iter().fold(0.0_f64, |m, v| m.max(v.abs()))
-}
-
 const MJ: f64 = 1.0e6;
 
 impl Summary {
     /// Summarise a finished run.
     pub fn of(name: &str, duration_s: f64, sim: &Simulation) -> Summary {
-        let rec = &sim.recording;
-        let col = |name: &str| rec.column(name).unwrap_or_default();
-        let t = col("t");
-        let speed = col("speed");
-        let creep = ["s_1", "s_2", "s_3", "s_4"]
-            .iter()
-            .map(|s| peak_abs(&col(s)))
-            .fold(0.0, f64::max);
-        let last = |name: &str| col(name).last().copied().unwrap_or(0.0);
-        let x = col("x_w1");
+        let tracked = &sim.tracked;
         let trips: Vec<f64> = sim
             .events
             .iter()
@@ -83,20 +60,21 @@ impl Summary {
             .map(|e| e.t)
             .collect();
         let e = &sim.energy;
+        let [t40, t60, t80] = tracked.milestones_s;
         Summary {
             scenario: name.to_string(),
             duration_s,
-            peak_main_current_a: peak_abs(&col("I_t")).max(peak_abs(&col("I_t34"))),
-            peak_line_current_a: peak_abs(&col("I_line")),
-            time_to_40_kmh_s: first_crossing(&t, &speed, 40.0),
-            time_to_60_kmh_s: first_crossing(&t, &speed, 60.0),
-            time_to_80_kmh_s: first_crossing(&t, &speed, 80.0),
-            final_speed_kmh: last("speed"),
-            final_distance_m: x.last().copied().unwrap_or(0.0) - x.first().copied().unwrap_or(0.0),
+            peak_main_current_a: tracked.peak_main_current_a,
+            peak_line_current_a: tracked.peak_line_current_a,
+            time_to_40_kmh_s: t40,
+            time_to_60_kmh_s: t60,
+            time_to_80_kmh_s: t80,
+            final_speed_kmh: sim.end.speed * 3.6,
+            final_distance_m: sim.end.position - sim.start_position,
             energy_from_line_mj: e.from_line / MJ,
             energy_in_starting_resistors_mj: e.starting_resistor_losses / MJ,
-            peak_tractive_effort_kn: col("F_t").iter().fold(0.0_f64, |m, &v| m.max(v)) / 1000.0,
-            peak_wheel_creepage: creep,
+            peak_tractive_effort_kn: tracked.peak_tractive_effort_n / 1000.0,
+            peak_wheel_creepage: tracked.peak_creepage,
             notches: sim
                 .events
                 .iter()
@@ -104,8 +82,8 @@ impl Summary {
                 .count(),
             overload_trips: trips.len(),
             first_overload_trip_s: trips.first().copied(),
-            final_position: sim.events.last().map_or(0, |e| e.controller.position),
-            final_field_step: sim.events.last().map_or(0, |e| e.controller.field_step),
+            final_position: sim.final_controller.position,
+            final_field_step: sim.final_controller.field_step,
             energy_balance: EnergyBalance {
                 from_line_mj: e.from_line / MJ,
                 circuit_resistive_mj: e.circuit_losses / MJ,
@@ -120,20 +98,7 @@ impl Summary {
                 relative_residual: e.relative_residual(),
             },
             solver: sim.stats,
-            output_rows: rec.len(),
+            output_rows: sim.recording.len(),
         }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::first_crossing;
-
-    #[test]
-    fn crossing_is_interpolated_between_samples() {
-        let t = [0.0, 1.0, 2.0];
-        let v = [0.0, 30.0, 50.0];
-        assert_eq!(first_crossing(&t, &v, 40.0), Some(1.5));
-        assert_eq!(first_crossing(&t, &v, 60.0), None);
     }
 }

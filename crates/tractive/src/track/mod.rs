@@ -16,7 +16,8 @@ pub struct Segment {
     pub curve_radius_m: Option<f64>,
 }
 
-/// The track: segments in chainage order; the last one is taken to continue beyond its end.
+/// The track: segments in chainage order; the last one is taken to continue beyond its end
+/// (the run reports when the vehicle passes it).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Track {
     /// Chainage where the first segment starts, m.
@@ -46,23 +47,37 @@ impl Track {
         }
     }
 
-    /// Index of the segment holding chainage `x` (before the start: the first; beyond: the last).
-    pub fn segment_index_at(&self, x: f64) -> usize {
+    /// The segment at chainage `x` (before the start: the first; beyond the end: the last,
+    /// continued; a boundary belongs to the segment it starts).
+    pub fn at(&self, x: f64) -> Segment {
+        let k = self.segments.partition_point(|s| s.end_m <= x);
+        self.segments[k.min(self.segments.len() - 1)]
+    }
+
+    /// Chainage where the track data end, m.
+    pub fn end_m(&self) -> f64 {
+        self.segments.last().map_or(self.start_m, |s| s.end_m)
+    }
+
+    /// Whether gradient and curvature are the same everywhere (nothing depends on chainage).
+    pub fn is_uniform(&self) -> bool {
         self.segments
-            .iter()
-            .position(|s| x < s.end_m)
-            .unwrap_or(self.segments.len().saturating_sub(1))
+            .windows(2)
+            .all(|w| !jumps(&w[0], &w[1]))
     }
 
-    /// The segment with the given index.
-    pub fn segment(&self, index: usize) -> Segment {
-        self.segments[index.min(self.segments.len() - 1)]
+    /// The first chainage beyond `x` where gradient or curvature jumps, m.
+    pub fn next_jump_after(&self, x: f64) -> Option<f64> {
+        self.segments
+            .windows(2)
+            .find(|w| w[0].end_m > x && jumps(&w[0], &w[1]))
+            .map(|w| w[0].end_m)
     }
+}
 
-    /// Chainage of the boundary that ends segment `index`, if another segment follows it.
-    pub fn boundary_after(&self, index: usize) -> Option<f64> {
-        (index + 1 < self.segments.len()).then(|| self.segments[index].end_m)
-    }
+/// Whether gradient or curve radius changes from segment `a` to the next one `b`.
+fn jumps(a: &Segment, b: &Segment) -> bool {
+    a.gradient != b.gradient || a.curve_radius_m != b.curve_radius_m
 }
 
 /// Curve resistance per unit weight after Röckl [pub]: 650/(R − 55) ‰ for R ≥ 300 m, else 500/(R − 30) ‰.
@@ -109,13 +124,30 @@ mod tests {
     #[test]
     fn segments_are_found_by_chainage() {
         let t = track();
-        assert_eq!(t.segment_index_at(0.0), 0);
-        assert_eq!(t.segment_index_at(149.9), 0);
-        assert_eq!(t.segment_index_at(150.0), 1);
-        assert_eq!(t.segment_index_at(1.0e6), 1);
-        assert_eq!(t.boundary_after(0), Some(150.0));
-        assert_eq!(t.boundary_after(1), None);
-        assert!((t.segment(0).gradient - 0.005).abs() < 1e-15);
+        assert_eq!(t.at(0.0).end_m, 150.0);
+        assert_eq!(t.at(149.9).end_m, 150.0);
+        assert_eq!(t.at(150.0).end_m, 175.0, "a boundary starts the next segment");
+        assert_eq!(t.at(1.0e6).end_m, 175.0, "the last segment continues");
+        assert_eq!(t.next_jump_after(100.0), Some(150.0));
+        assert_eq!(t.next_jump_after(150.0), None);
+        assert_eq!(t.end_m(), 175.0);
+        assert!(!t.is_uniform());
+        assert!((t.at(120.0).gradient - 0.005).abs() < 1e-15);
+    }
+
+    #[test]
+    fn boundaries_without_a_jump_are_not_events() {
+        let flat = |length_m| scenario::TrackSegment {
+            length_m,
+            gradient_permille: 1.0,
+            curve_radius_m: None,
+        };
+        let t = Track::from_scenario(&scenario::Track {
+            start_m: 0.0,
+            segments: vec![flat(10.0), flat(20.0)],
+        });
+        assert!(t.is_uniform());
+        assert_eq!(t.next_jump_after(0.0), None);
     }
 
     #[test]

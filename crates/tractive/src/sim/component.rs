@@ -1,0 +1,70 @@
+//! The shape every physical part of a system has: it declares its states, the dependencies of
+//! its derivatives, and takes part in the three evaluation passes (see [`super::ports`]).
+
+use super::dependencies::DependencyGraph;
+use super::ledger::PowerLedger;
+use super::ports::Ports;
+use super::signals::OutputSink;
+use super::states::{Derivatives, StateView, StatesMut};
+use crate::electric::circuit::CircuitSetting;
+use crate::track::Track;
+
+/// What every component may read besides the states: the discrete inputs set by the
+/// controller and the track.
+#[derive(Debug, Clone, Copy)]
+pub struct Context<'a> {
+    /// The circuit as the controller has set it; `None` when off.
+    pub setting: Option<&'a CircuitSetting>,
+    /// The track the vehicle runs on.
+    pub track: &'a Track,
+}
+
+/// One physical part of the system. Its constructor declares its states.
+///
+/// An evaluation calls `publish` on every component in reverse assembly order (the body first,
+/// so that a rolling wheelset can take its speed from the body), then `forward` in assembly
+/// order (motor torques down to the body's acceleration), then `backward` in reverse order
+/// (accelerations back to the motors). Each pass reads and writes only [`Ports`], its own
+/// states and derivatives, and the [`PowerLedger`].
+pub trait Component {
+    /// Declare what each port the component writes and each of its derivatives reads.
+    fn dependencies(&self, graph: &mut DependencyGraph, ctx: &Context);
+
+    /// Write the kinematic values that follow from the states alone.
+    fn publish(&self, y: &StateView, ports: &mut Ports) {
+        let _ = (y, ports);
+    }
+
+    /// Forces, torques and attached inertias; the derivatives that follow from them.
+    fn forward(
+        &self,
+        ctx: &Context,
+        y: &StateView,
+        ports: &mut Ports,
+        dy: &mut Derivatives,
+        ledger: &mut PowerLedger,
+    );
+
+    /// What follows from the accelerations of the parts the component is attached to.
+    fn backward(&self, y: &StateView, ports: &mut Ports, ledger: &mut PowerLedger) {
+        let _ = (y, ports, ledger);
+    }
+
+    /// Energy stored in the component (kinetic, spring, magnetic), J.
+    fn stored_energy(&self, ctx: &Context, y: &StateView, ports: &Ports) -> f64;
+
+    /// Map the states across a switch of the circuit from `from` to `to` (an instantaneous
+    /// event); returns the energy the switch destroys, J.
+    fn switch(
+        &self,
+        from: Option<&CircuitSetting>,
+        to: Option<&CircuitSetting>,
+        y: &mut StatesMut,
+    ) -> f64 {
+        let _ = (from, to, y);
+        0.0
+    }
+
+    /// The component's output signals, after a full evaluation.
+    fn outputs(&self, ctx: &Context, y: &StateView, ports: &Ports, sink: &mut dyn OutputSink);
+}

@@ -1,0 +1,151 @@
+//! The vehicle body as a component: chainage and speed of the locomotive (with any lumped
+//! trailing load), m·a = Σ F − R, the attached masses of rolling wheelsets included.
+
+use super::resistance::resist;
+use crate::sim::component::{Component, Context};
+use crate::sim::dependencies::{DependencyGraph, PortKey, Source};
+use crate::sim::ledger::PowerLedger;
+use crate::sim::ports::Ports;
+use crate::sim::signals::{OutputSink, Signal, SignalGroup};
+use crate::sim::states::{Derivatives, StateDeclarations, StateId, StateView};
+use crate::train::RunningResistance;
+
+/// The locomotive body moving along the track.
+#[derive(Debug, Clone)]
+pub struct Body {
+    /// Mass with any lumped trailing load (rotating-mass factor applied), kg.
+    inertial_mass: f64,
+    /// Mass the resistances act on, kg.
+    resisted_mass: f64,
+    running: RunningResistance,
+    position: StateId,
+    speed: StateId,
+}
+
+impl Body {
+    /// The body, declaring its chainage x and speed v.
+    pub fn new(
+        inertial_mass: f64,
+        resisted_mass: f64,
+        running: RunningResistance,
+        states: &mut StateDeclarations,
+    ) -> Body {
+        let speed = states.add("v", "m/s", 1.0);
+        let position = states.add("x", "m", 1.0);
+        Body {
+            inertial_mass,
+            resisted_mass,
+            running,
+            position,
+            speed,
+        }
+    }
+
+    /// The declared speed.
+    pub fn speed(&self) -> StateId {
+        self.speed
+    }
+
+    /// The declared chainage, for the initial state.
+    pub fn position(&self) -> StateId {
+        self.position
+    }
+}
+
+impl Component for Body {
+    fn dependencies(&self, graph: &mut DependencyGraph, ctx: &Context) {
+        let (x, v) = (Source::State(self.position), Source::State(self.speed));
+        graph.port(PortKey::BodyPosition, &[x]);
+        graph.port(PortKey::BodySpeed, &[v]);
+        let mut reads = vec![v, Source::Port(PortKey::BodyLoad)];
+        if !ctx.track.is_uniform() {
+            reads.push(x);
+        }
+        graph.port(PortKey::BodyAcceleration, &reads);
+        graph.row(self.speed, &reads);
+        graph.row(self.position, &[v]);
+    }
+
+    fn publish(&self, y: &StateView, ports: &mut Ports) {
+        ports.body.position = y.get(self.position);
+        ports.body.speed = y.get(self.speed);
+    }
+
+    fn forward(
+        &self,
+        ctx: &Context,
+        _y: &StateView,
+        ports: &mut Ports,
+        dy: &mut Derivatives,
+        ledger: &mut PowerLedger,
+    ) {
+        let body = &mut ports.body;
+        let segment = ctx.track.at(body.position);
+        let resistance = resist(
+            &self.running,
+            self.resisted_mass,
+            body.speed,
+            &segment,
+            ledger,
+        );
+        body.train_resistance += resistance;
+        let a = (body.force - resistance) / (self.inertial_mass + body.attached_mass);
+        body.acceleration = a;
+        dy.set(self.position, body.speed);
+        dy.set(self.speed, a);
+        ledger.store(self.inertial_mass * body.speed * a);
+    }
+
+    fn stored_energy(&self, _ctx: &Context, y: &StateView, _ports: &Ports) -> f64 {
+        let v = y.get(self.speed);
+        0.5 * self.inertial_mass * v * v
+    }
+
+    fn outputs(&self, _ctx: &Context, _y: &StateView, ports: &Ports, sink: &mut dyn OutputSink) {
+        use SignalGroup::{Detail, Figures};
+        let body = &ports.body;
+        sink.put(
+            Figures,
+            &|| Signal::new("speed", "km/h", "locomotive speed"),
+            body.speed * 3.6,
+        );
+        sink.put(
+            Detail,
+            &|| Signal::new("a", "m/s²", "locomotive acceleration"),
+            body.acceleration,
+        );
+        sink.put(
+            Figures,
+            &|| {
+                Signal::new(
+                    "F_t",
+                    "N",
+                    "tractive effort: sum of the longitudinal contact forces",
+                )
+            },
+            ports.wheelsets.iter().map(|w| w.contact_force).sum(),
+        );
+        sink.put(
+            Detail,
+            &|| {
+                Signal::new(
+                    "F_drawbar",
+                    "N",
+                    "drawbar force (0 with the lumped trailing load)",
+                )
+            },
+            body.coupler_force,
+        );
+        sink.put(
+            Detail,
+            &|| {
+                Signal::new(
+                    "F_res",
+                    "N",
+                    "running, gradient and curve resistance of the whole train",
+                )
+            },
+            body.train_resistance,
+        );
+    }
+}

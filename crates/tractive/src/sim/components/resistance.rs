@@ -1,0 +1,24 @@
+//! Resistance to motion of one mass on the track, booked into the ledger by kind.
+
+use crate::sim::ledger::{EnergyTerm, PowerLedger};
+use crate::track::{self, Segment, GRAVITY};
+use crate::train::{RunningResistance, RESISTANCE_FADE_SPEED};
+
+/// Running + gradient + Röckl curve resistance of mass m (kg) at speed v (m/s) on `segment`,
+/// F = r(v)·m + m·g·(i + w_c·tanh(v/v_fade)), N; books F_k·v of each kind.
+pub fn resist(
+    running: &RunningResistance,
+    mass: f64,
+    v: f64,
+    segment: &Segment,
+    ledger: &mut PowerLedger,
+) -> f64 {
+    let (gradient, curve) = track::gradient_and_curve_per_weight(segment);
+    let rolling = running.force(mass, v);
+    let grade = mass * GRAVITY * gradient;
+    let curving = mass * GRAVITY * curve * (v / RESISTANCE_FADE_SPEED).tanh();
+    ledger.book(EnergyTerm::RunningWork, rolling * v);
+    ledger.book(EnergyTerm::GradientWork, grade * v);
+    ledger.book(EnergyTerm::CurveWork, curving * v);
+    rolling + grade + curving
+}

@@ -1,0 +1,230 @@
+//! One wheelset as a component: its rotation and the longitudinal contact of each of its wheels.
+//!
+//! With creep-force adhesion the wheelset turns on its own, J·ω̇_w = T_drive − r·Σ F_x (paper
+//! eq. 2.7 on the wheelset side), each wheel's F_x from its Polach contact; with ideal adhesion it
+//! rolls without slip with the body, ω_w = v/r, and attaches J/r² to the body's mass.
+
+use crate::sim::component::{Component, Context};
+use crate::sim::dependencies::{DependencyGraph, PortKey, Source};
+use crate::sim::ledger::{EnergyTerm, PowerLedger};
+use crate::sim::ports::Ports;
+use crate::sim::signals::{OutputSink, Signal, SignalGroup};
+use crate::sim::states::{Derivatives, StateDeclarations, StateId, StateView};
+use crate::vehicle::adhesion::WheelOnRail;
+
+/// How the wheelset meets the rails.
+#[derive(Debug, Clone)]
+enum Rolling {
+    /// Creep forces at each wheel; the wheelset's angular velocity is a state.
+    Creeping {
+        wheels: Vec<WheelOnRail>,
+        speed: StateId,
+    },
+    /// No slip: the wheelset turns with the body.
+    Ideal { wheels: usize },
+}
+
+/// Wheelset j.
+#[derive(Debug, Clone)]
+pub struct Wheelset {
+    index: usize,
+    /// Rolling radius r, m.
+    radius: f64,
+    /// Inertia about the axle J_w, kg·m².
+    inertia: f64,
+    rolling: Rolling,
+}
+
+impl Wheelset {
+    /// A wheelset held by creep forces at `wheels` (left first), declaring ω_w.
+    pub fn creeping(
+        index: usize,
+        radius: f64,
+        inertia: f64,
+        wheels: Vec<WheelOnRail>,
+        states: &mut StateDeclarations,
+    ) -> Wheelset {
+        let speed = states.add(format!("omega_w{}", index + 1), "rad/s", 1.0);
+        Wheelset {
+            index,
+            radius,
+            inertia,
+            rolling: Rolling::Creeping { wheels, speed },
+        }
+    }
+
+    /// A wheelset with `wheels` wheels rolling without slip.
+    pub fn ideal(index: usize, radius: f64, inertia: f64, wheels: usize) -> Wheelset {
+        Wheelset {
+            index,
+            radius,
+            inertia,
+            rolling: Rolling::Ideal { wheels },
+        }
+    }
+}
+
+impl Component for Wheelset {
+    fn dependencies(&self, graph: &mut DependencyGraph, _ctx: &Context) {
+        let j = self.index;
+        let body = Source::Port(PortKey::BodySpeed);
+        let drive = Source::Port(PortKey::WheelsetDrive(j));
+        match &self.rolling {
+            Rolling::Creeping { speed, .. } => {
+                let own = Source::State(*speed);
+                graph.port(PortKey::WheelsetSpeed(j), &[own]);
+                graph.port(PortKey::BodyLoad, &[own, body]);
+                graph.port(PortKey::WheelsetAcceleration(j), &[own, body, drive]);
+                graph.row(*speed, &[own, body, drive]);
+            }
+            Rolling::Ideal { .. } => {
+                graph.port(PortKey::WheelsetSpeed(j), &[body]);
+                graph.port(PortKey::BodyLoad, &[drive]);
+                graph.port(
+                    PortKey::WheelsetAcceleration(j),
+                    &[Source::Port(PortKey::BodyAcceleration)],
+                );
+            }
+        }
+    }
+
+    fn publish(&self, y: &StateView, ports: &mut Ports) {
+        let speed = match &self.rolling {
+            Rolling::Creeping { speed, .. } => y.get(*speed),
+            Rolling::Ideal { .. } => ports.body.speed / self.radius,
+        };
+        ports.wheelsets[self.index].speed = speed;
+    }
+
+    fn forward(
+        &self,
+        _ctx: &Context,
+        _y: &StateView,
+        ports: &mut Ports,
+        dy: &mut Derivatives,
+        ledger: &mut PowerLedger,
+    ) {
+        let v = ports.body.speed;
+        let r = self.radius;
+        let port = &mut ports.wheelsets[self.index];
+        let inertia = self.inertia + port.drive_inertia;
+        match &self.rolling {
+            Rolling::Creeping { wheels, speed } => {
+                let mut force = 0.0;
+                for (k, wheel) in wheels.iter().enumerate() {
+                    let contact = wheel.contact(v, port.speed);
+                    if k == 0 {
+                        port.left_contact_force = contact.force;
+                        port.creepage = contact.creepage;
+                    }
+                    force += contact.force;
+                    ledger.book(EnergyTerm::CreepLoss, contact.friction_power);
+                }
+                let accel = (port.drive_torque - force * r) / inertia;
+                dy.set(*speed, accel);
+                port.acceleration = accel;
+                port.contact_force = force;
+                ports.body.force += force;
+                ledger.store(self.inertia * port.speed * accel);
+            }
+            Rolling::Ideal { .. } => {
+                ports.body.force += port.drive_torque / r;
+                ports.body.attached_mass += inertia / (r * r);
+            }
+        }
+    }
+
+    fn backward(&self, _y: &StateView, ports: &mut Ports, ledger: &mut PowerLedger) {
+        let Rolling::Ideal { wheels } = &self.rolling else {
+            return;
+        };
+        let r = self.radius;
+        let accel = ports.body.acceleration / r;
+        let port = &mut ports.wheelsets[self.index];
+        let shaft = port.drive_torque - port.drive_inertia * accel;
+        let force = (shaft - self.inertia * accel) / r;
+        port.acceleration = accel;
+        port.contact_force = force;
+        port.left_contact_force = force / *wheels as f64;
+        port.creepage = 0.0;
+        ledger.store(self.inertia * port.speed * accel);
+    }
+
+    fn stored_energy(&self, _ctx: &Context, _y: &StateView, ports: &Ports) -> f64 {
+        let w = ports.wheelsets[self.index].speed;
+        0.5 * self.inertia * w * w
+    }
+
+    fn outputs(&self, _ctx: &Context, _y: &StateView, ports: &Ports, sink: &mut dyn OutputSink) {
+        use SignalGroup::{Detail, Figures};
+        let n = self.index + 1;
+        let port = &ports.wheelsets[self.index];
+        let first = if n == 1 { Figures } else { Detail };
+        sink.put(
+            Detail,
+            &|| {
+                Signal::new(
+                    format!("omega_w{n}"),
+                    "rad/s",
+                    format!("angular velocity of wheelset {n}"),
+                )
+            },
+            port.speed,
+        );
+        sink.put(
+            first,
+            &|| {
+                Signal::new(
+                    format!("x_w{n}"),
+                    "m",
+                    format!("displacement of the centre of wheelset {n} (the vehicle's chainage)"),
+                )
+            },
+            ports.body.position,
+        );
+        sink.put(
+            first,
+            &|| {
+                Signal::new(
+                    format!("v_w{n}"),
+                    "m/s",
+                    format!("velocity of the centre of wheelset {n}"),
+                )
+            },
+            ports.body.speed,
+        );
+        sink.put(
+            Figures,
+            &|| {
+                Signal::new(
+                    format!("s_{n}"),
+                    "-",
+                    format!("longitudinal creepage of wheelset {n}, (v - ωr)/V_ref (< 0 when driving)"),
+                )
+            },
+            port.creepage,
+        );
+        sink.put(
+            first,
+            &|| {
+                Signal::new(
+                    format!("F_x{n}L"),
+                    "N",
+                    format!("longitudinal contact force of the rail on the left wheel of wheelset {n}"),
+                )
+            },
+            port.left_contact_force,
+        );
+        sink.put(
+            first,
+            &|| {
+                Signal::new(
+                    format!("M_t{n}L"),
+                    "N·m",
+                    format!("traction torque at the contact of the left wheel of wheelset {n}, F_x{n}L·r"),
+                )
+            },
+            port.left_contact_force * self.radius,
+        );
+    }
+}

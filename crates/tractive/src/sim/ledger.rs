@@ -1,0 +1,100 @@
+//! The energy ledger: every component books its power flows; their integrals are the energy
+//! accounts of the run, and their instantaneous sum closes to zero (the power balance).
+
+/// Energy accounts integrated alongside the motion (quadratures), J.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum EnergyTerm {
+    /// ∫ U·I_line dt, drawn from the line.
+    Line,
+    /// ∫ Σ R·I² dt in every resistor of the circuit, supply resistance included.
+    CircuitLoss,
+    /// The part of `CircuitLoss` in the starting resistors.
+    StartingLoss,
+    /// ∫ frictional power in the wheel–rail contacts.
+    CreepLoss,
+    /// ∫ gear mesh losses.
+    GearLoss,
+    /// ∫ power in the drive and drawbar dampers.
+    DampingLoss,
+    /// ∫ running-resistance power.
+    RunningWork,
+    /// ∫ gradient force × speed (potential energy gained).
+    GradientWork,
+    /// ∫ curve-resistance power.
+    CurveWork,
+}
+
+impl EnergyTerm {
+    /// Every account, in state order.
+    pub const ALL: [EnergyTerm; 9] = [
+        EnergyTerm::Line,
+        EnergyTerm::CircuitLoss,
+        EnergyTerm::StartingLoss,
+        EnergyTerm::CreepLoss,
+        EnergyTerm::GearLoss,
+        EnergyTerm::DampingLoss,
+        EnergyTerm::RunningWork,
+        EnergyTerm::GradientWork,
+        EnergyTerm::CurveWork,
+    ];
+
+    /// Name of the account's state, e.g. `E_CreepLoss`.
+    pub fn state_name(self) -> String {
+        format!("E_{self:?}")
+    }
+
+    /// Whether the account can only grow: a dissipation (heat) or work against a resistance.
+    pub fn never_negative(self) -> bool {
+        !matches!(self, EnergyTerm::Line | EnergyTerm::GradientWork)
+    }
+
+    /// Whether the account is a part of another one (the starting resistors of the circuit).
+    fn is_part(self) -> bool {
+        self == EnergyTerm::StartingLoss
+    }
+}
+
+/// Power flows of one evaluation, W.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct PowerLedger {
+    rates: [f64; 9],
+    /// d/dt of the energy stored in masses, rotors, springs and inductances.
+    storage: f64,
+}
+
+impl PowerLedger {
+    /// Add a power flow to an account, W.
+    pub fn book(&mut self, term: EnergyTerm, power: f64) {
+        self.rates[term as usize] += power;
+    }
+
+    /// Add the rate of change of stored energy, W.
+    pub fn store(&mut self, rate: f64) {
+        self.storage += rate;
+    }
+
+    /// The power booked on one account, W.
+    pub fn rate(&self, term: EnergyTerm) -> f64 {
+        self.rates[term as usize]
+    }
+
+    /// Rate of change of the stored energy, W.
+    pub fn storage_rate(&self) -> f64 {
+        self.storage
+    }
+
+    /// Power from the line minus every way it goes (losses, work, storage), W: zero up to rounding.
+    pub fn imbalance(&self) -> f64 {
+        let spent: f64 = EnergyTerm::ALL
+            .iter()
+            .filter(|t| **t != EnergyTerm::Line && !t.is_part())
+            .map(|t| self.rate(*t))
+            .sum();
+        self.rate(EnergyTerm::Line) - spent - self.storage
+    }
+
+    /// Sum of the magnitudes of every flow, W: the scale that `imbalance` is rounding against.
+    pub fn magnitude(&self) -> f64 {
+        self.rates.iter().map(|r| r.abs()).sum::<f64>() + self.storage.abs()
+    }
+}

@@ -1,0 +1,393 @@
+//! The assembled system: components built from the scenario, the state layout their
+//! declarations give, and the solver's interface.
+
+use super::component::{Component, Context};
+use super::components::{Body, CoupledTrain, Drive, TractionCircuit, Wheelset};
+use super::dependencies::{DependencyError, DependencyGraph};
+use super::ledger::{EnergyTerm, PowerLedger};
+use super::ports::Ports;
+use super::signals::{OutputSink, RowWriter, Signal, SignalList, SignalSet};
+use super::solver::{OdeSystem, Sparsity};
+use super::states::{Derivatives, StateDeclarations, StateId, StateLayout, StateView, StatesMut};
+use crate::control::Measured;
+use crate::drive::{Gear, Torsion};
+use crate::electric::circuit::CircuitSetting;
+use crate::electric::magnetisation::MagnetisationError;
+use crate::scenario::{Coupling, Scenario};
+use crate::track::{Track, GRAVITY};
+use crate::train::RunningResistance;
+use crate::vehicle::adhesion::WheelOnRail;
+
+/// Why a scenario could not be built into a system.
+#[derive(Debug, thiserror::Error)]
+pub enum BuildError {
+    #[error("motor.magnetisation: {0}")]
+    Magnetisation(#[from] MagnetisationError),
+    #[error("adhesion: the wheel–rail contact patch cannot be computed: {0}")]
+    Contact(#[from] crate::contact::normal::hertz::HertzError),
+    #[error("adhesion.{}", .0)]
+    CreepLaw(#[from] crate::contact::tangential::choice::CreepLawError),
+    #[error("the components do not fit together: {0}")]
+    Assembly(#[from] DependencyError),
+}
+
+/// Wheels on each wheelset.
+const WHEELS_PER_WHEELSET: usize = 2;
+
+/// Where the controller's and the track's watched values sit in the state vector.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Probe {
+    armature: [usize; 2],
+    speed: usize,
+    position: usize,
+}
+
+impl Probe {
+    /// The watched values of state `y`.
+    pub fn measure(&self, y: &[f64]) -> Measured {
+        Measured {
+            main_current: y[self.armature[0]].abs().max(y[self.armature[1]].abs()),
+            speed: y[self.speed],
+            position: y[self.position],
+        }
+    }
+
+    /// The armature current of the first group in state `y` (the main current I_t), A.
+    pub fn main_armature(&self, y: &[f64]) -> f64 {
+        y[self.armature[0]]
+    }
+}
+
+/// The vehicle and its train as one ODE system.
+pub struct System {
+    /// In evaluation order: circuit, drives, wheelsets, coupled train, body.
+    components: Vec<Box<dyn Component>>,
+    layout: StateLayout,
+    /// (row, column) of every declared dependency, in state-vector indices.
+    pattern: Vec<(usize, usize)>,
+    energy: [StateId; 9],
+    /// Chainage states and their values at t = 0.
+    initial: Vec<(StateId, f64)>,
+    probe: Probe,
+    track: Track,
+    /// The circuit as the controller has set it; `None` when off.
+    setting: Option<CircuitSetting>,
+    /// Ports and ledger of the last evaluation (work space, overwritten by each evaluation).
+    ports: Ports,
+    ledger: PowerLedger,
+}
+
+impl System {
+    /// Assemble the system of a validated scenario.
+    pub fn from_scenario(s: &Scenario) -> Result<System, BuildError> {
+        let mut states = StateDeclarations::default();
+        let mut components: Vec<Box<dyn Component>> = Vec::new();
+
+        let circuit = TractionCircuit::new(s.circuit_params()?, &mut states);
+        let armature = circuit.armature();
+        let motors = circuit.motors();
+        components.push(Box::new(circuit));
+
+        let d = &s.drive;
+        let m = &s.motor;
+        let gear = Gear {
+            ratio: d.gear_ratio,
+            efficiency: d.gear_efficiency,
+        };
+        for j in 0..motors {
+            let drive = if d.flexible {
+                let torsion = Torsion::with_damping_ratio(
+                    d.torsional_stiffness_nm_per_rad,
+                    d.damping_ratio,
+                    m.rotor_inertia_kgm2 * d.gear_ratio * d.gear_ratio,
+                    d.wheelset_inertia_kgm2,
+                );
+                Drive::flexible(j, gear, m.rotor_inertia_kgm2, torsion, &mut states)
+            } else {
+                Drive::rigid(j, gear, m.rotor_inertia_kgm2)
+            };
+            components.push(Box::new(drive));
+        }
+
+        let radius = s.locomotive.wheel_diameter_m / 2.0;
+        let loco_mass = s.locomotive.mass_t * 1000.0;
+        let wheelsets = s.locomotive.wheelsets;
+        let wheel_load = loco_mass * GRAVITY / (wheelsets * WHEELS_PER_WHEELSET) as f64;
+        let a = &s.adhesion;
+        let law = a.creep_law()?;
+        for j in 0..wheelsets {
+            let wheelset = match law {
+                None => Wheelset::ideal(j, radius, d.wheelset_inertia_kgm2, WHEELS_PER_WHEELSET),
+                Some(params) => {
+                    let wheel = WheelOnRail::new(
+                        wheel_load,
+                        radius,
+                        a.rail_crown_radius_m,
+                        params,
+                        a.regularisation_speed_m_s,
+                    )?;
+                    let wheels = vec![wheel; WHEELS_PER_WHEELSET];
+                    Wheelset::creeping(j, radius, d.wheelset_inertia_kgm2, wheels, &mut states)
+                }
+            };
+            components.push(Box::new(wheelset));
+        }
+
+        let t = &s.train;
+        let train_mass = t.mass_t * 1000.0;
+        let running = RunningResistance::from_scenario(&t.resistance);
+        let start = s.track.start_m;
+        let mut initial = Vec::new();
+        let (inertial_mass, resisted_mass) = match t.coupling {
+            Coupling::Lumped => (
+                loco_mass + train_mass * t.rotating_mass_factor,
+                loco_mass + train_mass,
+            ),
+            Coupling::Drawbar => {
+                let count = t.coaches;
+                let coach_mass = train_mass / count as f64;
+                let train = CoupledTrain::new(
+                    count,
+                    coach_mass * t.rotating_mass_factor,
+                    coach_mass,
+                    t.drawbar_stiffness_n_per_m,
+                    t.drawbar_damping_n_s_per_m,
+                    running,
+                    &mut states,
+                );
+                initial.extend(train.positions().map(|id| (id, start)));
+                components.push(Box::new(train));
+                (loco_mass, loco_mass)
+            }
+        };
+        let body = Body::new(inertial_mass, resisted_mass, running, &mut states);
+        initial.push((body.position(), start));
+        let (speed, position) = (body.speed(), body.position());
+        components.push(Box::new(body));
+        let energy = EnergyTerm::ALL.map(|term| states.add(term.state_name(), "J", 1.0));
+
+        let track = Track::from_scenario(&s.track);
+        let mut graph = DependencyGraph::default();
+        let ctx = Context {
+            setting: None,
+            track: &track,
+        };
+        for c in &components {
+            c.dependencies(&mut graph, &ctx);
+        }
+        let pairs = graph.resolve()?;
+        let layout = states.into_layout(&pairs);
+        let pattern = pairs
+            .iter()
+            .map(|&(r, c)| (layout.index(r), layout.index(c)))
+            .collect();
+        let probe = Probe {
+            armature: armature.map(|id| layout.index(id)),
+            speed: layout.index(speed),
+            position: layout.index(position),
+        };
+        Ok(System {
+            components,
+            layout,
+            pattern,
+            energy,
+            initial,
+            probe,
+            track,
+            setting: None,
+            ports: Ports::new(motors, wheelsets),
+            ledger: PowerLedger::default(),
+        })
+    }
+
+    /// The state layout.
+    pub fn layout(&self) -> &StateLayout {
+        &self.layout
+    }
+
+    /// The track.
+    pub fn track(&self) -> &Track {
+        &self.track
+    }
+
+    /// Where the watched values sit.
+    pub fn probe(&self) -> Probe {
+        self.probe
+    }
+
+    /// The state at rest at the start of the track, circuit open.
+    pub fn initial_state(&self) -> Vec<f64> {
+        let mut y = vec![0.0; self.layout.len()];
+        for &(id, x) in &self.initial {
+            y[self.layout.index(id)] = x;
+        }
+        y
+    }
+
+    /// Switch the circuit to `to`, mapping the states (flux-conserving); returns the energy the
+    /// switch destroys, J.
+    pub fn switch_circuit(&mut self, y: &mut [f64], to: Option<CircuitSetting>) -> f64 {
+        let mut states = StatesMut {
+            values: y,
+            layout: &self.layout,
+        };
+        let from = self.setting.as_ref();
+        let lost = self
+            .components
+            .iter()
+            .map(|c| c.switch(from, to.as_ref(), &mut states))
+            .sum();
+        self.setting = to;
+        lost
+    }
+
+    /// Evaluate every component at `y`: derivatives into `dy`; ports and ledger kept.
+    pub fn evaluate(&mut self, y: &[f64], dy: &mut [f64]) {
+        let view = StateView {
+            values: y,
+            layout: &self.layout,
+        };
+        let ctx = Context {
+            setting: self.setting.as_ref(),
+            track: &self.track,
+        };
+        let ports = &mut self.ports;
+        let ledger = &mut self.ledger;
+        ports.clear_loads();
+        *ledger = PowerLedger::default();
+        let mut derivatives = Derivatives {
+            values: dy,
+            layout: &self.layout,
+        };
+        for c in self.components.iter().rev() {
+            c.publish(&view, ports);
+        }
+        for c in &self.components {
+            c.forward(&ctx, &view, ports, &mut derivatives, ledger);
+        }
+        for c in self.components.iter().rev() {
+            c.backward(&view, ports, ledger);
+        }
+        for (term, id) in EnergyTerm::ALL.iter().zip(self.energy) {
+            derivatives.set(id, ledger.rate(*term));
+        }
+    }
+
+    /// Ports of the last evaluation.
+    pub fn ports(&self) -> &Ports {
+        &self.ports
+    }
+
+    /// Power flows of the last evaluation.
+    pub fn ledger(&self) -> &PowerLedger {
+        &self.ledger
+    }
+
+    /// Energy stored in masses, rotors, springs and inductances at `y`, J.
+    pub fn stored_energy(&mut self, y: &[f64]) -> f64 {
+        let mut scratch = vec![0.0; y.len()];
+        self.evaluate(y, &mut scratch);
+        let view = StateView {
+            values: y,
+            layout: &self.layout,
+        };
+        let ctx = Context {
+            setting: self.setting.as_ref(),
+            track: &self.track,
+        };
+        self.components
+            .iter()
+            .map(|c| c.stored_energy(&ctx, &view, &self.ports))
+            .sum()
+    }
+
+    /// The value of an energy account in state `y`, J.
+    pub fn energy(&self, y: &[f64], term: EnergyTerm) -> f64 {
+        y[self.layout.index(self.energy[term as usize])]
+    }
+
+    /// Every output of the components after an evaluation at `y`, into `sink`.
+    fn outputs(&self, y: &[f64], sink: &mut dyn OutputSink) {
+        let view = StateView {
+            values: y,
+            layout: &self.layout,
+        };
+        let ctx = Context {
+            setting: self.setting.as_ref(),
+            track: &self.track,
+        };
+        for c in &self.components {
+            c.outputs(&ctx, &view, &self.ports, sink);
+        }
+        let energy = |term| self.energy(y, term);
+        sink.put(
+            super::signals::SignalGroup::Detail,
+            &|| Signal::new("E_line", "J", "energy drawn from the line since t = 0"),
+            energy(EnergyTerm::Line),
+        );
+        sink.put(
+            super::signals::SignalGroup::Detail,
+            &|| {
+                Signal::new(
+                    "E_start",
+                    "J",
+                    "energy dissipated in the starting resistors since t = 0",
+                )
+            },
+            energy(EnergyTerm::StartingLoss),
+        );
+    }
+
+    /// The components' signals in `set`, in column order.
+    pub fn signals(&mut self, set: SignalSet) -> Vec<Signal> {
+        let y = self.initial_state();
+        let mut scratch = vec![0.0; y.len()];
+        self.evaluate(&y, &mut scratch);
+        let mut list = SignalList {
+            set,
+            signals: Vec::new(),
+        };
+        self.outputs(&y, &mut list);
+        list.signals
+    }
+
+    /// Evaluate at `y` and append the values of the signals in `set` to `row`.
+    pub fn record(&mut self, y: &[f64], set: SignalSet, scratch: &mut [f64], row: &mut Vec<f64>) {
+        self.evaluate(y, scratch);
+        self.outputs(y, &mut RowWriter { set, row });
+    }
+}
+
+impl OdeSystem for System {
+    fn dimension(&self) -> usize {
+        self.layout.len()
+    }
+
+    fn rhs(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) {
+        self.evaluate(y, dy);
+    }
+
+    /// The states no derivative reads are last (see [`super::states`]).
+    fn quadrature_count(&self) -> usize {
+        self.layout.quadratures()
+    }
+
+    /// Nothing depends on time explicitly: controller changes are events between integrations.
+    fn is_autonomous(&self) -> bool {
+        true
+    }
+
+    /// The declared dependencies; the energy accounts' rows are left out (nothing reads them,
+    /// and a W-method keeps its order with any Jacobian of their rows).
+    fn sparsity(&self) -> Option<Sparsity> {
+        let mut pattern = Sparsity::new(self.layout.len());
+        for &(row, column) in &self.pattern {
+            pattern.add(row, column);
+        }
+        Some(pattern)
+    }
+
+    fn tolerance_scales(&self) -> Option<Vec<f64>> {
+        Some(self.layout.specs().iter().map(|s| s.scale).collect())
+    }
+}
