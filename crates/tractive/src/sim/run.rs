@@ -5,7 +5,8 @@ use super::model::{BuildError, Model};
 use super::recording::Recording;
 use super::signals::record_row;
 use super::solver::{
-    EventFunctions, Integrator, OutputClock, SolverError, SolverOptions, SolverStats, StopReason,
+    EventFunctions, Integrator, OutputClock, Solver, SolverError, SolverOptions, SolverStats,
+    StopReason,
 };
 use crate::control::{ControllerState, PositionTable, Schedule};
 use crate::electric::circuit;
@@ -264,7 +265,7 @@ pub fn simulate(
             &mut run.t,
             &mut run.y,
             t_stop,
-            &mut |ts, ys| {
+            &mut |ts: f64, ys: &[f64]| {
                 samples.push((ts, ys.to_vec()));
                 progress(ts);
             },

@@ -25,6 +25,24 @@ pub enum SolverError {
         /// The size found.
         found: usize,
     },
+    /// A per-state absolute tolerance factor (`OdeSystem::absolute_tolerance_scales`) is not
+    /// positive and finite.
+    #[error("absolute tolerance scale of state {index} = {value}: must be positive and finite")]
+    InvalidToleranceScale {
+        /// Index of the state.
+        index: usize,
+        /// The rejected factor.
+        value: f64,
+    },
+    /// A declared sparsity pattern has a derivative reading a trailing quadrature state, which
+    /// by definition is in no right-hand side.
+    #[error("sparsity pattern: derivative {row} reads quadrature state {index}")]
+    QuadratureInPattern {
+        /// Index of the quadrature state.
+        index: usize,
+        /// The derivative declared to read it.
+        row: usize,
+    },
     /// The requested end time lies before the current time or is not finite.
     #[error("invalid integration interval: t = {t} s, t_stop = {t_stop} s")]
     InvalidInterval {

@@ -2,29 +2,21 @@
 
 use nalgebra::DMatrix;
 
+use super::colouring::Colouring;
 use super::dense_output::HermiteStep;
 use super::error::SolverError;
 use super::event_location::locate_rising_root;
 use super::jacobian;
 use super::lu::DenseLu;
+use super::method::{Solver, StopReason};
+use super::observer::Observer;
 use super::options::SolverOptions;
 use super::output_clock::OutputClock;
+use super::sparsity::Sparsity;
 use super::stats::SolverStats;
 use super::step_control::StepController;
 use super::system::{EventFunctions, OdeSystem};
 use super::tableau::{Tableau, STAGES};
-
-/// Why `Integrator::integrate` returned.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum StopReason {
-    /// t reached `t_stop` exactly.
-    ReachedStop,
-    /// Event function `index` rose through zero; t and y are the located event point.
-    Event {
-        /// Index of the event function that fired (the lowest one if several fire together).
-        index: usize,
-    },
-}
 
 /// Consecutive singular iteration matrices tolerated before giving up.
 const MAX_SINGULAR: usize = 5;
@@ -44,13 +36,15 @@ fn first_non_finite(v: &[f64]) -> Option<usize> {
     v.iter().position(|x| !x.is_finite())
 }
 
-/// Weighted RMS norm ‖v / (atol + rtol·|w|)‖ (Hairer & Wanner 1996, eq. IV.8.20 style).
-fn scaled_rms(v: &[f64], w: &[f64], options: &SolverOptions) -> f64 {
+/// Weighted RMS norm √(Σ_i (v_i / (atol_i + rtol·|w_i|))² / n) (Hairer & Wanner 1996, eq.
+/// IV.8.20 style), dimensionless; `absolute` holds atol_i in the unit of state i.
+fn scaled_rms(v: &[f64], w: &[f64], absolute: &[f64], relative: f64) -> f64 {
     let sum: f64 = v
         .iter()
         .zip(w)
-        .map(|(x, s)| {
-            let q = x / (options.absolute_tolerance + options.relative_tolerance * s.abs());
+        .zip(absolute)
+        .map(|((x, s), atol)| {
+            let q = x / (atol + relative * s.abs());
             q * q
         })
         .sum();
@@ -59,6 +53,10 @@ fn scaled_rms(v: &[f64], w: &[f64], options: &SolverOptions) -> f64 {
 
 /// Stiff integrator: the linearly implicit Rosenbrock-W method ROS34PW2 (order 3, L-stable,
 /// embedded order-2 error estimate, cubic Hermite dense output).
+///
+/// Structure: a system that declares its sparsity (`OdeSystem::sparsity`) gets coloured finite
+/// differences, the colouring built once per `integrate` call; one that declares tolerance
+/// scales (`OdeSystem::absolute_tolerance_scales`) gets a per-state absolute tolerance.
 ///
 /// Work saving: the Jacobian is kept across steps (the W-method keeps its order with an old
 /// Jacobian) and refreshed when a step with an old one is rejected, when the step size has to
@@ -80,6 +78,12 @@ pub struct Integrator {
     dfdt: Vec<f64>,
     /// Trailing quadrature states of the system being integrated (see `OdeSystem::quadrature_count`).
     quadratures: usize,
+    /// Absolute tolerance of each state, atol·s_i, in its unit.
+    absolute: Vec<f64>,
+    /// Floor of each finite-difference increment scale, atol_i/rtol, in the state's unit.
+    difference_scales: Vec<f64>,
+    /// The declared sparsity pattern of the system being integrated, with its column colouring.
+    structure: Option<(Sparsity, Colouring)>,
     /// h·γ of the current factorisation.
     factored_h_gamma: f64,
     /// LU of the leading (n − quadratures) block of I/(hγ) − J.
@@ -110,6 +114,9 @@ impl Integrator {
             jac: DMatrix::zeros(n, n),
             dfdt: vec![0.0; n],
             quadratures: 0,
+            absolute: vec![options.absolute_tolerance; n],
+            difference_scales: vec![options.absolute_tolerance / options.relative_tolerance; n],
+            structure: None,
             factored_h_gamma: 0.0,
             lu: DenseLu::new(n),
             stages: vec![0.0; STAGES * n],
@@ -136,169 +143,60 @@ impl Integrator {
         &self.options
     }
 
-    /// Work counters since construction.
-    pub fn stats(&self) -> SolverStats {
-        self.stats
-    }
-
-    /// Integrates from (t, y) towards `t_stop` ≥ t. Returns at `t_stop` or at the first event
-    /// (see [`EventFunctions`] for the crossing rule); t and y are updated to the point reached,
-    /// also on error (then to the last accepted point). Samples due on `output_times` in
-    /// [t, reached point] are passed to `output` from the dense output.
-    #[allow(clippy::too_many_arguments)]
-    pub fn integrate(
-        &mut self,
-        system: &mut impl OdeSystem,
-        events: &impl EventFunctions,
-        t: &mut f64,
-        y: &mut [f64],
-        t_stop: f64,
-        output: &mut impl FnMut(f64, &[f64]),
-        output_times: &mut OutputClock,
-    ) -> Result<StopReason, SolverError> {
-        self.check_input(system, *t, y, t_stop)?;
-        let quadratures = system.quadrature_count().min(self.n);
+    /// Takes the system's declared structure for this call: its quadratures (with the LU size
+    /// they imply), per-state tolerances and sparsity pattern with its colouring.
+    fn learn_structure(&mut self, system: &impl OdeSystem) -> Result<(), SolverError> {
+        let n = self.n;
+        let quadratures = system.quadrature_count().min(n);
         if quadratures != self.quadratures {
             self.quadratures = quadratures;
-            self.lu = DenseLu::new(self.n - quadratures);
+            self.lu = DenseLu::new(n - quadratures);
         }
-        let event_count = events.count();
-        for buffer in [&mut self.g0, &mut self.g1, &mut self.g_work] {
-            buffer.resize(event_count, 0.0);
-        }
-        self.evaluate_rhs(system, *t, y, true)?;
-        events.evaluate(*t, y, &mut self.g0);
-        output_times.start(*t);
-        output_times.emit_until(*t, |ts| output(ts, y));
-        if *t == t_stop {
-            return Ok(StopReason::ReachedStop);
-        }
-
-        let max_step = self.options.max_step.unwrap_or(f64::INFINITY);
-        let mut h = match self.options.initial_step {
-            Some(h0) => h0,
-            None => self.initial_step(system, *t, y, t_stop - *t),
-        }
-        .min(max_step);
-        let underflow = 16.0 * f64::EPSILON * t.abs().max(t_stop.abs());
-        let mut need_jacobian = true;
-        let mut jacobian_age = 0_usize;
-        let mut lu_step: Option<f64> = None;
-        let mut control = StepController::default();
-        let mut failure: Option<NonFinite> = None;
-        let mut singular_count = 0_usize;
-        let mut attempts = 0_usize;
-
-        loop {
-            if attempts >= self.options.max_steps {
-                return Err(SolverError::TooManySteps {
-                    t: *t,
-                    max_steps: self.options.max_steps,
-                });
-            }
-            let remaining = t_stop - *t;
-            let reaches_stop = h >= remaining;
-            let h_try = if reaches_stop { remaining } else { h };
-            if !reaches_stop && h_try <= underflow {
-                return Err(match failure {
-                    Some(f) => SolverError::NonFiniteDerivative {
-                        t: f.t,
-                        index: f.index,
-                    },
-                    None => SolverError::StepSizeUnderflow { t: *t, h: h_try },
-                });
-            }
-            attempts += 1;
-            if need_jacobian {
-                self.update_jacobian(system, *t, y)?;
-                need_jacobian = false;
-                jacobian_age = 0;
-                lu_step = None;
-            }
-            if lu_step != Some(h_try) {
-                self.stats.lu_decompositions += 1;
-                if self.factorize(h_try).is_err() {
-                    self.stats.rejected_steps += 1;
-                    singular_count += 1;
-                    if singular_count >= MAX_SINGULAR {
-                        return Err(SolverError::SingularMatrix { t: *t, h: h_try });
+        let (atol, rtol) = (
+            self.options.absolute_tolerance,
+            self.options.relative_tolerance,
+        );
+        match system.absolute_tolerance_scales() {
+            None => self.absolute.fill(atol),
+            Some(scales) => {
+                if scales.len() != n {
+                    return Err(SolverError::DimensionMismatch {
+                        what: "absolute tolerance scales",
+                        expected: n,
+                        found: scales.len(),
+                    });
+                }
+                for (index, (a, &value)) in self.absolute.iter_mut().zip(&scales).enumerate() {
+                    if !(value.is_finite() && value > 0.0) {
+                        return Err(SolverError::InvalidToleranceScale { index, value });
                     }
-                    lu_step = None;
-                    h = control.failed(h_try);
-                    continue;
+                    *a = atol * value;
                 }
-                lu_step = Some(h_try);
-            }
-            singular_count = 0;
-
-            let t1 = if reaches_stop { t_stop } else { *t + h_try };
-            let outcome = self
-                .attempt(system, *t, y, h_try)
-                .and_then(|err| self.rhs_at_new_point(system, t1).map(|()| err));
-            let err = match outcome {
-                Err(cause) => {
-                    self.stats.rejected_steps += 1;
-                    failure = Some(cause);
-                    need_jacobian = jacobian_age > 0;
-                    h = control.failed(h_try);
-                    continue;
-                }
-                Ok(err) if err > 1.0 => {
-                    self.stats.rejected_steps += 1;
-                    failure = None;
-                    need_jacobian = jacobian_age > 0;
-                    h = control.rejected(h_try, err);
-                    continue;
-                }
-                Ok(err) => err,
-            };
-
-            // Accepted.
-            self.stats.steps += 1;
-            failure = None;
-            jacobian_age += 1;
-            let h_next = control.accepted(h_try, err);
-            h = h_next.min(max_step);
-            // An old Jacobian may be what limits the step: refresh it when the step has to
-            // shrink, and in any case after MAX_JACOBIAN_AGE steps.
-            if (h_next < h_try && jacobian_age > 1) || jacobian_age >= MAX_JACOBIAN_AGE {
-                need_jacobian = true;
-            }
-
-            let event = self.find_event(events, *t, t1, y);
-            let t_end = event.map_or(t1, |(te, _)| te);
-            {
-                let step = HermiteStep {
-                    t0: *t,
-                    t1,
-                    y0: y,
-                    y1: &self.y1,
-                    f0: &self.f0,
-                    f1: &self.f1,
-                };
-                let interpolated = &mut self.interpolated;
-                output_times.emit_until(t_end, |ts| {
-                    step.evaluate(ts, interpolated);
-                    output(ts, interpolated);
-                });
-                if event.is_some() {
-                    step.evaluate(t_end, interpolated);
-                }
-            }
-            if let Some((te, index)) = event {
-                y.copy_from_slice(&self.interpolated);
-                *t = te;
-                self.stats.events += 1;
-                return Ok(StopReason::Event { index });
-            }
-            y.copy_from_slice(&self.y1);
-            std::mem::swap(&mut self.f0, &mut self.f1);
-            std::mem::swap(&mut self.g0, &mut self.g1);
-            *t = t1;
-            if reaches_stop {
-                return Ok(StopReason::ReachedStop);
             }
         }
+        for (d, a) in self.difference_scales.iter_mut().zip(&self.absolute) {
+            *d = a / rtol;
+        }
+        self.structure = match system.sparsity() {
+            None => None,
+            Some(pattern) => {
+                if pattern.dimension() != n {
+                    return Err(SolverError::DimensionMismatch {
+                        what: "sparsity pattern",
+                        expected: n,
+                        found: pattern.dimension(),
+                    });
+                }
+                for index in n - quadratures..n {
+                    if let Some(&row) = pattern.rows_of(index).first() {
+                        return Err(SolverError::QuadratureInPattern { index, row });
+                    }
+                }
+                let colouring = Colouring::greedy(&pattern);
+                Some((pattern, colouring))
+            }
+        };
+        Ok(())
     }
 
     fn check_input(
@@ -363,8 +261,9 @@ impl Integrator {
         y: &[f64],
         remaining: f64,
     ) -> f64 {
-        let d0 = scaled_rms(y, y, &self.options);
-        let d1 = scaled_rms(&self.f0, y, &self.options);
+        let rtol = self.options.relative_tolerance;
+        let d0 = scaled_rms(y, y, &self.absolute, rtol);
+        let d1 = scaled_rms(&self.f0, y, &self.absolute, rtol);
         let h0 = if d0 < 1e-5 || d1 < 1e-5 {
             1e-6
         } else {
@@ -379,7 +278,7 @@ impl Integrator {
         for (w, f) in self.work.iter_mut().zip(&self.f0) {
             *w -= f;
         }
-        let d2 = scaled_rms(&self.work, y, &self.options) / h0;
+        let d2 = scaled_rms(&self.work, y, &self.absolute, rtol) / h0;
         let largest = d1.max(d2);
         let h1 = if !largest.is_finite() {
             h0 * 1e-3
@@ -391,7 +290,9 @@ impl Integrator {
         (100.0 * h0).min(h1).min(remaining)
     }
 
-    /// Jacobian and ∂f/∂t at (t, y): analytic if the system has one, else finite differences.
+    /// Jacobian and ∂f/∂t at (t, y): analytic if the system has one, else finite differences,
+    /// coloured when the system declared its sparsity. `stage_y` serves as the work vector of
+    /// the perturbed state: no stage is in progress.
     fn update_jacobian(
         &mut self,
         system: &mut impl OdeSystem,
@@ -408,15 +309,27 @@ impl Integrator {
                     found: if rows == self.n { cols } else { rows },
                 });
             }
+        } else if let Some((pattern, colouring)) = &self.structure {
+            self.stats.rhs_evaluations += jacobian::coloured_difference(
+                system,
+                t,
+                y,
+                &self.f0,
+                &self.difference_scales,
+                pattern,
+                colouring,
+                &mut self.stage_y,
+                &mut self.work,
+                &mut self.jac,
+            );
         } else {
-            let scale = self.options.absolute_tolerance / self.options.relative_tolerance;
-            let columns = self.n.saturating_sub(system.quadrature_count());
+            let columns = self.n - self.quadratures;
             self.stats.rhs_evaluations += jacobian::finite_difference(
                 system,
                 t,
                 y,
                 &self.f0,
-                scale,
+                &self.difference_scales,
                 columns,
                 &mut self.work,
                 &mut self.jac,
@@ -545,7 +458,12 @@ impl Integrator {
         for (w, (a, b)) in self.work.iter_mut().zip(y.iter().zip(&self.y1)) {
             *w = a.abs().max(b.abs());
         }
-        Ok(scaled_rms(&self.error, &self.work, &self.options))
+        Ok(scaled_rms(
+            &self.error,
+            &self.work,
+            &self.absolute,
+            self.options.relative_tolerance,
+        ))
     }
 
     /// The earliest event in (t0, t1] located on the dense output, with its index; `g0` holds
@@ -587,5 +505,164 @@ impl Integrator {
             }
         }
         earliest
+    }
+}
+
+impl Solver for Integrator {
+    fn stats(&self) -> SolverStats {
+        self.stats
+    }
+
+    fn integrate<S: OdeSystem, E: EventFunctions, O: Observer>(
+        &mut self,
+        system: &mut S,
+        events: &E,
+        t: &mut f64,
+        y: &mut [f64],
+        t_stop: f64,
+        observer: &mut O,
+        clock: &mut OutputClock,
+    ) -> Result<StopReason, SolverError> {
+        self.check_input(system, *t, y, t_stop)?;
+        self.learn_structure(system)?;
+        let event_count = events.count();
+        for buffer in [&mut self.g0, &mut self.g1, &mut self.g_work] {
+            buffer.resize(event_count, 0.0);
+        }
+        self.evaluate_rhs(system, *t, y, true)?;
+        events.evaluate(*t, y, &mut self.g0);
+        clock.start(*t);
+        clock.emit_until(*t, |ts| observer.sample(ts, y));
+        if *t == t_stop {
+            return Ok(StopReason::ReachedStop);
+        }
+
+        let max_step = self.options.max_step.unwrap_or(f64::INFINITY);
+        let mut h = match self.options.initial_step {
+            Some(h0) => h0,
+            None => self.initial_step(system, *t, y, t_stop - *t),
+        }
+        .min(max_step);
+        let underflow = 16.0 * f64::EPSILON * t.abs().max(t_stop.abs());
+        let mut need_jacobian = true;
+        let mut jacobian_age = 0_usize;
+        let mut lu_step: Option<f64> = None;
+        let mut control = StepController::default();
+        let mut failure: Option<NonFinite> = None;
+        let mut singular_count = 0_usize;
+        let mut attempts = 0_usize;
+
+        loop {
+            if attempts >= self.options.max_steps {
+                return Err(SolverError::TooManySteps {
+                    t: *t,
+                    max_steps: self.options.max_steps,
+                });
+            }
+            let remaining = t_stop - *t;
+            let reaches_stop = h >= remaining;
+            let h_try = if reaches_stop { remaining } else { h };
+            if !reaches_stop && h_try <= underflow {
+                return Err(match failure {
+                    Some(f) => SolverError::NonFiniteDerivative {
+                        t: f.t,
+                        index: f.index,
+                    },
+                    None => SolverError::StepSizeUnderflow { t: *t, h: h_try },
+                });
+            }
+            attempts += 1;
+            if need_jacobian {
+                self.update_jacobian(system, *t, y)?;
+                need_jacobian = false;
+                jacobian_age = 0;
+                lu_step = None;
+            }
+            if lu_step != Some(h_try) {
+                self.stats.lu_decompositions += 1;
+                if self.factorize(h_try).is_err() {
+                    self.stats.rejected_steps += 1;
+                    singular_count += 1;
+                    if singular_count >= MAX_SINGULAR {
+                        return Err(SolverError::SingularMatrix { t: *t, h: h_try });
+                    }
+                    lu_step = None;
+                    h = control.failed(h_try);
+                    continue;
+                }
+                lu_step = Some(h_try);
+            }
+            singular_count = 0;
+
+            let t1 = if reaches_stop { t_stop } else { *t + h_try };
+            let outcome = self
+                .attempt(system, *t, y, h_try)
+                .and_then(|err| self.rhs_at_new_point(system, t1).map(|()| err));
+            let err = match outcome {
+                Err(cause) => {
+                    self.stats.rejected_steps += 1;
+                    failure = Some(cause);
+                    need_jacobian = jacobian_age > 0;
+                    h = control.failed(h_try);
+                    continue;
+                }
+                Ok(err) if err > 1.0 => {
+                    self.stats.rejected_steps += 1;
+                    failure = None;
+                    need_jacobian = jacobian_age > 0;
+                    h = control.rejected(h_try, err);
+                    continue;
+                }
+                Ok(err) => err,
+            };
+
+            // Accepted.
+            self.stats.steps += 1;
+            failure = None;
+            jacobian_age += 1;
+            let h_next = control.accepted(h_try, err);
+            h = h_next.min(max_step);
+            // An old Jacobian may be what limits the step: refresh it when the step has to
+            // shrink, and in any case after MAX_JACOBIAN_AGE steps.
+            if (h_next < h_try && jacobian_age > 1) || jacobian_age >= MAX_JACOBIAN_AGE {
+                need_jacobian = true;
+            }
+
+            let event = self.find_event(events, *t, t1, y);
+            let t_end = event.map_or(t1, |(te, _)| te);
+            {
+                let step = HermiteStep {
+                    t0: *t,
+                    t1,
+                    y0: y,
+                    y1: &self.y1,
+                    f0: &self.f0,
+                    f1: &self.f1,
+                };
+                let interpolated = &mut self.interpolated;
+                clock.emit_until(t_end, |ts| {
+                    step.evaluate(ts, interpolated);
+                    observer.sample(ts, interpolated);
+                });
+                if event.is_some() {
+                    step.evaluate(t_end, interpolated);
+                }
+            }
+            if let Some((te, index)) = event {
+                y.copy_from_slice(&self.interpolated);
+                *t = te;
+                observer.accepted(te, y);
+                self.stats.events += 1;
+                return Ok(StopReason::Event { index });
+            }
+            y.copy_from_slice(&self.y1);
+            std::mem::swap(&mut self.f0, &mut self.f1);
+            std::mem::swap(&mut self.g0, &mut self.g1);
+            *t = t1;
+            observer.accepted(t1, y);
+            if reaches_stop {
+                return Ok(StopReason::ReachedStop);
+            }
+        }
     }
 }

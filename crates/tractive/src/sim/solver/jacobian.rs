@@ -1,23 +1,31 @@
-//! Forward finite-difference approximation of ∂f/∂y and ∂f/∂t.
+//! Forward finite-difference approximation of ∂f/∂y (dense or by column colours) and ∂f/∂t.
 
 use nalgebra::DMatrix;
 
+use super::colouring::Colouring;
+use super::sparsity::Sparsity;
 use super::system::OdeSystem;
 
 /// √ε of f64: the increment that balances truncation and rounding in a forward difference.
 const SQRT_EPSILON: f64 = 1.490_116_119_384_765_6e-8;
 
-/// Fills `jac` column by column with (f(t, y + δ_j e_j) − f(t, y))/δ_j, δ_j = √ε·max(|y_j|,
-/// `scale`) (Dennis & Schnabel 1996, §5.4), for the columns before `columns`; the others are
-/// set to zero (the system's quadratures). `y` is restored on return; `f0` is f(t, y).
-/// Returns the number of right-hand-side evaluations spent.
+/// The perturbed component y_j + √ε·max(|y_j|, scale_j) (Dennis & Schnabel 1996, §5.4), in the
+/// unit of y_j; the increment actually taken is this value minus y_j, exact in floating point.
+fn perturbed(yj: f64, scale: f64) -> f64 {
+    yj + SQRT_EPSILON * yj.abs().max(scale)
+}
+
+/// Fills `jac` column by column with (f(t, y + δ_j e_j) − f(t, y))/δ_j, δ_j from [`perturbed`]
+/// with `scales[j]` (unit of y_j), for the columns before `columns`; the others are set to
+/// zero (the system's quadratures). `y` is restored on return; `f0` is f(t, y). Returns the
+/// number of right-hand-side evaluations spent.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn finite_difference(
     system: &mut impl OdeSystem,
     t: f64,
     y: &mut [f64],
     f0: &[f64],
-    scale: f64,
+    scales: &[f64],
     columns: usize,
     work: &mut [f64],
     jac: &mut DMatrix<f64>,
@@ -29,7 +37,7 @@ pub(crate) fn finite_difference(
     }
     for j in 0..columns {
         let yj = y[j];
-        y[j] = yj + SQRT_EPSILON * yj.abs().max(scale);
+        y[j] = perturbed(yj, scales[j]);
         let delta = y[j] - yj;
         system.rhs(t, y, work);
         y[j] = yj;
@@ -38,6 +46,45 @@ pub(crate) fn finite_difference(
         }
     }
     columns
+}
+
+/// Coloured forward differences (Curtis, Powell & Reid 1974): for each colour of `colouring`,
+/// one evaluation f(t, y + Σ_j δ_j e_j) over the columns j of that colour, and
+/// J_ij = (f_i(t, y + Σ δ e) − f_i(t, y))/δ_j for the rows i of `pattern` in column j; every
+/// entry outside the pattern is zero. Since no two columns of a colour share a row, f_i sees
+/// only the perturbation of column j, and each entry equals the dense forward difference of
+/// [`finite_difference`] bit for bit when f honours the pattern. `perturbation` is a work
+/// vector of length n; `f0` is f(t, y). Returns the number of right-hand-side evaluations
+/// spent, the number of colours.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn coloured_difference(
+    system: &mut impl OdeSystem,
+    t: f64,
+    y: &[f64],
+    f0: &[f64],
+    scales: &[f64],
+    pattern: &Sparsity,
+    colouring: &Colouring,
+    perturbation: &mut [f64],
+    work: &mut [f64],
+    jac: &mut DMatrix<f64>,
+) -> usize {
+    jac.fill(0.0);
+    perturbation.copy_from_slice(y);
+    for group in colouring.groups() {
+        for &j in group {
+            perturbation[j] = perturbed(y[j], scales[j]);
+        }
+        system.rhs(t, perturbation, work);
+        for &j in group {
+            let delta = perturbation[j] - y[j];
+            perturbation[j] = y[j];
+            for &i in pattern.rows_of(j) {
+                jac[(i, j)] = (work[i] - f0[i]) / delta;
+            }
+        }
+    }
+    colouring.colour_count()
 }
 
 /// Fills `dfdt` with (f(t + δ_t, y) − f(t, y))/δ_t, δ_t = √ε·max(|t|, 1 s).
@@ -60,7 +107,7 @@ pub(crate) fn time_derivative(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::solver::test_problems::VanDerPol;
+    use crate::sim::solver::test_problems::{Brusselator, VanDerPol};
 
     /// Forward differences agree with the analytic Van der Pol Jacobian to O(√ε) relative.
     #[test]
@@ -81,7 +128,7 @@ mod tests {
             0.0,
             &mut y,
             &f0,
-            0.1,
+            &[0.1, 0.1],
             2,
             &mut work,
             &mut approx,
@@ -93,5 +140,125 @@ mod tests {
         let mut dfdt = [1.0; 2];
         time_derivative(&mut system, 0.0, &y, &f0, &mut work, &mut dfdt);
         assert_eq!(dfdt, [0.0, 0.0]);
+    }
+
+    /// Counts right-hand-side evaluations of the system it wraps.
+    struct Counted<S> {
+        system: S,
+        evaluations: usize,
+    }
+
+    impl<S: OdeSystem> OdeSystem for Counted<S> {
+        fn dimension(&self) -> usize {
+            self.system.dimension()
+        }
+        fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
+            self.evaluations += 1;
+            self.system.rhs(t, y, dy);
+        }
+    }
+
+    /// On the 128-state Brusselator, coloured differences reproduce the dense ones bit for bit
+    /// (the right-hand side reads only its declared states), with one evaluation per colour;
+    /// a row reads 4 states, so no colouring has fewer than 4 colours, and the greedy one has 4,
+    /// against 128 columns.
+    #[test]
+    fn coloured_differences_equal_dense_ones_bit_for_bit() {
+        let problem = Brusselator {
+            points: 64,
+            declare_sparsity: true,
+        };
+        let pattern = problem.sparsity().expect("declared");
+        let colouring = Colouring::greedy(&pattern);
+        let n = problem.dimension();
+        let mut system = Counted {
+            system: problem,
+            evaluations: 0,
+        };
+        let mut y = problem.initial_state();
+        // Away from the symmetric start, with components of both signs and sizes.
+        for (k, v) in y.iter_mut().enumerate() {
+            *v += 0.37 * (k as f64 * 0.71).sin() - 0.05;
+        }
+        let scales: Vec<f64> = (0..n).map(|k| 0.1 + 0.01 * k as f64).collect();
+        let mut f0 = vec![0.0; n];
+        system.rhs(0.0, &y, &mut f0);
+        let (mut work, mut perturbation) = (vec![0.0; n], vec![0.0; n]);
+        let mut dense = DMatrix::zeros(n, n);
+        system.evaluations = 0;
+        let spent = finite_difference(
+            &mut system,
+            0.0,
+            &mut y,
+            &f0,
+            &scales,
+            n,
+            &mut work,
+            &mut dense,
+        );
+        assert_eq!((spent, system.evaluations), (n, n));
+        let mut coloured = DMatrix::from_element(n, n, f64::NAN);
+        system.evaluations = 0;
+        let spent = coloured_difference(
+            &mut system,
+            0.0,
+            &y,
+            &f0,
+            &scales,
+            &pattern,
+            &colouring,
+            &mut perturbation,
+            &mut work,
+            &mut coloured,
+        );
+        assert_eq!(colouring.colour_count(), 4);
+        assert_eq!((spent, system.evaluations), (4, 4));
+        assert_eq!(perturbation, y, "work vector back at y");
+        for (k, (c, d)) in coloured.iter().zip(dense.iter()).enumerate() {
+            assert_eq!(c.to_bits(), d.to_bits(), "entry {k}: {c} vs {d}");
+        }
+        // The pattern is exactly the non-zeros: 4 per row, less the 4 missing at the ends.
+        let non_zero = dense.iter().filter(|v| **v != 0.0).count();
+        assert_eq!(non_zero, pattern.entry_count());
+        assert_eq!(non_zero, 4 * n - 4);
+    }
+
+    /// Columns with an empty pattern cost nothing and come out exactly zero.
+    #[test]
+    fn empty_columns_are_free_and_zero() {
+        let mut system = Counted {
+            system: VanDerPol {
+                mu: 5.0,
+                analytic_jacobian: false,
+            },
+            evaluations: 0,
+        };
+        let mut pattern = Sparsity::new(2);
+        pattern.add(0, 1);
+        pattern.add(1, 1);
+        let colouring = Colouring::greedy(&pattern);
+        let y = [0.4, -1.1];
+        let mut f0 = [0.0; 2];
+        system.rhs(0.0, &y, &mut f0);
+        system.evaluations = 0;
+        let mut jac = DMatrix::from_element(2, 2, f64::NAN);
+        let (mut work, mut perturbation) = ([0.0; 2], [0.0; 2]);
+        let spent = coloured_difference(
+            &mut system,
+            0.0,
+            &y,
+            &f0,
+            &[1.0, 1.0],
+            &pattern,
+            &colouring,
+            &mut perturbation,
+            &mut work,
+            &mut jac,
+        );
+        assert_eq!((spent, system.evaluations), (1, 1));
+        assert_eq!((jac[(0, 0)], jac[(1, 0)]), (0.0, 0.0));
+        // Column 1 is ∂f/∂y₂ = (1, μ(1 − y₁²)) to O(√ε).
+        assert!((jac[(0, 1)] - 1.0).abs() < 1e-7);
+        assert!((jac[(1, 1)] - 5.0 * (1.0 - 0.16)).abs() < 1e-6);
     }
 }

@@ -3,18 +3,22 @@
 //! The method is ROS34PW2, a linearly implicit Rosenbrock-W method of order 3 (Rang &
 //! Angermann 2005): L-stable for the stiff creep and circuit modes, cheap for small dense
 //! systems with an inexpensive right-hand side, and tolerant of an old Jacobian, which is
-//! therefore reused across steps. Integration runs from event to event: [`Integrator::integrate`]
+//! therefore reused across steps. Integration runs from event to event: [`Solver::integrate`]
 //! stops exactly at the first event (or at `t_stop`), the caller changes the model and maps the
 //! state, and calls it again.
 
+mod colouring;
 mod dense_output;
 mod error;
 mod event_location;
 mod integrator;
 mod jacobian;
 mod lu;
+mod method;
+mod observer;
 mod options;
 mod output_clock;
+mod sparsity;
 mod stats;
 mod step_control;
 mod system;
@@ -24,9 +28,13 @@ pub mod test_problems;
 #[cfg(test)]
 mod tests;
 
+pub use colouring::Colouring;
 pub use error::SolverError;
-pub use integrator::{Integrator, StopReason};
+pub use integrator::Integrator;
+pub use method::{Solver, StopReason};
+pub use observer::{NoObserver, Observer};
 pub use options::SolverOptions;
 pub use output_clock::OutputClock;
+pub use sparsity::Sparsity;
 pub use stats::SolverStats;
 pub use system::{EventFunctions, NoEvents, OdeSystem};

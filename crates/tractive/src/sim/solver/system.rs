@@ -2,6 +2,8 @@
 
 use nalgebra::DMatrix;
 
+use super::sparsity::Sparsity;
+
 /// An ODE system y' = f(t, y) of fixed dimension.
 pub trait OdeSystem {
     /// Number of state components.
@@ -27,6 +29,22 @@ pub trait OdeSystem {
     /// Whether f does not depend on t explicitly: then ∂f/∂t = 0 and costs no evaluation.
     fn is_autonomous(&self) -> bool {
         false
+    }
+
+    /// Which states each derivative reads (see [`Sparsity`]), or `None` to treat ∂f/∂y as
+    /// dense. With a pattern, finite-difference Jacobians cost one evaluation per column
+    /// colour instead of one per column. The trailing quadrature columns (see
+    /// `quadrature_count`) must be empty in a declared pattern.
+    fn sparsity(&self) -> Option<Sparsity> {
+        None
+    }
+
+    /// Per-state factors s_i of the absolute tolerance, or `None` for all 1: state i is held
+    /// to atol·s_i + rtol·|y_i| (in the unit of y_i) in the error norm, the initial-step
+    /// estimate and the finite-difference increments. A state in kA next to one in A gets a
+    /// factor 10⁻³. Each factor must be positive and finite, one per state.
+    fn absolute_tolerance_scales(&self) -> Option<Vec<f64>> {
+        None
     }
 }
 

@@ -2,7 +2,7 @@
 
 use nalgebra::DMatrix;
 
-use super::test_problems::{Robertson, VanDerPol};
+use super::test_problems::{Brusselator, Robertson, VanDerPol};
 use super::*;
 
 /// Integrates without events or output and returns the final state and the work counters.
@@ -22,7 +22,7 @@ fn solve(
             &mut t,
             &mut y,
             t_end,
-            &mut |_, _| {},
+            &mut NoObserver,
             &mut OutputClock::never(),
         )
         .expect("integration succeeds");
@@ -203,7 +203,7 @@ fn van_der_pol_period_matches_the_asymptotic_formula() {
                 &mut t,
                 &mut y,
                 4000.0,
-                &mut |_, _| {},
+                &mut NoObserver,
                 &mut OutputClock::never(),
             )
             .expect("integration succeeds");
@@ -348,7 +348,7 @@ fn ramp_crossing_is_located_and_does_not_refire() {
             &mut t,
             &mut y,
             2.0,
-            &mut |_, _| {},
+            &mut NoObserver,
             &mut clock,
         )
         .expect("integration succeeds");
@@ -363,7 +363,7 @@ fn ramp_crossing_is_located_and_does_not_refire() {
             &mut t,
             &mut y,
             2.0,
-            &mut |_, _| {},
+            &mut NoObserver,
             &mut clock,
         )
         .expect("integration succeeds");
@@ -421,7 +421,7 @@ fn bouncing_ball_impacts_and_output_samples() {
                 &mut t,
                 &mut y,
                 t_end,
-                &mut |ts, ys| samples.push((ts, ys[0])),
+                &mut |ts: f64, ys: &[f64]| samples.push((ts, ys[0])),
                 &mut clock,
             )
             .expect("integration succeeds");
@@ -500,7 +500,7 @@ fn restart_after_a_model_change_uses_a_fresh_jacobian() {
             &mut t,
             &mut y,
             10.0,
-            &mut |_, _| {},
+            &mut NoObserver,
             &mut clock,
         )
         .expect("integration succeeds");
@@ -516,7 +516,7 @@ fn restart_after_a_model_change_uses_a_fresh_jacobian() {
             &mut t,
             &mut y,
             10.0,
-            &mut |_, _| {},
+            &mut NoObserver,
             &mut clock,
         )
         .expect("integration succeeds");
@@ -557,7 +557,7 @@ fn non_finite_values_give_errors_not_panics() {
             &mut t,
             &mut y,
             3.0,
-            &mut |_, _| {},
+            &mut NoObserver,
             &mut clock,
         );
         (result, t)
@@ -598,7 +598,7 @@ fn bad_calls_are_typed_errors() {
         &mut t,
         &mut y,
         1.0,
-        &mut |_, _| {},
+        &mut NoObserver,
         &mut clock,
     );
     assert!(matches!(
@@ -612,7 +612,7 @@ fn bad_calls_are_typed_errors() {
         &mut t,
         &mut y,
         -1.0,
-        &mut |_, _| {},
+        &mut NoObserver,
         &mut clock,
     );
     assert!(matches!(result, Err(SolverError::InvalidInterval { .. })));
@@ -631,7 +631,7 @@ fn bad_calls_are_typed_errors() {
         &mut t,
         &mut y,
         2000.0,
-        &mut |_, _| {},
+        &mut NoObserver,
         &mut clock,
     );
     assert!(matches!(
@@ -704,4 +704,258 @@ fn declared_quadratures_give_the_same_solution_with_less_work() {
         plain_stats.rhs_evaluations - fast_stats.rhs_evaluations,
         2 * jacobians
     );
+}
+
+/// The 128-state Brusselator with and without its declared band: the coloured Jacobians equal
+/// the dense ones bit for bit, so the runs are identical step for step, at 4 instead of 128
+/// evaluations per Jacobian (a third of all evaluations in total); and the solution agrees with a run at 1000 times tighter
+/// tolerances to within the default tolerance (rtol 1e-5 on values of order 1, times the
+/// usual global-to-local factor of ten).
+#[test]
+fn brusselator_with_declared_sparsity_repeats_the_dense_run_for_far_less_work() {
+    let dense = Brusselator {
+        points: 64,
+        declare_sparsity: false,
+    };
+    let coloured = Brusselator {
+        declare_sparsity: true,
+        ..dense
+    };
+    let y0 = dense.initial_state();
+    let options = SolverOptions::default();
+    let (y_dense, dense_stats) = solve(&mut dense.clone(), options, &y0, 10.0);
+    let (y_coloured, coloured_stats) = solve(&mut coloured.clone(), options, &y0, 10.0);
+    for (a, b) in y_dense.iter().zip(&y_coloured) {
+        assert_eq!(a.to_bits(), b.to_bits(), "{a} vs {b}");
+    }
+    let same_work = |s: SolverStats| (s.steps, s.rejected_steps, s.jacobian_evaluations);
+    assert_eq!(same_work(dense_stats), same_work(coloured_stats));
+    let saved = coloured_stats.jacobian_evaluations * (128 - 4);
+    assert_eq!(
+        dense_stats.rhs_evaluations - coloured_stats.rhs_evaluations,
+        saved
+    );
+    assert!(
+        3 * coloured_stats.rhs_evaluations < dense_stats.rhs_evaluations,
+        "{coloured_stats:?} vs {dense_stats:?}"
+    );
+    let tight = SolverOptions {
+        relative_tolerance: 1e-8,
+        absolute_tolerance: 1e-9,
+        ..options
+    };
+    let (reference, _) = solve(&mut coloured.clone(), tight, &y0, 10.0);
+    let worst = y_coloured
+        .iter()
+        .zip(&reference)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    assert!(worst < 1e-4, "largest deviation {worst}");
+}
+
+/// Two Van der Pol oscillators (μ = 10): (y₁, y₂), and a copy z = `unit`·y in its own unit,
+/// z' = unit·f(z/unit), whose tolerance factors are declared as (1, 1, unit, unit) or not.
+struct TwoUnits {
+    unit: f64,
+    declare_scales: bool,
+}
+
+/// Van der Pol right-hand side with μ = 10 for one oscillator.
+fn van_der_pol_10(y1: f64, y2: f64) -> [f64; 2] {
+    [y2, 10.0 * (1.0 - y1 * y1) * y2 - y1]
+}
+
+impl OdeSystem for TwoUnits {
+    fn dimension(&self) -> usize {
+        4
+    }
+    fn rhs(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) {
+        let [a, b] = van_der_pol_10(y[0], y[1]);
+        let [c, d] = van_der_pol_10(y[2] / self.unit, y[3] / self.unit);
+        dy.copy_from_slice(&[a, b, self.unit * c, self.unit * d]);
+    }
+    fn absolute_tolerance_scales(&self) -> Option<Vec<f64>> {
+        self.declare_scales
+            .then(|| vec![1.0, 1.0, self.unit, self.unit])
+    }
+}
+
+/// Scaling a state by a power of two and its absolute tolerance with it changes no rounding,
+/// so the copy in units 1024 times smaller with declared factors is integrated exactly like a
+/// copy in the same unit: equal work, and z = 1024·y to the bit. Without the factors the small
+/// unit is held to a 1024 times tighter tolerance (atol dominates here) and costs more steps.
+#[test]
+fn per_state_tolerances_follow_the_unit_of_each_state() {
+    let options = SolverOptions {
+        relative_tolerance: 1e-6,
+        absolute_tolerance: 1e-3,
+        ..SolverOptions::default()
+    };
+    let y0 = |unit: f64| [2.0, 0.0, 2.0 * unit, 0.0];
+    let run = |unit: f64, declare_scales: bool| {
+        let mut system = TwoUnits {
+            unit,
+            declare_scales,
+        };
+        solve(&mut system, options, &y0(unit), 20.0)
+    };
+    let (same_unit, same_stats) = run(1.0, false);
+    let (scaled, scaled_stats) = run(1024.0, true);
+    let (unscaled, unscaled_stats) = run(1024.0, false);
+    assert_eq!(same_stats, scaled_stats);
+    for k in 0..4 {
+        let unit = if k < 2 { 1.0 } else { 1024.0 };
+        assert_eq!(scaled[k].to_bits(), (unit * same_unit[k]).to_bits(), "{k}");
+    }
+    assert!(
+        unscaled_stats.steps > same_stats.steps + same_stats.steps / 2,
+        "{unscaled_stats:?} vs {same_stats:?}"
+    );
+    assert!((unscaled[2] / 1024.0 - same_unit[2]).abs() < 1e-2);
+    // Declaring all factors 1 is the same as declaring none, bit for bit.
+    let mut ones = TwoUnits {
+        unit: 1.0,
+        declare_scales: true,
+    };
+    let (y_ones, ones_stats) = solve(&mut ones, options, &y0(1.0), 20.0);
+    assert_eq!(ones_stats, same_stats);
+    assert_eq!(y_ones, same_unit);
+}
+
+/// A Van der Pol oscillator with a chosen list of tolerance factors and pattern.
+struct Declared {
+    scales: Option<Vec<f64>>,
+    pattern: Option<Sparsity>,
+    quadratures: usize,
+}
+
+impl OdeSystem for Declared {
+    fn dimension(&self) -> usize {
+        2
+    }
+    fn rhs(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) {
+        dy.copy_from_slice(&van_der_pol_10(y[0], y[1]));
+    }
+    fn absolute_tolerance_scales(&self) -> Option<Vec<f64>> {
+        self.scales.clone()
+    }
+    fn sparsity(&self) -> Option<Sparsity> {
+        self.pattern.clone()
+    }
+    fn quadrature_count(&self) -> usize {
+        self.quadratures
+    }
+}
+
+#[test]
+fn bad_declarations_are_typed_errors() {
+    let mut integrator = Integrator::new(2, SolverOptions::default()).expect("valid options");
+    let mut attempt = |system: Declared| {
+        let (mut t, mut y) = (0.0, vec![2.0, 0.0]);
+        let mut system = system;
+        integrator.integrate(
+            &mut system,
+            &NoEvents,
+            &mut t,
+            &mut y,
+            1.0,
+            &mut NoObserver,
+            &mut OutputClock::never(),
+        )
+    };
+    let with_scales = |scales: Vec<f64>| Declared {
+        scales: Some(scales),
+        pattern: None,
+        quadratures: 0,
+    };
+    for (scales, index) in [
+        (vec![1.0, 0.0], 1),
+        (vec![f64::NAN, 1.0], 0),
+        (vec![1.0, -2.0], 1),
+    ] {
+        match attempt(with_scales(scales.clone())) {
+            Err(SolverError::InvalidToleranceScale { index: i, value }) => {
+                assert_eq!(i, index);
+                assert_eq!(value.to_bits(), scales[index].to_bits());
+            }
+            other => panic!("{scales:?}: got {other:?}"),
+        }
+    }
+    assert!(matches!(
+        attempt(with_scales(vec![1.0])),
+        Err(SolverError::DimensionMismatch {
+            what: "absolute tolerance scales",
+            expected: 2,
+            found: 1
+        })
+    ));
+    let with_pattern = |pattern: Sparsity, quadratures: usize| Declared {
+        scales: None,
+        pattern: Some(pattern),
+        quadratures,
+    };
+    assert!(matches!(
+        attempt(with_pattern(Sparsity::dense(3), 0)),
+        Err(SolverError::DimensionMismatch {
+            what: "sparsity pattern",
+            ..
+        })
+    ));
+    // Declaring y₂ a quadrature while its column is read is a contradiction.
+    assert_eq!(
+        attempt(with_pattern(Sparsity::dense(2), 1)),
+        Err(SolverError::QuadratureInPattern { index: 1, row: 0 })
+    );
+    assert_eq!(
+        attempt(with_pattern(Sparsity::dense(2), 0)),
+        Ok(StopReason::ReachedStop)
+    );
+}
+
+/// Records what an observer is told.
+#[derive(Default)]
+struct Log {
+    samples: Vec<f64>,
+    accepted: Vec<(f64, Vec<f64>)>,
+}
+
+impl Observer for Log {
+    fn sample(&mut self, t: f64, _y: &[f64]) {
+        self.samples.push(t);
+    }
+    fn accepted(&mut self, t: f64, y: &[f64]) {
+        self.accepted.push((t, y.to_vec()));
+    }
+}
+
+/// The observer hears every accepted step end once, in order, ending at each event point with
+/// the state returned there, and the samples between them.
+#[test]
+fn the_observer_hears_every_accepted_step_and_the_event_points() {
+    let mut integrator = Integrator::new(2, SolverOptions::default()).expect("valid options");
+    let mut clock = OutputClock::new(0.1).expect("valid interval");
+    let mut log = Log::default();
+    let (mut t, mut y) = (0.0, vec![10.0, 0.0]);
+    let mut impacts = 0;
+    loop {
+        let before = log.accepted.len();
+        let reason = integrator
+            .integrate(&mut Ball, &Floor, &mut t, &mut y, 4.0, &mut log, &mut clock)
+            .expect("integration succeeds");
+        assert!(log.accepted.len() > before);
+        let (t_last, y_last) = log.accepted.last().expect("a step").clone();
+        assert_eq!((t_last, y_last), (t, y.clone()));
+        match reason {
+            StopReason::ReachedStop => break,
+            StopReason::Event { .. } => {
+                impacts += 1;
+                y[1] *= -0.8;
+            }
+        }
+    }
+    let stats = integrator.stats();
+    assert_eq!(impacts, 2);
+    assert_eq!(log.accepted.len(), stats.steps);
+    assert!(log.accepted.windows(2).all(|w| w[0].0 < w[1].0));
+    assert_eq!(log.samples.len(), 41);
 }
