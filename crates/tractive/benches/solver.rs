@@ -1,8 +1,10 @@
 //! Speed of the stiff integrator on standard problems; the step counts are printed once.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use tractive::sim::solver::test_problems::{StiffChain, VanDerPol};
-use tractive::sim::solver::{Integrator, NoEvents, OdeSystem, OutputClock, SolverOptions};
+use tractive::sim::solver::test_problems::{Brusselator, StiffChain, VanDerPol};
+use tractive::sim::solver::{
+    Integrator, NoEvents, NoObserver, OdeSystem, OutputClock, Solver, SolverOptions,
+};
 
 /// Integrates `system` from `y0` over [0, t_end] with default options; returns the integrator.
 fn run(system: &mut impl OdeSystem, y0: &[f64], t_end: f64) -> Integrator {
@@ -18,7 +20,7 @@ fn run(system: &mut impl OdeSystem, y0: &[f64], t_end: f64) -> Integrator {
         &mut t,
         &mut y,
         t_end,
-        &mut |_, _| {},
+        &mut NoObserver,
         &mut clock,
     ) {
         panic!("integration failed: {error}");
@@ -72,7 +74,7 @@ fn stiff_chain_restarted(c: &mut Criterion) {
                 &mut t,
                 &mut y,
                 t_stop,
-                &mut |_, _| {},
+                &mut NoObserver,
                 &mut clock,
             ) {
                 panic!("integration failed: {error}");
@@ -89,5 +91,31 @@ fn stiff_chain_restarted(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, van_der_pol, stiff_chain, stiff_chain_restarted);
+/// The 128-state Brusselator over [0, 10] with finite-difference Jacobians, dense (128
+/// evaluations each) against coloured by its declared band (4 evaluations each); both runs
+/// take the same steps.
+fn brusselator(c: &mut Criterion) {
+    let mut group = c.benchmark_group("brusselator_128_0_10");
+    for (name, declare_sparsity) in [("dense_jacobian", false), ("coloured_jacobian", true)] {
+        let mut system = Brusselator {
+            points: 64,
+            declare_sparsity,
+        };
+        let y0 = system.initial_state();
+        println!(
+            "brusselator N=64 (128 states) [0, 10], {name}: {:?}",
+            run(&mut system, &y0, 10.0).stats()
+        );
+        group.bench_function(name, |b| b.iter(|| run(&mut system, &y0, 10.0)));
+    }
+    group.finish();
+}
+
+criterion_group!(
+    benches,
+    van_der_pol,
+    stiff_chain,
+    stiff_chain_restarted,
+    brusselator
+);
 criterion_main!(benches);
