@@ -39,7 +39,7 @@ pub struct Line {
     pub supply_resistance_ohm: f64,
 }
 
-/// One traction motor (all four are alike).
+/// One traction motor (all motors are alike).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Motor {
@@ -127,6 +127,8 @@ pub struct Drive {
 #[serde(deny_unknown_fields)]
 pub struct Locomotive {
     pub mass_t: f64,
+    /// One traction motor per wheelset; the motors form two equal groups.
+    pub wheelsets: usize,
     pub wheel_diameter_m: f64,
 }
 

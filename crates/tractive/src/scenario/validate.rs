@@ -111,7 +111,8 @@ pub(super) fn check(s: &Scenario) -> Vec<ScenarioIssue> {
     for (i, &v) in circuit.field_shunt_ohm.iter().enumerate() {
         c.positive(&format!("circuit.field_shunt_ohm[{i}]"), v);
     }
-    let loop_resistance = 4.0 * (m.armature_resistance_ohm + m.field_resistance_ohm)
+    let motors = s.locomotive.wheelsets as f64;
+    let loop_resistance = motors * (m.armature_resistance_ohm + m.field_resistance_ohm)
         + circuit.fixed_resistance_ohm
         + s.line.supply_resistance_ohm;
     if loop_resistance.is_finite() && loop_resistance <= 0.0 {
@@ -137,6 +138,14 @@ pub(super) fn check(s: &Scenario) -> Vec<ScenarioIssue> {
     }
 
     c.positive("locomotive.mass_t", s.locomotive.mass_t);
+    let wheelsets = s.locomotive.wheelsets;
+    if !(2..=12).contains(&wheelsets) || wheelsets % 2 != 0 {
+        c.fail(
+            "locomotive.wheelsets",
+            "must be an even number from 2 to 12 (two equal groups of motors)",
+            wheelsets,
+        );
+    }
     c.positive("locomotive.wheel_diameter_m", s.locomotive.wheel_diameter_m);
 
     let a = &s.adhesion;
@@ -398,6 +407,18 @@ mod tests {
             msg.contains("control.schedule[1].t_s: the schedule must go forward in time (previous entry at 5 s), got 3"),
             "{msg}"
         );
+    }
+
+    #[test]
+    fn odd_or_out_of_range_wheelset_counts_are_rejected() {
+        let rule = "must be an even number from 2 to 12 (two equal groups of motors)";
+        for n in [0, 3, 14] {
+            let msg = issues_of(&format!("[locomotive]\nwheelsets = {n}"));
+            assert_eq!(msg, format!("locomotive.wheelsets: {rule}, got {n}"));
+        }
+        for n in [2, 6, 12] {
+            assert_eq!(issues_of(&format!("[locomotive]\nwheelsets = {n}")), "");
+        }
     }
 
     #[test]
