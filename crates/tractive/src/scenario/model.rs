@@ -2,6 +2,9 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::contact::tangential::choice::{CreepLawError, PolachChoice, PolachSet};
+use crate::contact::tangential::polach::PolachParams;
+
 /// Every input of a run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -140,25 +143,37 @@ pub enum AdhesionModel {
     Ideal,
 }
 
-/// Named Polach parameter sets.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum RailCondition {
-    Dry,
-    Wet,
-    WetLinearFit,
-}
-
 /// Adhesion settings.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Adhesion {
     pub model: AdhesionModel,
-    pub rail: RailCondition,
+    /// Polach parameter set (`dry`, `wet`, `wet_linear_fit`).
+    pub rail: PolachSet,
+    /// Static friction μ0 replacing the set's own.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub friction_coefficient: Option<f64>,
     pub regularisation_speed_m_s: f64,
     pub rail_crown_radius_m: f64,
+}
+
+impl Adhesion {
+    /// Polach's law as `rail` and `friction_coefficient` choose it.
+    pub fn polach(&self) -> PolachChoice {
+        PolachChoice {
+            rail: self.rail,
+            friction_coefficient: self.friction_coefficient,
+        }
+    }
+
+    /// Validated Polach parameters of `model = "polach"`, `None` for `ideal` (the error's
+    /// field lies under `adhesion.`).
+    pub fn creep_law(&self) -> Result<Option<PolachParams>, CreepLawError> {
+        match self.model {
+            AdhesionModel::Ideal => Ok(None),
+            AdhesionModel::Polach => self.polach().validate().map(Some),
+        }
+    }
 }
 
 /// How the trailing load is attached.

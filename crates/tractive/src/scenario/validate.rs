@@ -140,10 +140,9 @@ pub(super) fn check(s: &Scenario) -> Vec<ScenarioIssue> {
     c.positive("locomotive.wheel_diameter_m", s.locomotive.wheel_diameter_m);
 
     let a = &s.adhesion;
-    if let Some(mu) = a.friction_coefficient {
-        if c.finite("adhesion.friction_coefficient", mu) && !(mu > 0.0 && mu <= 1.0) {
-            c.fail("adhesion.friction_coefficient", "must be in (0, 1]", mu);
-        }
+    // Checked whatever the model, so that switching to `polach` later cannot expose nonsense.
+    if let Err(e) = a.polach().validate() {
+        c.fail(&format!("adhesion.{}", e.field), &e.rule, e.value);
     }
     c.positive(
         "adhesion.regularisation_speed_m_s",
@@ -427,6 +426,43 @@ mod tests {
     fn every_broken_rule_is_reported_not_only_the_first() {
         let msg = issues_of("[locomotive]\nmass_t = -1\nwheel_diameter_m = 0");
         assert_eq!(msg.lines().count(), 2, "{msg}");
+    }
+
+    #[test]
+    fn polach_parameters_that_push_the_wheel_forward_when_it_slips_are_rejected() {
+        // Issue 7: μ0 = 0.2 in the wet linear fit gives k_S = −0.02 and a locomotive that ends
+        // up rolling backwards; every other set accepts it.
+        let overrides = [
+            "adhesion.rail=wet_linear_fit".to_string(),
+            "adhesion.friction_coefficient=0.2".to_string(),
+        ];
+        let msg = Scenario::from_sources(None, &overrides)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            msg.starts_with("adhesion.friction_coefficient: the wet linear fit needs μ0 > 0.2167"),
+            "{msg}"
+        );
+        assert!(msg.ends_with("got 0.2"), "{msg}");
+        assert!(issues_of("[adhesion]\nrail = \"wet\"\nfriction_coefficient = 0.2").is_empty());
+        let msg = issues_of("[adhesion]\nfriction_coefficient = 1.5");
+        assert!(
+            msg.starts_with(
+                "adhesion.friction_coefficient: friction coefficient must be in (0, 1]"
+            ),
+            "{msg}"
+        );
+    }
+
+    #[test]
+    fn the_model_gets_the_validated_parameters_of_its_set() {
+        use crate::contact::tangential::polach::PolachParams;
+        let mut s = Scenario::eu07_default().unwrap();
+        assert_eq!(s.adhesion.creep_law(), Ok(Some(PolachParams::dry())));
+        s.adhesion.friction_coefficient = Some(5.0);
+        assert!(s.adhesion.creep_law().is_err());
+        s.adhesion.model = crate::scenario::AdhesionModel::Ideal;
+        assert_eq!(s.adhesion.creep_law(), Ok(None));
     }
 
     #[test]

@@ -4,11 +4,10 @@
 
 use super::layout::{EnergyTerm, StateLayout};
 use super::solver::OdeSystem;
-use crate::contact::tangential::polach::PolachParams;
 use crate::drive::{Gear, Torsion};
 use crate::electric::circuit::{self, CircuitParams, CircuitSetting, Currents, MotorWindings};
 use crate::electric::magnetisation::{Magnetisation, MagnetisationError};
-use crate::scenario::{AdhesionModel, Coupling, RailCondition, Scenario};
+use crate::scenario::{Coupling, Scenario};
 use crate::track::{self, Track, GRAVITY};
 use crate::train::{drawbar_force, RunningResistance};
 use crate::vehicle::adhesion::{WheelContact, WheelOnRail};
@@ -21,6 +20,8 @@ pub enum BuildError {
     Magnetisation(#[from] MagnetisationError),
     #[error("adhesion: the wheel–rail contact patch cannot be computed: {0}")]
     Contact(#[from] crate::contact::normal::hertz::HertzError),
+    #[error("adhesion.{}", .0)]
+    CreepLaw(#[from] crate::contact::tangential::choice::CreepLawError),
 }
 
 /// The trailing load behind a drawbar.
@@ -163,30 +164,15 @@ impl Model {
         let wheel_radius = s.locomotive.wheel_diameter_m / 2.0;
         let loco_mass = s.locomotive.mass_t * 1000.0;
         let a = &s.adhesion;
-        let adhesion = match a.model {
-            AdhesionModel::Ideal => None,
-            AdhesionModel::Polach => {
-                let mut params = match a.rail {
-                    RailCondition::Dry => PolachParams::dry(),
-                    RailCondition::Wet => PolachParams::wet(),
-                    RailCondition::WetLinearFit => {
-                        PolachParams::wet_linear_fit(PolachParams::wet().mu0)
-                    }
-                };
-                if let Some(mu0) = a.friction_coefficient {
-                    params = match a.rail {
-                        RailCondition::WetLinearFit => PolachParams::wet_linear_fit(mu0),
-                        _ => params.with_friction(mu0),
-                    };
-                }
-                Some(WheelOnRail::new(
-                    loco_mass * GRAVITY / 8.0,
-                    wheel_radius,
-                    a.rail_crown_radius_m,
-                    params,
-                    a.regularisation_speed_m_s,
-                )?)
-            }
+        let adhesion = match a.creep_law()? {
+            None => None,
+            Some(params) => Some(WheelOnRail::new(
+                loco_mass * GRAVITY / 8.0,
+                wheel_radius,
+                a.rail_crown_radius_m,
+                params,
+                a.regularisation_speed_m_s,
+            )?),
         };
         let t = &s.train;
         let train_mass = t.mass_t * 1000.0;

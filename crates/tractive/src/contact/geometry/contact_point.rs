@@ -1,5 +1,8 @@
 //! The wheelset pose and the contact points found for it.
 
+use crate::contact::normal::hertz::{hertz_constant, HertzError};
+use crate::contact::normal::Material;
+
 /// Wheelset position relative to the track centre line (track axes x forward, y left, z up).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct WheelsetPose {
@@ -101,6 +104,20 @@ pub struct ContactPoint {
     pub curvatures: PrincipalCurvatures,
     /// Overlap along the common normal: > 0 interpenetration, < 0 gap (m).
     pub penetration: f64,
+}
+
+impl ContactPoint {
+    /// Hertz normal force N = K_H δ^(3/2) of the penetration δ and its stiffness dN/dδ =
+    /// (3/2) K_H δ^(1/2) (Hertz 1882), K_H from the principal curvatures (N, N/m); zero for a gap.
+    pub fn hertz_force(&self, material: &Material) -> Result<(f64, f64), HertzError> {
+        if self.penetration <= 0.0 {
+            return Ok((0.0, 0.0));
+        }
+        let (curv_a, curv_b) = self.curvatures.relative();
+        let k = hertz_constant(curv_a, curv_b, material)?;
+        let root = self.penetration.sqrt();
+        Ok((k * self.penetration * root, 1.5 * k * root))
+    }
 }
 
 /// Most contact points kept per wheel.

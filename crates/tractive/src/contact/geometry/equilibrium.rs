@@ -1,7 +1,6 @@
 //! Vertical equilibrium: the wheelset height and roll at which the elastic (Hertz) contact
 //! forces carry the given wheel loads.
 
-use crate::contact::normal::hertz::hertz_constant;
 use crate::contact::normal::Material;
 
 use super::contact_point::{
@@ -51,18 +50,6 @@ impl Equilibrium {
     }
 }
 
-/// Normal force N = K_H δ^(3/2) (Hertz 1882) with K_H from the contact's principal curvatures,
-/// A = ½κ_wheel,rolling, B = ½(κ_wheel,transverse + κ_rail,transverse) (N), and dN/dδ (N/m).
-fn hertz_force(p: &ContactPoint, material: &Material) -> Result<(f64, f64), GeometryError> {
-    if p.penetration <= 0.0 {
-        return Ok((0.0, 0.0));
-    }
-    let (curv_a, curv_b) = p.curvatures.relative();
-    let k = hertz_constant(curv_a, curv_b, material)?;
-    let root = p.penetration.sqrt();
-    Ok((k * p.penetration * root, 1.5 * k * root))
-}
-
 /// Vertical force of one wheel and its derivatives with respect to the height and roll of the
 /// wheelset: rigid-body motion moves a contact's wheel point along the common normal by
 /// n·δP with δP = δz e_z + δφ e_x × (P − C), lowering the penetration by as much (N, N/m, N/rad).
@@ -75,7 +62,7 @@ fn wheel_force(
 ) -> Result<(f64, f64, f64), GeometryError> {
     let (mut f, mut df_dz, mut df_dphi) = (0.0, 0.0, 0.0);
     for (slot, p) in forces.iter_mut().zip(wheel.iter()) {
-        let (n, dn) = hertz_force(p, material)?;
+        let (n, dn) = p.hertz_force(material)?;
         *slot = n;
         let (s, c) = p.contact_angle.sin_cos();
         let (ny, nz) = (-p.side.sign() * s, c);
@@ -116,7 +103,7 @@ impl ContactGeometry<'_> {
                 penetration: 1.0,
                 ..*p
             };
-            let (k, _) = hertz_force(&probe, material)?;
+            let (k, _) = probe.hertz_force(material)?;
             pose.vertical -= (0.5 * (loads.left + loads.right) / k).powf(2.0 / 3.0);
         }
         let fail = GeometryError::NoEquilibrium { lateral };

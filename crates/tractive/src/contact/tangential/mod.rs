@@ -16,9 +16,9 @@
 //! along y, M_z about z. With these signs the frictional power −(F_x ξ + F_y η + M_z φ)·V_ref is
 //! non-negative for every law.
 
+pub mod choice;
 pub mod creepage;
 pub mod fastsim;
-
 pub mod kalker;
 pub mod polach;
 

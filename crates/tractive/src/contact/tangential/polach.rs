@@ -82,6 +82,28 @@ impl PolachParams {
         }
     }
 
+    /// Smallest μ0 of the wet linear fit that keeps k_S = 1.2μ0 − 0.26 positive, 0.26/1.2 [der].
+    pub const WET_FIT_MIN_FRICTION: f64 = 0.26 / 1.2;
+
+    /// Whether the parameters describe a creep force opposing the creepage and a friction that
+    /// falls, if at all, to a positive floor: k_A, k_S, μ0 > 0, 0 < A ≤ 1, B ≥ 0; else the rule broken.
+    pub fn check(&self) -> Result<(), String> {
+        let rules: [(&str, f64, fn(f64) -> bool, &str); 5] = [
+            ("k_A", self.k_a, |v| v > 0.0, "> 0"),
+            ("k_S", self.k_s, |v| v > 0.0, "> 0"),
+            ("μ0", self.mu0, |v| v > 0.0, "> 0"),
+            ("A", self.fall_ratio, |v| v > 0.0 && v <= 1.0, "in (0, 1]"),
+            ("B", self.fall_rate, |v| v >= 0.0, ">= 0 s/m"),
+        ];
+        match rules
+            .iter()
+            .find(|(_, value, holds, _)| !(value.is_finite() && holds(*value)))
+        {
+            Some((name, value, _, rule)) => Err(format!("{name} must be {rule}, got {value}")),
+            None => Ok(()),
+        }
+    }
+
     /// The same parameters with the static friction replaced by `mu0`.
     pub const fn with_friction(self, mu0: f64) -> Self {
         Self { mu0, ..self }
@@ -358,6 +380,28 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn check_names_the_first_broken_rule() {
+        for set in [
+            PolachParams::dry(),
+            PolachParams::wet(),
+            PolachParams::original(0.3),
+        ] {
+            assert_eq!(set.check(), Ok(()));
+        }
+        let rule = PolachParams::wet_linear_fit(0.2).check().unwrap_err();
+        assert!(rule.starts_with("k_S must be > 0, got -0.02"), "{rule}");
+        let floorless = PolachParams {
+            fall_ratio: 0.0,
+            ..PolachParams::dry()
+        };
+        assert!(floorless
+            .check()
+            .unwrap_err()
+            .starts_with("A must be in (0, 1]"));
+        assert!(PolachParams::dry().with_friction(f64::NAN).check().is_err());
     }
 
     #[test]

@@ -1,0 +1,145 @@
+//! Polach's creep-force law as a user chooses it — a named parameter set and an optional static
+//! friction — and the rules that make the resulting parameters physical. Scenario files
+//! (`[adhesion]`: `rail`, `friction_coefficient`) and the command line (`--creep`, `--mu`) both
+//! go through [`PolachChoice::validate`], so a rule holds wherever the law is used.
+
+use serde::{Deserialize, Serialize};
+
+use super::polach::PolachParams;
+use crate::contact::limits::FRICTION_COEFFICIENT;
+
+/// A named set of Polach's parameters.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PolachSet {
+    /// Dry rail, [`PolachParams::dry`].
+    Dry,
+    /// Wet rail, [`PolachParams::wet`].
+    Wet,
+    /// Wet rail by linear fits in μ0, [`PolachParams::wet_linear_fit`].
+    WetLinearFit,
+}
+
+/// Polach's law chosen by parameter set, with the set's static friction μ0 optionally replaced.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PolachChoice {
+    /// Parameter set.
+    pub rail: PolachSet,
+    /// Static friction μ0 instead of the set's own (for the linear fit: the μ0 the fits take).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub friction_coefficient: Option<f64>,
+}
+
+/// A choice whose parameters break a rule; `field` names the setting that causes it.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{field} = {value}: {rule}")]
+pub struct CreepLawError {
+    /// The setting at fault, as named in [`PolachChoice`] (`friction_coefficient`).
+    pub field: &'static str,
+    /// The rule it breaks.
+    pub rule: String,
+    /// Its value.
+    pub value: f64,
+}
+
+impl PolachChoice {
+    /// The parameters as chosen, unchecked: the set, with μ0 replaced (the linear fit refitted
+    /// at μ0, by default the wet set's μ0 = 0.30).
+    pub fn params(&self) -> PolachParams {
+        let set = match self.rail {
+            PolachSet::Dry => PolachParams::dry(),
+            PolachSet::Wet => PolachParams::wet(),
+            PolachSet::WetLinearFit => {
+                return PolachParams::wet_linear_fit(
+                    self.friction_coefficient.unwrap_or(PolachParams::wet().mu0),
+                )
+            }
+        };
+        self.friction_coefficient
+            .map_or(set, |mu0| set.with_friction(mu0))
+    }
+
+    /// The parameters when every rule holds: μ0 within [`FRICTION_COEFFICIENT`], then
+    /// [`PolachParams::check`]; the error names the friction coefficient that breaks it.
+    pub fn validate(&self) -> Result<PolachParams, CreepLawError> {
+        let params = self.params();
+        let broken = |rule: String| CreepLawError {
+            field: "friction_coefficient",
+            rule,
+            value: params.mu0,
+        };
+        FRICTION_COEFFICIENT
+            .check(params.mu0)
+            .map_err(|e| broken(e.rule))?;
+        params.check().map_err(|rule| {
+            broken(match self.rail {
+                PolachSet::WetLinearFit => format!(
+                    "the wet linear fit needs μ0 > {:.4} so that {rule}",
+                    PolachParams::WET_FIT_MIN_FRICTION
+                ),
+                _ => rule,
+            })
+        })?;
+        Ok(params)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn choice(rail: PolachSet, mu: Option<f64>) -> PolachChoice {
+        PolachChoice {
+            rail,
+            friction_coefficient: mu,
+        }
+    }
+
+    #[test]
+    fn sets_give_their_published_parameters() {
+        assert_eq!(
+            choice(PolachSet::Dry, None).validate(),
+            Ok(PolachParams::dry())
+        );
+        assert_eq!(
+            choice(PolachSet::Wet, Some(0.2)).validate(),
+            Ok(PolachParams::wet().with_friction(0.2))
+        );
+        // The fit at the wet set's μ0 = 0.30 gives k_S = 0.10, B = 0.20 s/m [pub, as quoted].
+        let fit = choice(PolachSet::WetLinearFit, None).validate().unwrap();
+        assert!((fit.k_s - 0.10).abs() < 1e-12 && (fit.fall_rate - 0.20).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_wet_fit_below_its_friction_bound_is_rejected_with_the_value() {
+        // μ0 = 0.2 gives k_S = 1.2·0.2 − 0.26 = −0.02 < 0: a force against the creepage.
+        let e = choice(PolachSet::WetLinearFit, Some(0.2))
+            .validate()
+            .unwrap_err();
+        assert_eq!((e.field, e.value), ("friction_coefficient", 0.2));
+        assert!(e.rule.contains("k_S"), "{}", e.rule);
+        let just_above = PolachParams::WET_FIT_MIN_FRICTION + 1e-9;
+        assert!(choice(PolachSet::WetLinearFit, Some(just_above))
+            .validate()
+            .is_ok());
+    }
+
+    #[test]
+    fn friction_outside_zero_to_one_is_rejected_for_every_set() {
+        for rail in [PolachSet::Dry, PolachSet::Wet, PolachSet::WetLinearFit] {
+            for mu in [0.0, -0.1, 1.5, 5.0, f64::NAN] {
+                let e = choice(rail, Some(mu)).validate().unwrap_err();
+                assert!(e.rule.contains("(0, 1]"), "{rail:?} {mu}: {}", e.rule);
+            }
+        }
+    }
+
+    #[test]
+    fn keys_are_those_of_the_scenario() {
+        let c: PolachChoice =
+            toml::from_str("rail = \"wet_linear_fit\"\nfriction_coefficient = 0.35").unwrap();
+        assert_eq!(c, choice(PolachSet::WetLinearFit, Some(0.35)));
+        assert!(toml::from_str::<PolachChoice>("rail = \"dry\"\nmu = 0.3").is_err());
+    }
+}
