@@ -99,10 +99,7 @@ fn main() -> ExitCode {
             print!("{}", tractive::scenario::DEFAULT_SCENARIO_TOML);
             Ok(())
         }
-        Command::Signals => {
-            commands::signals::print();
-            Ok(())
-        }
+        Command::Signals => commands::signals::print(),
         Command::Compare { runs, out } => commands::compare::compare(&runs, &out),
         Command::Motor {
             action:

@@ -216,7 +216,7 @@ fn the_same_scenario_gives_bit_identical_output() {
 fn tractive_effort_at_600_a_series_full_field_no_resistance_is_the_derived_272_kn() {
     use tractive::control::{ControllerState, PositionTable};
     use tractive::electric::circuit;
-    use tractive::sim::model::Model;
+    use tractive::sim::System;
     // A very heavy train keeps the acceleration negligible, so the effort is the steady one.
     let overrides = [
         "adhesion.model=ideal",
@@ -225,7 +225,8 @@ fn tractive_effort_at_600_a_series_full_field_no_resistance_is_the_derived_272_k
     ]
     .map(String::from);
     let scenario = Scenario::from_sources(None, &overrides).unwrap();
-    let mut model = Model::from_scenario(&scenario).unwrap();
+    let params = scenario.circuit_params().unwrap();
+    let mut system = System::from_scenario(&scenario).unwrap();
     let table = PositionTable::from_scenario(&scenario.circuit);
     let setting = table
         .setting(ControllerState {
@@ -235,11 +236,11 @@ fn tractive_effort_at_600_a_series_full_field_no_resistance_is_the_derived_272_k
         .unwrap();
     assert_eq!(setting.starting_resistance, 0.0);
     // Find the speed at which the steady main current is 600 A (bisection on the wheel speed).
-    let r = model.wheel_radius();
+    let r = scenario.locomotive.wheel_diameter_m / 2.0;
     let gear = scenario.drive.gear_ratio;
     let current_at = |v: f64| {
         let omega = gear * v / r;
-        circuit::steady_state(&model.circuit, &setting, &[omega; 4])
+        circuit::steady_state(&params, &setting, &[omega; 4])
             .unwrap()
             .armature[0]
     };
@@ -253,14 +254,25 @@ fn tractive_effort_at_600_a_series_full_field_no_resistance_is_the_derived_272_k
         }
     }
     let v = 0.5 * (lo + hi);
-    let currents = circuit::steady_state(&model.circuit, &setting, &[gear * v / r; 4]).unwrap();
-    model.setting = Some(setting);
-    let mut y = model.initial_state(0.0);
-    model.set_currents(&mut y, &currents);
-    y[model.layout.speed] = v;
+    let currents = circuit::steady_state(&params, &setting, &[gear * v / r; 4]).unwrap();
+    let mut y = system.initial_state();
+    system.switch_circuit(&mut y, Some(setting));
+    let layout = system.layout();
+    let at = |name: &str| layout.find(name).expect("state");
+    for (g, label) in ["12", "34"].iter().enumerate() {
+        y[at(&format!("I_a{label}"))] = currents.armature[g];
+        y[at(&format!("I_sz{label}"))] = currents.field[g];
+    }
+    y[at("v")] = v;
     let mut dy = vec![0.0; y.len()];
-    let ev = model.evaluate(&y, &mut dy);
-    let effort_kn = ev.tractive_effort / 1000.0;
+    system.evaluate(&y, &mut dy);
+    let effort_kn: f64 = system
+        .ports()
+        .wheelsets
+        .iter()
+        .map(|w| w.contact_force)
+        .sum::<f64>()
+        / 1000.0;
     assert!(
         (effort_kn / 272.0 - 1.0).abs() < 0.03,
         "{effort_kn} kN at {} km/h",

@@ -78,6 +78,7 @@ fn events_csv(sim: &Simulation) -> String {
             EventKind::OverloadTrip => "overload_trip",
             EventKind::TargetSpeed => "target_speed",
             EventKind::TrackSegment => "track_segment",
+            EventKind::EndOfTrack => "end_of_track",
         };
         text.push_str(&format!(
             "{},{kind},{},{},{}\n",

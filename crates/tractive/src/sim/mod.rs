@@ -13,6 +13,8 @@ pub mod solver;
 pub mod states;
 pub mod summary;
 pub mod system;
+#[cfg(test)]
+mod system_tests;
 pub mod tracker;
 
 pub use recording::Recording;

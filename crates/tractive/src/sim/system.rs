@@ -387,7 +387,7 @@ impl OdeSystem for System {
         Some(pattern)
     }
 
-    fn tolerance_scales(&self) -> Option<Vec<f64>> {
+    fn absolute_tolerance_scales(&self) -> Option<Vec<f64>> {
         Some(self.layout.specs().iter().map(|s| s.scale).collect())
     }
 }

@@ -1,0 +1,158 @@
+//! Checks of the assembled system at arbitrary states: the instantaneous power balance of the
+//! components closes to rounding, every loss is ≥ 0, the stored-energy rate is the derivative of
+//! the stored energy, and the declared sparsity covers every dependency a finite difference sees.
+
+use super::ledger::EnergyTerm;
+use super::system::System;
+use crate::control::{ControllerState, PositionTable};
+use crate::scenario::Scenario;
+use proptest::prelude::*;
+
+/// Scenario variants that assemble different components.
+const VARIANTS: [&[&str]; 6] = [
+    &[],
+    &["drive.flexible=false"],
+    &["adhesion.model=ideal"],
+    &["adhesion.model=ideal", "drive.flexible=false"],
+    &[
+        "train.coupling=drawbar",
+        "train.coaches=3",
+        "line.supply_resistance_ohm=0.3",
+        "track.segments=[{length_m = 300.0, gradient_permille = 5.0}, {length_m = 5000.0, gradient_permille = -2.0, curve_radius_m = 400.0}]",
+    ],
+    &["locomotive.wheelsets=6", "locomotive.mass_t=120"],
+];
+
+fn system(variant: usize, position: u32, field_step: u32) -> (System, Scenario) {
+    let overrides: Vec<String> = VARIANTS[variant].iter().map(|s| s.to_string()).collect();
+    let scenario = Scenario::from_sources(None, &overrides).expect("valid variant");
+    let mut system = System::from_scenario(&scenario).expect("assembles");
+    let table = PositionTable::from_scenario(&scenario.circuit);
+    let mut y = system.initial_state();
+    let setting = table.setting(ControllerState {
+        position,
+        field_step,
+    });
+    system.switch_circuit(&mut y, setting);
+    (system, scenario)
+}
+
+/// A motoring state near the operating range: currents, speeds with small slip, small twists.
+fn state(system: &System, scenario: &Scenario, seed: &[f64]) -> Vec<f64> {
+    let layout = system.layout();
+    let mut y = system.initial_state();
+    let v = 1.0 + 35.0 * seed[0];
+    let r = scenario.locomotive.wheel_diameter_m / 2.0;
+    let gear = scenario.drive.gear_ratio;
+    for (k, spec) in layout.specs().iter().enumerate() {
+        let u = seed[1 + k % (seed.len() - 1)];
+        let name = spec.name.as_str();
+        y[k] = if name.starts_with("I_") {
+            50.0 + 700.0 * u
+        } else if name.starts_with("omega_w") {
+            v / r * (1.0 + 0.004 * u)
+        } else if name.starts_with("omega_m") {
+            gear * v / r * (1.0 + 0.004 * u)
+        } else if name.starts_with("twist") {
+            1e-3 * (u - 0.5)
+        } else if name == "v" {
+            v
+        } else if name.starts_with("v_train") {
+            v * (1.0 + 0.01 * (u - 0.5))
+        } else if name == "x" || name.starts_with("x_train") {
+            200.0 + 10.0 * u
+        } else {
+            y[k]
+        };
+    }
+    y
+}
+
+fn settings() -> impl Strategy<Value = (u32, u32)> {
+    prop_oneof![
+        Just((1, 0)),
+        Just((20, 0)),
+        Just((30, 0)),
+        Just((43, 0)),
+        Just((43, 3)),
+        Just((0, 0)),
+    ]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+
+    #[test]
+    fn power_flows_balance_and_no_loss_is_negative(
+        variant in 0..VARIANTS.len(),
+        (position, field_step) in settings(),
+        seed in prop::collection::vec(0.0..1.0_f64, 8),
+    ) {
+        let (mut system, scenario) = system(variant, position, field_step);
+        let y = state(&system, &scenario, &seed);
+        let mut dy = vec![0.0; y.len()];
+        system.evaluate(&y, &mut dy);
+        let ledger = *system.ledger();
+        let scale = ledger.magnitude().max(1.0);
+        prop_assert!(
+            ledger.imbalance().abs() <= 1e-11 * scale,
+            "imbalance {} W of {} W", ledger.imbalance(), scale
+        );
+        for term in EnergyTerm::ALL.iter().filter(|t| t.never_negative()) {
+            prop_assert!(ledger.rate(*term) >= -1e-12 * scale, "{term:?}: {}", ledger.rate(*term));
+        }
+    }
+
+    #[test]
+    fn storage_rate_is_the_derivative_of_the_stored_energy(
+        variant in 0..VARIANTS.len(),
+        (position, field_step) in settings(),
+        seed in prop::collection::vec(0.0..1.0_f64, 8),
+    ) {
+        let (mut system, scenario) = system(variant, position, field_step);
+        let y = state(&system, &scenario, &seed);
+        let mut dy = vec![0.0; y.len()];
+        system.evaluate(&y, &mut dy);
+        let rate = system.ledger().storage_rate();
+        let h = 1e-6;
+        let along = |s: f64| -> Vec<f64> { y.iter().zip(&dy).map(|(a, d)| a + s * d).collect() };
+        let numeric = (system.stored_energy(&along(h)) - system.stored_energy(&along(-h))) / (2.0 * h);
+        let scale = system.ledger().magnitude().max(1.0);
+        prop_assert!((numeric - rate).abs() <= 1e-6 * scale, "{numeric} vs {rate} W");
+    }
+
+    #[test]
+    fn declared_sparsity_covers_every_dependency(
+        variant in 0..VARIANTS.len(),
+        (position, field_step) in settings(),
+        seed in prop::collection::vec(0.0..1.0_f64, 8),
+    ) {
+        use crate::sim::solver::OdeSystem;
+        let (mut system, scenario) = system(variant, position, field_step);
+        let pattern = system.sparsity().expect("declared");
+        let quadratures = system.layout().quadratures();
+        let y = state(&system, &scenario, &seed);
+        let n = y.len();
+        let mut f0 = vec![0.0; n];
+        system.evaluate(&y, &mut f0);
+        let mut f1 = vec![0.0; n];
+        for column in 0..n {
+            let mut yp = y.clone();
+            yp[column] += 1e-6 * y[column].abs().max(1.0);
+            system.evaluate(&yp, &mut f1);
+            for row in 0..n - quadratures {
+                if f1[row] != f0[row] {
+                    prop_assert!(
+                        pattern.contains(row, column),
+                        "{} reads {} but does not declare it",
+                        system.layout().specs()[row].name,
+                        system.layout().specs()[column].name
+                    );
+                }
+            }
+            if column >= n - quadratures {
+                prop_assert!(f1 == f0, "quadrature {} is read", system.layout().specs()[column].name);
+            }
+        }
+    }
+}
