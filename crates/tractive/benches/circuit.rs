@@ -5,7 +5,7 @@ use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use tractive::electric::circuit::{
     derivatives, power, steady_state, CircuitParams, CircuitSetting, Currents, Field, Grouping,
 };
-use tractive::electric::magnetisation::Magnetisation;
+use tractive::scenario::Scenario;
 
 fn settings() -> [(&'static str, CircuitSetting); 2] {
     [
@@ -31,9 +31,13 @@ fn settings() -> [(&'static str, CircuitSetting); 2] {
 }
 
 fn bench_circuit(c: &mut Criterion) {
+    let eu07 = Scenario::eu07_default()
+        .expect("default scenario is valid")
+        .circuit_params()
+        .expect("default magnetisation is valid");
     let params = CircuitParams {
         supply_resistance: 0.2,
-        ..CircuitParams::eu07()
+        ..eu07
     };
     let speeds = [60.0, 61.0, 59.0, 60.5];
     let currents = Currents {
@@ -51,7 +55,7 @@ fn bench_circuit(c: &mut Criterion) {
             b.iter(|| steady_state(&params, &setting, black_box(&speeds)))
         });
     }
-    let m = Magnetisation::eu07();
+    let m = &params.magnetisation;
     c.bench_function("magnetisation/k", |b| b.iter(|| m.k(black_box(437.0))));
 }
 

@@ -233,6 +233,7 @@ fn parse_field(text: &str, line: usize, column: &'static str) -> Result<f64, Fit
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::electric::circuit::test_support;
     use crate::electric::magnetisation::Magnetisation;
 
     /// Speed in rpm of a motor with curve `m` at current `i`, voltage `u`, resistance `r`.
@@ -242,7 +243,7 @@ mod tests {
 
     #[test]
     fn round_trip_recovers_eu07_curve() {
-        let m = Magnetisation::eu07();
+        let m = test_support::eu07().magnetisation;
         let (table_current, table_k) = m.table();
         let mut currents: Vec<f64> = table_current[1..].to_vec();
         currents.extend([60.0, 333.0, 910.0]);

@@ -73,17 +73,6 @@ pub enum MagnetisationError {
     },
 }
 
-/// EU07 full-field table, currents in A \[der from \[sim\]\]: see `Magnetisation::eu07`.
-const EU07_CURRENT: [f64; 18] = [
-    0.0, 25.0, 50.0, 75.0, 100.0, 150.0, 200.0, 250.0, 300.0, 350.0, 400.0, 450.0, 500.0, 600.0,
-    700.0, 800.0, 1000.0, 1200.0,
-];
-/// EU07 full-field k in V·s/rad per motor \[der from \[sim\]\]: see `Magnetisation::eu07`.
-const EU07_K: [f64; 18] = [
-    0.0, 2.38, 4.767, 6.877, 8.472, 10.724, 12.238, 13.325, 14.144, 14.783, 15.296, 15.716, 16.066,
-    16.618, 17.033, 17.356, 17.827, 18.154,
-];
-
 /// A validated magnetisation curve k(I) in V·s/rad per motor, current in A.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Magnetisation {
@@ -144,13 +133,6 @@ impl Magnetisation {
             }
         }
         Ok(Self::from_valid_table(current.to_vec(), k.to_vec()))
-    }
-
-    /// EU07 (EE541 motor) full-field curve per motor, k in V·s/rad: the table of eu07.md,
-    /// \[der from \[sim\]\] (MaSzyna's fit e = fi·n·(I/(I + I_sat) − fi0), fi = 140.9 V/(rev/s),
-    /// I_sat = 105 A, fi0 = 0.11, replaced by a line through the origin below 50 A).
-    pub fn eu07() -> Self {
-        Self::from_valid_table(EU07_CURRENT.to_vec(), EU07_K.to_vec())
     }
 
     /// The table the curve was built from: (currents in A, k in V·s/rad).
@@ -237,14 +219,20 @@ fn pchip_slopes(x: &[f64], y: &[f64]) -> Vec<f64> {
 mod tests {
     use super::*;
 
+    /// The EU07 curve of the default scenario.
+    fn eu07() -> Magnetisation {
+        crate::electric::circuit::test_support::eu07().magnetisation
+    }
+
     fn eu07_dense_grid() -> impl Iterator<Item = f64> {
         (0..=15_000).map(|j| -1500.0 + 0.2 * j as f64)
     }
 
     #[test]
     fn passes_through_the_nodes() {
-        let m = Magnetisation::eu07();
-        for (&i, &k) in EU07_CURRENT.iter().zip(&EU07_K) {
+        let m = eu07();
+        let (current, k) = m.table();
+        for (&i, &k) in current.iter().zip(k) {
             assert!(
                 (m.k(i) - k).abs() <= 1e-12 * k.max(1.0),
                 "k({i}) = {}",
@@ -254,17 +242,8 @@ mod tests {
     }
 
     #[test]
-    fn eu07_constructor_equals_validated_table() {
-        let validated = Magnetisation::from_table(&EU07_CURRENT, &EU07_K);
-        assert_eq!(validated, Ok(Magnetisation::eu07()));
-        let eu07 = Magnetisation::eu07();
-        let (c, k) = eu07.table();
-        assert_eq!((c, k), (&EU07_CURRENT[..], &EU07_K[..]));
-    }
-
-    #[test]
     fn monotone_between_nodes_and_slope_non_negative() {
-        let m = Magnetisation::eu07();
+        let m = eu07();
         let mut previous = f64::NEG_INFINITY;
         for i in eu07_dense_grid() {
             let k = m.k(i);
@@ -276,7 +255,7 @@ mod tests {
 
     #[test]
     fn odd_symmetry() {
-        let m = Magnetisation::eu07();
+        let m = eu07();
         for i in [0.0, 3.0, 25.0, 333.3, 1200.0, 2000.0] {
             assert_eq!(m.k(-i), -m.k(i));
             assert_eq!(m.dk_di(-i), m.dk_di(i));
@@ -286,7 +265,7 @@ mod tests {
 
     #[test]
     fn slope_is_the_derivative_of_the_value() {
-        let m = Magnetisation::eu07();
+        let m = eu07();
         let step = 1e-4;
         for i in eu07_dense_grid().step_by(37) {
             let numeric = (m.k(i + step) - m.k(i - step)) / (2.0 * step);
@@ -300,8 +279,9 @@ mod tests {
 
     #[test]
     fn slope_continuous_at_nodes_and_through_zero() {
-        let m = Magnetisation::eu07();
-        for &i in &EU07_CURRENT {
+        let m = eu07();
+        let (current, k) = m.table();
+        for &i in current {
             let below = m.dk_di(i - 1e-9);
             let above = m.dk_di(i + 1e-9);
             assert!(
@@ -309,18 +289,22 @@ mod tests {
                 "slope jumps at {i} A: {below} vs {above}"
             );
         }
-        assert!((m.dk_di(0.0) - 2.38 / 25.0).abs() <= 1e-15);
+        // The first secant, 2.38/25 on the EU07 table.
+        assert!((m.dk_di(0.0) - k[1] / current[1]).abs() <= 1e-15);
     }
 
     #[test]
     fn extrapolates_linearly_with_the_last_slope() {
-        let m = Magnetisation::eu07();
-        let last_slope = m.dk_di(1200.0);
+        let m = eu07();
+        // The last node, (1200 A, 18.154 V·s/rad) on the EU07 table.
+        let (current, k) = m.table();
+        let (last_current, last_k) = (current[current.len() - 1], k[k.len() - 1]);
+        let last_slope = m.dk_di(last_current);
         assert!(last_slope >= 0.0);
         for extra in [1.0, 100.0, 800.0] {
-            let expected = 18.154 + last_slope * extra;
-            assert!((m.k(1200.0 + extra) - expected).abs() <= 1e-12);
-            assert_eq!(m.dk_di(1200.0 + extra), last_slope);
+            let expected = last_k + last_slope * extra;
+            assert!((m.k(last_current + extra) - expected).abs() <= 1e-12);
+            assert_eq!(m.dk_di(last_current + extra), last_slope);
         }
     }
 
@@ -347,7 +331,7 @@ mod tests {
 
     #[test]
     fn nan_current_gives_nan() {
-        let m = Magnetisation::eu07();
+        let m = eu07();
         assert!(m.k(f64::NAN).is_nan());
         assert!(m.dk_di(f64::NAN).is_nan());
     }

@@ -3,8 +3,10 @@
 //! A scenario file only needs the keys it changes: it is merged over the embedded default
 //! (tables merge key by key, arrays and scalars replace), then `--set path=value` overrides are
 //! applied, then the result is deserialised (unknown keys are errors) and checked for physically
-//! impossible values. Every error names the scenario path of the offending value.
+//! impossible values. Every error names the scenario path of the offending value. The physics
+//! parameters are then built from it ([`Scenario::circuit_params`]).
 
+mod build;
 mod error;
 mod merge;
 mod model;

@@ -6,8 +6,8 @@ use super::layout::{EnergyTerm, StateLayout};
 use super::solver::OdeSystem;
 use crate::contact::tangential::polach::PolachParams;
 use crate::drive::{Gear, Torsion};
-use crate::electric::circuit::{self, CircuitParams, CircuitSetting, Currents, MotorWindings};
-use crate::electric::magnetisation::{Magnetisation, MagnetisationError};
+use crate::electric::circuit::{self, CircuitParams, CircuitSetting, Currents};
+use crate::electric::magnetisation::MagnetisationError;
 use crate::scenario::{AdhesionModel, Coupling, RailCondition, Scenario};
 use crate::track::{self, Track, GRAVITY};
 use crate::train::{drawbar_force, RunningResistance};
@@ -131,20 +131,7 @@ impl Model {
     /// Build the model of a validated scenario.
     pub fn from_scenario(s: &Scenario) -> Result<Model, BuildError> {
         let m = &s.motor;
-        let magnetisation =
-            Magnetisation::from_table(&m.magnetisation.current_a, &m.magnetisation.k_vs_per_rad)?;
-        let circuit = CircuitParams {
-            windings: MotorWindings {
-                armature_resistance: m.armature_resistance_ohm,
-                field_resistance: m.field_resistance_ohm,
-                armature_inductance: m.armature_inductance_h,
-                field_inductance: m.field_inductance_h,
-            },
-            fixed_resistance: s.circuit.fixed_resistance_ohm,
-            line_voltage: s.line.voltage_v,
-            supply_resistance: s.line.supply_resistance_ohm,
-            magnetisation,
-        };
+        let circuit = s.circuit_params()?;
         let d = &s.drive;
         let gear = Gear {
             ratio: d.gear_ratio,
@@ -295,9 +282,9 @@ impl Model {
         let k = self.field_k(&currents);
         let mut ev = Evaluation {
             currents,
-            torques: circuit::torques_with_field_k(&currents, k),
             ..Evaluation::default()
         };
+        circuit::torques_with_field_k(&self.circuit, &currents, k, &mut ev.torques);
         for j in 0..4 {
             ev.wheel_speeds[j] = l.wheel_speed.map_or(v / self.wheel_radius, |w| y[w[j]]);
             ev.motor_speeds[j] = l

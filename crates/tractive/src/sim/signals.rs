@@ -132,6 +132,8 @@ pub fn record_row(
     let energy = |term| y[l.energy_index(term)];
     let r = model.wheel_radius();
     let v = y[l.speed];
+    let mut emfs = [0.0; 4];
+    crate::electric::circuit::emfs(&model.circuit, &ev.currents, &ev.motor_speeds, &mut emfs);
     row.extend_from_slice(&[
         t,
         controller.position as f64,
@@ -143,7 +145,7 @@ pub fn record_row(
         ev.currents.armature[1],
         ev.currents.field[0],
         ev.currents.field[1],
-        crate::electric::circuit::emfs(&model.circuit, &ev.currents, &ev.motor_speeds)[0],
+        emfs[0],
         ev.torques[0],
         ev.torques[1],
         ev.torques[2],

@@ -1,13 +1,14 @@
-//! State of the circuit: armature and field current of each motor pair.
+//! State of the circuit: armature and field current of each motor group.
 
 use super::setting::{CircuitSetting, Field, Grouping};
 
-/// Currents in A; index 0 = motors 1–2, index 1 = motors 3–4 (see the module invariants).
+/// Currents in A; index 0 = group 0 (motors `0..m`), index 1 = group 1 (motors `m..2m`); see the
+/// module invariants.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Currents {
-    /// Armature current of each pair, A (in Series both are the loop current I_t).
+    /// Armature current of each group, A (in Series both are the loop current I_t).
     pub armature: [f64; 2],
-    /// Series-field current of each pair, A (I_sz12, I_sz34; equal to the armature at full field).
+    /// Series-field current of each group, A (I_sz12, I_sz34; equal to the armature at full field).
     pub field: [f64; 2],
 }
 

@@ -1,4 +1,5 @@
-//! Circuit parameters: motor windings, fixed and supply resistance, line voltage, magnetisation.
+//! Circuit parameters: motor count, motor windings, fixed and supply resistance, line voltage,
+//! magnetisation.
 
 use crate::electric::magnetisation::Magnetisation;
 use thiserror::Error;
@@ -24,7 +25,7 @@ pub enum CircuitError {
     },
 }
 
-/// Windings of one motor (all four motors are alike).
+/// Windings of one motor (all motors are alike).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MotorWindings {
     /// Armature resistance R_t, Ω.
@@ -37,22 +38,12 @@ pub struct MotorWindings {
     pub field_inductance: f64,
 }
 
-impl MotorWindings {
-    /// EE541 windings: R_t = 0.10 Ω, R_sz = 0.04 Ω (0.14 Ω total \[sim\], split \[est\]);
-    /// L_t = 4 mH, L_sz = 8 mH \[est\].
-    pub fn eu07() -> Self {
-        Self {
-            armature_resistance: 0.10,
-            field_resistance: 0.04,
-            armature_inductance: 0.004,
-            field_inductance: 0.008,
-        }
-    }
-}
-
 /// Everything about the circuit that the controller does not switch.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CircuitParams {
+    /// Motors in each of the two groups, m >= 1: group 0 is motors `0..m`, group 1 motors
+    /// `m..2m` (2 on a Bo'Bo', 3 on a Co'Co').
+    pub motors_per_group: usize,
     /// Windings of each motor.
     pub windings: MotorWindings,
     /// Wiring and contact resistance per branch, Ω.
@@ -66,21 +57,17 @@ pub struct CircuitParams {
 }
 
 impl CircuitParams {
-    /// EU07 on 3000 V DC \[pub\], fixed resistance 0.5 Ω per branch \[sim\], supply resistance 0 \[est\],
-    /// windings [`MotorWindings::eu07`], magnetisation [`Magnetisation::eu07`].
-    pub fn eu07() -> Self {
-        Self {
-            windings: MotorWindings::eu07(),
-            fixed_resistance: 0.5,
-            line_voltage: 3000.0,
-            supply_resistance: 0.0,
-            magnetisation: Magnetisation::eu07(),
-        }
-    }
-
-    /// Checks every value: resistances finite and >= 0 (armature > 0), inductances finite and
-    /// > 0, line voltage finite and >= 0. The dynamics functions assume valid parameters.
+    /// Checks every value: at least one motor per group, resistances finite and >= 0
+    /// (armature > 0), inductances finite and > 0, line voltage finite and >= 0. The dynamics
+    /// functions assume valid parameters.
     pub fn validate(&self) -> Result<(), CircuitError> {
+        if self.motors_per_group == 0 {
+            return Err(CircuitError::InvalidParameter {
+                name: "motors_per_group",
+                rule: ">= 1",
+                value: 0.0,
+            });
+        }
         let w = &self.windings;
         positive("windings.armature_resistance", w.armature_resistance)?;
         non_negative("windings.field_resistance", w.field_resistance)?;
@@ -89,6 +76,26 @@ impl CircuitParams {
         non_negative("fixed_resistance", self.fixed_resistance)?;
         non_negative("line_voltage", self.line_voltage)?;
         non_negative("supply_resistance", self.supply_resistance)
+    }
+
+    /// m, the motors in one group, as the factor of a group's windings in the loop equations.
+    pub(super) fn group_size(&self) -> f64 {
+        self.motors_per_group as f64
+    }
+
+    /// The angular velocities (rad/s) of the motors of `group` (0 or 1) out of all 2m.
+    pub(super) fn group_speeds<'a>(&self, motor_speeds: &'a [f64], group: usize) -> &'a [f64] {
+        let m = self.motors_per_group;
+        &motor_speeds[group * m..(group + 1) * m]
+    }
+
+    /// Panics in debug builds unless there is one entry per motor (2m).
+    pub(super) fn debug_assert_per_motor(&self, values: &[f64]) {
+        debug_assert_eq!(
+            values.len(),
+            2 * self.motors_per_group,
+            "one value per motor expected"
+        );
     }
 }
 

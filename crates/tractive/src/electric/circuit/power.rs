@@ -1,7 +1,7 @@
 //! Instantaneous power flows of the circuit (energy balance of eq. 2.1–2.5).
 
 use super::currents::Currents;
-use super::dynamics::{derivatives, emfs, line_current};
+use super::dynamics::{derivatives, field_k, line_current};
 use super::params::CircuitParams;
 use super::setting::{CircuitSetting, Field};
 
@@ -20,23 +20,31 @@ pub struct PowerFlows {
     pub magnetic_rate: f64,
 }
 
-/// Power flows in W at one instant (energy balance of paper eq. 2.1–2.5); speeds in rad/s.
+/// Power flows in W at one instant (energy balance of paper eq. 2.1–2.5); the 2m motor speeds
+/// in rad/s.
 pub fn power(
     params: &CircuitParams,
     setting: &CircuitSetting,
     currents: &Currents,
-    motor_speeds: &[f64; 4],
+    motor_speeds: &[f64],
 ) -> PowerFlows {
     let c = currents.effective(setting);
     let d = derivatives(params, setting, &c, motor_speeds);
     let w = &params.windings;
+    let m = params.group_size();
     let mut magnetic_rate = 0.0;
-    for p in 0..2 {
-        magnetic_rate += 2.0 * w.armature_inductance * c.armature[p] * d.armature[p]
-            + 2.0 * w.field_inductance * c.field[p] * d.field[p];
+    for g in 0..2 {
+        magnetic_rate += m * w.armature_inductance * c.armature[g] * d.armature[g]
+            + m * w.field_inductance * c.field[g] * d.field[g];
     }
-    let e = emfs(params, &c, motor_speeds);
-    let electromechanical = (0..4).map(|m| e[m] * c.armature[m / 2]).sum();
+    // Σ e_i·I_a,i with e_i = k(I_sz)·ω_i (eq. 2.3, 2.5), motor by motor.
+    let k = field_k(params, &c);
+    let group = params.motors_per_group;
+    let electromechanical = motor_speeds
+        .iter()
+        .enumerate()
+        .map(|(j, omega)| k[j / group] * omega * c.armature[j / group])
+        .sum();
     let losses = dissipation(params, setting, &c);
     PowerFlows {
         from_line: params.line_voltage * line_current(Some(setting), &c),
@@ -63,16 +71,17 @@ pub fn dissipation(
 ) -> Dissipation {
     let c = currents.effective(setting);
     let w = &params.windings;
+    let m = params.group_size();
     let line = line_current(Some(setting), &c);
     let series_resistance = setting.starting_resistance + params.fixed_resistance;
     let mut resistive = 0.0;
-    for pairs in setting.grouping.loops() {
-        let i = c.armature[pairs[0]];
+    for groups in setting.grouping.loops() {
+        let i = c.armature[groups[0]];
         resistive += series_resistance * i * i;
     }
-    for p in 0..2 {
-        let (ia, is) = (c.armature[p], c.field[p]);
-        resistive += 2.0 * w.armature_resistance * ia * ia + 2.0 * w.field_resistance * is * is;
+    for g in 0..2 {
+        let (ia, is) = (c.armature[g], c.field[g]);
+        resistive += m * w.armature_resistance * ia * ia + m * w.field_resistance * is * is;
         if let Field::Shunted { shunt_resistance } = setting.field {
             resistive += shunt_resistance * (ia - is) * (ia - is);
         }
@@ -85,18 +94,20 @@ pub fn dissipation(
 
 #[cfg(test)]
 mod tests {
-    use super::super::test_support::{axpy, setting, setting_of_case, shunt, Random};
+    use super::super::test_support::{axpy, co_co, eu07, setting, setting_of_case, shunt, Random};
     use super::super::{magnetic_energy, torques, Grouping};
     use super::*;
 
-    #[test]
-    fn power_balance_holds_on_random_states() {
+    /// `from_line = supply_loss + resistive_loss + electromechanical + magnetic_rate` and
+    /// Σ e·I = Σ M·ω at 2000 random states of every grouping and field of `base`.
+    fn check_power_balance_on_random_states(base: &CircuitParams) {
         let mut random = Random::new(20_140_052);
+        let motors = 2 * base.motors_per_group;
         for case in 0..2000 {
             let params = CircuitParams {
                 supply_resistance: random.uniform(0.0, 1.0),
                 line_voltage: random.uniform(0.0, 4000.0),
-                ..CircuitParams::eu07()
+                ..base.clone()
             };
             let s = setting_of_case(&mut random, case, 25.0);
             let (grouping, field) = (s.grouping, s.field);
@@ -110,7 +121,7 @@ mod tests {
             if matches!(field, Field::Full) {
                 c.field = c.armature;
             }
-            let w: [f64; 4] = std::array::from_fn(|_| random.uniform(-20.0, 200.0));
+            let w: Vec<f64> = (0..motors).map(|_| random.uniform(-20.0, 200.0)).collect();
             let p = power(&params, &s, &c, &w);
             let terms = [
                 p.supply_loss,
@@ -122,15 +133,32 @@ mod tests {
             let imbalance = p.from_line - terms.iter().sum::<f64>();
             assert!(imbalance.abs() <= 1e-9 * scale, "case {case}: {p:?}");
             // Σ e·I equals Σ M·ω (torque in the k(I_sz)·I_t form).
-            let m = torques(&params, &c);
-            let mechanical: f64 = (0..4).map(|i| m[i] * w[i]).sum();
+            let mut m = vec![0.0; motors];
+            torques(&params, &c, &mut m);
+            let mechanical: f64 = (0..motors).map(|i| m[i] * w[i]).sum();
             assert!((mechanical - p.electromechanical).abs() <= 1e-12 * scale);
         }
     }
 
     #[test]
+    fn power_balance_holds_on_random_states() {
+        check_power_balance_on_random_states(&eu07());
+    }
+
+    #[test]
+    fn co_co_power_balance_holds_on_random_states() {
+        check_power_balance_on_random_states(&co_co());
+    }
+
+    #[test]
     fn magnetic_rate_is_the_time_derivative_of_magnetic_energy() {
-        let params = CircuitParams::eu07();
+        for params in [eu07(), co_co()] {
+            check_magnetic_rate(&params);
+        }
+    }
+
+    /// The magnetic rate of `power` against a central difference of `magnetic_energy`.
+    fn check_magnetic_rate(params: &CircuitParams) {
         let mut random = Random::new(7);
         for case in 0..200 {
             let s = setting_of_case(&mut random, case, 10.0);
@@ -139,14 +167,16 @@ mod tests {
                 field: [random.uniform(0.0, 900.0), random.uniform(0.0, 900.0)],
             }
             .effective(&s);
-            let w: [f64; 4] = std::array::from_fn(|_| random.uniform(0.0, 150.0));
-            let d = derivatives(&params, &s, &c, &w);
+            let w: Vec<f64> = (0..2 * params.motors_per_group)
+                .map(|_| random.uniform(0.0, 150.0))
+                .collect();
+            let d = derivatives(params, &s, &c, &w);
             // E is quadratic in the currents, so the central difference along d is exact up to
             // rounding.
             let h = 1e-3;
-            let energy = |t: f64| magnetic_energy(&params, Some(&s), &axpy(&c, t, &d));
+            let energy = |t: f64| magnetic_energy(params, Some(&s), &axpy(&c, t, &d));
             let numeric = (energy(h) - energy(-h)) / (2.0 * h);
-            let rate = power(&params, &s, &c, &w).magnetic_rate;
+            let rate = power(params, &s, &c, &w).magnetic_rate;
             assert!(
                 (numeric - rate).abs() <= 1e-6 * rate.abs().max(1.0),
                 "case {case}: {numeric} vs {rate}"
@@ -158,7 +188,7 @@ mod tests {
     fn locked_rotor_steady_state_turns_all_power_into_heat() {
         let params = CircuitParams {
             supply_resistance: 0.2,
-            ..CircuitParams::eu07()
+            ..eu07()
         };
         let s = setting(Grouping::SeriesParallel, 5.44, shunt(0.098));
         let c = super::super::steady_state(&params, &s, &[0.0; 4]).unwrap();

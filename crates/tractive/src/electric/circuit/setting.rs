@@ -1,24 +1,24 @@
 //! What the controller switches: grouping, starting resistance, field shunt.
 
-use super::params::{non_negative, positive, CircuitError, MotorWindings};
+use super::params::{non_negative, positive, CircuitError, CircuitParams};
 
-/// How the four motors are connected.
+/// How the two groups of motors are connected.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Grouping {
-    /// All four motors in one loop (paper Fig. 2).
+    /// All 2m motors in one loop (paper Fig. 2).
     Series,
-    /// Two branches in parallel, motors 1–2 and 3–4.
+    /// The two groups as two branches in parallel.
     SeriesParallel,
 }
 
-/// Series-field connection, the same on both pairs.
+/// Series-field connection, the same on both groups.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Field {
     /// Field carries the armature current.
     Full,
-    /// A resistor across each pair of series fields (R_b12, R_b34 of eq. 2.1–2.2).
+    /// A resistor across each group's m series fields (R_b12, R_b34 of eq. 2.1–2.2).
     Shunted {
-        /// Shunt resistance across one pair of fields, Ω.
+        /// Shunt resistance across one group's fields, Ω.
         shunt_resistance: f64,
     },
 }
@@ -46,31 +46,33 @@ impl CircuitSetting {
         }
     }
 
-    /// Steady-state field current over armature current, β = R_b/(R_b + 2R_sz) (1 at full field).
-    pub(super) fn field_fraction(&self, windings: &MotorWindings) -> f64 {
+    /// Steady-state field current over armature current, β = R_b/(R_b + m·R_sz) (1 at full field).
+    pub(super) fn field_fraction(&self, params: &CircuitParams) -> f64 {
         match self.field {
             Field::Full => 1.0,
             Field::Shunted { shunt_resistance } => {
-                shunt_resistance / (shunt_resistance + 2.0 * windings.field_resistance)
+                let fields = params.group_size() * params.windings.field_resistance;
+                shunt_resistance / (shunt_resistance + fields)
             }
         }
     }
 
-    /// DC resistance of one pair (two armatures + two fields, the fields with their shunt), Ω.
-    pub(super) fn pair_resistance(&self, windings: &MotorWindings) -> f64 {
-        let fields = 2.0 * windings.field_resistance;
+    /// DC resistance of one group (m armatures + m fields, the fields with their shunt), Ω.
+    pub(super) fn group_resistance(&self, params: &CircuitParams) -> f64 {
+        let m = params.group_size();
+        let fields = m * params.windings.field_resistance;
         let field_part = match self.field {
             Field::Full => fields,
             Field::Shunted { shunt_resistance } => {
                 shunt_resistance * fields / (shunt_resistance + fields)
             }
         };
-        2.0 * windings.armature_resistance + field_part
+        m * params.windings.armature_resistance + field_part
     }
 }
 
 impl Grouping {
-    /// The motor pairs in each loop (branch): Series one loop of both pairs, SeriesParallel two.
+    /// The motor groups in each loop (branch): Series one loop of both groups, SeriesParallel two.
     pub(super) fn loops(self) -> &'static [&'static [usize]] {
         match self {
             Grouping::Series => &[&[0, 1]],

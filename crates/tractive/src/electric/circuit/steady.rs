@@ -5,10 +5,11 @@ use super::params::{CircuitError, CircuitParams};
 use super::roots::find_root;
 use super::setting::CircuitSetting;
 
-/// Steady currents in A at fixed speeds in rad/s (paper eq. 2.1–2.5 with d/dt = 0).
+/// Steady currents in A at fixed speeds in rad/s (paper eq. 2.1–2.5 with d/dt = 0); one speed
+/// per motor (2m).
 ///
-/// In steady state a shunted pair's field carries I_sz = β·I, β = R_b/(R_b + 2R_sz), so each loop
-/// reduces to one equation V = R_loop·I + Σ_pairs k(β·I)·(ω_a + ω_b) at bus voltage V, solved
+/// In steady state a shunted group's fields carry I_sz = β·I, β = R_b/(R_b + m·R_sz), so each
+/// loop reduces to one equation V = R_loop·I + Σ_groups k(β·I)·Σ_group ω at bus voltage V, solved
 /// by safeguarded Newton; in series-parallel with R_s > 0 the line current S solves
 /// S = Σ_branches I(U − R_s·S), again by safeguarded Newton. For speeds >= 0 each equation is
 /// strictly monotone and the solution unique. With negative speeds (a series motor driven
@@ -17,10 +18,11 @@ use super::setting::CircuitSetting;
 pub fn steady_state(
     params: &CircuitParams,
     setting: &CircuitSetting,
-    motor_speeds: &[f64; 4],
+    motor_speeds: &[f64],
 ) -> Result<Currents, CircuitError> {
     params.validate()?;
     setting.validate()?;
+    params.debug_assert_per_motor(motor_speeds);
     for &speed in motor_speeds {
         if !speed.is_finite() {
             return Err(CircuitError::InvalidParameter {
@@ -30,13 +32,14 @@ pub fn steady_state(
             });
         }
     }
+    let group_speed_sums = [0, 1].map(|g| params.group_speeds(motor_speeds, g).iter().sum());
     let operating = Operating {
         params,
-        beta: setting.field_fraction(&params.windings),
-        pair_resistance: setting.pair_resistance(&params.windings),
+        beta: setting.field_fraction(params),
+        group_resistance: setting.group_resistance(params),
         series_resistance: setting.starting_resistance + params.fixed_resistance,
         loops: setting.grouping.loops(),
-        motor_speeds,
+        group_speed_sums,
     };
     let u = params.line_voltage;
     let r_s = params.supply_resistance;
@@ -54,10 +57,10 @@ pub fn steady_state(
         operating.branch_currents(u - r_s * line)?.0
     };
     let mut currents = Currents::ZERO;
-    for (pairs, &i) in operating.loops.iter().zip(&branch) {
-        for &p in pairs.iter() {
-            currents.armature[p] = i;
-            currents.field[p] = operating.beta * i;
+    for (groups, &i) in operating.loops.iter().zip(&branch) {
+        for &g in groups.iter() {
+            currents.armature[g] = i;
+            currents.field[g] = operating.beta * i;
         }
     }
     Ok(currents)
@@ -67,10 +70,11 @@ pub fn steady_state(
 struct Operating<'a> {
     params: &'a CircuitParams,
     beta: f64,
-    pair_resistance: f64,
+    group_resistance: f64,
     series_resistance: f64,
     loops: &'static [&'static [usize]],
-    motor_speeds: &'a [f64; 4],
+    /// Σ ω over the motors of each group, rad/s.
+    group_speed_sums: [f64; 2],
 }
 
 impl Operating<'_> {
@@ -78,17 +82,14 @@ impl Operating<'_> {
     fn branch_currents(&self, v: f64) -> Result<([f64; 2], f64, f64), CircuitError> {
         let mut currents = [0.0; 2];
         let (mut total, mut d_total) = (0.0, 0.0);
-        for (l, pairs) in self.loops.iter().enumerate() {
-            let resistance = self.series_resistance + pairs.len() as f64 * self.pair_resistance;
-            let speed_sums: Vec<f64> = pairs
-                .iter()
-                .map(|&p| self.motor_speeds[2 * p] + self.motor_speeds[2 * p + 1])
-                .collect();
+        for (l, groups) in self.loops.iter().enumerate() {
+            let resistance = self.series_resistance + groups.len() as f64 * self.group_resistance;
             let m = &self.params.magnetisation;
             let beta = self.beta;
             let equation = |i: f64| {
                 let (mut value, mut slope) = (resistance * i - v, resistance);
-                for &omega in &speed_sums {
+                for &g in groups.iter() {
+                    let omega = self.group_speed_sums[g];
                     value += m.k(beta * i) * omega;
                     slope += beta * m.dk_di(beta * i) * omega;
                 }
@@ -105,23 +106,27 @@ impl Operating<'_> {
 
 #[cfg(test)]
 mod tests {
-    use super::super::test_support::{setting, shunt};
-    use super::super::{derivatives, Field, Grouping};
+    use super::super::test_support::{co_co, eu07, integrate, setting, shunt};
+    use super::super::{derivatives, line_current, Field, Grouping};
     use super::*;
 
-    /// |L_loop·dI/dt| and |2L_sz·dI_sz/dt| relative to the line voltage.
-    fn voltage_residuals(params: &CircuitParams, s: &CircuitSetting, c: &Currents, w: &[f64; 4]) {
+    /// |L_loop·dI/dt| and |m·L_sz·dI_sz/dt| relative to the line voltage.
+    fn voltage_residuals(params: &CircuitParams, s: &CircuitSetting, c: &Currents, w: &[f64]) {
         let d = derivatives(params, s, c, w);
         let l = &params.windings;
-        let loop_inductance = match (s.grouping, s.field) {
-            (Grouping::Series, Field::Full) => 4.0 * (l.armature_inductance + l.field_inductance),
-            (Grouping::Series, _) => 4.0 * l.armature_inductance,
-            (_, Field::Full) => 2.0 * (l.armature_inductance + l.field_inductance),
-            (_, _) => 2.0 * l.armature_inductance,
+        let m = params.motors_per_group as f64;
+        // Motors in one loop: all 2m in series, m per branch in series-parallel.
+        let motors = match s.grouping {
+            Grouping::Series => 2.0 * m,
+            Grouping::SeriesParallel => m,
         };
-        for p in 0..2 {
-            let armature = (loop_inductance * d.armature[p]).abs() / params.line_voltage;
-            let field = (2.0 * l.field_inductance * d.field[p]).abs() / params.line_voltage;
+        let loop_inductance = match s.field {
+            Field::Full => motors * (l.armature_inductance + l.field_inductance),
+            Field::Shunted { .. } => motors * l.armature_inductance,
+        };
+        for g in 0..2 {
+            let armature = (loop_inductance * d.armature[g]).abs() / params.line_voltage;
+            let field = (m * l.field_inductance * d.field[g]).abs() / params.line_voltage;
             assert!(armature <= 1e-9 && field <= 1e-9, "{d:?}");
         }
     }
@@ -130,7 +135,7 @@ mod tests {
     fn series_shunted_operating_point_solves_the_circuit() {
         let params = CircuitParams {
             supply_resistance: 0.25,
-            ..CircuitParams::eu07()
+            ..eu07()
         };
         let r_b = 0.06;
         let s = setting(Grouping::Series, 2.025, shunt(r_b));
@@ -162,7 +167,7 @@ mod tests {
     fn series_parallel_operating_point_solves_the_circuit() {
         let params = CircuitParams {
             supply_resistance: 0.4,
-            ..CircuitParams::eu07()
+            ..eu07()
         };
         let r_b = 0.098;
         let s = setting(Grouping::SeriesParallel, 0.89, shunt(r_b));
@@ -187,7 +192,7 @@ mod tests {
 
     #[test]
     fn full_field_operating_point_has_field_equal_to_armature() {
-        let params = CircuitParams::eu07();
+        let params = eu07();
         for grouping in [Grouping::Series, Grouping::SeriesParallel] {
             let s = setting(grouping, 0.0, Field::Full);
             let w = [80.0; 4];
@@ -202,7 +207,7 @@ mod tests {
         let params = CircuitParams {
             line_voltage: 0.0,
             supply_resistance: 0.1,
-            ..CircuitParams::eu07()
+            ..eu07()
         };
         let s = setting(Grouping::SeriesParallel, 1.0, Field::Full);
         assert_eq!(steady_state(&params, &s, &[10.0; 4]), Ok(Currents::ZERO));
@@ -210,7 +215,7 @@ mod tests {
 
     #[test]
     fn rejects_invalid_input_by_name() {
-        let mut params = CircuitParams::eu07();
+        let mut params = eu07();
         let s = setting(Grouping::Series, 0.0, Field::Full);
         params.windings.field_inductance = 0.0;
         let error = steady_state(&params, &s, &[0.0; 4]).unwrap_err();
@@ -221,7 +226,7 @@ mod tests {
                 ..
             }
         ));
-        let params = CircuitParams::eu07();
+        let params = eu07();
         let bad_shunt = setting(Grouping::Series, 0.0, shunt(-1.0));
         let message = steady_state(&params, &bad_shunt, &[0.0; 4])
             .unwrap_err()
@@ -232,6 +237,68 @@ mod tests {
             nan_speed,
             Err(CircuitError::InvalidParameter {
                 name: "motor_speeds",
+                ..
+            })
+        ));
+    }
+
+    #[test]
+    fn co_co_operating_point_is_where_integration_settles() {
+        let params = CircuitParams {
+            supply_resistance: 0.4,
+            ..co_co()
+        };
+        // A slipping leading axle in each group: unequal motor speeds.
+        let w = [70.0, 61.0, 60.0, 64.0, 59.5, 60.5];
+        for case in 0..4 {
+            let grouping = [Grouping::Series, Grouping::SeriesParallel][case % 2];
+            let field = [Field::Full, shunt(0.098)][case / 2];
+            let s = setting(grouping, 0.89, field);
+            let c = steady_state(&params, &s, &w).unwrap();
+            voltage_residuals(&params, &s, &c, &w);
+            // Slowest mode: the shunted field, 3L_sz/(R_b + 3R_sz) ≈ 0.11 s; 3 s is ~27 of them.
+            let end = integrate(&params, &s, Currents::ZERO, &w, 1e-4, 30_000);
+            for g in 0..2 {
+                assert!(
+                    (end.armature[g] - c.armature[g]).abs() <= 1e-8 * c.armature[g],
+                    "case {case}: {end:?} vs {c:?}"
+                );
+                assert!((end.field[g] - c.field[g]).abs() <= 1e-8 * c.armature[g]);
+            }
+            // Hand formula of each loop at the steady currents (eq. 2.1 with d/dt = 0).
+            let k = |i: f64| params.magnetisation.k(i);
+            let bus = 3000.0 - 0.4 * line_current(Some(&s), &c);
+            let loops: &[&[usize]] = match grouping {
+                Grouping::Series => &[&[0, 1]],
+                Grouping::SeriesParallel => &[&[0], &[1]],
+            };
+            for groups in loops {
+                let i = c.armature[groups[0]];
+                let mut residual = bus - i * (0.89 + 0.5);
+                for &g in groups.iter() {
+                    let speeds: f64 = w[3 * g..3 * g + 3].iter().sum();
+                    let fields = match field {
+                        Field::Full => 3.0 * 0.04 * i,
+                        Field::Shunted { shunt_resistance } => shunt_resistance * (i - c.field[g]),
+                    };
+                    residual -= k(c.field[g]) * speeds + 3.0 * 0.10 * i + fields;
+                }
+                assert!(residual.abs() <= 1e-9 * 3000.0, "case {case}: {residual} V");
+            }
+        }
+    }
+
+    #[test]
+    fn rejects_groups_without_motors() {
+        let params = CircuitParams {
+            motors_per_group: 0,
+            ..eu07()
+        };
+        let s = setting(Grouping::Series, 0.0, Field::Full);
+        assert!(matches!(
+            steady_state(&params, &s, &[]),
+            Err(CircuitError::InvalidParameter {
+                name: "motors_per_group",
                 ..
             })
         ));

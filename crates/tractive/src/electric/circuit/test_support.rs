@@ -1,13 +1,31 @@
-//! Helpers shared by the circuit tests: a fixed-step RK4 integrator and a tiny random source.
+//! Helpers shared by the electric tests: the EU07 parameters of the default scenario, a
+//! fixed-step RK4 integrator and a tiny random source.
 
 use super::{derivatives, CircuitParams, CircuitSetting, Currents, Field, Grouping};
+use crate::scenario::Scenario;
+
+/// The EU07 circuit (two groups of two motors) of the embedded default scenario.
+pub(crate) fn eu07() -> CircuitParams {
+    let scenario = Scenario::eu07_default().expect("default scenario is valid");
+    scenario
+        .circuit_params()
+        .expect("default magnetisation is valid")
+}
+
+/// The EU07 circuit with its motors regrouped as two groups of three (a Co'Co').
+pub(super) fn co_co() -> CircuitParams {
+    CircuitParams {
+        motors_per_group: 3,
+        ..eu07()
+    }
+}
 
 /// Integrates `derivatives` at fixed speeds with classical RK4 for `steps` steps of `step` s.
 pub(super) fn integrate(
     params: &CircuitParams,
     setting: &CircuitSetting,
     start: Currents,
-    speeds: &[f64; 4],
+    speeds: &[f64],
     step: f64,
     steps: usize,
 ) -> Currents {
