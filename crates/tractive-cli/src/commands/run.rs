@@ -65,7 +65,7 @@ pub fn recording_table(sim: &Simulation) -> SignalTable {
         units: signals.iter().map(|s| s.unit.to_string()).collect(),
         columns: signals
             .iter()
-            .map(|s| rec.column(s.name).unwrap_or_default())
+            .map(|s| rec.column(&s.name).unwrap_or_default())
             .collect(),
     }
 }

@@ -7,24 +7,27 @@ use super::ports::Ports;
 use super::signals::OutputSink;
 use super::states::{Derivatives, StateView, StatesMut};
 use crate::electric::circuit::CircuitSetting;
-use crate::track::Track;
+use crate::track::Segment;
 
-/// What every component may read besides the states: the discrete inputs set by the
-/// controller and the track.
+/// What every component may read besides the states: the inputs held for one integration.
+///
+/// Gradient and curvature are piecewise constant along the track; each integration runs on the
+/// stretch where it began and stops where a value jumps (an event), so the right-hand side is
+/// smooth inside every integration and no derivative reads the chainage for them.
 #[derive(Debug, Clone, Copy)]
 pub struct Context<'a> {
     /// The circuit as the controller has set it; `None` when off.
     pub setting: Option<&'a CircuitSetting>,
-    /// The track the vehicle runs on.
-    pub track: &'a Track,
+    /// The stretch of track under the vehicle.
+    pub stretch: &'a Segment,
 }
 
 /// One physical part of the system. Its constructor declares its states.
 ///
-/// An evaluation calls `publish` on every component in reverse assembly order (the body first,
-/// so that a rolling wheelset can take its speed from the body), then `forward` in assembly
-/// order (motor torques down to the body's acceleration), then `backward` in reverse order
-/// (accelerations back to the motors). Each pass reads and writes only [`Ports`], its own
+/// An evaluation calls `publish` on every component in reverse assembly order (the body before
+/// the wheelsets, so that a rolling wheelset can take its speed from the body), then `forward`
+/// in assembly order (motor torques down to the forces on the body), then `backward` in reverse
+/// order (the body's acceleration, then the accelerations back up to the motors). Each pass reads and writes only [`Ports`], its own
 /// states and derivatives, and the [`PowerLedger`].
 pub trait Component {
     /// Declare what each port the component writes and each of its derivatives reads.
@@ -46,8 +49,14 @@ pub trait Component {
     );
 
     /// What follows from the accelerations of the parts the component is attached to.
-    fn backward(&self, y: &StateView, ports: &mut Ports, ledger: &mut PowerLedger) {
-        let _ = (y, ports, ledger);
+    fn backward(
+        &self,
+        y: &StateView,
+        ports: &mut Ports,
+        dy: &mut Derivatives,
+        ledger: &mut PowerLedger,
+    ) {
+        let _ = (y, ports, dy, ledger);
     }
 
     /// Energy stored in the component (kinetic, spring, magnetic), J.

@@ -1,6 +1,7 @@
 //! Which states each derivative reads: the components declare it through the ports they read
 //! and write, and the graph resolves ports down to states (the sparsity of the Jacobian).
 
+use super::ledger::EnergyTerm;
 use super::states::StateId;
 use std::collections::HashMap;
 
@@ -39,6 +40,7 @@ pub enum Source {
 pub struct DependencyGraph {
     ports: HashMap<PortKey, Vec<Source>>,
     rows: Vec<(StateId, Vec<Source>)>,
+    flows: [Vec<Source>; 9],
 }
 
 /// A port that is read but that no component writes, or ports that depend on each other.
@@ -59,6 +61,19 @@ impl DependencyGraph {
     /// The derivative of `state` is computed from `sources`.
     pub fn row(&mut self, state: StateId, sources: &[Source]) {
         self.rows.push((state, sources.to_vec()));
+    }
+
+    /// A component books a power flow on `term` computed from `sources`.
+    pub fn books(&mut self, term: EnergyTerm, sources: &[Source]) {
+        self.flows[term as usize].extend_from_slice(sources);
+    }
+
+    /// The energy accounts are states too: each one's rate reads what its flows read.
+    pub fn account_rows(&mut self, accounts: &[StateId; 9]) {
+        for (k, id) in accounts.iter().enumerate() {
+            let sources = std::mem::take(&mut self.flows[k]);
+            self.rows.push((*id, sources));
+        }
     }
 
     /// Every (row, column) pair of declared states: the derivative of `row` reads `column`.

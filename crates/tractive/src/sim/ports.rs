@@ -49,15 +49,17 @@ pub struct BodyPort {
     pub position: f64,
     /// Speed, m/s (published).
     pub speed: f64,
-    /// Σ forces the other parts apply along the track, N (forward).
+    /// Σ forces the wheelsets apply along the track, N (forward).
     pub force: f64,
     /// Σ masses the other parts attach rigidly, kg (forward; rolling wheelsets, as J/r²).
     pub attached_mass: f64,
+    /// Running, gradient and curve resistance of the body itself, N (forward).
+    pub resistance: f64,
     /// Acceleration, m/s² (backward).
     pub acceleration: f64,
     /// Running, gradient and curve resistance of the whole train, N (for the output).
     pub train_resistance: f64,
-    /// Force in the first coupler behind the body, N (for the output).
+    /// Pull of the first coupler behind the body, N (forward).
     pub coupler_force: f64,
 }
 
@@ -85,6 +87,7 @@ impl Ports {
         self.body.force = 0.0;
         self.body.attached_mass = 0.0;
         self.body.train_resistance = 0.0;
+        self.body.resistance = 0.0;
         self.body.coupler_force = 0.0;
     }
 }

@@ -353,6 +353,8 @@ pub fn simulate(
             .next_time(run.t)
             .map_or(sim.duration_s, |t| t.min(sim.duration_s));
         run.controller.watch(run.t);
+        let x = run.system.probe().measure(&run.y).position;
+        run.system.enter_stretch_at(x);
         let track = run.track_watch();
         let mut collected = Collected::default();
         let stop = {

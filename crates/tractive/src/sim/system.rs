@@ -14,7 +14,7 @@ use crate::drive::{Gear, Torsion};
 use crate::electric::circuit::CircuitSetting;
 use crate::electric::magnetisation::MagnetisationError;
 use crate::scenario::{Coupling, Scenario};
-use crate::track::{Track, GRAVITY};
+use crate::track::{Segment, Track, GRAVITY};
 use crate::train::RunningResistance;
 use crate::vehicle::adhesion::WheelOnRail;
 
@@ -60,7 +60,7 @@ impl Probe {
 
 /// The vehicle and its train as one ODE system.
 pub struct System {
-    /// In evaluation order: circuit, drives, wheelsets, coupled train, body.
+    /// In evaluation order: circuit, drives, wheelsets, body, coupled train.
     components: Vec<Box<dyn Component>>,
     layout: StateLayout,
     /// (row, column) of every declared dependency, in state-vector indices.
@@ -70,6 +70,8 @@ pub struct System {
     initial: Vec<(StateId, f64)>,
     probe: Probe,
     track: Track,
+    /// The stretch of track the current integration runs on.
+    stretch: Segment,
     /// The circuit as the controller has set it; `None` when off.
     setting: Option<CircuitSetting>,
     /// Ports and ledger of the last evaluation (work space, overwritten by each evaluation).
@@ -137,44 +139,45 @@ impl System {
         let train_mass = t.mass_t * 1000.0;
         let running = RunningResistance::from_scenario(&t.resistance);
         let start = s.track.start_m;
-        let mut initial = Vec::new();
         let (inertial_mass, resisted_mass) = match t.coupling {
             Coupling::Lumped => (
                 loco_mass + train_mass * t.rotating_mass_factor,
                 loco_mass + train_mass,
             ),
-            Coupling::Drawbar => {
-                let count = t.coaches;
-                let coach_mass = train_mass / count as f64;
-                let train = CoupledTrain::new(
-                    count,
-                    coach_mass * t.rotating_mass_factor,
-                    coach_mass,
-                    t.drawbar_stiffness_n_per_m,
-                    t.drawbar_damping_n_s_per_m,
-                    running,
-                    &mut states,
-                );
-                initial.extend(train.positions().map(|id| (id, start)));
-                components.push(Box::new(train));
-                (loco_mass, loco_mass)
-            }
+            Coupling::Drawbar => (loco_mass, loco_mass),
         };
         let body = Body::new(inertial_mass, resisted_mass, running, &mut states);
-        initial.push((body.position(), start));
+        let mut initial = vec![(body.position(), start)];
         let (speed, position) = (body.speed(), body.position());
         components.push(Box::new(body));
+        if t.coupling == Coupling::Drawbar {
+            let count = t.coaches;
+            let coach_mass = train_mass / count as f64;
+            let train = CoupledTrain::new(
+                count,
+                coach_mass * t.rotating_mass_factor,
+                coach_mass,
+                t.drawbar_stiffness_n_per_m,
+                t.drawbar_damping_n_s_per_m,
+                running,
+                &mut states,
+            );
+            initial.extend(train.positions().map(|id| (id, start)));
+            components.push(Box::new(train));
+        }
         let energy = EnergyTerm::ALL.map(|term| states.add(term.state_name(), "J", 1.0));
 
         let track = Track::from_scenario(&s.track);
+        let stretch = track.at(start);
         let mut graph = DependencyGraph::default();
         let ctx = Context {
             setting: None,
-            track: &track,
+            stretch: &stretch,
         };
         for c in &components {
             c.dependencies(&mut graph, &ctx);
         }
+        graph.account_rows(&energy);
         let pairs = graph.resolve()?;
         let layout = states.into_layout(&pairs);
         let pattern = pairs
@@ -194,6 +197,7 @@ impl System {
             initial,
             probe,
             track,
+            stretch,
             setting: None,
             ports: Ports::new(motors, wheelsets),
             ledger: PowerLedger::default(),
@@ -224,6 +228,11 @@ impl System {
         y
     }
 
+    /// Hold the stretch of track at chainage `x` for the next integration (see [`Context`]).
+    pub fn enter_stretch_at(&mut self, x: f64) {
+        self.stretch = self.track.at(x);
+    }
+
     /// Switch the circuit to `to`, mapping the states (flux-conserving); returns the energy the
     /// switch destroys, J.
     pub fn switch_circuit(&mut self, y: &mut [f64], to: Option<CircuitSetting>) -> f64 {
@@ -249,7 +258,7 @@ impl System {
         };
         let ctx = Context {
             setting: self.setting.as_ref(),
-            track: &self.track,
+            stretch: &self.stretch,
         };
         let ports = &mut self.ports;
         let ledger = &mut self.ledger;
@@ -266,7 +275,7 @@ impl System {
             c.forward(&ctx, &view, ports, &mut derivatives, ledger);
         }
         for c in self.components.iter().rev() {
-            c.backward(&view, ports, ledger);
+            c.backward(&view, ports, &mut derivatives, ledger);
         }
         for (term, id) in EnergyTerm::ALL.iter().zip(self.energy) {
             derivatives.set(id, ledger.rate(*term));
@@ -293,7 +302,7 @@ impl System {
         };
         let ctx = Context {
             setting: self.setting.as_ref(),
-            track: &self.track,
+            stretch: &self.stretch,
         };
         self.components
             .iter()
@@ -314,7 +323,7 @@ impl System {
         };
         let ctx = Context {
             setting: self.setting.as_ref(),
-            track: &self.track,
+            stretch: &self.stretch,
         };
         for c in &self.components {
             c.outputs(&ctx, &view, &self.ports, sink);
@@ -377,8 +386,8 @@ impl OdeSystem for System {
         true
     }
 
-    /// The declared dependencies; the energy accounts' rows are left out (nothing reads them,
-    /// and a W-method keeps its order with any Jacobian of their rows).
+    /// The declared dependencies, the energy accounts' rows included (so the coloured
+    /// Jacobian is the same as a dense one).
     fn sparsity(&self) -> Option<Sparsity> {
         let mut pattern = Sparsity::new(self.layout.len());
         for &(row, column) in &self.pattern {

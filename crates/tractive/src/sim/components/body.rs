@@ -1,7 +1,8 @@
 //! The vehicle body as a component: chainage and speed of the locomotive (with any lumped
-//! trailing load), m·a = Σ F − R, the attached masses of rolling wheelsets included.
+//! trailing load): its resistance in the forward pass, m·a = Σ F − R − P in the backward pass
+//! once every wheelset and coupler has applied its force.
 
-use super::resistance::resist;
+use super::resistance::{resist, RESISTANCE_TERMS};
 use crate::sim::component::{Component, Context};
 use crate::sim::dependencies::{DependencyGraph, PortKey, Source};
 use crate::sim::ledger::PowerLedger;
@@ -53,16 +54,16 @@ impl Body {
 }
 
 impl Component for Body {
-    fn dependencies(&self, graph: &mut DependencyGraph, ctx: &Context) {
+    fn dependencies(&self, graph: &mut DependencyGraph, _ctx: &Context) {
         let (x, v) = (Source::State(self.position), Source::State(self.speed));
         graph.port(PortKey::BodyPosition, &[x]);
         graph.port(PortKey::BodySpeed, &[v]);
-        let mut reads = vec![v, Source::Port(PortKey::BodyLoad)];
-        if !ctx.track.is_uniform() {
-            reads.push(x);
-        }
+        let reads = [v, Source::Port(PortKey::BodyLoad)];
         graph.port(PortKey::BodyAcceleration, &reads);
         graph.row(self.speed, &reads);
+        for term in RESISTANCE_TERMS {
+            graph.books(term, &[v]);
+        }
         graph.row(self.position, &[v]);
     }
 
@@ -76,20 +77,31 @@ impl Component for Body {
         ctx: &Context,
         _y: &StateView,
         ports: &mut Ports,
+        _dy: &mut Derivatives,
+        ledger: &mut PowerLedger,
+    ) {
+        let body = &mut ports.body;
+        body.resistance = resist(
+            &self.running,
+            self.resisted_mass,
+            body.speed,
+            ctx.stretch,
+            ledger,
+        );
+        body.train_resistance += body.resistance;
+    }
+
+    /// m·a = Σ F − (R + P_coupler), with the masses the rolling wheelsets attach.
+    fn backward(
+        &self,
+        _y: &StateView,
+        ports: &mut Ports,
         dy: &mut Derivatives,
         ledger: &mut PowerLedger,
     ) {
         let body = &mut ports.body;
-        let segment = ctx.track.at(body.position);
-        let resistance = resist(
-            &self.running,
-            self.resisted_mass,
-            body.speed,
-            &segment,
-            ledger,
-        );
-        body.train_resistance += resistance;
-        let a = (body.force - resistance) / (self.inertial_mass + body.attached_mass);
+        let held_back = body.resistance + body.coupler_force;
+        let a = (body.force - held_back) / (self.inertial_mass + body.attached_mass);
         body.acceleration = a;
         dy.set(self.position, body.speed);
         dy.set(self.speed, a);

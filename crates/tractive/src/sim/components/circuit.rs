@@ -89,6 +89,13 @@ impl Component for TractionCircuit {
         for &id in self.armature.iter().chain(&self.field) {
             graph.row(id, &rows);
         }
+        for term in [
+            EnergyTerm::Line,
+            EnergyTerm::CircuitLoss,
+            EnergyTerm::StartingLoss,
+        ] {
+            graph.books(term, &currents);
+        }
     }
 
     fn forward(

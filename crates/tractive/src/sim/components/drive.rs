@@ -108,10 +108,14 @@ impl Component for Drive {
                 graph.port(PortKey::WheelsetDrive(j), &[own[0], own[1], wheel]);
                 graph.row(f.twist, &[own[0], wheel]);
                 graph.row(f.motor_speed, &[own[0], own[1], wheel, torque]);
+                graph.books(EnergyTerm::GearLoss, &[own[0], own[1], wheel]);
+                graph.books(EnergyTerm::DampingLoss, &[own[0], wheel]);
             }
             None => {
                 graph.port(PortKey::MotorSpeed(j), &[wheel]);
                 graph.port(PortKey::WheelsetDrive(j), &[torque, wheel]);
+                let accel = Source::Port(PortKey::WheelsetAcceleration(j));
+                graph.books(EnergyTerm::GearLoss, &[torque, wheel, accel]);
             }
         }
     }
@@ -160,7 +164,13 @@ impl Component for Drive {
         }
     }
 
-    fn backward(&self, _y: &StateView, ports: &mut Ports, ledger: &mut PowerLedger) {
+    fn backward(
+        &self,
+        _y: &StateView,
+        ports: &mut Ports,
+        _dy: &mut Derivatives,
+        ledger: &mut PowerLedger,
+    ) {
         if self.flexible.is_some() {
             return;
         }

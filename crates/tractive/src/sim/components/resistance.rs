@@ -4,6 +4,13 @@ use crate::sim::ledger::{EnergyTerm, PowerLedger};
 use crate::track::{self, Segment, GRAVITY};
 use crate::train::{RunningResistance, RESISTANCE_FADE_SPEED};
 
+/// The accounts a resistance books on.
+pub const RESISTANCE_TERMS: [EnergyTerm; 3] = [
+    EnergyTerm::RunningWork,
+    EnergyTerm::GradientWork,
+    EnergyTerm::CurveWork,
+];
+
 /// Running + gradient + Röckl curve resistance of mass m (kg) at speed v (m/s) on `segment`,
 /// F = r(v)·m + m·g·(i + w_c·tanh(v/v_fade)), N; books F_k·v of each kind.
 pub fn resist(

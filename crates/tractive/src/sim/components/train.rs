@@ -2,9 +2,9 @@
 //! one ahead: m_k·a_k = P_k − P_(k+1) − R_k, P_k = k_d·(x_(k−1) − x_k) + c_d·(v_(k−1) − v_k).
 //!
 //! The coaches are points: the train's length is not modelled, so every coach meets the
-//! gradient and curvature under the locomotive.
+//! gradient and curvature of the stretch under the locomotive.
 
-use super::resistance::resist;
+use super::resistance::{resist, RESISTANCE_TERMS};
 use crate::sim::component::{Component, Context};
 use crate::sim::dependencies::{DependencyGraph, PortKey, Source};
 use crate::sim::ledger::{EnergyTerm, PowerLedger};
@@ -118,8 +118,11 @@ impl Component for CoupledTrain {
             if let Some(behind) = self.coaches.get(k + 1) {
                 reads.extend(own(behind));
             }
-            reads.push(Source::Port(PortKey::BodyPosition));
             graph.row(c.speed, &reads);
+            graph.books(EnergyTerm::DampingLoss, &[ahead(k)[1], own(c)[1]]);
+            for term in RESISTANCE_TERMS {
+                graph.books(term, &own(c)[1..]);
+            }
             graph.row(c.position, &[Source::State(c.speed)]);
         }
     }
@@ -132,9 +135,7 @@ impl Component for CoupledTrain {
         dy: &mut Derivatives,
         ledger: &mut PowerLedger,
     ) {
-        let segment = ctx.track.at(ports.body.position);
         let mut pull_ahead = self.pull(0, y, ports);
-        ports.body.force -= pull_ahead;
         ports.body.coupler_force = pull_ahead;
         for (k, c) in self.coaches.iter().enumerate() {
             let (x, v) = Self::state(y, c);
@@ -143,7 +144,7 @@ impl Component for CoupledTrain {
                 true => self.pull(k + 1, y, ports),
                 false => 0.0,
             };
-            let behind = resist(&self.running, self.mass, v, &segment, ledger);
+            let behind = resist(&self.running, self.mass, v, ctx.stretch, ledger);
             let a = (pull_ahead - pull_behind - behind) / self.inertial_mass;
             dy.set(c.position, v);
             dy.set(c.speed, a);

@@ -76,6 +76,7 @@ impl Component for Wheelset {
                 graph.port(PortKey::BodyLoad, &[own, body]);
                 graph.port(PortKey::WheelsetAcceleration(j), &[own, body, drive]);
                 graph.row(*speed, &[own, body, drive]);
+                graph.books(EnergyTerm::CreepLoss, &[own, body]);
             }
             Rolling::Ideal { .. } => {
                 graph.port(PortKey::WheelsetSpeed(j), &[body]);
@@ -110,7 +111,7 @@ impl Component for Wheelset {
         let inertia = self.inertia + port.drive_inertia;
         match &self.rolling {
             Rolling::Creeping { wheels, speed } => {
-                let mut force = 0.0;
+                let (mut force, mut friction_power) = (0.0, 0.0);
                 for (k, wheel) in wheels.iter().enumerate() {
                     let contact = wheel.contact(v, port.speed);
                     if k == 0 {
@@ -118,8 +119,9 @@ impl Component for Wheelset {
                         port.creepage = contact.creepage;
                     }
                     force += contact.force;
-                    ledger.book(EnergyTerm::CreepLoss, contact.friction_power);
+                    friction_power += contact.friction_power;
                 }
+                ledger.book(EnergyTerm::CreepLoss, friction_power);
                 let accel = (port.drive_torque - force * r) / inertia;
                 dy.set(*speed, accel);
                 port.acceleration = accel;
@@ -134,7 +136,13 @@ impl Component for Wheelset {
         }
     }
 
-    fn backward(&self, _y: &StateView, ports: &mut Ports, ledger: &mut PowerLedger) {
+    fn backward(
+        &self,
+        _y: &StateView,
+        ports: &mut Ports,
+        _dy: &mut Derivatives,
+        ledger: &mut PowerLedger,
+    ) {
         let Rolling::Ideal { wheels } = &self.rolling else {
             return;
         };
