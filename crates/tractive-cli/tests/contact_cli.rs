@@ -554,3 +554,157 @@ fn smoothing_a_noisy_measured_profile_recovers_the_contact() {
         &["half-window 0"],
     );
 }
+
+/// The exact S1002 wheel written as a two-column mm text file in `dir`, `spike_mm` added to
+/// one point on the tread.
+fn s1002_file(dir: &Path, spike_mm: f64) -> String {
+    use tractive::contact::profile::{s1002, S1002Params};
+    let exact = s1002::wheel(&S1002Params::default()).unwrap();
+    let mut text = String::from("y_mm z_mm\n");
+    for i in 0..=258 {
+        let y = -69.5 + 0.5 * i as f64;
+        let spike = if i == 150 { spike_mm } else { 0.0 };
+        text.push_str(&format!("{y} {}\n", exact.value(y * 1e-3) * 1e3 + spike));
+    }
+    let file = dir.join(format!("s1002_spike_{spike_mm}.txt"));
+    std::fs::write(&file, text).unwrap();
+    file.to_str().unwrap().to_string()
+}
+
+#[test]
+fn sizes_a_user_sets_are_bounded_before_anything_is_allocated() {
+    let dir = tempfile::tempdir().unwrap();
+    let wheel = s1002_file(dir.path(), 0.0);
+    let out = dir.path().join("never");
+    let out = out.to_str().unwrap();
+    // Issue 7: 1e-7 mm over a 129 mm profile would be 1.3e9 points (11.5 GB).
+    fails_with(
+        &[
+            "contact",
+            "point",
+            "--wheel",
+            &wheel,
+            "--resample-mm",
+            "1e-7",
+        ],
+        &["--resample-mm", "more than 100000"],
+    );
+    fails_with(
+        &[
+            "contact",
+            "point",
+            "--wheel",
+            &wheel,
+            "--smooth-points",
+            "1000000000000000000",
+        ],
+        &["--smooth-points", "1000000000000000000"],
+    );
+    fails_with(
+        &["contact", "creep", "--points", "1000000000", "--out", out],
+        &["--points", "1000000000"],
+    );
+    fails_with(
+        &["contact", "geometry", "--step-mm", "1e-9", "--out", out],
+        &["--step-mm", "20000000000 steps"],
+    );
+    let many = vec!["1"; 1001].join(",");
+    fails_with(
+        &[
+            "contact",
+            "geometry",
+            "--amplitudes-mm",
+            &many,
+            "--out",
+            out,
+        ],
+        &["--amplitudes-mm", "1001 amplitudes"],
+    );
+    assert!(!Path::new(out).exists(), "output left behind");
+}
+
+#[test]
+fn implausible_values_name_the_option_the_value_and_the_rule() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("never");
+    let out = out.to_str().unwrap();
+    // Each reported "--y-mm 0: no contact position found" before.
+    fails_with(
+        &["contact", "point", "--yaw-mrad", "1000"],
+        &["--yaw-mrad", "1000", "[0, 100] mrad"],
+    );
+    fails_with(
+        &["contact", "point", "--load-kn", "1e9"],
+        &["--load-kn", "1e9", "(0, 500] kN"],
+    );
+    fails_with(
+        &["contact", "point", "--load-kn", "98,600"],
+        &["--load-kn", "600"],
+    );
+    fails_with(
+        &["contact", "point", "--gauge-mm", "1000"],
+        &["--back-to-back-mm 1360", "--gauge-mm 1000"],
+    );
+    fails_with(
+        &["contact", "point", "--gauge-mm", "100"],
+        &["--gauge-mm", "[500, 2000] mm"],
+    );
+    // Wider than the gauge, and wide enough for the flanges to stand on the rails.
+    fails_with(
+        &["contact", "point", "--back-to-back-mm", "1500"],
+        &["--back-to-back-mm 1500", "--gauge-mm 1435"],
+    );
+    fails_with(
+        &[
+            "contact",
+            "geometry",
+            "--back-to-back-mm",
+            "1420",
+            "--out",
+            out,
+        ],
+        &["--back-to-back-mm", "flanges do not fit"],
+    );
+    fails_with(
+        &["contact", "point", "--penetration-mm", "50"],
+        &["--penetration-mm", "50", "[0, 1] mm"],
+    );
+    fails_with(
+        &["contact", "point", "--creep", "fastsim", "--mu", "5"],
+        &["--mu", "5", "(0, 1]"],
+    );
+    fails_with(
+        &["contact", "creep", "--load-kn", "1e9", "--out", out],
+        &["--load-kn", "1e9"],
+    );
+    fails_with(
+        &["contact", "point", "--wheel-radius-mm", "6250"],
+        &["--wheel-radius-mm", "6250"],
+    );
+    // Issue 7: k_S = 1.2·0.2 − 0.26 < 0 would push a slipping wheel forward.
+    fails_with(
+        &[
+            "contact",
+            "point",
+            "--creep",
+            "polach-wet-fit",
+            "--mu",
+            "0.2",
+        ],
+        &["--mu 0.2", "k_S must be > 0"],
+    );
+    assert!(!Path::new(out).exists(), "output left behind");
+}
+
+#[test]
+fn a_profile_with_a_spike_is_refused_at_the_spike() {
+    let dir = tempfile::tempdir().unwrap();
+    let smooth = s1002_file(dir.path(), 0.0);
+    let spiky = s1002_file(dir.path(), 50.0);
+    point(&["--wheel", &smooth]);
+    // The header is line 1, point i is on line i + 2.
+    fails_with(
+        &["contact", "point", "--wheel", &spiky],
+        &["s1002_spike_50.txt:152", "off the chord"],
+    );
+}

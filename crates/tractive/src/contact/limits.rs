@@ -124,9 +124,10 @@ pub const YAW_ANGLE: Limit = Limit {
     reason: "a wheelset in the tightest curve yaws about 10 mrad",
 };
 
-/// Height of a defect-free profile above the smooth curve through its neighbours: [0, 5] mm [est].
+/// Distance of a profile point from the chord of its two neighbours: [0, 5] mm; a 13 mm corner
+/// sampled every 5 mm stands 1 mm off it [der].
 pub const PROFILE_SPIKE: Limit = Limit {
-    quantity: "step of a profile point from the line through its neighbours",
+    quantity: "distance from the chord",
     min: 0.0,
     min_allowed: true,
     max: 5e-3,

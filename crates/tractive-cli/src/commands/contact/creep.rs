@@ -5,11 +5,13 @@ use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
 use tractive::contact::geometry::GeometryError;
+use tractive::contact::limits;
 use tractive::contact::normal::HertzEllipse;
 use tractive::contact::tangential::{ContactPatch, Creepage};
 
-use super::options::{finite, positive, CreepModel, Law, LawArgs, MaterialArgs, ProfileArgs};
-use super::patch::relative_curvatures;
+use super::options::{
+    finite, positive, within, CreepModel, Law, LawArgs, MaterialArgs, ProfileArgs,
+};
 use crate::error::CliError;
 use crate::table::SignalTable;
 
@@ -58,8 +60,8 @@ pub struct CreepArgs {
     /// Number of creepage values from 0 to the maximum.
     #[arg(long, value_name = "N", default_value_t = 200, value_parser = points)]
     pub points: usize,
-    /// Vertical wheel load, kN; the normal force is Q/cos δ at the contact angle δ.
-    #[arg(long, value_name = "KN", default_value_t = 98.0, value_parser = positive)]
+    /// Vertical wheel load, kN (at most 500); the normal force is Q/cos δ at the contact angle δ.
+    #[arg(long, value_name = "KN", default_value_t = 98.0, value_parser = |s: &str| within(s, &limits::WHEEL_LOAD))]
     pub load_kn: f64,
     /// Forward speed, km/h; the slip velocity is creepage × speed (falling friction of Polach).
     #[arg(long, value_name = "KMH", default_value_t = 50.0, value_parser = positive)]
@@ -107,7 +109,8 @@ pub fn run(args: &CreepArgs) -> Result<(), CliError> {
         .rigid_contact(args.y_mm * 1e-3, 0.0, None)
         .map_err(|e| match e {
             GeometryError::NoEquilibrium { .. } => CliError::Input(format!(
-                "--y-mm {}: no contact position found (wheelset off its rails or profiles not meeting)",
+                "--y-mm {}: no rigid contact position found: the solver found no height and roll \
+                 at which both wheels touch their rails (the profiles do not meet there)",
                 args.y_mm
             )),
             other => CliError::Input(other.to_string()),
@@ -119,7 +122,7 @@ pub fn run(args: &CreepArgs) -> Result<(), CliError> {
         ))
     })?;
     let normal_force = args.load_kn * 1e3 / point.contact_angle.cos();
-    let (curv_a, curv_b) = relative_curvatures(point);
+    let (curv_a, curv_b) = point.curvatures.relative();
     let ellipse =
         HertzEllipse::from_curvatures(curv_a, curv_b, normal_force, &material).map_err(|e| {
             CliError::Input(format!(

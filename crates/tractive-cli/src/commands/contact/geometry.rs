@@ -42,6 +42,8 @@ pub struct GeometryArgs {
 
 /// Most grid points of the lateral sweep.
 const MAX_GRID_POINTS: f64 = 100_000.0;
+/// Most amplitudes of the equivalent conicity.
+const MAX_AMPLITUDES: usize = 1000;
 /// Points along each profile curve in the profile figure.
 const PROFILE_POINTS: usize = 600;
 
@@ -58,6 +60,12 @@ impl GeometryArgs {
             return Err(CliError::Input(format!(
                 "--step-mm {} gives {count:.0} steps over the y range; 2 to {MAX_GRID_POINTS} are allowed",
                 self.step_mm
+            )));
+        }
+        if self.amplitudes_mm.len() > MAX_AMPLITUDES {
+            return Err(CliError::Input(format!(
+                "--amplitudes-mm: {} amplitudes given; at most {MAX_AMPLITUDES} are allowed",
+                self.amplitudes_mm.len()
             )));
         }
         if let Some(a) = self
@@ -78,7 +86,8 @@ impl GeometryArgs {
 fn table_failure(e: GeometryError) -> CliError {
     match e {
         GeometryError::NoEquilibrium { lateral } => CliError::Input(format!(
-            "--y-min-mm/--y-max-mm: no rigid contact position at y = {:.3} mm (wheelset off its rails?)",
+            "--y-min-mm/--y-max-mm: no rigid contact position at y = {:.3} mm: the solver found no \
+             height and roll at which both wheels touch their rails (the profiles do not meet there)",
             lateral * 1e3
         )),
         other => CliError::Input(other.to_string()),

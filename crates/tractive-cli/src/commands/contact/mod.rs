@@ -3,7 +3,6 @@
 
 mod creep;
 mod geometry;
-mod kinematics;
 mod options;
 mod patch;
 mod point;

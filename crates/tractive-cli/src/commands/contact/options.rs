@@ -4,16 +4,18 @@
 use std::path::{Path, PathBuf};
 
 use clap::{Args, ValueEnum};
-use tractive::contact::geometry::ContactGeometry;
+use tractive::contact::geometry::{ContactGeometry, GeometryError};
+use tractive::contact::limits::{self, Limit};
 use tractive::contact::normal::Material;
 use tractive::contact::profile::import::{self, TextOptions};
 use tractive::contact::profile::{
     s1002, smoothing, uic60, Inclination, Profile, ProfileError, ProfileKind, S1002Params,
     TrackGauge, WheelsetDims,
 };
+use tractive::contact::tangential::choice::{PolachChoice, PolachSet};
 use tractive::contact::tangential::fastsim::{Fastsim, TractionBound};
 use tractive::contact::tangential::kalker::KalkerLinear;
-use tractive::contact::tangential::polach::{Polach, PolachParams};
+use tractive::contact::tangential::polach::Polach;
 use tractive::contact::tangential::CreepForceLaw;
 
 use crate::error::CliError;
@@ -43,6 +45,34 @@ pub fn non_negative(text: &str) -> Result<f64, String> {
         Ok(v)
     } else {
         Err(format!("must not be negative, got {v}"))
+    }
+}
+
+/// A finite number within `limit`, given in the limit's display unit.
+pub fn within(text: &str, limit: &Limit) -> Result<f64, String> {
+    let v = finite(text)?;
+    limit
+        .check(v / limit.display_unit.1)
+        .map(|_| v)
+        .map_err(|e| format!("{e}, got {v}"))
+}
+
+/// A friction coefficient within [`limits::FRICTION_COEFFICIENT`].
+fn friction(text: &str) -> Result<f64, String> {
+    within(text, &limits::FRICTION_COEFFICIENT)
+}
+
+/// Smallest and largest half-window of the profile smoothing (points each side).
+const SMOOTHING_HALF_WINDOW: (usize, usize) = (1, 1000);
+
+/// Smoothing half-window, a whole number of points within [`SMOOTHING_HALF_WINDOW`].
+fn half_window(text: &str) -> Result<usize, String> {
+    let (lo, hi) = SMOOTHING_HALF_WINDOW;
+    match text.trim().parse::<usize>() {
+        Ok(n) if (lo..=hi).contains(&n) => Ok(n),
+        _ => Err(format!(
+            "smoothing half-window {text} must be a whole number of points from {lo} to {hi}"
+        )),
     }
 }
 
@@ -110,17 +140,17 @@ pub struct ProfileArgs {
     /// file that is already inclined).
     #[arg(long, default_value = "1:40", value_name = "1:40|1:20|none", value_parser = inclination)]
     pub inclination: Inclination,
-    /// Track gauge between the gauge faces, mm.
-    #[arg(long, value_name = "MM", default_value_t = TrackGauge::default().gauge * 1e3, value_parser = positive)]
+    /// Track gauge between the gauge faces, mm (500 to 2000).
+    #[arg(long, value_name = "MM", default_value_t = TrackGauge::default().gauge * 1e3, value_parser = |s: &str| within(s, &limits::TRACK_GAUGE))]
     pub gauge_mm: f64,
     /// Depth below the top of rail at which the gauge is measured, mm.
     #[arg(long, value_name = "MM", default_value_t = TrackGauge::default().measuring_depth * 1e3, value_parser = positive)]
     pub gauge_depth_mm: f64,
-    /// Wheelset back-to-back distance (between the flange backs), mm.
+    /// Wheelset back-to-back distance (between the flange backs), mm; less than the gauge.
     #[arg(long, value_name = "MM", default_value_t = WheelsetDims::default().back_to_back * 1e3, value_parser = positive)]
     pub back_to_back_mm: f64,
-    /// Nominal rolling radius at the tape circle, mm.
-    #[arg(long, value_name = "MM", default_value_t = WheelsetDims::default().nominal_rolling_radius * 1e3, value_parser = positive)]
+    /// Nominal rolling radius at the tape circle, mm (150 to 1000).
+    #[arg(long, value_name = "MM", default_value_t = WheelsetDims::default().nominal_rolling_radius * 1e3, value_parser = |s: &str| within(s, &limits::WHEEL_RADIUS))]
     pub wheel_radius_mm: f64,
     /// Lateral distance of the tape circle from the flange back, mm.
     #[arg(long, value_name = "MM", default_value_t = WheelsetDims::default().tape_circle_from_flange_back * 1e3, value_parser = positive)]
@@ -131,7 +161,7 @@ pub struct ProfileArgs {
     pub resample_mm: Option<f64>,
     /// Smooth profile files by a local quadratic least-squares fit over N points on each side
     /// (Savitzky–Golay, degree 2), after any resampling; for noisy measured profiles.
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", value_parser = half_window)]
     pub smooth_points: Option<usize>,
 }
 
@@ -150,8 +180,14 @@ pub struct Profiles {
 impl Profiles {
     /// The contact geometry of these profiles and dimensions.
     pub fn geometry(&self) -> Result<ContactGeometry<'_>, CliError> {
-        ContactGeometry::new(&self.wheel, &self.rail, &self.track, &self.dims)
-            .map_err(|e| CliError::Input(e.to_string()))
+        ContactGeometry::new(&self.wheel, &self.rail, &self.track, &self.dims).map_err(|e| {
+            CliError::Input(match e {
+                GeometryError::FlangesDoNotFit { .. } => {
+                    format!("--back-to-back-mm/--gauge-mm: {e}")
+                }
+                other => other.to_string(),
+            })
+        })
     }
 }
 
@@ -164,19 +200,30 @@ impl ProfileArgs {
     /// Read a profile file, then resample and smooth it as the options ask.
     fn prepare(&self, path: &Path, kind: ProfileKind) -> Result<Profile, CliError> {
         let mut profile = read_profile(path, kind)?;
-        let fail =
-            |e: ProfileError| CliError::Input(format!("{kind} profile {}: {e}", path.display()));
+        let fail = |option: String| {
+            move |e: ProfileError| {
+                CliError::Input(format!("{option}: {kind} profile {}: {e}", path.display()))
+            }
+        };
         if let Some(spacing_mm) = self.resample_mm {
-            profile = smoothing::resample(&profile, spacing_mm * 1e-3).map_err(fail)?;
+            profile = smoothing::resample(&profile, spacing_mm * 1e-3)
+                .map_err(fail(format!("--resample-mm {spacing_mm}")))?;
         }
         if let Some(half_window) = self.smooth_points {
-            profile = smoothing::smooth(&profile, half_window).map_err(fail)?;
+            profile = smoothing::smooth(&profile, half_window)
+                .map_err(fail(format!("--smooth-points {half_window}")))?;
         }
         Ok(profile)
     }
 
     /// Generates or reads the profiles; file errors name the file and line.
     pub fn load(&self) -> Result<Profiles, CliError> {
+        if self.back_to_back_mm >= self.gauge_mm {
+            return Err(CliError::Input(format!(
+                "--back-to-back-mm {}: the flange backs must lie between the rails, less than --gauge-mm {}",
+                self.back_to_back_mm, self.gauge_mm
+            )));
+        }
         let wheel = match &self.wheel {
             ProfileSource::Builtin => s1002::wheel(&S1002Params::default())
                 .map_err(|e| CliError::Failure(format!("S1002 wheel profile: {e}")))?,
@@ -257,8 +304,8 @@ impl CreepModel {
     }
 }
 
-/// Friction coefficient used by FASTSIM and the wet linear fit when `--mu` is not given [est].
-pub const DEFAULT_MU: f64 = 0.3;
+/// Friction coefficient of FASTSIM when `--mu` is not given [est].
+const FASTSIM_MU: f64 = 0.3;
 
 /// FASTSIM grid `NXxNY`.
 fn grid(text: &str) -> Result<(usize, usize), String> {
@@ -287,7 +334,7 @@ pub enum BoundChoice {
 pub struct LawArgs {
     /// Friction coefficient μ (static μ0 for Polach). Default: the parameter set's own μ0 for
     /// polach-dry (0.55) and polach-wet (0.30); 0.30 for polach-wet-fit and fastsim. Not used by kalker.
-    #[arg(long, value_name = "MU", value_parser = positive)]
+    #[arg(long, value_name = "MU", value_parser = friction)]
     pub mu: Option<f64>,
     /// FASTSIM grid: elements per strip x strips.
     #[arg(long, value_name = "NXxNY", default_value = "25x25", value_parser = grid)]
@@ -308,10 +355,17 @@ pub struct Law {
 }
 
 impl LawArgs {
-    /// Builds `model` with these parameters and `material`.
+    /// Builds `model` with these parameters and `material`; a Polach set must pass
+    /// [`PolachChoice::validate`].
     pub fn law(&self, model: CreepModel, material: Material) -> Result<Law, CliError> {
-        let polach = |params: PolachParams| -> Result<Law, CliError> {
-            let params = self.mu.map_or(params, |mu| params.with_friction(mu));
+        let polach = |rail: PolachSet| -> Result<Law, CliError> {
+            let choice = PolachChoice {
+                rail,
+                friction_coefficient: self.mu,
+            };
+            let params = choice
+                .validate()
+                .map_err(|e| CliError::Input(format!("--mu {}: {}", e.value, e.rule)))?;
             Ok(Law {
                 model,
                 law: Box::new(Polach { params, material }),
@@ -319,29 +373,16 @@ impl LawArgs {
             })
         };
         match model {
-            CreepModel::PolachDry => polach(PolachParams::dry()),
-            CreepModel::PolachWet => polach(PolachParams::wet()),
-            CreepModel::PolachWetFit => {
-                let mu = self.mu.unwrap_or(DEFAULT_MU);
-                let params = PolachParams::wet_linear_fit(mu);
-                if params.k_a <= 0.0 || params.k_s <= 0.0 || params.fall_rate < 0.0 {
-                    return Err(CliError::Input(format!(
-                        "--mu {mu}: the wet linear fit needs μ0 > 0.217 (k_S = 1.2μ0 − 0.26 must be positive)"
-                    )));
-                }
-                Ok(Law {
-                    model,
-                    law: Box::new(Polach { params, material }),
-                    mu: Some(mu),
-                })
-            }
+            CreepModel::PolachDry => polach(PolachSet::Dry),
+            CreepModel::PolachWet => polach(PolachSet::Wet),
+            CreepModel::PolachWetFit => polach(PolachSet::WetLinearFit),
             CreepModel::Kalker => Ok(Law {
                 model,
                 law: Box::new(KalkerLinear { material }),
                 mu: None,
             }),
             CreepModel::Fastsim => {
-                let mu = self.mu.unwrap_or(DEFAULT_MU);
+                let mu = self.mu.unwrap_or(FASTSIM_MU);
                 Ok(Law {
                     model,
                     law: Box::new(Fastsim {

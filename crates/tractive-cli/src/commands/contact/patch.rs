@@ -1,13 +1,13 @@
-//! One contact patch evaluated: Hertz ellipse, creepages and creep forces, in the contact plane
-//! and in track axes. Field names carry their SI unit.
+//! The report of one evaluated contact patch (`contact::patch` of the library): Hertz ellipse,
+//! creepages and creep forces, in the contact plane and in track axes. Field names carry their
+//! SI unit.
 
 use serde::Serialize;
-use tractive::contact::geometry::{ContactPoint, PatchKind, Side, WheelsetPose};
-use tractive::contact::normal::hertz::hertz_constant;
-use tractive::contact::normal::{HertzEllipse, HertzError, Material};
-use tractive::contact::tangential::{ContactPatch, CreepForceLaw};
+use tractive::contact::geometry::{ContactPoint, PatchKind, Side};
+use tractive::contact::patch::{PatchEvaluation, PatchLoad};
 
-use super::kinematics::{combine, creepage, ContactFrame, Motion, Vec3};
+/// A vector in track axes, as printed.
+pub type Vec3 = [f64; 3];
 
 /// Whether the patch carries load.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -112,49 +112,12 @@ pub struct PatchReport {
     pub message: Option<String>,
 }
 
-/// Everything a patch evaluation needs besides the contact point.
-pub struct PatchContext<'a> {
-    /// Wheelset pose.
-    pub pose: WheelsetPose,
-    /// Nominal rolling radius r₀ (m).
-    pub nominal_radius: f64,
-    /// Wheelset motion.
-    pub motion: Motion,
-    /// Wheel and rail material.
-    pub material: Material,
-    /// Creep-force law.
-    pub law: &'a dyn CreepForceLaw,
-}
-
-/// Relative curvatures (A, B) of a wheel on a straight rail (Hertz 1882): A = ½κ_w,x,
-/// B = ½(κ_w,y + κ_r,y) (1/m).
-pub fn relative_curvatures(point: &ContactPoint) -> (f64, f64) {
-    let c = &point.curvatures;
-    (
-        0.5 * c.wheel_rolling,
-        0.5 * (c.wheel_transverse + c.rail_transverse),
-    )
-}
-
-/// Normal force from the penetration, N = K_H δ^(3/2) (Hertz 1882) (N); zero for a gap.
-pub fn force_from_penetration(
-    point: &ContactPoint,
-    material: &Material,
-) -> Result<f64, HertzError> {
-    if point.penetration <= 0.0 {
-        return Ok(0.0);
-    }
-    let (a, b) = relative_curvatures(point);
-    Ok(hertz_constant(a, b, material)? * point.penetration.powf(1.5))
-}
-
-impl PatchContext<'_> {
-    /// Evaluates `point` carrying `normal_force` (N), or the Hertz force of its penetration
-    /// when `None`.
-    pub fn evaluate(&self, point: &ContactPoint, normal_force: Option<f64>) -> PatchReport {
-        let frame = ContactFrame::at(point, &self.pose);
-        let (creep, v_ref) = creepage(point, &self.pose, self.nominal_radius, &self.motion, &frame);
-        let (curv_a, curv_b) = relative_curvatures(point);
+impl PatchReport {
+    /// The report of `point` evaluated as `evaluation`.
+    pub fn new(point: &ContactPoint, evaluation: &PatchEvaluation) -> Self {
+        let kinematics = &evaluation.kinematics;
+        let (creep, frame) = (&kinematics.creepage, &kinematics.frame);
+        let (curv_a, curv_b) = point.curvatures.relative();
         let mut report = PatchReport {
             side: match point.side {
                 Side::Left => "left",
@@ -177,7 +140,7 @@ impl PatchContext<'_> {
             semi_axis_b_m: None,
             max_pressure_pa: None,
             normal_force_n: 0.0,
-            reference_speed_m_s: v_ref,
+            reference_speed_m_s: kinematics.reference_speed,
             creepage: CreepageReport {
                 longitudinal: creep.longitudinal,
                 lateral: creep.lateral,
@@ -186,135 +149,37 @@ impl PatchContext<'_> {
             contact_plane: None,
             track: None,
             contact_frame: FrameReport {
-                x: frame.x,
-                y: frame.y,
-                n: frame.n,
+                x: frame.x.into(),
+                y: frame.y.into(),
+                n: frame.n.into(),
             },
             message: None,
         };
-        if point.penetration <= 0.0 {
-            return report;
-        }
-        let ellipse = normal_force
-            .map_or_else(|| force_from_penetration(point, &self.material), Ok)
-            .and_then(|n| {
-                HertzEllipse::from_curvatures(curv_a, curv_b, n, &self.material).map(|e| (n, e))
-            });
-        let (n, ellipse) = match ellipse {
-            Ok(ok) => ok,
-            Err(e) => {
+        match &evaluation.load {
+            PatchLoad::Unloaded => {}
+            PatchLoad::NonHertzian(why) => {
                 report.status = Status::NonHertzian;
-                report.message = Some(e.to_string());
-                return report;
+                report.message = Some(why.to_string());
             }
-        };
-        if n <= 0.0 {
-            return report;
+            PatchLoad::Loaded(patch) => {
+                report.status = Status::Contact;
+                report.semi_axis_a_m = Some(patch.ellipse.a);
+                report.semi_axis_b_m = Some(patch.ellipse.b);
+                report.max_pressure_pa = Some(patch.ellipse.max_pressure);
+                report.normal_force_n = patch.normal_force;
+                let forces = &patch.creep_forces;
+                report.contact_plane = Some(PlaneForces {
+                    fx_n: forces.fx,
+                    fy_n: forces.fy,
+                    mz_nm: forces.mz,
+                });
+                report.track = Some(TrackForces {
+                    creep_force_n: patch.wrench.creep_force.into(),
+                    force_n: patch.wrench.force.into(),
+                    moment_nm: patch.wrench.moment.into(),
+                });
+            }
         }
-        let forces = self
-            .law
-            .forces(&ContactPatch::from_ellipse(&ellipse, n), &creep, v_ref);
-        let creep_force = combine(frame.x, forces.fx, frame.y, forces.fy, frame.n, 0.0);
-        report.status = Status::Contact;
-        report.semi_axis_a_m = Some(ellipse.a);
-        report.semi_axis_b_m = Some(ellipse.b);
-        report.max_pressure_pa = Some(ellipse.max_pressure);
-        report.normal_force_n = n;
-        report.contact_plane = Some(PlaneForces {
-            fx_n: forces.fx,
-            fy_n: forces.fy,
-            mz_nm: forces.mz,
-        });
-        report.track = Some(TrackForces {
-            creep_force_n: creep_force,
-            force_n: combine(frame.x, forces.fx, frame.y, forces.fy, frame.n, n),
-            moment_nm: combine(frame.x, 0.0, frame.y, 0.0, frame.n, forces.mz),
-        });
         report
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::super::kinematics::tests::{point_below_axle, R0};
-    use super::*;
-    use tractive::contact::tangential::kalker::KalkerLinear;
-
-    fn context(law: &dyn CreepForceLaw, omega: f64) -> PatchContext<'_> {
-        PatchContext {
-            pose: WheelsetPose::default(),
-            nominal_radius: R0,
-            motion: Motion {
-                speed: 20.0,
-                angular_velocity: omega,
-                lateral_velocity: 0.0,
-                regularisation_speed: 0.1,
-            },
-            material: Material::steel(),
-            law,
-        }
-    }
-
-    #[test]
-    fn force_from_penetration_is_the_hertz_force_of_that_approach() {
-        let law = KalkerLinear {
-            material: Material::steel(),
-        };
-        let p = point_below_axle(Side::Left, 0.0, R0);
-        let r = context(&law, 20.0 / R0).evaluate(&p, None);
-        assert_eq!(r.status, Status::Contact);
-        // The Hertz approach of the computed force is the penetration again.
-        let (a, b) = relative_curvatures(&p);
-        let e = HertzEllipse::from_curvatures(a, b, r.normal_force_n, &Material::steel()).unwrap();
-        assert!((e.approach / p.penetration - 1.0).abs() < 1e-9);
-        // Pure rolling on a flat contact: no creep force; the track force is N straight up.
-        let t = r.track.unwrap();
-        assert!(t.creep_force_n.iter().all(|f| f.abs() < 1e-6));
-        assert!((t.force_n[2] - r.normal_force_n).abs() < 1e-6);
-    }
-
-    #[test]
-    fn braking_wheel_gets_a_backward_force_in_both_frames() {
-        let law = KalkerLinear {
-            material: Material::steel(),
-        };
-        let p = point_below_axle(Side::Right, 0.0, R0);
-        let r = context(&law, 0.99 * 20.0 / R0).evaluate(&p, Some(80e3));
-        assert!(r.creepage.longitudinal > 0.0);
-        let plane = r.contact_plane.unwrap();
-        assert!(plane.fx_n < 0.0);
-        assert!((r.track.unwrap().force_n[0] - plane.fx_n).abs() < 1e-9 * plane.fx_n.abs());
-        assert_eq!(r.normal_force_n, 80e3);
-    }
-
-    #[test]
-    fn non_hertzian_patch_is_reported_without_forces() {
-        let law = KalkerLinear {
-            material: Material::steel(),
-        };
-        let mut p = point_below_axle(Side::Left, 0.2, R0);
-        // Hollow wheel more curved than the rail crown: B < 0.
-        p.curvatures.wheel_transverse = -8.0;
-        p.curvatures.rail_transverse = 3.0;
-        for force in [None, Some(50e3)] {
-            let r = context(&law, 20.0 / R0).evaluate(&p, force);
-            assert_eq!(r.status, Status::NonHertzian);
-            assert!(r.contact_plane.is_none() && r.track.is_none() && r.semi_axis_a_m.is_none());
-            let message = r.message.unwrap();
-            assert!(message.contains("non-Hertzian"), "{message}");
-        }
-    }
-
-    #[test]
-    fn gap_has_creepages_but_no_forces() {
-        let law = KalkerLinear {
-            material: Material::steel(),
-        };
-        let mut p = point_below_axle(Side::Left, 0.0, R0);
-        p.penetration = -2e-4;
-        let r = context(&law, 1.02 * 20.0 / R0).evaluate(&p, None);
-        assert_eq!(r.status, Status::Gap);
-        assert!(r.creepage.longitudinal < 0.0 && r.normal_force_n == 0.0);
-        assert!(r.contact_plane.is_none());
     }
 }

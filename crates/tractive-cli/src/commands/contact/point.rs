@@ -3,26 +3,37 @@
 use clap::Args;
 use serde::Serialize;
 use tractive::contact::geometry::{ContactPoint, GeometryError, WheelLoads, WheelsetPose};
+use tractive::contact::kinematics::WheelsetVelocity;
+use tractive::contact::limits;
+use tractive::contact::patch::WheelsetContactModel;
 
-use super::kinematics::{Motion, Vec3};
 use super::options::{
-    finite, non_negative, positive, CreepModel, LawArgs, MaterialArgs, ProfileArgs,
+    finite, non_negative, positive, within, CreepModel, LawArgs, MaterialArgs, ProfileArgs,
 };
-use super::patch::{PatchContext, PatchReport, Status};
+use super::patch::{PatchReport, Status, Vec3};
 use crate::error::CliError;
 
-/// Wheel loads `Q` (both wheels) or `QL,QR`, kN, positive.
+/// Wheel loads `Q` (both wheels) or `QL,QR`, kN, within [`limits::WHEEL_LOAD`].
 fn wheel_loads(text: &str) -> Result<(f64, f64), String> {
     let parts: Vec<&str> = text.split(',').collect();
+    if parts.len() > 2 {
+        return Err(format!("`{text}` is not one load or two loads LEFT,RIGHT"));
+    }
     let values = parts
         .iter()
-        .map(|p| positive(p))
+        .map(|p| within(p, &limits::WHEEL_LOAD))
         .collect::<Result<Vec<f64>, String>>()?;
     match values[..] {
         [q] => Ok((q, q)),
         [l, r] => Ok((l, r)),
         _ => Err(format!("`{text}` is not one load or two loads LEFT,RIGHT")),
     }
+}
+
+/// A yaw angle in mrad whose magnitude is within [`limits::YAW_ANGLE`].
+fn yaw(text: &str) -> Result<f64, String> {
+    let v = finite(text)?;
+    within(&v.abs().to_string(), &limits::YAW_ANGLE).map(|_| v)
 }
 
 /// The JSON fields of `contact point --json`, printed after `--help`.
@@ -62,17 +73,19 @@ pub struct PointArgs {
     /// Lateral displacement of the wheelset centre, mm, positive to the left.
     #[arg(long, value_name = "MM", default_value_t = 0.0, value_parser = finite)]
     pub y_mm: f64,
-    /// Yaw angle, mrad, positive turning the wheelset's front to the left.
-    #[arg(long, value_name = "MRAD", default_value_t = 0.0, value_parser = finite)]
+    /// Yaw angle, mrad, positive turning the wheelset's front to the left (at most ±100).
+    #[arg(long, value_name = "MRAD", default_value_t = 0.0, value_parser = yaw)]
     pub yaw_mrad: f64,
-    /// Vertical load on each wheel `Q`, or `QL,QR` for left and right, kN; the height and roll
-    /// of the wheelset follow from the vertical equilibrium with Hertz contact stiffness.
+    /// Vertical load on each wheel `Q`, or `QL,QR` for left and right, kN (at most 500); the
+    /// height and roll of the wheelset follow from the vertical equilibrium with Hertz contact
+    /// stiffness.
     #[arg(long, value_name = "Q|QL,QR", default_value = "98", value_parser = wheel_loads,
           conflicts_with_all = ["penetration_mm", "vertical_mm"])]
     pub load_kn: (f64, f64),
     /// Instead of loads: lower the wheelset by this much below the position where both wheels
-    /// just touch (rigid contact), mm; each patch's normal force is then Hertz's K_H·δ^1.5.
-    #[arg(long, value_name = "MM", value_parser = non_negative, conflicts_with = "vertical_mm")]
+    /// just touch (rigid contact), mm (at most 1); each patch's normal force is then Hertz's
+    /// K_H·δ^1.5.
+    #[arg(long, value_name = "MM", value_parser = |s: &str| within(s, &limits::PENETRATION), conflicts_with = "vertical_mm")]
     pub penetration_mm: Option<f64>,
     /// Instead of loads: height of the axle centre above its nominal height r₀ over the
     /// top-of-rail plane, mm (give --roll-mrad too).
@@ -171,15 +184,23 @@ pub struct PointReport {
     pub total_force_n: Vec3,
 }
 
-/// Converts a geometry failure for the state asked for into a command error.
-fn geometry_failure(e: GeometryError, lateral_mm: f64) -> CliError {
+/// Converts a geometry failure for the state asked for into a command error naming the options
+/// that set that state.
+fn geometry_failure(e: GeometryError, args: &PointArgs) -> CliError {
+    let state = format!("--y-mm {} --yaw-mrad {}", args.y_mm, args.yaw_mrad);
     match e {
         GeometryError::Hertz(h) => CliError::Failure(format!(
-            "the vertical equilibrium needs Hertz contacts, but at --y-mm {lateral_mm} a contact is not Hertzian ({h}); \
+            "the vertical equilibrium needs Hertz contacts, but at {state} a contact is not Hertzian ({h}); \
              give --penetration-mm instead of loads to see the patches"
         )),
         GeometryError::NoEquilibrium { .. } => CliError::Input(format!(
-            "--y-mm {lateral_mm}: no contact position found (wheelset off its rails or profiles not meeting)"
+            "{state}: no rigid contact position found: the solver found no height and roll at \
+             which both wheels touch their rails (the profiles do not meet there)"
+        )),
+        GeometryError::LoadsNotCarried { .. } => CliError::Input(format!(
+            "--load-kn {},{} at {state}: the vertical equilibrium solver found no height and roll \
+             carrying these loads",
+            args.load_kn.0, args.load_kn.1
         )),
         other => CliError::Input(other.to_string()),
     }
@@ -194,7 +215,7 @@ pub fn run(args: &PointArgs) -> Result<(), CliError> {
     let r0 = profiles.dims.nominal_rolling_radius;
     let lateral = args.y_mm * 1e-3;
     let yaw = args.yaw_mrad * 1e-3;
-    let fail = |e| geometry_failure(e, args.y_mm);
+    let fail = |e| geometry_failure(e, args);
 
     let (pose, contacts, forces, support) =
         if let (Some(z), Some(roll)) = (args.vertical_mm, args.roll_mrad) {
@@ -228,23 +249,24 @@ pub fn run(args: &PointArgs) -> Result<(), CliError> {
         };
 
     let speed = args.speed_kmh / 3.6;
-    let motion = Motion {
-        speed,
-        angular_velocity: args.omega_rad_s.unwrap_or(speed / r0),
-        lateral_velocity: args.lateral_velocity_m_s,
-        regularisation_speed: args.regularisation_speed_m_s,
+    let velocity = WheelsetVelocity {
+        forward: speed,
+        lateral: args.lateral_velocity_m_s,
+        rolling: args.omega_rad_s.unwrap_or(speed / r0),
+        yaw_rate: 0.0,
     };
-    let context = PatchContext {
+    let model = WheelsetContactModel {
         pose,
         nominal_radius: r0,
-        motion,
+        velocity,
+        regularisation_speed: args.regularisation_speed_m_s,
         material,
         law: law.law.as_ref(),
     };
     let side = |points: &mut dyn Iterator<Item = &ContactPoint>, index: usize| {
         points
             .enumerate()
-            .map(|(k, p)| context.evaluate(p, forces.map(|f| f[index][k])))
+            .map(|(k, p)| PatchReport::new(p, &model.evaluate(p, forces.map(|f| f[index][k]))))
             .collect::<Vec<_>>()
     };
     let left = side(&mut contacts.left.iter(), 0);
@@ -261,9 +283,9 @@ pub fn run(args: &PointArgs) -> Result<(), CliError> {
             vertical_m: pose.vertical,
             roll_rad: pose.roll,
             yaw_rad: pose.yaw,
-            speed_m_s: motion.speed,
-            angular_velocity_rad_s: motion.angular_velocity,
-            lateral_velocity_m_s: motion.lateral_velocity,
+            speed_m_s: velocity.forward,
+            angular_velocity_rad_s: velocity.rolling,
+            lateral_velocity_m_s: velocity.lateral,
             nominal_radius_m: r0,
         },
         support,

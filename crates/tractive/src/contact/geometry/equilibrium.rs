@@ -106,7 +106,7 @@ impl ContactGeometry<'_> {
             let (k, _) = probe.hertz_force(material)?;
             pose.vertical -= (0.5 * (loads.left + loads.right) / k).powf(2.0 / 3.0);
         }
-        let fail = GeometryError::NoEquilibrium { lateral };
+        let fail = GeometryError::LoadsNotCarried { lateral };
         for _ in 0..100 {
             let contacts = self.search(&pose);
             let mut forces = [[0.0; MAX_CONTACTS_PER_WHEEL]; 2];

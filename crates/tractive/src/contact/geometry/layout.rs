@@ -1,5 +1,6 @@
 //! Placing the rails in the track: inclination, top of rail and the gauge point.
 
+use super::contact_point::FLANGE_CONTACT_ANGLE;
 use crate::contact::profile::{Profile, ProfileKind, TrackGauge, WheelsetDims};
 
 /// Why a contact geometry cannot be set up.
@@ -30,9 +31,29 @@ pub enum GeometryError {
     /// A contact's Hertz constant cannot be computed (e.g. conformal contact, B ≤ 0).
     #[error("Hertz contact: {0}")]
     Hertz(#[from] crate::contact::normal::HertzError),
+    /// The wheelset's flanges are wider apart than the rails' gauge faces.
+    #[error(
+        "the flanges do not fit between the rails: back-to-back {:.1} mm plus two flanges of {:.1} mm \
+         at the gauge depth exceed the gauge of {:.1} mm",
+        .back_to_back * 1e3, .flange_thickness * 1e3, .gauge * 1e3
+    )]
+    FlangesDoNotFit {
+        /// Back-to-back distance (m).
+        back_to_back: f64,
+        /// Flange thickness at the gauge measuring depth, from the flange back (m).
+        flange_thickness: f64,
+        /// Track gauge (m).
+        gauge: f64,
+    },
     /// The rigid contact equilibrium (both wheels touching) did not converge.
     #[error("rigid contact position not found at lateral {lateral} m")]
     NoEquilibrium {
+        /// Lateral displacement (m).
+        lateral: f64,
+    },
+    /// The vertical equilibrium under wheel loads did not converge.
+    #[error("no height and roll carrying the wheel loads found at lateral {lateral} m")]
+    LoadsNotCarried {
         /// Lateral displacement (m).
         lateral: f64,
     },
@@ -200,10 +221,65 @@ pub(crate) fn check_wheel(wheel: &Profile, dims: &WheelsetDims) -> Result<(), Ge
     Ok(())
 }
 
+/// Lateral sampling step of the flange search (m).
+const FLANGE_SEARCH_STEP: f64 = 1e-4;
+
+/// Checks that the centred wheelset's flanges fit between the rails' gauge faces: back-to-back
+/// + 2 × flange thickness ≤ gauge, the thickness taken from the flange back to the flange face
+/// where the wheel profile reaches the gauge measuring depth below the tread (EN 13715 measures
+/// it at 10 mm) [est]. A wheel that reaches that depth on a slope flatter than a flange's
+/// ([`FLANGE_CONTACT_ANGLE`]), e.g. a plain cone, or not at all, has no flange to check.
+pub(crate) fn check_flanges_fit(
+    wheel: &Profile,
+    dims: &WheelsetDims,
+    track: &TrackGauge,
+) -> Result<(), GeometryError> {
+    let (lo, hi) = wheel.y_range();
+    let steps = ((hi.min(0.0) - lo) / FLANGE_SEARCH_STEP).ceil().max(0.0) as usize;
+    let face = (0..=steps)
+        .map(|i| hi.min(0.0) - i as f64 * FLANGE_SEARCH_STEP)
+        .find(|&y| wheel.value(y) >= track.measuring_depth);
+    let Some(face) = face.filter(|&y| wheel.slope(y).abs() >= FLANGE_CONTACT_ANGLE.tan()) else {
+        return Ok(());
+    };
+    let flange_thickness = face + dims.tape_circle_from_flange_back;
+    if dims.back_to_back + 2.0 * flange_thickness > track.gauge {
+        return Err(GeometryError::FlangesDoNotFit {
+            back_to_back: dims.back_to_back,
+            flange_thickness,
+            gauge: track.gauge,
+        });
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::contact::profile::{uic60, Inclination};
+    use crate::contact::profile::{s1002, uic60, Inclination, S1002Params};
+
+    #[test]
+    fn s1002_flanges_fit_the_standard_gauge_and_not_a_wider_back_to_back() {
+        let wheel = s1002::wheel(&S1002Params::default()).unwrap();
+        let track = TrackGauge::default();
+        let dims = WheelsetDims::default();
+        assert_eq!(check_flanges_fit(&wheel, &dims, &track), Ok(()));
+        // S1002's flange is about 31 mm thick 14 mm down: 1360 + 62 fits 1435, 1420 + 62 not.
+        let wide = WheelsetDims {
+            back_to_back: 1.420,
+            ..dims
+        };
+        let Err(GeometryError::FlangesDoNotFit {
+            flange_thickness, ..
+        }) = check_flanges_fit(&wheel, &wide, &track)
+        else {
+            panic!("a 1420 mm back-to-back fits")
+        };
+        assert!(
+            (0.028..0.034).contains(&flange_thickness),
+            "{flange_thickness}"
+        );
+    }
 
     #[test]
     fn upright_uic60_gauge_point_is_on_the_corner_at_14_mm() {

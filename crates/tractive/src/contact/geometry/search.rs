@@ -19,7 +19,7 @@ use super::contact_point::{
     ContactPoint, PatchKind, PrincipalCurvatures, Side, WheelContacts, WheelsetContacts,
     WheelsetPose, FLANGE_CONTACT_ANGLE,
 };
-use super::layout::{check_wheel, GeometryError, RailPlacement};
+use super::layout::{check_flanges_fit, check_wheel, GeometryError, RailPlacement};
 
 /// Station spacing of the coarse scan along the wheel profile (m).
 pub const COARSE_STEP: f64 = 2e-3;
@@ -99,6 +99,7 @@ impl<'a> ContactGeometry<'a> {
     ) -> Result<Self, GeometryError> {
         check_wheel(wheel, wheelset)?;
         let placement = RailPlacement::new(rail, track)?;
+        check_flanges_fit(wheel, wheelset, track)?;
         let rail_range = rail.y_range();
         let ends = [rail_range.0, rail_range.1].map(|u| placement.to_track(u, rail.value(u)).0);
         Ok(Self {

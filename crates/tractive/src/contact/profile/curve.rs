@@ -3,6 +3,7 @@
 use super::error::{Problem, ProfileError};
 use super::segment::{Piecewise, ProfileSample};
 use super::spline::CubicSpline;
+use crate::contact::limits::PROFILE_SPIKE;
 
 /// Whether a profile belongs to a wheel or a rail (their z axes differ, see the module docs).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -209,6 +210,20 @@ pub(crate) fn validate(points: &[[f64; 2]]) -> Result<bool, (usize, Problem)> {
             ));
         }
     }
+    if let Some((i, distance)) = points
+        .windows(3)
+        .map(|w| distance_to_segment(w[1], w[0], w[2]))
+        .enumerate()
+        .find(|(_, d)| PROFILE_SPIKE.check(*d).is_err())
+    {
+        return Err((
+            i + 1,
+            Problem::Spike {
+                distance_mm: distance * 1e3,
+                rule: PROFILE_SPIKE.rule(),
+            },
+        ));
+    }
     let span = (points[points.len() - 1][0] - points[0][0]).abs();
     if !(MIN_SPAN..=MAX_SPAN).contains(&span) {
         return Err((
@@ -223,9 +238,43 @@ pub(crate) fn validate(points: &[[f64; 2]]) -> Result<bool, (usize, Problem)> {
     Ok(increasing)
 }
 
+/// Distance of point `p` from the segment from `a` to `b` (m).
+fn distance_to_segment(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+    let (dy, dz) = (b[0] - a[0], b[1] - a[1]);
+    let length_squared = dy * dy + dz * dz;
+    let t = (((p[0] - a[0]) * dy + (p[1] - a[1]) * dz) / length_squared).clamp(0.0, 1.0);
+    (p[0] - a[0] - t * dy).hypot(p[1] - a[1] - t * dz)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_spike_is_named_at_its_point_and_a_smooth_corner_is_not_one() {
+        let mut pts = parabola(61);
+        pts[20][1] += 0.05;
+        let e = Profile::from_points(ProfileKind::Rail, &pts).unwrap_err();
+        assert!(
+            matches!(
+                e,
+                ProfileError::Points {
+                    index: 20,
+                    problem: Problem::Spike { .. }
+                }
+            ),
+            "{e}"
+        );
+        assert!(e.to_string().contains("49.9"), "{e}");
+        // A 13 mm corner radius sampled every 5 mm along y stays well inside the limit.
+        let corner: Vec<[f64; 2]> = (0..=5)
+            .map(|i| {
+                let y = -0.013 + 0.0025 * i as f64;
+                [y, -(0.013f64.powi(2) - y * y).sqrt()]
+            })
+            .collect();
+        assert!(Profile::from_points(ProfileKind::Rail, &corner).is_ok());
+    }
 
     fn parabola(n: usize) -> Vec<[f64; 2]> {
         (0..n)

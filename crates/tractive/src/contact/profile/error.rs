@@ -48,6 +48,14 @@ pub enum Problem {
         /// Largest plausible span (m).
         max_m: f64,
     },
+    /// A point far off the chord of its neighbours: a misread point, not a profile.
+    #[error("point {distance_mm:.3} mm off the chord of its neighbours: {rule}")]
+    Spike {
+        /// Distance from the chord (mm).
+        distance_mm: f64,
+        /// The plausibility rule broken.
+        rule: String,
+    },
     /// A SIMPACK entry or value this importer does not implement.
     #[error("unsupported SIMPACK entry `{key} = {value}`: {reason}")]
     UnsupportedSimpack {

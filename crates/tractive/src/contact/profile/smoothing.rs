@@ -18,6 +18,9 @@ fn parameter(message: String) -> ProfileError {
     }
 }
 
+/// Most points a resampled profile may have: 1 µm spacing over a 100 mm profile.
+pub const MAX_RESAMPLED_POINTS: usize = 100_000;
+
 /// The profile sampled at uniform `spacing` (m) over its whole range (the last interval may be
 /// shorter), re-splined through those points.
 pub fn resample(profile: &Profile, spacing: f64) -> Result<Profile, ProfileError> {
@@ -25,6 +28,13 @@ pub fn resample(profile: &Profile, spacing: f64) -> Result<Profile, ProfileError
     if !(spacing.is_finite() && spacing > 0.0 && spacing <= (hi - lo) / 3.0) {
         return Err(parameter(format!(
             "resampling spacing {spacing} m must be positive and at most a third of the span"
+        )));
+    }
+    let count = (hi - lo) / spacing;
+    if count > MAX_RESAMPLED_POINTS as f64 {
+        return Err(parameter(format!(
+            "resampling spacing {spacing} m gives {count:.0} points over the {:.1} mm span, more than {MAX_RESAMPLED_POINTS}",
+            (hi - lo) * 1e3
         )));
     }
     let n = ((hi - lo) / spacing).floor() as usize;
@@ -45,7 +55,7 @@ pub fn resample(profile: &Profile, spacing: f64) -> Result<Profile, ProfileError
 pub fn smooth(profile: &Profile, half_window: usize) -> Result<Profile, ProfileError> {
     let pts = profile.points(1e-4);
     let n = pts.len();
-    let width = 2 * half_window + 1;
+    let width = half_window.saturating_mul(2).saturating_add(1);
     if half_window == 0 || width > n {
         return Err(parameter(format!(
             "smoothing half-window {half_window} must be at least 1 and fit in {n} points"
@@ -166,5 +176,16 @@ mod tests {
             assert!((p[1] - exact.value(p[0])).abs() < 1e-15);
         }
         assert!(resample(&exact, 0.0).is_err());
+    }
+
+    #[test]
+    fn sizes_beyond_the_bounds_are_refused_before_allocating() {
+        let exact = s1002::wheel(&S1002Params::default()).unwrap();
+        // 1e-10 m over 130 mm would be 1.3e9 points (tens of GB).
+        let e = resample(&exact, 1e-10).unwrap_err().to_string();
+        assert!(e.contains("more than 100000"), "{e}");
+        for half_window in [0, 10_000, usize::MAX] {
+            assert!(smooth(&exact, half_window).is_err(), "{half_window}");
+        }
     }
 }

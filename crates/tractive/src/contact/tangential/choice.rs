@@ -75,7 +75,7 @@ impl PolachChoice {
         params.check().map_err(|rule| {
             broken(match self.rail {
                 PolachSet::WetLinearFit => format!(
-                    "the wet linear fit needs μ0 > {:.4} so that {rule}",
+                    "the wet linear fit needs μ0 > {:.4} ({rule})",
                     PolachParams::WET_FIT_MIN_FRICTION
                 ),
                 _ => rule,

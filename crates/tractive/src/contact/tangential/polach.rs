@@ -99,7 +99,7 @@ impl PolachParams {
             .iter()
             .find(|(_, value, holds, _)| !(value.is_finite() && holds(*value)))
         {
-            Some((name, value, _, rule)) => Err(format!("{name} must be {rule}, got {value}")),
+            Some((name, value, _, rule)) => Err(format!("{name} must be {rule}, got {value:.4}")),
             None => Ok(()),
         }
     }
@@ -392,7 +392,7 @@ mod tests {
             assert_eq!(set.check(), Ok(()));
         }
         let rule = PolachParams::wet_linear_fit(0.2).check().unwrap_err();
-        assert!(rule.starts_with("k_S must be > 0, got -0.02"), "{rule}");
+        assert_eq!(rule, "k_S must be > 0, got -0.0200");
         let floorless = PolachParams {
             fall_ratio: 0.0,
             ..PolachParams::dry()
