@@ -104,6 +104,38 @@ pub const TRACK_GAUGE: Limit = Limit {
     reason: "railway gauges run from 600 to 1676 mm",
 };
 
+/// Depth below the top of rail at which the gauge is measured: [0.5, 30] mm; 14 mm is the
+/// standard [pub], a rail head is about 40 mm deep [est].
+pub const GAUGE_DEPTH: Limit = Limit {
+    quantity: "gauge measuring depth",
+    min: 0.5e-3,
+    min_allowed: true,
+    max: 30e-3,
+    display_unit: ("mm", 1e3),
+    reason: "the standard depth is 14 mm and the rail head is about 40 mm deep",
+};
+
+/// Lateral distance of the tape circle from the flange back: [20, 150] mm; 70 mm is the
+/// standard [pub].
+pub const TAPE_CIRCLE_OFFSET: Limit = Limit {
+    quantity: "tape circle offset",
+    min: 20e-3,
+    min_allowed: true,
+    max: 150e-3,
+    display_unit: ("mm", 1e3),
+    reason: "the standard is 70 mm on wheels about 135 mm wide",
+};
+
+/// Shear modulus of wheel and rail: [10, 500] GPa; steel 82 GPa [pub].
+pub const SHEAR_MODULUS: Limit = Limit {
+    quantity: "shear modulus",
+    min: 10e9,
+    min_allowed: true,
+    max: 500e9,
+    display_unit: ("GPa", 1e-9),
+    reason: "wheel and rail steel have 82 GPa",
+};
+
 /// Nominal rolling radius of a railway wheel: [0.15, 1.0] m [est].
 pub const WHEEL_RADIUS: Limit = Limit {
     quantity: "wheel radius",

@@ -110,8 +110,9 @@ pub fn run(args: &CreepArgs) -> Result<(), CliError> {
         .map_err(|e| match e {
             GeometryError::NoEquilibrium { .. } => CliError::Input(format!(
                 "--y-mm {}: no rigid contact position found: the solver found no height and roll \
-                 at which both wheels touch their rails (the profiles do not meet there)",
-                args.y_mm
+                 at which both wheels touch their rails (the profiles do not meet there, placed by {})",
+                args.y_mm,
+                args.profiles.placement()
             )),
             other => CliError::Input(other.to_string()),
         })?;

@@ -143,8 +143,8 @@ pub struct ProfileArgs {
     /// Track gauge between the gauge faces, mm (500 to 2000).
     #[arg(long, value_name = "MM", default_value_t = TrackGauge::default().gauge * 1e3, value_parser = |s: &str| within(s, &limits::TRACK_GAUGE))]
     pub gauge_mm: f64,
-    /// Depth below the top of rail at which the gauge is measured, mm.
-    #[arg(long, value_name = "MM", default_value_t = TrackGauge::default().measuring_depth * 1e3, value_parser = positive)]
+    /// Depth below the top of rail at which the gauge is measured, mm (0.5 to 30).
+    #[arg(long, value_name = "MM", default_value_t = TrackGauge::default().measuring_depth * 1e3, value_parser = |s: &str| within(s, &limits::GAUGE_DEPTH))]
     pub gauge_depth_mm: f64,
     /// Wheelset back-to-back distance (between the flange backs), mm; less than the gauge.
     #[arg(long, value_name = "MM", default_value_t = WheelsetDims::default().back_to_back * 1e3, value_parser = positive)]
@@ -152,8 +152,8 @@ pub struct ProfileArgs {
     /// Nominal rolling radius at the tape circle, mm (150 to 1000).
     #[arg(long, value_name = "MM", default_value_t = WheelsetDims::default().nominal_rolling_radius * 1e3, value_parser = |s: &str| within(s, &limits::WHEEL_RADIUS))]
     pub wheel_radius_mm: f64,
-    /// Lateral distance of the tape circle from the flange back, mm.
-    #[arg(long, value_name = "MM", default_value_t = WheelsetDims::default().tape_circle_from_flange_back * 1e3, value_parser = positive)]
+    /// Lateral distance of the tape circle from the flange back, mm (20 to 150).
+    #[arg(long, value_name = "MM", default_value_t = WheelsetDims::default().tape_circle_from_flange_back * 1e3, value_parser = |s: &str| within(s, &limits::TAPE_CIRCLE_OFFSET))]
     pub tape_offset_mm: f64,
     /// Resample profile files to this uniform spacing before use, mm (e.g. 0.5 for a measured
     /// profile with uneven point spacing).
@@ -183,8 +183,9 @@ impl Profiles {
         ContactGeometry::new(&self.wheel, &self.rail, &self.track, &self.dims).map_err(|e| {
             CliError::Input(match e {
                 GeometryError::FlangesDoNotFit { .. } => {
-                    format!("--back-to-back-mm/--gauge-mm: {e}")
+                    format!("--back-to-back-mm/--gauge-mm/--tape-offset-mm: {e}")
                 }
+                GeometryError::RailTooShallow { .. } => format!("--gauge-depth-mm: {e}"),
                 other => other.to_string(),
             })
         })
@@ -197,6 +198,14 @@ fn read_profile(path: &Path, kind: ProfileKind) -> Result<Profile, CliError> {
 }
 
 impl ProfileArgs {
+    /// The options that place the profiles, with their values, for messages.
+    pub fn placement(&self) -> String {
+        format!(
+            "--gauge-mm {} --back-to-back-mm {} --tape-offset-mm {} --wheel-radius-mm {}",
+            self.gauge_mm, self.back_to_back_mm, self.tape_offset_mm, self.wheel_radius_mm
+        )
+    }
+
     /// Read a profile file, then resample and smooth it as the options ask.
     fn prepare(&self, path: &Path, kind: ProfileKind) -> Result<Profile, CliError> {
         let mut profile = read_profile(path, kind)?;
@@ -253,8 +262,8 @@ impl ProfileArgs {
 /// Elastic constants of wheel and rail (taken identical).
 #[derive(Args, Debug, Clone)]
 pub struct MaterialArgs {
-    /// Shear modulus G of wheel and rail steel, GPa.
-    #[arg(long, value_name = "GPA", default_value_t = Material::steel().shear_modulus * 1e-9, value_parser = positive)]
+    /// Shear modulus G of wheel and rail steel, GPa (10 to 500).
+    #[arg(long, value_name = "GPA", default_value_t = Material::steel().shear_modulus * 1e-9, value_parser = |s: &str| within(s, &limits::SHEAR_MODULUS))]
     pub shear_modulus_gpa: f64,
     /// Poisson ratio ν of wheel and rail steel, in [0, 0.5).
     #[arg(long, value_name = "NU", default_value_t = Material::steel().poisson_ratio, value_parser = poisson)]

@@ -195,7 +195,8 @@ fn geometry_failure(e: GeometryError, args: &PointArgs) -> CliError {
         )),
         GeometryError::NoEquilibrium { .. } => CliError::Input(format!(
             "{state}: no rigid contact position found: the solver found no height and roll at \
-             which both wheels touch their rails (the profiles do not meet there)"
+             which both wheels touch their rails (the profiles do not meet there, placed by {})",
+            args.profiles.placement()
         )),
         GeometryError::LoadsNotCarried { .. } => CliError::Input(format!(
             "--load-kn {},{} at {state}: the vertical equilibrium solver found no height and roll \

@@ -88,7 +88,7 @@ impl PolachParams {
     /// Whether the parameters describe a creep force opposing the creepage and a friction that
     /// falls, if at all, to a positive floor: k_A, k_S, μ0 > 0, 0 < A ≤ 1, B ≥ 0; else the rule broken.
     pub fn check(&self) -> Result<(), String> {
-        let rules: [(&str, f64, fn(f64) -> bool, &str); 5] = [
+        let rules: [ParameterRule; 5] = [
             ("k_A", self.k_a, |v| v > 0.0, "> 0"),
             ("k_S", self.k_s, |v| v > 0.0, "> 0"),
             ("μ0", self.mu0, |v| v > 0.0, "> 0"),
@@ -115,6 +115,9 @@ impl PolachParams {
         self.mu0 * ((1.0 - a) * (-self.fall_rate * slip_velocity.abs()).exp() + a)
     }
 }
+
+/// A parameter's name, its value, the rule it must satisfy and that rule as text.
+type ParameterRule = (&'static str, f64, fn(f64) -> bool, &'static str);
 
 /// Polach's creep-force law (Polach 1999, 2005).
 #[derive(Debug, Clone, Copy, PartialEq)]
