@@ -1,14 +1,23 @@
-//! Command errors: bad input (exit code 2) or a failure while working (exit code 1).
+//! Command errors and the exit code each one ends the program with.
 
-use std::fmt;
+use std::io;
 
 /// A failed command.
-#[derive(Debug)]
+#[derive(Debug, thiserror::Error)]
 pub enum CliError {
-    /// The user's input is unusable: scenario, file, argument.
+    /// The user's input is unusable: an option, a scenario value, an input file (exit code 2).
+    #[error("{0}")]
     Input(String),
-    /// The work failed: solver, output files.
+    /// The work failed: the solver, or writing a result (exit code 1).
+    #[error("{0}")]
     Failure(String),
+    /// Standard output could not be written, e.g. on a full disk (exit code 1).
+    #[error("cannot write to standard output: {0}")]
+    Stdout(io::Error),
+    /// The reader of standard output went away (a closed pipe): the program ends quietly with
+    /// exit code 0, as Unix tools do.
+    #[error("standard output was closed")]
+    StdoutClosed,
 }
 
 impl CliError {
@@ -16,25 +25,8 @@ impl CliError {
     pub fn exit_code(&self) -> u8 {
         match self {
             CliError::Input(_) => 2,
-            CliError::Failure(_) => 1,
+            CliError::Failure(_) | CliError::Stdout(_) => 1,
+            CliError::StdoutClosed => 0,
         }
     }
-}
-
-impl fmt::Display for CliError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            CliError::Input(m) | CliError::Failure(m) => f.write_str(m),
-        }
-    }
-}
-
-/// Create the output directory given with `--out`; failing that is bad input (exit code 2).
-pub fn create_output_dir(path: &std::path::Path) -> Result<(), CliError> {
-    std::fs::create_dir_all(path).map_err(|e| {
-        CliError::Input(format!(
-            "--out {}: cannot create the directory: {e}",
-            path.display()
-        ))
-    })
 }

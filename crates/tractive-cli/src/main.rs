@@ -3,11 +3,15 @@
 mod atomic;
 mod commands;
 mod error;
+mod interrupt;
 mod plot;
 mod progress;
+mod stdout;
 mod table;
 
 use clap::{Parser, Subcommand};
+use error::CliError;
+use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -86,6 +90,13 @@ enum MotorAction {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    if let Err(e) = interrupt::install() {
+        let _ = writeln!(
+            std::io::stderr(),
+            "error: cannot handle SIGINT and SIGTERM: {e}"
+        );
+        return ExitCode::FAILURE;
+    }
     let result = match cli.command {
         Command::Run {
             scenario,
@@ -96,13 +107,9 @@ fn main() -> ExitCode {
         Command::Scenario {
             action: ScenarioAction::Default,
         } => {
-            print!("{}", tractive::scenario::DEFAULT_SCENARIO_TOML);
-            Ok(())
+            stdout::out!("{}", tractive::scenario::DEFAULT_SCENARIO_TOML)
         }
-        Command::Signals => {
-            commands::signals::print();
-            Ok(())
-        }
+        Command::Signals => commands::signals::print(),
         Command::Compare { runs, out } => commands::compare::compare(&runs, &out),
         Command::Motor {
             action:
@@ -114,10 +121,12 @@ fn main() -> ExitCode {
         } => commands::motor::fit_magnetisation(&characteristic, voltage, resistance),
         Command::Contact { action } => commands::contact::run(&action),
     };
-    match result {
+    match result.and_then(|()| stdout::flush()) {
         Ok(()) => ExitCode::SUCCESS,
+        Err(CliError::StdoutClosed) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("error: {e}");
+            // Nothing is left to tell if even standard error cannot be written.
+            let _ = writeln!(std::io::stderr(), "error: {e}");
             ExitCode::from(e.exit_code())
         }
     }

@@ -7,7 +7,7 @@ use std::fmt::Write as _;
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};
 
-use crate::atomic::write_atomically;
+use crate::atomic::write_file;
 
 /// Named, unit-carrying columns of samples of equal length.
 #[derive(Debug, Clone, PartialEq)]
@@ -153,7 +153,7 @@ impl SignalTable {
         })
     }
 
-    /// Writes the table atomically in the format read by [`SignalTable::read_csv`]; numbers use
+    /// Writes the table in the format read by [`SignalTable::read_csv`]; numbers use
     /// the shortest text that parses back to the identical `f64`.
     pub fn write_csv(&self, path: &Path) -> Result<(), TableError> {
         let rows = self.columns.first().map_or(0, Vec::len);
@@ -186,7 +186,7 @@ impl SignalTable {
             });
         }
 
-        write_atomically(path, |w| {
+        write_file(path, |w| {
             let header: Vec<String> = self
                 .names
                 .iter()

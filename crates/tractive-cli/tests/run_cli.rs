@@ -142,7 +142,7 @@ fn bad_input_is_reported_with_its_path_and_leaves_earlier_results_untouched() {
 }
 
 #[test]
-fn missing_scenario_file_unusable_out_and_malformed_override_exit_with_code_2() {
+fn missing_scenario_file_and_malformed_override_exit_with_code_2_an_unusable_out_with_1() {
     let o = tractive(&["run", "/nonexistent/scenario.toml"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(
@@ -152,9 +152,9 @@ fn missing_scenario_file_unusable_out_and_malformed_override_exit_with_code_2() 
     );
     let file = tempfile::NamedTempFile::new().unwrap();
     let o = tractive(&["run", "--quiet", "--out", file.path().to_str().unwrap()]);
-    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(o.status.code(), Some(1));
     assert!(
-        stderr(&o).contains("cannot create the directory"),
+        stderr(&o).contains("cannot write the results there: it is not a directory"),
         "{}",
         stderr(&o)
     );

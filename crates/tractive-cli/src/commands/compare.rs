@@ -1,6 +1,8 @@
 //! `tractive compare`: overlay runs on the same plots.
 
+use crate::atomic::ResultDir;
 use crate::error::CliError;
+use crate::stdout::outln;
 use crate::table::SignalTable;
 use std::path::{Path, PathBuf};
 
@@ -17,13 +19,14 @@ pub fn compare(runs: &[PathBuf], out: &Path) -> Result<(), CliError> {
         tables.push((label, table));
     }
     let refs: Vec<(&str, &SignalTable)> = tables.iter().map(|(l, t)| (l.as_str(), t)).collect();
-    crate::error::create_output_dir(out)?;
-    let figures = crate::plot::write_figures(&refs, out)
+    let result_dir = ResultDir::create(out)?;
+    let figures = crate::plot::write_figures(&refs, result_dir.path())
         .map_err(|e| CliError::Failure(format!("plots: {e}")))?;
-    println!(
+    result_dir.commit()?;
+    outln!(
         "{} comparison plot files in {}",
         figures.len(),
         out.display()
-    );
+    )?;
     Ok(())
 }

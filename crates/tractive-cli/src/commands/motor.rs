@@ -1,6 +1,7 @@
 //! `tractive motor fit-magnetisation`: k(I) from a mechanical characteristic (paper section 2.1).
 
 use crate::error::CliError;
+use crate::stdout::outln;
 use std::path::Path;
 use tractive::electric::fit::{magnetisation_from_characteristic, parse_characteristic_csv};
 
@@ -19,13 +20,13 @@ pub fn fit_magnetisation(path: &Path, voltage: f64, resistance: f64) -> Result<(
             .collect::<Vec<_>>()
             .join(", ")
     };
-    println!(
+    outln!(
         "# k(I) = (U - I R) / omega at full field, from {} ({} points, U = {voltage} V, R = {resistance} ohm)",
         path.display(),
         points.len()
-    );
-    println!("[motor.magnetisation]");
-    println!("current_a    = [{}]", list(|p| p.0));
-    println!("k_vs_per_rad = [{}]", list(|p| p.1));
+    )?;
+    outln!("[motor.magnetisation]")?;
+    outln!("current_a    = [{}]", list(|p| p.0))?;
+    outln!("k_vs_per_rad = [{}]", list(|p| p.1))?;
     Ok(())
 }

@@ -1,8 +1,9 @@
 //! `tractive run`: run a scenario and write its results.
 
-use crate::atomic::write_atomically;
+use crate::atomic::{write_file, ResultDir};
 use crate::error::CliError;
 use crate::progress::Progress;
+use crate::stdout::outln;
 use crate::table::SignalTable;
 use std::io::Write;
 use std::path::Path;
@@ -20,10 +21,13 @@ pub fn run(
 ) -> Result<(), CliError> {
     let scenario =
         Scenario::load(scenario_path, overrides).map_err(|e| CliError::Input(e.to_string()))?;
-    crate::error::create_output_dir(out)?;
+    let result_dir = ResultDir::create(out)?;
     let mut progress = Progress::new(scenario.simulation.duration_s, quiet);
     let started = Instant::now();
-    let result = simulate(&scenario, &mut |t| progress.update(t));
+    let result = simulate(&scenario, &mut |t| {
+        progress.update(t);
+        crate::interrupt::checkpoint();
+    });
     progress.finish();
     let sim = result.map_err(|e| CliError::Failure(e.to_string()))?;
     let wall = started.elapsed();
@@ -31,19 +35,21 @@ pub fn run(
 
     let table = recording_table(&sim);
     let fail = |what: &str, e: &dyn std::fmt::Display| CliError::Failure(format!("{what}: {e}"));
+    let dir = result_dir.path();
     table
-        .write_csv(&out.join("timeseries.csv"))
+        .write_csv(&dir.join("timeseries.csv"))
         .map_err(|e| fail("timeseries.csv", &e))?;
     let json = serde_json::to_string_pretty(&summary).map_err(|e| fail("summary.json", &e))?;
-    write_text(&out.join("summary.json"), &(json + "\n"))?;
-    write_text(&out.join("scenario.toml"), &scenario.to_toml())?;
-    write_text(&out.join("events.csv"), &events_csv(&sim))?;
+    write_text(&dir.join("summary.json"), &(json + "\n"))?;
+    write_text(&dir.join("scenario.toml"), &scenario.to_toml())?;
+    write_text(&dir.join("events.csv"), &events_csv(&sim))?;
     let label = scenario_label(scenario_path);
-    let figures = crate::plot::write_figures(&[(label.as_str(), &table)], &out.join("plots"))
+    let figures = crate::plot::write_figures(&[(label.as_str(), &table)], &dir.join("plots"))
         .map_err(|e| fail("plots", &e))?;
+    result_dir.commit()?;
 
     if !quiet {
-        print_summary(&summary, wall.as_secs_f64(), out, figures.len());
+        print_summary(&summary, wall.as_secs_f64(), out, figures.len())?;
     }
     Ok(())
 }
@@ -88,49 +94,54 @@ fn events_csv(sim: &Simulation) -> String {
 }
 
 fn write_text(path: &Path, text: &str) -> Result<(), CliError> {
-    write_atomically(path, |w| w.write_all(text.as_bytes()))
-        .map_err(|e| CliError::Failure(format!("cannot write {}: {e}", path.display())))
+    write_file(path, |w| w.write_all(text.as_bytes())).map_err(|e| {
+        let name = path.file_name().unwrap_or_default().to_string_lossy();
+        CliError::Failure(format!("cannot write {name}: {e}"))
+    })
 }
 
-fn print_summary(s: &Summary, wall_s: f64, out: &Path, figures: usize) {
+fn print_summary(s: &Summary, wall_s: f64, out: &Path, figures: usize) -> Result<(), CliError> {
     let opt = |v: Option<f64>| v.map_or("not reached".to_string(), |t| format!("{t:.1} s"));
-    println!("{}", s.scenario);
-    println!("  peak main current       {:8.1} A", s.peak_main_current_a);
-    println!(
+    outln!("{}", s.scenario)?;
+    outln!("  peak main current       {:8.1} A", s.peak_main_current_a)?;
+    outln!(
         "  peak tractive effort    {:8.1} kN",
         s.peak_tractive_effort_kn
-    );
-    println!(
+    )?;
+    outln!(
         "  to 40 / 60 / 80 km/h    {} / {} / {}",
         opt(s.time_to_40_kmh_s),
         opt(s.time_to_60_kmh_s),
         opt(s.time_to_80_kmh_s)
-    );
-    println!(
+    )?;
+    outln!(
         "  after {:.0} s             {:.1} km/h, {:.0} m",
-        s.duration_s, s.final_speed_kmh, s.final_distance_m
-    );
-    println!(
+        s.duration_s,
+        s.final_speed_kmh,
+        s.final_distance_m
+    )?;
+    outln!(
         "  energy from the line    {:8.2} MJ ({:.2} MJ in starting resistors)",
-        s.energy_from_line_mj, s.energy_in_starting_resistors_mj
-    );
-    println!("  peak wheel creepage     {:8.4}", s.peak_wheel_creepage);
+        s.energy_from_line_mj,
+        s.energy_in_starting_resistors_mj
+    )?;
+    outln!("  peak wheel creepage     {:8.4}", s.peak_wheel_creepage)?;
     if s.overload_trips > 0 {
-        println!(
+        outln!(
             "  OVERLOAD RELAY TRIPPED at {:.2} s: the controller dropped to off",
             s.first_overload_trip_s.unwrap_or(0.0)
-        );
+        )?;
     }
-    println!(
+    outln!(
         "  solver: {} steps ({} rejected), {} events, {:.1} ms wall time",
         s.solver.steps,
         s.solver.rejected_steps,
         s.solver.events,
         wall_s * 1000.0
-    );
-    println!(
+    )?;
+    outln!(
         "Results in {}: timeseries.csv, summary.json, events.csv, scenario.toml, {} plot files",
         out.display(),
         figures
-    );
+    )
 }

@@ -1,4 +1,4 @@
-//! Rendering a figure to SVG text or PNG bytes and writing it atomically.
+//! Rendering a figure to SVG text or PNG bytes and writing it.
 
 use std::io::{self, Write};
 use std::path::Path;
@@ -8,7 +8,7 @@ use plotters::prelude::*;
 use super::draw::draw_figure;
 use super::figure::Figure;
 use super::stroke::Joins;
-use crate::atomic::write_atomically;
+use crate::atomic::write_file;
 
 /// An output file format.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -40,17 +40,17 @@ impl Format {
         }
     }
 
-    /// Renders `figure` and writes it to `path` atomically.
+    /// Renders `figure` and writes it to `path`.
     pub fn write(self, figure: &Figure<'_>, path: &Path) -> Result<(), OutputFailure> {
         match self {
             Format::Svg => {
                 let text = render_svg(figure).map_err(OutputFailure::Draw)?;
-                write_atomically(path, |w| w.write_all(text.as_bytes()))
+                write_file(path, |w| w.write_all(text.as_bytes()))
             }
             Format::Png => {
                 let size = figure.size();
                 let rgb = render_rgb(figure).map_err(OutputFailure::Draw)?;
-                write_atomically(path, |w| encode_png(w, size, &rgb))
+                write_file(path, |w| encode_png(w, size, &rgb))
             }
         }
         .map_err(OutputFailure::Write)

@@ -11,6 +11,7 @@ use tractive::contact::tangential::{ContactPatch, Creepage};
 use super::options::{finite, positive, CreepModel, Law, LawArgs, MaterialArgs, ProfileArgs};
 use super::patch::relative_curvatures;
 use crate::error::CliError;
+use crate::stdout::outln;
 use crate::table::SignalTable;
 
 /// Which creepage is swept.
@@ -135,13 +136,12 @@ pub fn run(args: &CreepArgs) -> Result<(), CliError> {
     let plot_table = clip_kalker(&table, &laws, normal_force);
     super::write_results(
         &args.out,
-        "creep.csv",
-        &table,
-        &plot_table,
+        &[("creep.csv", &table)],
+        &[&plot_table],
         crate::plot::CREEP_FIGURES,
         "creep",
     )?;
-    println!(
+    outln!(
         "patch at wheel y {:.3} mm, rail y {:.3} mm, contact angle {:.4} rad: a = {:.3} mm, b = {:.3} mm, N = {:.3} kN, p_max = {:.0} MPa",
         point.wheel_y * 1e3,
         point.rail_y * 1e3,
@@ -150,7 +150,7 @@ pub fn run(args: &CreepArgs) -> Result<(), CliError> {
         ellipse.b * 1e3,
         normal_force * 1e-3,
         ellipse.max_pressure * 1e-6
-    );
+    )?;
     for law in &laws {
         let column = table.column(&format!("f_{}", law.model.ident()));
         let (at, peak) = column.map_or((0, f64::NAN), |f| {
@@ -166,17 +166,17 @@ pub fn run(args: &CreepArgs) -> Result<(), CliError> {
         });
         let s = table.columns[0][at];
         match law.mu {
-            Some(mu) => println!(
+            Some(mu) => outln!(
                 "  {:15} μ0 {mu:.3}: largest F/N {peak:.4} at creepage {s:.5}",
                 law.model.name()
-            ),
-            None => println!(
+            )?,
+            None => outln!(
                 "  {:15} linear, no saturation (plot clipped at {KALKER_PLOT_LIMIT}·max μN; creep.csv has every value)",
                 law.model.name()
-            ),
+            )?,
         }
     }
-    println!("creep.csv and plots in {}", args.out.display());
+    outln!("creep.csv and plots in {}", args.out.display())?;
     Ok(())
 }
 

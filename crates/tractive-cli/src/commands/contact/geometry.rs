@@ -11,6 +11,7 @@ use tractive::contact::geometry::{
 
 use super::options::{finite, positive, ProfileArgs, Profiles};
 use crate::error::CliError;
+use crate::stdout::outln;
 use crate::table::SignalTable;
 
 /// Options of `tractive contact geometry`.
@@ -257,25 +258,25 @@ pub fn run(args: &GeometryArgs) -> Result<(), CliError> {
     let geometry_csv = geometry_table(&table, two_point_gap);
     let profile_csv = profile_table(&geometry, &profiles, &centred, &table, two_point_gap);
 
-    for (name, table) in [
-        ("geometry.csv", &geometry_csv),
-        ("conicity.csv", &conicity),
-        ("profiles.csv", &profile_csv),
-    ] {
-        super::write_results(
-            &args.out,
-            name,
-            table,
-            table,
-            crate::plot::CONTACT_GEOMETRY_FIGURES,
-            "geometry",
-        )?;
-    }
-    print_summary(&geometry_csv, &conicity, &args.out);
-    Ok(())
+    super::write_results(
+        &args.out,
+        &[
+            ("geometry.csv", &geometry_csv),
+            ("conicity.csv", &conicity),
+            ("profiles.csv", &profile_csv),
+        ],
+        &[&geometry_csv, &conicity, &profile_csv],
+        crate::plot::CONTACT_GEOMETRY_FIGURES,
+        "geometry",
+    )?;
+    print_summary(&geometry_csv, &conicity, &args.out)
 }
 
-fn print_summary(geometry: &SignalTable, conicity: &SignalTable, out: &Path) {
+fn print_summary(
+    geometry: &SignalTable,
+    conicity: &SignalTable,
+    out: &Path,
+) -> Result<(), CliError> {
     let get = |t: &SignalTable, name: &str| t.column(name).unwrap_or_default().to_vec();
     let y = get(geometry, "y");
     let two_point = |side: &str| {
@@ -291,19 +292,19 @@ fn print_summary(geometry: &SignalTable, conicity: &SignalTable, out: &Path) {
             _ => "none".to_string(),
         }
     };
-    println!(
+    outln!(
         "two-point contact: left wheel {}, right wheel {}",
         two_point("left"),
         two_point("right")
-    );
+    )?;
     for (a, g) in get(conicity, "amplitude")
         .iter()
         .zip(get(conicity, "conicity"))
     {
-        println!("  equivalent conicity at ŷ = {:.2} mm: {g:.4}", a * 1e3);
+        outln!("  equivalent conicity at ŷ = {:.2} mm: {g:.4}", a * 1e3)?;
     }
-    println!(
+    outln!(
         "geometry.csv, conicity.csv, profiles.csv and plots in {}",
         out.display()
-    );
+    )
 }

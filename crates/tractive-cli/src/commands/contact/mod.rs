@@ -10,28 +10,33 @@ mod point;
 
 use clap::Subcommand;
 
+use crate::atomic::ResultDir;
 use crate::error::CliError;
 use crate::plot::FigureSpec;
 use crate::table::SignalTable;
 use std::path::Path;
 
-/// Write `table` as `out/csv_name` and the figures of `specs` that `plot_table` feeds into
-/// `out/plots` (every file through a temporary file and a rename).
+/// Write each `(file name, table)` of `csv_files` into `out`, and into `out/plots` the figures
+/// of `specs` that each table of `plot_tables` feeds; all of it appears at once, or nothing.
 fn write_results(
     out: &Path,
-    csv_name: &str,
-    table: &SignalTable,
-    plot_table: &SignalTable,
+    csv_files: &[(&str, &SignalTable)],
+    plot_tables: &[&SignalTable],
     specs: &'static [FigureSpec],
     label: &str,
 ) -> Result<(), CliError> {
-    crate::error::create_output_dir(out)?;
-    table
-        .write_csv(&out.join(csv_name))
-        .map_err(|e| CliError::Failure(e.to_string()))?;
-    crate::plot::write_figure_set(specs, &[(label, plot_table)], &out.join("plots"))
-        .map_err(|e| CliError::Failure(format!("plots: {e}")))?;
-    Ok(())
+    let result_dir = ResultDir::create(out)?;
+    for (name, table) in csv_files {
+        table
+            .write_csv(&result_dir.path().join(name))
+            .map_err(|e| CliError::Failure(e.to_string()))?;
+    }
+    let plots = result_dir.path().join("plots");
+    for table in plot_tables {
+        crate::plot::write_figure_set(specs, &[(label, table)], &plots)
+            .map_err(|e| CliError::Failure(format!("plots: {e}")))?;
+    }
+    result_dir.commit()
 }
 
 /// The contact subcommands.

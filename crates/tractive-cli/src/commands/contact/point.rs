@@ -10,6 +10,7 @@ use super::options::{
 };
 use super::patch::{PatchContext, PatchReport, Status};
 use crate::error::CliError;
+use crate::stdout::{out, outln};
 
 /// Wheel loads `Q` (both wheels) or `QL,QR`, kN, positive.
 fn wheel_loads(text: &str) -> Result<(f64, f64), String> {
@@ -280,9 +281,9 @@ pub fn run(args: &PointArgs) -> Result<(), CliError> {
     if args.json {
         let text = serde_json::to_string_pretty(&report)
             .map_err(|e| CliError::Failure(format!("JSON output: {e}")))?;
-        println!("{text}");
+        outln!("{text}")?;
     } else {
-        print!("{}", table(&report));
+        out!("{}", table(&report))?;
     }
     Ok(())
 }
