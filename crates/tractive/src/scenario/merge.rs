@@ -30,7 +30,12 @@ pub(super) fn merge_into(base: &mut Value, over: Value) {
     }
 }
 
-/// Apply one `a.b.c=value` override; the value is read as TOML, or as a string if it is not.
+/// Apply one `a.b.c=value` override.
+///
+/// The value is read as TOML (a number, `true`/`false`, an array, an inline table, a quoted
+/// string). Where the scenario holds text at that path, the value is that text, with or without
+/// quotes (`name=2024` is the name "2024"). Elsewhere a value that is not TOML is text, except a
+/// number too large for a 64-bit float, which is an error.
 pub(super) fn apply_override(tree: &mut Value, assignment: &str) -> Result<(), ScenarioError> {
     let fail = |reason: &str| ScenarioError::Override {
         assignment: assignment.to_string(),
@@ -43,10 +48,12 @@ pub(super) fn apply_override(tree: &mut Value, assignment: &str) -> Result<(), S
     if path.is_empty() || path.split('.').any(|k| k.trim().is_empty()) {
         return Err(fail("the path must be dotted keys such as train.mass_t"));
     }
-    let value = parse_value(raw.trim());
     let keys: Vec<&str> = path.split('.').map(str::trim).collect();
+    let (last, parents) = keys
+        .split_last()
+        .ok_or_else(|| fail("the path must be dotted keys such as train.mass_t"))?;
     let mut node = tree;
-    for key in &keys[..keys.len() - 1] {
+    for key in parents {
         let table = node
             .as_table_mut()
             .ok_or_else(|| fail(&format!("`{key}` is inside a value that is not a table")))?;
@@ -57,17 +64,50 @@ pub(super) fn apply_override(tree: &mut Value, assignment: &str) -> Result<(), S
     let table = node
         .as_table_mut()
         .ok_or_else(|| fail("the parent of the last key is not a table"))?;
-    table.insert(keys[keys.len() - 1].to_string(), value);
+    let replaces_text = matches!(table.get(*last), Some(Value::String(_)));
+    let value = parse_value(raw.trim(), replaces_text)
+        .map_err(|reason| fail(&format!("{path}: {reason}, got {}", raw.trim())))?;
+    table.insert(last.to_string(), value);
     Ok(())
 }
 
-/// Read an override value as a TOML value (number, bool, array, quoted string) or a bare string.
-fn parse_value(raw: &str) -> Value {
-    format!("v = {raw}")
+/// Why an override value cannot be used.
+#[derive(Debug, thiserror::Error)]
+enum ValueError {
+    /// Numeric text beyond the range of `f64`.
+    #[error("the number is out of range (a 64-bit float reaches about ±1.8e308)")]
+    OutOfRange,
+}
+
+/// Read an override value: TOML, or text (see [`apply_override`]).
+fn parse_value(raw: &str, replaces_text: bool) -> Result<Value, ValueError> {
+    let toml = format!("v = {raw}")
         .parse::<Table>()
         .ok()
-        .and_then(|mut t| t.remove("v"))
-        .unwrap_or_else(|| Value::String(raw.to_string()))
+        .and_then(|mut t| t.remove("v"));
+    match toml {
+        Some(Value::String(text)) => Ok(Value::String(text)),
+        _ if replaces_text => Ok(Value::String(raw.to_string())),
+        // TOML reads `-1e400` as −∞ but rejects `1e400`: both are out of range.
+        Some(Value::Float(number)) if number.is_infinite() && looks_numeric(raw) => {
+            Err(ValueError::OutOfRange)
+        }
+        Some(value) => Ok(value),
+        None if looks_numeric(raw) => match raw.replace('_', "").parse::<f64>() {
+            Ok(number) if number.is_finite() => Ok(Value::Float(number)),
+            _ => Err(ValueError::OutOfRange),
+        },
+        None => Ok(Value::String(raw.to_string())),
+    }
+}
+
+/// Digits with at most a sign, a decimal point, an exponent and `_` separators: text that is
+/// meant as a number even where TOML cannot hold it (`1e400`, an integer beyond 64 bits).
+fn looks_numeric(raw: &str) -> bool {
+    raw.chars().any(|c| c.is_ascii_digit())
+        && raw
+            .chars()
+            .all(|c| c.is_ascii_digit() || matches!(c, '+' | '-' | '.' | 'e' | 'E' | '_'))
 }
 
 #[cfg(test)]
@@ -93,5 +133,34 @@ mod tests {
         assert_eq!(tree["adhesion"]["rail"].as_str(), Some("wet"));
         assert!(apply_override(&mut tree, "no_equals_sign").is_err());
         assert!(apply_override(&mut tree, "train..mass=1").is_err());
+    }
+
+    #[test]
+    fn a_value_replacing_text_is_that_text_quoted_or_not() {
+        let mut tree = parse_toml("a", "name = \"x\"\n[adhesion]\nrail = \"dry\"").unwrap();
+        apply_override(&mut tree, "name=2024").unwrap();
+        assert_eq!(tree["name"].as_str(), Some("2024"));
+        apply_override(&mut tree, "name=\"EU07 [test]\"").unwrap();
+        assert_eq!(tree["name"].as_str(), Some("EU07 [test]"));
+        apply_override(&mut tree, "name=true").unwrap();
+        assert_eq!(tree["name"].as_str(), Some("true"));
+        apply_override(&mut tree, "adhesion.rail= wet ").unwrap();
+        assert_eq!(tree["adhesion"]["rail"].as_str(), Some("wet"));
+    }
+
+    #[test]
+    fn a_number_beyond_f64_is_out_of_range_with_its_path() {
+        let mut tree = parse_toml("a", "[simulation]\nduration_s = 1.0").unwrap();
+        let error = apply_override(&mut tree, "simulation.duration_s=1e400").unwrap_err();
+        assert_eq!(
+            error.to_string(),
+            "--set simulation.duration_s=1e400: simulation.duration_s: the number is out of \
+             range (a 64-bit float reaches about ±1.8e308), got 1e400"
+        );
+        assert!(apply_override(&mut tree, "simulation.duration_s=-1e400").is_err());
+        apply_override(&mut tree, "simulation.duration_s=100000000000000000000").unwrap();
+        assert_eq!(tree["simulation"]["duration_s"].as_float(), Some(1e20));
+        apply_override(&mut tree, "simulation.duration_s=1e300").unwrap();
+        assert_eq!(tree["simulation"]["duration_s"].as_float(), Some(1e300));
     }
 }
