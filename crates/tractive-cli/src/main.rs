@@ -15,9 +15,20 @@ use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+/// What each exit code means, for `--help`.
+const EXIT_CODES: &str = "\
+Exit codes:
+  0  success (also when the reader of standard output stops early, as `| head` does)
+  1  a run or I/O failure: the solver failed, or a result or standard output could not be
+     written (an --out that cannot be created or written included); a previous result in
+     --out is then left as it was
+  2  bad input: an option, a scenario value or an input file (missing, unreadable or
+     malformed) is unusable; nothing is run and nothing is written
+  130, 143  stopped by SIGINT (Ctrl-C) or SIGTERM; no partial result is left behind";
+
 /// Electromechanical simulation of an electric rail vehicle pulling its train.
 #[derive(Parser, Debug)]
-#[command(name = "tractive", version, about)]
+#[command(name = "tractive", version, about, after_help = EXIT_CODES)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -26,6 +37,7 @@ struct Cli {
 #[derive(Subcommand, Debug)]
 enum Command {
     /// Run a scenario (the embedded EU07 default when no file is given) and write its results.
+    #[command(after_help = EXIT_CODES)]
     Run {
         /// Scenario file (TOML); keys left out take the default values.
         scenario: Option<PathBuf>,
@@ -33,6 +45,14 @@ enum Command {
         #[arg(long, default_value = "out")]
         out: PathBuf,
         /// Override a scenario value, e.g. --set train.mass_t=300 (repeatable).
+        ///
+        /// PATH is a dotted scenario path, as in the file `tractive scenario default` prints
+        /// (control.automatic.min_dwell_s). VALUE is read as TOML: a number (300, 2.5, 1e-3),
+        /// true or false, an array ([0.5, 0.4]), an inline table ({ t_s = 1, position = 2 }) or
+        /// a quoted string. Where the scenario holds text (name, adhesion.rail, control.mode)
+        /// VALUE is that text, quotes optional: --set name=2024. Elsewhere, text that is not
+        /// TOML is taken as text, and a number beyond ±1.8e308 is refused. Quote the whole
+        /// argument for the shell when it holds spaces or brackets: --set 'name=EU07, 300 t'.
         #[arg(long = "set", value_name = "PATH=VALUE")]
         overrides: Vec<String>,
         /// No progress bar and no summary on the terminal.
@@ -76,6 +96,7 @@ enum ScenarioAction {
 #[derive(Subcommand, Debug)]
 enum MotorAction {
     /// Derive the magnetisation k(I) from a motor's mechanical characteristic at full field.
+    #[command(allow_negative_numbers = true)]
     FitMagnetisation {
         /// CSV with columns current_A, speed_rpm (speed against current at full field).
         characteristic: PathBuf,

@@ -281,3 +281,171 @@ fn fit_magnetisation_recovers_k_from_a_generated_characteristic() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("line 2"), "{}", stderr(&o));
 }
+
+fn ready_scenario(name: &str) -> String {
+    format!("{}/../../scenarios/{name}", env!("CARGO_MANIFEST_DIR"))
+}
+
+#[test]
+fn the_summary_names_the_overrides_and_counts_the_events_of_events_csv() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = ready_scenario("paper_slow_control.toml");
+    let o = tractive(&[
+        "run",
+        &scenario,
+        "--out",
+        dir.path().to_str().unwrap(),
+        "--set",
+        "simulation.duration_s=30",
+        "--set",
+        "train.mass_t=400",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let printed = String::from_utf8(o.stdout).unwrap();
+    let title = printed.lines().next().unwrap();
+    assert!(
+        title.ends_with("(--set simulation.duration_s=30 --set train.mass_t=400)"),
+        "{title}"
+    );
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("summary.json")).unwrap())
+            .unwrap();
+    assert_eq!(summary["scenario"].as_str(), Some(title));
+    let events = std::fs::read_to_string(dir.path().join("events.csv")).unwrap();
+    let logged = events.lines().count() - 1;
+    assert!(logged > 0, "the schedule notches: {events}");
+    assert!(
+        printed.contains(&format!(" {logged} events (events.csv)")),
+        "{printed}"
+    );
+}
+
+#[test]
+fn set_reads_text_unquoted_where_the_scenario_has_text_and_refuses_numbers_beyond_f64() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = short_run(dir.path(), &["--set", "name=2024"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let summary = std::fs::read_to_string(dir.path().join("summary.json")).unwrap();
+    assert!(
+        summary.contains("\"scenario\": \"2024 (--set simulation.duration_s=8)\""),
+        "{summary}"
+    );
+    let earlier = std::fs::read(dir.path().join("timeseries.csv")).unwrap();
+    let o = short_run(dir.path(), &["--set", "simulation.duration_s=1e400"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains(
+            "--set simulation.duration_s=1e400: simulation.duration_s: the number is out of range"
+        ),
+        "{}",
+        stderr(&o)
+    );
+    assert_eq!(
+        std::fs::read(dir.path().join("timeseries.csv")).unwrap(),
+        earlier
+    );
+}
+
+#[test]
+fn compare_labels_runs_by_the_shortest_path_end_that_tells_them_apart() {
+    let dir = tempfile::tempdir().unwrap();
+    let (a, b) = (dir.path().join("A/run"), dir.path().join("B/run"));
+    assert!(short_run(&a, &[]).status.success());
+    assert!(short_run(&b, &["--set", "train.mass_t=400"])
+        .status
+        .success());
+    let out = dir.path().join("compare");
+    let o = tractive(&[
+        "compare",
+        a.to_str().unwrap(),
+        b.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(stderr(&o), "", "two whole runs: no warning");
+    let svg = std::fs::read_to_string(out.join("speed_time.svg")).unwrap();
+    assert!(svg.contains("\nA/run\n") && svg.contains("\nB/run\n"), "{svg}");
+}
+
+#[test]
+fn compare_refuses_a_time_series_without_samples_and_warns_of_missing_signals() {
+    let dir = tempfile::tempdir().unwrap();
+    let whole = dir.path().join("whole");
+    assert!(short_run(&whole, &[]).status.success());
+    let series = std::fs::read_to_string(whole.join("timeseries.csv")).unwrap();
+    let (header, _) = series.split_once('\n').unwrap();
+    let compare = |run: &Path| {
+        let out = dir.path().join("compare");
+        tractive(&[
+            "compare",
+            whole.to_str().unwrap(),
+            run.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ])
+    };
+
+    let titles_only = dir.path().join("titles_only");
+    std::fs::create_dir(&titles_only).unwrap();
+    std::fs::write(titles_only.join("timeseries.csv"), format!("{header}\n")).unwrap();
+    let o = compare(&titles_only);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("titles_only/timeseries.csv: no samples, only the title row"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!dir.path().join("compare").exists(), "nothing written");
+
+    // The first ten columns of every row.
+    let narrow = dir.path().join("narrow");
+    std::fs::create_dir(&narrow).unwrap();
+    let cut: String = series
+        .lines()
+        .map(|line| line.split(',').take(10).collect::<Vec<_>>().join(",") + "\n")
+        .collect();
+    std::fs::write(narrow.join("timeseries.csv"), cut).unwrap();
+    let o = compare(&narrow);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let columns = header.split(',').count();
+    let expected = format!("narrow/timeseries.csv has 10 of the {columns} signals");
+    assert!(stderr(&o).contains(&expected), "{}", stderr(&o));
+}
+
+#[test]
+fn a_negative_voltage_is_refused_by_its_rule_with_exit_code_2() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("characteristic.csv");
+    std::fs::write(&file, "current_A,speed_rpm\n100,1000\n200,700\n").unwrap();
+    let o = tractive(&[
+        "motor",
+        "fit-magnetisation",
+        file.to_str().unwrap(),
+        "--voltage",
+        "-1500",
+        "--resistance",
+        "0.14",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("--voltage: motor voltage must be finite and > 0 V, got -1500"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(o.stdout.is_empty());
+}
+
+#[test]
+fn help_states_the_exit_codes_and_the_set_value_syntax() {
+    for args in [&["--help"][..], &["run", "--help"]] {
+        let o = tractive(args);
+        let help = String::from_utf8(o.stdout).unwrap();
+        for code in ["0  success", "1  a run or I/O failure", "2  bad input"] {
+            assert!(help.contains(code), "{args:?}: {help}");
+        }
+    }
+    let o = tractive(&["run", "--help"]);
+    let help = String::from_utf8(o.stdout).unwrap();
+    assert!(help.contains("quotes optional: --set name=2024"), "{help}");
+}

@@ -19,8 +19,9 @@ pub fn run(
     overrides: &[String],
     quiet: bool,
 ) -> Result<(), CliError> {
-    let scenario =
+    let mut scenario =
         Scenario::load(scenario_path, overrides).map_err(|e| CliError::Input(e.to_string()))?;
+    scenario.name = name_with_overrides(&scenario.name, overrides);
     let result_dir = ResultDir::create(out)?;
     let mut progress = Progress::new(scenario.simulation.duration_s, quiet);
     let started = Instant::now();
@@ -49,9 +50,33 @@ pub fn run(
     result_dir.commit()?;
 
     if !quiet {
-        print_summary(&summary, wall.as_secs_f64(), out, figures.len())?;
+        print_summary(
+            &summary,
+            sim.events.len(),
+            wall.as_secs_f64(),
+            out,
+            figures.len(),
+        )?;
     }
     Ok(())
+}
+
+/// The scenario's name followed by the overrides that changed what it describes, e.g.
+/// `EU07 start-up (--set train.mass_t=400)`; an override of the name itself is the name.
+fn name_with_overrides(name: &str, overrides: &[String]) -> String {
+    let changes: Vec<String> = overrides
+        .iter()
+        .filter(|o| {
+            o.split_once('=')
+                .is_none_or(|(path, _)| path.trim() != "name")
+        })
+        .map(|o| format!("--set {}", o.trim()))
+        .collect();
+    if changes.is_empty() {
+        name.to_string()
+    } else {
+        format!("{name} ({})", changes.join(" "))
+    }
 }
 
 /// A label for plots: the scenario file's stem, or "default".
@@ -100,7 +125,13 @@ fn write_text(path: &Path, text: &str) -> Result<(), CliError> {
     })
 }
 
-fn print_summary(s: &Summary, wall_s: f64, out: &Path, figures: usize) -> Result<(), CliError> {
+fn print_summary(
+    s: &Summary,
+    events: usize,
+    wall_s: f64,
+    out: &Path,
+    figures: usize,
+) -> Result<(), CliError> {
     let opt = |v: Option<f64>| v.map_or("not reached".to_string(), |t| format!("{t:.1} s"));
     outln!("{}", s.scenario)?;
     outln!("  peak main current       {:8.1} A", s.peak_main_current_a)?;
@@ -133,10 +164,9 @@ fn print_summary(s: &Summary, wall_s: f64, out: &Path, figures: usize) -> Result
         )?;
     }
     outln!(
-        "  solver: {} steps ({} rejected), {} events, {:.1} ms wall time",
+        "  solver: {} steps ({} rejected), {events} events (events.csv), {:.1} ms wall time",
         s.solver.steps,
         s.solver.rejected_steps,
-        s.solver.events,
         wall_s * 1000.0
     )?;
     outln!(
