@@ -365,7 +365,10 @@ fn compare_labels_runs_by_the_shortest_path_end_that_tells_them_apart() {
     assert!(o.status.success(), "{}", stderr(&o));
     assert_eq!(stderr(&o), "", "two whole runs: no warning");
     let svg = std::fs::read_to_string(out.join("speed_time.svg")).unwrap();
-    assert!(svg.contains("\nA/run\n") && svg.contains("\nB/run\n"), "{svg}");
+    assert!(
+        svg.contains("\nA/run\n") && svg.contains("\nB/run\n"),
+        "{svg}"
+    );
 }
 
 #[test]
@@ -448,4 +451,65 @@ fn help_states_the_exit_codes_and_the_set_value_syntax() {
     let o = tractive(&["run", "--help"]);
     let help = String::from_utf8(o.stdout).unwrap();
     assert!(help.contains("quotes optional: --set name=2024"), "{help}");
+}
+
+/// A line of `--help` that starts an option's entry (`--out <OUT>`, `-h, --help`).
+fn is_option_line(line: &str) -> bool {
+    let line = line.trim_start();
+    line.starts_with("--") || (line.starts_with('-') && line.chars().nth(2) == Some(','))
+}
+
+/// The `[default: …]` that `tractive ARGS --help` gives `option`, if any.
+fn help_default(command: &[&str], option: &str) -> Option<String> {
+    let mut args = command.to_vec();
+    args.push("--help");
+    let help = String::from_utf8(tractive(&args).stdout).unwrap();
+    let lines: Vec<&str> = help.lines().collect();
+    let start = lines
+        .iter()
+        .position(|l| l.trim_start().starts_with(&format!("{option} ")))?;
+    let own = std::iter::once(lines[start]).chain(
+        lines[start + 1..]
+            .iter()
+            .copied()
+            .take_while(|l| !is_option_line(l)),
+    );
+    own.filter_map(|l| l.split_once("[default: "))
+        .map(|(_, rest)| rest.trim_end().trim_end_matches(']').to_string())
+        .next()
+}
+
+#[test]
+fn the_defaults_in_the_readme_command_tables_are_those_of_help() {
+    let readme =
+        std::fs::read_to_string(format!("{}/../../README.md", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    let mut checked = 0;
+    for row in readme.lines().filter(|l| l.starts_with("| `tractive ")) {
+        let usage = row.split('`').nth(1).unwrap().replace("\\|", "|");
+        let tokens: Vec<&str> = usage
+            .split_whitespace()
+            .map(|t| t.trim_matches(|c| c == '[' || c == ']'))
+            .collect();
+        let command: Vec<&str> = tokens[1..]
+            .iter()
+            .copied()
+            .take_while(|t| t.chars().all(|c| c.is_ascii_lowercase() || c == '-'))
+            .filter(|t| !t.starts_with('-'))
+            .collect();
+        for pair in tokens.windows(2) {
+            let (option, value) = (pair[0], pair[1]);
+            let placeholder = value
+                .chars()
+                .all(|c| c.is_ascii_uppercase() || c == '_' || c == '.');
+            if !option.starts_with("--") || value.starts_with("--") || placeholder {
+                continue;
+            }
+            let stated = value.split('|').next().unwrap();
+            if let Some(default) = help_default(&command, option) {
+                assert_eq!(stated, default, "{command:?} {option} in the README");
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked >= 15, "only {checked} defaults found in the README");
 }
