@@ -29,7 +29,7 @@ pub struct ResultDir {
     target: PathBuf,
     // Dropped in this order: the temporary directory is removed before signals act again.
     staging: TempDir,
-    deferral: Deferral,
+    _deferral: Deferral,
 }
 
 impl ResultDir {
@@ -69,7 +69,7 @@ impl ResultDir {
         Ok(ResultDir {
             target: target.to_path_buf(),
             staging,
-            deferral,
+            _deferral: deferral,
         })
     }
 
@@ -79,42 +79,38 @@ impl ResultDir {
     }
 
     /// Move the finished result into place as a whole; on failure the previous result in the
-    /// target stays as it was.
-    pub fn commit(self) -> Result<(), CliError> {
+    /// target stays as it was. What is left of the temporary directory goes when `self` is
+    /// dropped, before signals act again.
+    pub fn commit(mut self) -> Result<(), CliError> {
         interrupt::checkpoint();
-        let ResultDir {
-            target,
-            staging,
-            deferral,
-        } = self;
         let fail = |what: &str, e: io::Error| {
-            CliError::Failure(format!("--out {}: {what}: {e}", target.display()))
+            CliError::Failure(format!("--out {}: {what}: {e}", self.target.display()))
         };
-        if !target.is_dir() {
-            std::fs::rename(staging.path(), &target)
+        if !self.target.is_dir() {
+            std::fs::rename(self.staging.path(), &self.target)
                 .map_err(|e| fail("cannot move the results into place", e))?;
             // Renamed: nothing is left to remove.
-            let _ = staging.keep();
-        } else if let Err(failure) = replace_entries(staging.path(), &target, &|from, to| {
-            std::fs::rename(from, to)
-        }) {
-            return Err(match failure {
-                Replacement::RolledBack(e) => fail("cannot move the results into place", e),
-                Replacement::Stuck(e) => {
-                    let kept = staging.keep().join(PREVIOUS);
-                    fail(
-                        &format!(
-                            "cannot move the results into place, nor all of the previous result \
-                             back; what is missing is in {}",
-                            kept.display()
-                        ),
-                        e,
-                    )
-                }
-            });
+            self.staging.disable_cleanup(true);
+            return Ok(());
         }
-        drop(deferral);
-        Ok(())
+        let rename = |from: &Path, to: &Path| std::fs::rename(from, to);
+        match replace_entries(self.staging.path(), &self.target, &rename) {
+            Ok(()) => Ok(()),
+            Err(Replacement::RolledBack(e)) => Err(fail("cannot move the results into place", e)),
+            Err(Replacement::Stuck(e)) => {
+                let kept = self.staging.path().join(PREVIOUS);
+                let message = fail(
+                    &format!(
+                        "cannot move the results into place, nor all of the previous result \
+                         back; what is missing is in {}",
+                        kept.display()
+                    ),
+                    e,
+                );
+                self.staging.disable_cleanup(true);
+                Err(message)
+            }
+        }
     }
 }
 
