@@ -3,17 +3,32 @@
 mod atomic;
 mod commands;
 mod error;
+mod interrupt;
 mod plot;
 mod progress;
+mod stdout;
 mod table;
 
 use clap::{Parser, Subcommand};
+use error::CliError;
+use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+/// What each exit code means, for `--help`.
+const EXIT_CODES: &str = "\
+Exit codes:
+  0  success (also when the reader of standard output stops early, as `| head` does)
+  1  a run or I/O failure: the solver failed, or a result or standard output could not be
+     written (an --out that cannot be created or written included); a previous result in
+     --out is then left as it was
+  2  bad input: an option, a scenario value or an input file (missing, unreadable or
+     malformed) is unusable; nothing is run and nothing is written
+  130, 143  stopped by SIGINT (Ctrl-C) or SIGTERM; no partial result is left behind";
+
 /// Electromechanical simulation of an electric rail vehicle pulling its train.
 #[derive(Parser, Debug)]
-#[command(name = "tractive", version, about)]
+#[command(name = "tractive", version, about, after_help = EXIT_CODES)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -22,6 +37,7 @@ struct Cli {
 #[derive(Subcommand, Debug)]
 enum Command {
     /// Run a scenario (the embedded EU07 default when no file is given) and write its results.
+    #[command(after_help = EXIT_CODES)]
     Run {
         /// Scenario file (TOML); keys left out take the default values.
         scenario: Option<PathBuf>,
@@ -29,6 +45,14 @@ enum Command {
         #[arg(long, default_value = "out")]
         out: PathBuf,
         /// Override a scenario value, e.g. --set train.mass_t=300 (repeatable).
+        ///
+        /// PATH is a dotted scenario path, as in the file `tractive scenario default` prints
+        /// (control.automatic.min_dwell_s). VALUE is read as TOML: a number (300, 2.5, 1e-3),
+        /// true or false, an array ([0.5, 0.4]), an inline table ({ t_s = 1, position = 2 }) or
+        /// a quoted string. Where the scenario holds text (name, adhesion.rail, control.mode)
+        /// VALUE is that text, quotes optional: --set name=2024. Elsewhere, text that is not
+        /// TOML is taken as text, and a number beyond ±1.8e308 is refused. Quote the whole
+        /// argument for the shell when it holds spaces or brackets: --set 'name=EU07, 300 t'.
         #[arg(long = "set", value_name = "PATH=VALUE")]
         overrides: Vec<String>,
         /// No progress bar and no summary on the terminal.
@@ -72,6 +96,7 @@ enum ScenarioAction {
 #[derive(Subcommand, Debug)]
 enum MotorAction {
     /// Derive the magnetisation k(I) from a motor's mechanical characteristic at full field.
+    #[command(allow_negative_numbers = true)]
     FitMagnetisation {
         /// CSV with columns current_A, speed_rpm (speed against current at full field).
         characteristic: PathBuf,
@@ -86,6 +111,13 @@ enum MotorAction {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    if let Err(e) = interrupt::install() {
+        let _ = writeln!(
+            std::io::stderr(),
+            "error: cannot handle SIGINT and SIGTERM: {e}"
+        );
+        return ExitCode::FAILURE;
+    }
     let result = match cli.command {
         Command::Run {
             scenario,
@@ -96,8 +128,7 @@ fn main() -> ExitCode {
         Command::Scenario {
             action: ScenarioAction::Default,
         } => {
-            print!("{}", tractive::scenario::DEFAULT_SCENARIO_TOML);
-            Ok(())
+            stdout::out!("{}", tractive::scenario::DEFAULT_SCENARIO_TOML)
         }
         Command::Signals => commands::signals::print(),
         Command::Compare { runs, out } => commands::compare::compare(&runs, &out),
@@ -111,10 +142,12 @@ fn main() -> ExitCode {
         } => commands::motor::fit_magnetisation(&characteristic, voltage, resistance),
         Command::Contact { action } => commands::contact::run(&action),
     };
-    match result {
+    match result.and_then(|()| stdout::flush()) {
         Ok(()) => ExitCode::SUCCESS,
+        Err(CliError::StdoutClosed) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("error: {e}");
+            // Nothing is left to tell if even standard error cannot be written.
+            let _ = writeln!(std::io::stderr(), "error: {e}");
             ExitCode::from(e.exit_code())
         }
     }

@@ -1,6 +1,7 @@
 //! `tractive signals`: the recorded signals of the default scenario with units and meanings.
 
 use crate::error::CliError;
+use crate::stdout::outln;
 use tractive::scenario::Scenario;
 use tractive::sim::{recorded_signals, SignalSet, System};
 
@@ -16,16 +17,16 @@ pub fn print() -> Result<(), CliError> {
         .map(|s| s.unit.chars().count() + 2)
         .max()
         .unwrap_or(0);
-    println!("Columns of timeseries.csv for the default scenario (header: name [unit]):");
+    outln!("Columns of timeseries.csv for the default scenario (header: name [unit]):")?;
     for s in &signals {
         let unit = format!("[{}]", s.unit);
         let pad = unit_width.saturating_sub(unit.chars().count());
-        println!(
+        outln!(
             "  {:width$}  {unit}{}  {}",
             s.name,
             " ".repeat(pad),
             s.meaning
-        );
+        )?;
     }
     Ok(())
 }

@@ -12,6 +12,7 @@ use super::options::{
 };
 use super::patch::{PatchReport, Status, Vec3};
 use crate::error::CliError;
+use crate::stdout::{out, outln};
 
 /// Wheel loads `Q` (both wheels) or `QL,QR`, kN, within [`limits::WHEEL_LOAD`].
 fn wheel_loads(text: &str) -> Result<(f64, f64), String> {
@@ -303,9 +304,9 @@ pub fn run(args: &PointArgs) -> Result<(), CliError> {
     if args.json {
         let text = serde_json::to_string_pretty(&report)
             .map_err(|e| CliError::Failure(format!("JSON output: {e}")))?;
-        println!("{text}");
+        outln!("{text}")?;
     } else {
-        print!("{}", table(&report));
+        out!("{}", table(&report))?;
     }
     Ok(())
 }
