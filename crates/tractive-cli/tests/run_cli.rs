@@ -194,15 +194,19 @@ fn the_printed_default_scenario_is_a_valid_starting_point() {
 }
 
 #[test]
-fn signals_lists_every_column_with_its_unit() {
+fn signals_lists_every_column_of_the_default_time_series_with_its_unit() {
     let o = tractive(&["signals"]);
     let text = String::from_utf8(o.stdout).unwrap();
-    for s in tractive::sim::SIGNALS {
-        assert!(
-            text.contains(s.name) && text.contains(&format!("[{}]", s.unit)),
-            "{}",
-            s.name
-        );
+    let dir = tempfile::tempdir().unwrap();
+    assert!(short_run(dir.path(), &[]).status.success());
+    let csv = std::fs::read_to_string(dir.path().join("timeseries.csv")).unwrap();
+    let header = csv.lines().next().unwrap();
+    for column in header.split(',') {
+        let (name, unit) = column.split_once(' ').unwrap();
+        let listed = text
+            .lines()
+            .any(|l| l.split_whitespace().next() == Some(name) && l.contains(unit));
+        assert!(listed, "{column} is not listed by `tractive signals`");
     }
 }
 

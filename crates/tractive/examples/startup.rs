@@ -14,7 +14,10 @@ pub fn main() -> Result<(), Box<dyn std::error::Error>> {
     let sim = simulate(&scenario, &mut |_| {})?;
     let summary = Summary::of(&scenario.name, scenario.simulation.duration_s, &sim);
     println!("{}", summary.scenario);
-    println!("  peak main current   {:7.1} A", summary.peak_main_current_a);
+    println!(
+        "  peak main current   {:7.1} A",
+        summary.peak_main_current_a
+    );
     println!(
         "  after {:.0} s         {:7.1} km/h",
         summary.duration_s, summary.final_speed_kmh

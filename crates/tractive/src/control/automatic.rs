@@ -100,7 +100,8 @@ impl Controller for AutomaticStart {
             self.watched.push(Watch::Overload);
         }
         if self.notching {
-            self.watched.extend([Watch::NotchCurrent, Watch::TargetSpeed]);
+            self.watched
+                .extend([Watch::NotchCurrent, Watch::TargetSpeed]);
         }
     }
 

@@ -286,4 +286,3 @@ mod tests {
         assert_eq!(s.next_change_after(3.0), None);
     }
 }
-

@@ -55,7 +55,10 @@ pub enum DependencyError {
 impl DependencyGraph {
     /// A component writes `key` from `sources` (several writers of one port add up).
     pub fn port(&mut self, key: PortKey, sources: &[Source]) {
-        self.ports.entry(key).or_default().extend_from_slice(sources);
+        self.ports
+            .entry(key)
+            .or_default()
+            .extend_from_slice(sources);
     }
 
     /// The derivative of `state` is computed from `sources`.
@@ -113,7 +116,10 @@ impl DependencyGraph {
         if visiting.contains(&key) {
             return Err(DependencyError::Cycle(key));
         }
-        let sources = self.ports.get(&key).ok_or(DependencyError::Unwritten(key))?;
+        let sources = self
+            .ports
+            .get(&key)
+            .ok_or(DependencyError::Unwritten(key))?;
         visiting.push(key);
         let mut states = Vec::new();
         for s in sources {
@@ -140,8 +146,14 @@ mod tests {
         let mut g = DependencyGraph::default();
         g.port(PortKey::MotorTorque(0), &[Source::State(current)]);
         g.port(PortKey::MotorSpeed(0), &[Source::State(speed)]);
-        g.row(current, &[Source::State(current), Source::Port(PortKey::MotorSpeed(0))]);
-        g.row(speed, &[Source::Port(PortKey::MotorTorque(0)), Source::State(speed)]);
+        g.row(
+            current,
+            &[Source::State(current), Source::Port(PortKey::MotorSpeed(0))],
+        );
+        g.row(
+            speed,
+            &[Source::Port(PortKey::MotorTorque(0)), Source::State(speed)],
+        );
         g.row(energy, &[Source::Port(PortKey::MotorTorque(0))]);
         let pairs = g.resolve().unwrap();
         assert!(pairs.contains(&(current, speed)) && pairs.contains(&(speed, current)));
@@ -155,7 +167,10 @@ mod tests {
         let x = d.add("x", "m", 1.0);
         let mut g = DependencyGraph::default();
         g.row(x, &[Source::Port(PortKey::BodySpeed)]);
-        assert_eq!(g.resolve(), Err(DependencyError::Unwritten(PortKey::BodySpeed)));
+        assert_eq!(
+            g.resolve(),
+            Err(DependencyError::Unwritten(PortKey::BodySpeed))
+        );
         g.port(PortKey::BodySpeed, &[Source::Port(PortKey::BodyLoad)]);
         g.port(PortKey::BodyLoad, &[Source::Port(PortKey::BodySpeed)]);
         assert!(matches!(g.resolve(), Err(DependencyError::Cycle(_))));

@@ -162,6 +162,21 @@ struct Collected {
     accepted: Vec<(f64, Vec<f64>)>,
 }
 
+impl Collected {
+    /// Samples and accepted points merged by time (a sample first at a shared time), each with
+    /// whether it is a sample.
+    fn in_time_order(&self) -> Vec<(f64, &[f64], bool)> {
+        let mut points: Vec<(f64, &[f64], bool)> = self
+            .samples
+            .iter()
+            .map(|(t, y)| (*t, y.as_slice(), true))
+            .chain(self.accepted.iter().map(|(t, y)| (*t, y.as_slice(), false)))
+            .collect();
+        points.sort_by(|a, b| a.0.total_cmp(&b.0));
+        points
+    }
+}
+
 impl Observer for Collected {
     fn sample(&mut self, t: f64, y: &[f64]) {
         self.samples.push((t, y.to_vec()));
@@ -247,7 +262,15 @@ impl Runner {
     }
 
     fn observe(&mut self, t: f64, y: &[f64]) {
-        self.system.evaluate(y, &mut self.scratch);
+        self.observe_evaluated(t, y, false);
+    }
+
+    /// Track the summary figures at (t, y); `evaluated` when the system was just evaluated there
+    /// (by recording a sample).
+    fn observe_evaluated(&mut self, t: f64, y: &[f64], evaluated: bool) {
+        if !evaluated || self.set == SignalSet::SummaryOnly {
+            self.system.evaluate(y, &mut self.scratch);
+        }
         let measured = self.system.probe().measure(y);
         self.tracked.observe(t, &measured, self.system.ports());
     }
@@ -276,7 +299,11 @@ impl Runner {
     fn track_watch(&self) -> Vec<TrackWatch> {
         let x = self.system.probe().measure(&self.y).position;
         let track = self.system.track();
-        let mut watch: Vec<TrackWatch> = track.next_jump_after(x).map(TrackWatch::Jump).into_iter().collect();
+        let mut watch: Vec<TrackWatch> = track
+            .next_jump_after(x)
+            .map(TrackWatch::Jump)
+            .into_iter()
+            .collect();
         if x < track.end_m() {
             watch.push(TrackWatch::End(track.end_m()));
         }
@@ -373,12 +400,12 @@ pub fn simulate(
                 &mut clock,
             )?
         };
-        for (ts, ys) in &collected.accepted {
-            run.observe(*ts, ys);
-        }
-        for (ts, ys) in &collected.samples {
-            run.record(*ts, ys);
-            progress(*ts);
+        for (ts, ys, sample) in collected.in_time_order() {
+            if sample {
+                run.record(ts, ys);
+                progress(ts);
+            }
+            run.observe_evaluated(ts, ys, sample);
         }
         match stop {
             StopReason::ReachedStop if run.t >= sim.duration_s => break,

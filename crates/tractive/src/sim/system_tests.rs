@@ -37,8 +37,9 @@ fn system(variant: usize, position: u32, field_step: u32) -> (System, Scenario) 
     (system, scenario)
 }
 
-/// A motoring state near the operating range: currents, speeds with small slip, small twists.
-fn state(system: &System, scenario: &Scenario, seed: &[f64]) -> Vec<f64> {
+/// A motoring state near the operating range: currents (none when the circuit is open, as the
+/// switch to off leaves it), speeds with small slip, small twists.
+fn state(system: &System, scenario: &Scenario, seed: &[f64], closed: bool) -> Vec<f64> {
     let layout = system.layout();
     let mut y = system.initial_state();
     let v = 1.0 + 35.0 * seed[0];
@@ -48,7 +49,11 @@ fn state(system: &System, scenario: &Scenario, seed: &[f64]) -> Vec<f64> {
         let u = seed[1 + k % (seed.len() - 1)];
         let name = spec.name.as_str();
         y[k] = if name.starts_with("I_") {
-            50.0 + 700.0 * u
+            if closed {
+                50.0 + 700.0 * u
+            } else {
+                0.0
+            }
         } else if name.starts_with("omega_w") {
             v / r * (1.0 + 0.004 * u)
         } else if name.starts_with("omega_m") {
@@ -59,8 +64,10 @@ fn state(system: &System, scenario: &Scenario, seed: &[f64]) -> Vec<f64> {
             v
         } else if name.starts_with("v_train") {
             v * (1.0 + 0.01 * (u - 0.5))
-        } else if name == "x" || name.starts_with("x_train") {
-            200.0 + 10.0 * u
+        } else if name == "x" {
+            200.0
+        } else if name.starts_with("x_train") {
+            200.0 - 0.05 * u
         } else {
             y[k]
         };
@@ -89,7 +96,7 @@ proptest! {
         seed in prop::collection::vec(0.0..1.0_f64, 8),
     ) {
         let (mut system, scenario) = system(variant, position, field_step);
-        let y = state(&system, &scenario, &seed);
+        let y = state(&system, &scenario, &seed, position > 0);
         let mut dy = vec![0.0; y.len()];
         system.evaluate(&y, &mut dy);
         let ledger = *system.ledger();
@@ -110,11 +117,11 @@ proptest! {
         seed in prop::collection::vec(0.0..1.0_f64, 8),
     ) {
         let (mut system, scenario) = system(variant, position, field_step);
-        let y = state(&system, &scenario, &seed);
+        let y = state(&system, &scenario, &seed, position > 0);
         let mut dy = vec![0.0; y.len()];
         system.evaluate(&y, &mut dy);
         let rate = system.ledger().storage_rate();
-        let h = 1e-6;
+        let h = 1e-4;
         let along = |s: f64| -> Vec<f64> { y.iter().zip(&dy).map(|(a, d)| a + s * d).collect() };
         let numeric = (system.stored_energy(&along(h)) - system.stored_energy(&along(-h))) / (2.0 * h);
         let scale = system.ledger().magnitude().max(1.0);
@@ -131,7 +138,7 @@ proptest! {
         let (mut system, scenario) = system(variant, position, field_step);
         let pattern = system.sparsity().expect("declared");
         let quadratures = system.layout().quadratures();
-        let y = state(&system, &scenario, &seed);
+        let y = state(&system, &scenario, &seed, position > 0);
         let n = y.len();
         let mut f0 = vec![0.0; n];
         system.evaluate(&y, &mut f0);

@@ -61,9 +61,7 @@ impl Track {
 
     /// Whether gradient and curvature are the same everywhere (nothing depends on chainage).
     pub fn is_uniform(&self) -> bool {
-        self.segments
-            .windows(2)
-            .all(|w| !jumps(&w[0], &w[1]))
+        self.segments.windows(2).all(|w| !jumps(&w[0], &w[1]))
     }
 
     /// The first chainage beyond `x` where gradient or curvature jumps, m.
@@ -126,7 +124,11 @@ mod tests {
         let t = track();
         assert_eq!(t.at(0.0).end_m, 150.0);
         assert_eq!(t.at(149.9).end_m, 150.0);
-        assert_eq!(t.at(150.0).end_m, 175.0, "a boundary starts the next segment");
+        assert_eq!(
+            t.at(150.0).end_m,
+            175.0,
+            "a boundary starts the next segment"
+        );
         assert_eq!(t.at(1.0e6).end_m, 175.0, "the last segment continues");
         assert_eq!(t.next_jump_after(100.0), Some(150.0));
         assert_eq!(t.next_jump_after(150.0), None);

@@ -210,12 +210,16 @@ pub(crate) fn validate(points: &[[f64; 2]]) -> Result<bool, (usize, Problem)> {
             ));
         }
     }
-    if let Some((i, distance)) = points
+    // A spike also lifts its neighbours off their chords: of the first run of points off their
+    // chords, name the one farthest off.
+    let off_chord: Vec<(usize, f64)> = points
         .windows(3)
         .map(|w| distance_to_segment(w[1], w[0], w[2]))
         .enumerate()
-        .find(|(_, d)| PROFILE_SPIKE.check(*d).is_err())
-    {
+        .skip_while(|(_, d)| PROFILE_SPIKE.check(*d).is_ok())
+        .take_while(|(_, d)| PROFILE_SPIKE.check(*d).is_err())
+        .collect();
+    if let Some(&(i, distance)) = off_chord.iter().max_by(|a, b| a.1.total_cmp(&b.1)) {
         return Err((
             i + 1,
             Problem::Spike {

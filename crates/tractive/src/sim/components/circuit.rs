@@ -26,13 +26,11 @@ impl TractionCircuit {
     /// The circuit of `2 × params.motors_per_group` motors, declaring its four currents.
     pub fn new(params: CircuitParams, states: &mut StateDeclarations) -> TractionCircuit {
         let m = params.motors_per_group;
-        let label = |g: usize| -> String {
-            (g * m + 1..=(g + 1) * m).map(|k| k.to_string()).collect()
-        };
+        let label =
+            |g: usize| -> String { (g * m + 1..=(g + 1) * m).map(|k| k.to_string()).collect() };
         let labels = [label(0), label(1)];
-        let mut current = |prefix: &str, g: usize| {
-            states.add(format!("{prefix}{}", labels[g]), "A", 1.0)
-        };
+        let mut current =
+            |prefix: &str, g: usize| states.add(format!("{prefix}{}", labels[g]), "A", 1.0);
         let armature = [current("I_a", 0), current("I_a", 1)];
         let field = [current("I_sz", 0), current("I_sz", 1)];
         TractionCircuit {
@@ -136,9 +134,7 @@ impl Component for TractionCircuit {
         ledger.book(EnergyTerm::CircuitLoss, heat.supply + heat.resistive);
         let branch_current_squared = match setting.grouping {
             Grouping::Series => currents.armature[0].powi(2),
-            Grouping::SeriesParallel => {
-                currents.armature[0].powi(2) + currents.armature[1].powi(2)
-            }
+            Grouping::SeriesParallel => currents.armature[0].powi(2) + currents.armature[1].powi(2),
         };
         ledger.book(
             EnergyTerm::StartingLoss,

@@ -52,7 +52,11 @@ impl CoupledTrain {
     ) -> CoupledTrain {
         let coaches = (1..=count)
             .map(|k| {
-                let suffix = if count == 1 { String::new() } else { k.to_string() };
+                let suffix = if count == 1 {
+                    String::new()
+                } else {
+                    k.to_string()
+                };
                 Coach {
                     position: states.add(format!("x_train{suffix}"), "m", 1.0),
                     speed: states.add(format!("v_train{suffix}"), "m/s", 1.0),

@@ -207,7 +207,9 @@ impl Component for Wheelset {
                 Signal::new(
                     format!("s_{n}"),
                     "-",
-                    format!("longitudinal creepage of wheelset {n}, (v - ωr)/V_ref (< 0 when driving)"),
+                    format!(
+                        "longitudinal creepage of wheelset {n}, (v - ωr)/V_ref (< 0 when driving)"
+                    ),
                 )
             },
             port.creepage,
@@ -218,7 +220,9 @@ impl Component for Wheelset {
                 Signal::new(
                     format!("F_x{n}L"),
                     "N",
-                    format!("longitudinal contact force of the rail on the left wheel of wheelset {n}"),
+                    format!(
+                        "longitudinal contact force of the rail on the left wheel of wheelset {n}"
+                    ),
                 )
             },
             port.left_contact_force,
