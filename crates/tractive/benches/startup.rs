@@ -33,5 +33,33 @@ fn startup(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, startup);
+/// A model with 113 states: the Co'Co' variant (six flexible drives, six creeping wheelsets)
+/// pulling 40 coaches on drawbars, with the coloured and the dense finite-difference Jacobian.
+fn coloured_jacobian(c: &mut Criterion) {
+    let text = include_str!("../../../scenarios/coco_six_motors.toml");
+    let mut group = c.benchmark_group("coco_40_coaches_120s");
+    group.sample_size(10);
+    for method in ["coloured", "dense"] {
+        let overrides = [
+            "train.coupling=drawbar".to_string(),
+            "train.coaches=40".to_string(),
+            "simulation.signals=summary_only".to_string(),
+            format!("simulation.jacobian={method}"),
+        ];
+        let scenario =
+            Scenario::from_sources(Some(("coco_six_motors.toml".into(), text)), &overrides)
+                .expect("valid scenario");
+        let stats = simulate(&scenario, &mut |_| {}).expect("run").stats;
+        println!(
+            "{method}: {} steps, {} rhs evaluations, {} jacobians",
+            stats.steps, stats.rhs_evaluations, stats.jacobian_evaluations
+        );
+        group.bench_function(method, |b| {
+            b.iter(|| simulate(&scenario, &mut |_| {}).expect("run"))
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, startup, coloured_jacobian);
 criterion_main!(benches);

@@ -4,6 +4,11 @@ use tractive::scenario::Scenario;
 use tractive::sim::summary::Summary;
 use tractive::sim::{simulate, EventKind, Simulation};
 
+/// Largest relative residual of the energy balance the runs may leave: the ready scenarios reach
+/// 2.6e-6 to 6.6e-6 at the default relative tolerance 1e-4, and the smallest account that must
+/// not go missing, the creep loss of a dry start, is 3e-4 of the line energy.
+const ENERGY_BALANCE_BAR: f64 = 2e-5;
+
 fn run(overrides: &[&str]) -> Simulation {
     let owned: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
     let scenario = Scenario::from_sources(None, &owned).expect("valid scenario");
@@ -21,13 +26,20 @@ fn column(sim: &Simulation, name: &str) -> Vec<f64> {
 }
 
 #[test]
-fn energy_balance_of_the_default_run_closes_within_half_a_percent() {
+fn energy_balance_of_the_default_run_closes_within_its_bar() {
     let sim = run(&[]);
     let e = sim.energy;
     assert!(e.from_line > 1.0e7, "the run draws energy: {e:?}");
     assert!(e.creep_losses > 0.0 && e.gear_losses > 0.0 && e.circuit_losses > 0.0);
     let residual = e.relative_residual();
-    assert!(residual.abs() < 0.005, "residual {residual:e}: {e:?}");
+    assert!(
+        residual.abs() < ENERGY_BALANCE_BAR,
+        "residual {residual:e}: {e:?}"
+    );
+    assert!(
+        e.creep_losses / e.from_line > 10.0 * ENERGY_BALANCE_BAR,
+        "the bar would catch a missing creep loss: {e:?}"
+    );
 }
 
 #[test]
@@ -48,7 +60,7 @@ fn energy_balance_closes_with_drawbar_gradient_curve_rigid_drive_and_supply_resi
         .events
         .iter()
         .any(|ev| ev.kind == EventKind::TrackSegment));
-    assert!(e.relative_residual().abs() < 0.005, "{e:?}");
+    assert!(e.relative_residual().abs() < ENERGY_BALANCE_BAR, "{e:?}");
 }
 
 #[test]
@@ -179,7 +191,7 @@ fn drawbar_gradient_and_curve_example_closes_its_energy_balance() {
         2
     );
     assert!(column(&sim, "F_drawbar").iter().any(|&f| f > 10.0e3));
-    assert!(e.relative_residual().abs() < 0.005, "{e:?}");
+    assert!(e.relative_residual().abs() < ENERGY_BALANCE_BAR, "{e:?}");
 }
 
 #[test]

@@ -35,6 +35,21 @@ pub struct Simulation {
     /// Which signals the time series holds.
     #[serde(default)]
     pub signals: SignalSet,
+    /// How the solver forms the Jacobian.
+    #[serde(default)]
+    pub jacobian: JacobianMethod,
+}
+
+/// How the solver forms the Jacobian by finite differences (`simulation.jacobian`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum JacobianMethod {
+    /// One evaluation per group of states that no derivative reads together (Curtis, Powell &
+    /// Reid), from the dependencies the components declare.
+    #[default]
+    Coloured,
+    /// One evaluation per state.
+    Dense,
 }
 
 /// The supply.

@@ -13,7 +13,7 @@ use crate::control::Measured;
 use crate::drive::{Gear, Torsion};
 use crate::electric::circuit::CircuitSetting;
 use crate::electric::magnetisation::MagnetisationError;
-use crate::scenario::{Coupling, Scenario};
+use crate::scenario::{Coupling, JacobianMethod, Scenario};
 use crate::track::{Segment, Track, GRAVITY};
 use crate::train::RunningResistance;
 use crate::vehicle::adhesion::WheelOnRail;
@@ -74,6 +74,8 @@ pub struct System {
     stretch: Segment,
     /// The circuit as the controller has set it; `None` when off.
     setting: Option<CircuitSetting>,
+    /// Whether the solver gets the declared sparsity (coloured Jacobian) or none (dense).
+    coloured: bool,
     /// Ports and ledger of the last evaluation (work space, overwritten by each evaluation).
     ports: Ports,
     ledger: PowerLedger,
@@ -199,6 +201,7 @@ impl System {
             track,
             stretch,
             setting: None,
+            coloured: s.simulation.jacobian == JacobianMethod::Coloured,
             ports: Ports::new(motors, wheelsets),
             ledger: PowerLedger::default(),
         })
@@ -389,6 +392,9 @@ impl OdeSystem for System {
     /// The declared dependencies, the energy accounts' rows included (so the coloured
     /// Jacobian is the same as a dense one).
     fn sparsity(&self) -> Option<Sparsity> {
+        if !self.coloured {
+            return None;
+        }
         let mut pattern = Sparsity::new(self.layout.len());
         for &(row, column) in &self.pattern {
             pattern.add(row, column);
