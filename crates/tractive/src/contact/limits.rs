@@ -64,7 +64,7 @@ impl Limit {
     }
 }
 
-/// Static friction coefficient of wheel on rail: (0, 1]; dry clean steel reaches about 0.6 [est].
+/// Static friction coefficient of wheel on rail: (0, 1]; dry clean steel reaches about 0.6 \[est\].
 pub const FRICTION_COEFFICIENT: Limit = Limit {
     quantity: "friction coefficient",
     min: 0.0,
@@ -74,7 +74,7 @@ pub const FRICTION_COEFFICIENT: Limit = Limit {
     reason: "steel on steel stays well below 1",
 };
 
-/// Vertical load of one wheel: (0, 500] kN; heavy-haul wheels carry about 200 kN static [est].
+/// Vertical load of one wheel: (0, 500] kN; heavy-haul wheels carry about 200 kN static \[est\].
 pub const WHEEL_LOAD: Limit = Limit {
     quantity: "wheel load",
     min: 0.0,
@@ -84,7 +84,7 @@ pub const WHEEL_LOAD: Limit = Limit {
     reason: "heavy-haul wheels carry about 200 kN, dynamic peaks about twice that",
 };
 
-/// Normal penetration of wheel into rail: [0, 1] mm; 98 kN on S1002/UIC60 gives 0.1 mm [der].
+/// Normal penetration of wheel into rail: [0, 1] mm; 98 kN on S1002/UIC60 gives 0.1 mm \[der\].
 pub const PENETRATION: Limit = Limit {
     quantity: "penetration",
     min: 0.0,
@@ -94,7 +94,7 @@ pub const PENETRATION: Limit = Limit {
     reason: "a wheel load of 100 kN presses a wheel about 0.1 mm into the rail",
 };
 
-/// Track gauge: [500, 2000] mm; railways run from 600 mm to 1676 mm [pub].
+/// Track gauge: [500, 2000] mm; railways run from 600 mm to 1676 mm \[pub\].
 pub const TRACK_GAUGE: Limit = Limit {
     quantity: "track gauge",
     min: 0.5,
@@ -105,7 +105,7 @@ pub const TRACK_GAUGE: Limit = Limit {
 };
 
 /// Depth below the top of rail at which the gauge is measured: [0.5, 30] mm; 14 mm is the
-/// standard [pub], a rail head is about 40 mm deep [est].
+/// standard \[pub\], a rail head is about 40 mm deep \[est\].
 pub const GAUGE_DEPTH: Limit = Limit {
     quantity: "gauge measuring depth",
     min: 0.5e-3,
@@ -116,7 +116,7 @@ pub const GAUGE_DEPTH: Limit = Limit {
 };
 
 /// Lateral distance of the tape circle from the flange back: [20, 150] mm; 70 mm is the
-/// standard [pub].
+/// standard \[pub\].
 pub const TAPE_CIRCLE_OFFSET: Limit = Limit {
     quantity: "tape circle offset",
     min: 20e-3,
@@ -126,7 +126,7 @@ pub const TAPE_CIRCLE_OFFSET: Limit = Limit {
     reason: "the standard is 70 mm on wheels about 135 mm wide",
 };
 
-/// Shear modulus of wheel and rail: [10, 500] GPa; steel 82 GPa [pub].
+/// Shear modulus of wheel and rail: [10, 500] GPa; steel 82 GPa \[pub\].
 pub const SHEAR_MODULUS: Limit = Limit {
     quantity: "shear modulus",
     min: 10e9,
@@ -136,7 +136,7 @@ pub const SHEAR_MODULUS: Limit = Limit {
     reason: "wheel and rail steel have 82 GPa",
 };
 
-/// Nominal rolling radius of a railway wheel: [0.15, 1.0] m [est].
+/// Nominal rolling radius of a railway wheel: [0.15, 1.0] m \[est\].
 pub const WHEEL_RADIUS: Limit = Limit {
     quantity: "wheel radius",
     min: 0.15,
@@ -146,7 +146,7 @@ pub const WHEEL_RADIUS: Limit = Limit {
     reason: "railway wheels are 0.3 to 2 m in diameter",
 };
 
-/// Yaw angle of a wheelset against the track: |ψ| ≤ 100 mrad; curving needs about 10 mrad [est].
+/// Yaw angle of a wheelset against the track: |ψ| ≤ 100 mrad; curving needs about 10 mrad \[est\].
 pub const YAW_ANGLE: Limit = Limit {
     quantity: "yaw angle magnitude",
     min: 0.0,
@@ -157,7 +157,7 @@ pub const YAW_ANGLE: Limit = Limit {
 };
 
 /// Distance of a profile point from the chord of its two neighbours: [0, 5] mm; a 13 mm corner
-/// sampled every 5 mm stands 1 mm off it [der].
+/// sampled every 5 mm stands 1 mm off it \[der\].
 pub const PROFILE_SPIKE: Limit = Limit {
     quantity: "distance from the chord",
     min: 0.0,

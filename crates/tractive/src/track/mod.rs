@@ -78,7 +78,7 @@ fn jumps(a: &Segment, b: &Segment) -> bool {
     a.gradient != b.gradient || a.curve_radius_m != b.curve_radius_m
 }
 
-/// Curve resistance per unit weight after Röckl [pub]: 650/(R − 55) ‰ for R ≥ 300 m, else 500/(R − 30) ‰.
+/// Curve resistance per unit weight after Röckl \[pub\]: 650/(R − 55) ‰ for R ≥ 300 m, else 500/(R − 30) ‰.
 pub fn curve_resistance_per_weight(radius_m: f64) -> f64 {
     let permille = if radius_m >= 300.0 {
         650.0 / (radius_m - 55.0)

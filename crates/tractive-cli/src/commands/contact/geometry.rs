@@ -31,7 +31,7 @@ pub struct GeometryArgs {
     #[arg(long, value_name = "MM,...", value_delimiter = ',', default_value = "1,2,3,4,5,6", value_parser = positive)]
     pub amplitudes_mm: Vec<f64>,
     /// A second contact point of a wheel whose gap is below this is flagged as two-point
-    /// contact, mm (about the elastic approach under a wheel load) [est].
+    /// contact, mm (about the elastic approach under a wheel load) \[est\].
     #[arg(long, value_name = "MM", default_value_t = 0.1, value_parser = positive)]
     pub two_point_gap_mm: f64,
     #[command(flatten)]

@@ -313,7 +313,7 @@ impl CreepModel {
     }
 }
 
-/// Friction coefficient of FASTSIM when `--mu` is not given [est].
+/// Friction coefficient of FASTSIM when `--mu` is not given \[est\].
 const FASTSIM_MU: f64 = 0.3;
 
 /// FASTSIM grid `NXxNY`.

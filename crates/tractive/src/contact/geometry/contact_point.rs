@@ -56,7 +56,7 @@ pub enum PatchKind {
     Flange,
 }
 
-/// Contact angle from which a contact counts as a flange contact (rad), 30° [est].
+/// Contact angle from which a contact counts as a flange contact (rad), 30° \[est\].
 pub const FLANGE_CONTACT_ANGLE: f64 = std::f64::consts::FRAC_PI_6;
 
 /// Principal curvatures at a contact point, positive where the surface is convex towards the

@@ -227,7 +227,7 @@ const FLANGE_SEARCH_STEP: f64 = 1e-4;
 /// Checks that the centred wheelset's flanges fit between the rails' gauge faces: back-to-back
 /// plus twice the flange thickness ≤ gauge, the thickness taken from the flange back to the flange face
 /// where the wheel profile reaches the gauge measuring depth below the tread (EN 13715 measures
-/// it at 10 mm) [est]. A wheel that reaches that depth on a slope flatter than a flange's
+/// it at 10 mm) \[est\]. A wheel that reaches that depth on a slope flatter than a flange's
 /// ([`FLANGE_CONTACT_ANGLE`]), e.g. a plain cone, or not at all, has no flange to check.
 pub(crate) fn check_flanges_fit(
     wheel: &Profile,

@@ -4,7 +4,7 @@
 //! A = ½(1/R1x + 1/R2x) and B = ½(1/R1y + 1/R2y) for aligned principal axes. The contact ellipse
 //! has semi-axis `a` along x and `b` along y; the longer axis lies in the plane of the smaller
 //! curvature. With c₀ = [3πN(k1 + k2)/(4(A + B))]^(1/3) = [3N/(4E*(A + B))]^(1/3) the semi-axes
-//! are a = m·c₀, b = n·c₀ [pub]; so here `m`, `n` belong to a and b: m > 1 > n when A < B, and
+//! are a = m·c₀, b = n·c₀ \[pub\]; so here `m`, `n` belong to a and b: m > 1 > n when A < B, and
 //! m < 1 < n when A > B (then the check table values apply with m and n swapped).
 
 use super::elliptic::complete_elliptic_integrals;

@@ -16,7 +16,7 @@ pub struct Material {
 }
 
 impl Material {
-    /// Wheel and rail steel: G = 82 GPa, ν = 0.28 [pub].
+    /// Wheel and rail steel: G = 82 GPa, ν = 0.28 \[pub\].
     pub const fn steel() -> Self {
         Self {
             shear_modulus: 82.0e9,

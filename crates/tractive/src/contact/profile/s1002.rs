@@ -1,4 +1,4 @@
-//! S1002 wheel profile (EN 13715) generated from its piecewise definition [pub].
+//! S1002 wheel profile (EN 13715) generated from its piecewise definition \[pub\].
 //!
 //! Sections A–H of the reference sheet (`contact.md`), with y from the tape circle, positive
 //! towards the field side, and z the radius increase; the definition is in mm, the profile
@@ -11,7 +11,7 @@ use super::segment::{Piecewise, Segment};
 /// Millimetre in metres.
 const MM: f64 = 1e-3;
 
-/// Section bounds of the definition, increasing y (mm) [pub]: H|G|F|E|D|C|B|A.
+/// Section bounds of the definition, increasing y (mm) \[pub\]: H|G|F|E|D|C|B|A.
 pub const SECTION_BOUNDS_MM: [f64; 9] = [
     -70.0,
     -62.764705882,
@@ -24,7 +24,7 @@ pub const SECTION_BOUNDS_MM: [f64; 9] = [
     60.0,
 ];
 
-/// Section B polynomial coefficients, lowest power first (mm) [pub].
+/// Section B polynomial coefficients, lowest power first (mm) \[pub\].
 const B_MM: [f64; 9] = [
     0.0,
     -3.358537058e-2,
@@ -37,7 +37,7 @@ const B_MM: [f64; 9] = [
     2.646656573e-13,
 ];
 
-/// Section C polynomial coefficients, lowest power first (mm) [pub].
+/// Section C polynomial coefficients, lowest power first (mm) \[pub\].
 const C_MM: [f64; 8] = [
     -4.320221063e3,
     -1.038384026e3,
@@ -52,9 +52,9 @@ const C_MM: [f64; 8] = [
 /// Lateral extent of the generated S1002 (m), within the definition's −70…60 mm.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct S1002Params {
-    /// Flange-back end (m); the definition starts at −0.070 [pub].
+    /// Flange-back end (m); the definition starts at −0.070 \[pub\].
     pub flange_back: f64,
-    /// Field-side end (m); the definition ends at 0.060 [pub].
+    /// Field-side end (m); the definition ends at 0.060 \[pub\].
     pub field_side: f64,
 }
 
@@ -67,7 +67,7 @@ impl Default for S1002Params {
     }
 }
 
-/// S1002 section formula in mm: z(y) for section index 0 = H … 7 = A [pub].
+/// S1002 section formula in mm: z(y) for section index 0 = H … 7 = A \[pub\].
 fn section_mm(index: usize) -> Segment {
     let arc = |yc: f64, zc: f64, r: f64, upper: bool| Segment::Arc {
         yc: yc * MM,

@@ -3,10 +3,10 @@
 /// Rail inclination (cant of the rail towards the track centre), applied as a rotation.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Inclination {
-    /// 1:40, Poland and most of Europe [pub].
+    /// 1:40, Poland and most of Europe \[pub\].
     #[default]
     OneIn40,
-    /// 1:20, used in some networks [pub].
+    /// 1:20, used in some networks \[pub\].
     OneIn20,
     /// Upright rail.
     None,
@@ -26,9 +26,9 @@ impl Inclination {
 /// Track gauge and how it is measured.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TrackGauge {
-    /// Distance between the rails' gauge faces (m); standard 1.435 [pub].
+    /// Distance between the rails' gauge faces (m); standard 1.435 \[pub\].
     pub gauge: f64,
-    /// Depth below the top of rail at which the gauge is measured (m); 0.014 [pub].
+    /// Depth below the top of rail at which the gauge is measured (m); 0.014 \[pub\].
     pub measuring_depth: f64,
     /// Rail inclination applied to the rail profile (the profile itself must be upright).
     pub inclination: Inclination,
@@ -47,11 +47,11 @@ impl Default for TrackGauge {
 /// Wheelset dimensions that place the wheel profiles.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WheelsetDims {
-    /// Distance between the inner faces (flange backs) of the wheels (m); 1.360 [pub].
+    /// Distance between the inner faces (flange backs) of the wheels (m); 1.360 \[pub\].
     pub back_to_back: f64,
-    /// Rolling radius at the tape circle (m); EU07 0.625 [pub].
+    /// Rolling radius at the tape circle (m); EU07 0.625 \[pub\].
     pub nominal_rolling_radius: f64,
-    /// Lateral distance of the tape circle from the flange back (m); 0.070 [pub].
+    /// Lateral distance of the tape circle from the flange back (m); 0.070 \[pub\].
     pub tape_circle_from_flange_back: f64,
 }
 

@@ -1,8 +1,8 @@
-//! UIC60 (60E1) rail head generated from its arc geometry [pub], upright.
+//! UIC60 (60E1) rail head generated from its arc geometry \[pub\], upright.
 //!
 //! Crown radius 300 mm in the middle, then 80 mm, then 13 mm at the corners, then the head sides
-//! inclined 1:20; head width 72 mm where the sides meet the 13 mm arcs [pub]. The R300–R80
-//! tangency at |y| = 10.5 mm is [der]: fitted to the Manchester benchmark UIC60 points (the arc
+//! inclined 1:20; head width 72 mm where the sides meet the 13 mm arcs \[pub\]. The R300–R80
+//! tangency at |y| = 10.5 mm is \[der\]: fitted to the Manchester benchmark UIC60 points (the arc
 //! centres found there lie within 1 µm of the ones this construction gives). Every join is a
 //! tangency, so slope is continuous. The frame: y from the head's centre line, positive towards
 //! the field side; z upwards from the crown (z = 0 at y = 0). The profile is symmetric.
@@ -10,19 +10,19 @@
 use super::curve::{Profile, ProfileKind};
 use super::segment::{Piecewise, Segment};
 
-/// Crown radius (m) [pub].
+/// Crown radius (m) \[pub\].
 pub const CROWN_RADIUS: f64 = 0.300;
-/// Intermediate radius (m) [pub].
+/// Intermediate radius (m) \[pub\].
 pub const SHOULDER_RADIUS: f64 = 0.080;
-/// Gauge-corner radius (m) [pub].
+/// Gauge-corner radius (m) \[pub\].
 pub const CORNER_RADIUS: f64 = 0.013;
-/// Head width between the side tangency points (m) [pub].
+/// Head width between the side tangency points (m) \[pub\].
 pub const HEAD_WIDTH: f64 = 0.072;
-/// Head side inclination dy/dz (1:20) [pub].
+/// Head side inclination dy/dz (1:20) \[pub\].
 pub const SIDE_INCLINATION: f64 = 1.0 / 20.0;
-/// Half-width where the crown arc meets the 80 mm arc (m) [der].
+/// Half-width where the crown arc meets the 80 mm arc (m) \[der\].
 pub const CROWN_HALF_WIDTH: f64 = 0.0105;
-/// Depth below the crown to which the head sides are drawn (m) [est]: well below the 14 mm
+/// Depth below the crown to which the head sides are drawn (m) \[est\]: well below the 14 mm
 /// gauge measuring depth; the lower head is never in wheel contact.
 pub const SIDE_DEPTH: f64 = 0.030;
 

@@ -8,7 +8,7 @@
 //! exact) and summed by the midpoint rule.
 //!
 //! The flexibility L is Kalker's creepage-weighted mean of L1 = 8a/(3 C11 G),
-//! L2 = 8a/(3 C22 G), L3 = πa√(a/b)/(4 C23 G) [pub]:
+//! L2 = 8a/(3 C22 G), L3 = πa√(a/b)/(4 C23 G) \[pub\]:
 //! L = (|ξ|L1 + |η|L2 + c|φ|L3)/√(ξ² + η² + c²φ²), c = √(ab) (Kalker 1982). A single L makes
 //! the surface compliance isotropic, so the radial scaling onto the bound is exactly Coulomb's
 //! law and full sliding opposes the rigid slip; pure ξ, η or φ reproduce Kalker's linear C11,

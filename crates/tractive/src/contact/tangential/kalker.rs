@@ -1,7 +1,7 @@
 //! Kalker's creep coefficients and the linear (unsaturated) creep-force law (Kalker 1967/1990).
 //!
 //! # Interpolation
-//! The coefficients come from Kalker 1990, Table E.3 [pub], columns ν = 0.25 and ν = 0.28 (the
+//! The coefficients come from Kalker 1990, Table E.3 \[pub\], columns ν = 0.25 and ν = 0.28 (the
 //! latter interpolated in 1/C, as quoted in the contact reference), at the axis ratios
 //! g = a/b ∈ {0.1 … 1, 1.25, 2, 3.33, 5, 10}; the rows above 1 are the table's b/a continuation
 //! (b/a = 0.8, 0.5, 0.3, 0.2, 0.1, so the 3.33 row is taken at exactly 1/0.3).
@@ -15,7 +15,7 @@
 //!   tests), so ν is accepted over [0, 0.5]; other ν are clamped to that range. Away from
 //!   a/b = 1 the ν extrapolation is unverified.
 //!
-//! # Spin coefficient C33 [der]
+//! # Spin coefficient C33 \[der\]
 //! C33 could not be verified from the table, so it is derived from FASTSIM's spin flexibility
 //! L3 = πa√(a/b)/(4 C23 G) [pub: Kalker 1982]. In the adhesion limit the strip theory with the
 //! rigid slip (ξ − φy, η + φx) gives the spin traction p_x = −(φy/L3)(x − a(y)), whose moment is

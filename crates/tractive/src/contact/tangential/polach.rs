@@ -1,18 +1,18 @@
 //! Polach's creep-force model with falling friction and spin (Polach 1999, 2005).
 //!
-//! The translational force follows Polach 2005 [pub]:
+//! The translational force follows Polach 2005 \[pub\]:
 //! F = (2Qμ/π)[k_A ε/(1 + (k_A ε)²) + arctan(k_S ε)], ε = (2/3)(Cπa²b/(Qμ)) s with
-//! C = (3/8)(G/a)√((C11 ξ)² + (C22 η)²)/s, so ε = (πGab/(4Qμ))√((C11 ξ)² + (C22 η)²) [der]
+//! C = (3/8)(G/a)√((C11 ξ)² + (C22 η)²)/s, so ε = (πGab/(4Qμ))√((C11 ξ)² + (C22 η)²) \[der\]
 //! needs no division by s; the force is split along the creepage direction (ξ, η)/s.
-//! Friction falls with the slip velocity w = s·V_ref: μ = μ0[(1 − A)e^(−Bw) + A] [pub].
+//! Friction falls with the slip velocity w = s·V_ref: μ = μ0[(1 − A)e^(−Bw) + A] \[pub\].
 //!
 //! Spin (Polach 1999): the lateral creepage is augmented to s_yC = η + φa when that exceeds |η|,
 //! s_C = √(ξ² + s_yC²), and the spin part of F_y saturates with
 //! K_M = 1 − (1 − |ε_M|/3)³ (|ε_M| ≤ 3, else 1), F_yS = −(9/16) a Q μ K_M K_S φ/s_C,
-//! K_S = 1 + 6.3(1 − e^(−a/b)) [pub]. Here ε_M = (16/9) G b√(ab) C23 s_C/(Q μ K_S) is
-//! normalised [der] so that F_yS equals Kalker's −G(ab)^(3/2) C23 φ for small creepage, i.e.
+//! K_S = 1 + 6.3(1 − e^(−a/b)) \[pub\]. Here ε_M = (16/9) G b√(ab) C23 s_C/(Q μ K_S) is
+//! normalised \[der\] so that F_yS equals Kalker's −G(ab)^(3/2) C23 φ for small creepage, i.e.
 //! F_yS = −G(ab)^(3/2) C23 φ · K_M/ε_M. Polach gives no spin moment; here M_z is Kalker's linear
-//! moment reduced by the same factor K_M/ε_M [der], which keeps the η–φ coupling reciprocal and
+//! moment reduced by the same factor K_M/ε_M \[der\], which keeps the η–φ coupling reciprocal and
 //! the frictional power non-negative. Finally the resultant tangential force is limited to μQ
 //! (all three components scaled alike), since the spin part alone may exceed it.
 
@@ -82,7 +82,7 @@ impl PolachParams {
         }
     }
 
-    /// Smallest μ0 of the wet linear fit that keeps k_S = 1.2μ0 − 0.26 positive, 0.26/1.2 [der].
+    /// Smallest μ0 of the wet linear fit that keeps k_S = 1.2μ0 − 0.26 positive, 0.26/1.2 \[der\].
     pub const WET_FIT_MIN_FRICTION: f64 = 0.26 / 1.2;
 
     /// Whether the parameters describe a creep force opposing the creepage and a friction that
