@@ -38,9 +38,11 @@ pub trait Component {
         let _ = (y, ports);
     }
 
-    /// Forces, torques and attached inertias; the derivatives that follow from them.
+    /// Forces, torques and attached inertias; the derivatives that follow from them. A
+    /// component may keep the result of a costly pure function of its inputs (a contact law)
+    /// to reuse it when the same inputs come again.
     fn forward(
-        &self,
+        &mut self,
         ctx: &Context,
         y: &StateView,
         ports: &mut Ports,

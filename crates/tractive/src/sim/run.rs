@@ -155,35 +155,15 @@ impl EventFunctions for RunEvents<'_> {
     }
 }
 
-/// The points the solver reports during one integration, kept until it returns.
+/// The output samples the solver reports during one integration, kept until it returns.
 #[derive(Default)]
 struct Collected {
     samples: Vec<(f64, Vec<f64>)>,
-    accepted: Vec<(f64, Vec<f64>)>,
-}
-
-impl Collected {
-    /// Samples and accepted points merged by time (a sample first at a shared time), each with
-    /// whether it is a sample.
-    fn in_time_order(&self) -> Vec<(f64, &[f64], bool)> {
-        let mut points: Vec<(f64, &[f64], bool)> = self
-            .samples
-            .iter()
-            .map(|(t, y)| (*t, y.as_slice(), true))
-            .chain(self.accepted.iter().map(|(t, y)| (*t, y.as_slice(), false)))
-            .collect();
-        points.sort_by(|a, b| a.0.total_cmp(&b.0));
-        points
-    }
 }
 
 impl Observer for Collected {
     fn sample(&mut self, t: f64, y: &[f64]) {
         self.samples.push((t, y.to_vec()));
-    }
-
-    fn accepted(&mut self, t: f64, y: &[f64]) {
-        self.accepted.push((t, y.to_vec()));
     }
 }
 
@@ -224,7 +204,6 @@ struct Runner {
     t: f64,
     switching_losses: f64,
     events: Vec<LoggedEvent>,
-    tracked: Tracked,
     set: SignalSet,
     recording: Recording,
     scratch: Vec<f64>,
@@ -256,23 +235,7 @@ impl Runner {
 
     /// Track the summary figures at the current point.
     fn observe_now(&mut self) {
-        let (t, y) = (self.t, std::mem::take(&mut self.y));
-        self.observe(t, &y);
-        self.y = y;
-    }
-
-    fn observe(&mut self, t: f64, y: &[f64]) {
-        self.observe_evaluated(t, y, false);
-    }
-
-    /// Track the summary figures at (t, y); `evaluated` when the system was just evaluated there
-    /// (by recording a sample).
-    fn observe_evaluated(&mut self, t: f64, y: &[f64], evaluated: bool) {
-        if !evaluated || self.set == SignalSet::SummaryOnly {
-            self.system.evaluate(y, &mut self.scratch);
-        }
-        let measured = self.system.probe().measure(y);
-        self.tracked.observe(t, &measured, self.system.ports());
+        self.system.observe(self.t, &self.y);
     }
 
     /// Append one output row at (t, y).
@@ -292,6 +255,7 @@ impl Runner {
         ]);
         self.system
             .record(y, self.set, &mut self.scratch, &mut self.row);
+        self.system.observe_peaks();
         self.recording.push_row(&mut self.row);
     }
 
@@ -364,7 +328,6 @@ pub fn simulate(
         t: 0.0,
         switching_losses: 0.0,
         events: Vec::new(),
-        tracked: Tracked::default(),
         set,
         recording: Recording::new(signals),
         scratch: vec![0.0; n],
@@ -400,12 +363,9 @@ pub fn simulate(
                 &mut clock,
             )?
         };
-        for (ts, ys, sample) in collected.in_time_order() {
-            if sample {
-                run.record(ts, ys);
-                progress(ts);
-            }
-            run.observe_evaluated(ts, ys, sample);
+        for (ts, ys) in &collected.samples {
+            run.record(*ts, ys);
+            progress(*ts);
         }
         match stop {
             StopReason::ReachedStop if run.t >= sim.duration_s => break,
@@ -434,7 +394,7 @@ pub fn simulate(
         energy,
         events: run.events,
         stats: integrator.stats(),
-        tracked: run.tracked,
+        tracked: *run.system.tracked(),
         start_position,
     })
 }

@@ -9,6 +9,7 @@ use super::ports::Ports;
 use super::signals::{OutputSink, RowWriter, Signal, SignalList, SignalSet};
 use super::solver::{OdeSystem, Sparsity};
 use super::states::{Derivatives, StateDeclarations, StateId, StateLayout, StateView, StatesMut};
+use super::tracker::Tracked;
 use crate::control::Measured;
 use crate::drive::{Gear, Torsion};
 use crate::electric::circuit::CircuitSetting;
@@ -79,6 +80,11 @@ pub struct System {
     /// Ports and ledger of the last evaluation (work space, overwritten by each evaluation).
     ports: Ports,
     ledger: PowerLedger,
+    /// The state of the last evaluation, and a derivative buffer for evaluations of our own.
+    last_evaluated: Vec<f64>,
+    scratch: Vec<f64>,
+    /// Peaks and milestones over every accepted step.
+    tracked: Tracked,
 }
 
 impl System {
@@ -130,8 +136,14 @@ impl System {
                         params,
                         a.regularisation_speed_m_s,
                     )?;
-                    let wheels = vec![wheel; WHEELS_PER_WHEELSET];
-                    Wheelset::creeping(j, radius, d.wheelset_inertia_kgm2, wheels, &mut states)
+                    Wheelset::creeping(
+                        j,
+                        radius,
+                        d.wheelset_inertia_kgm2,
+                        wheel,
+                        WHEELS_PER_WHEELSET,
+                        &mut states,
+                    )
                 }
             };
             components.push(Box::new(wheelset));
@@ -204,6 +216,9 @@ impl System {
             coloured: s.simulation.jacobian == JacobianMethod::Coloured,
             ports: Ports::new(motors, wheelsets),
             ledger: PowerLedger::default(),
+            last_evaluated: Vec::new(),
+            scratch: Vec::new(),
+            tracked: Tracked::default(),
         })
     }
 
@@ -274,7 +289,7 @@ impl System {
         for c in self.components.iter().rev() {
             c.publish(&view, ports);
         }
-        for c in &self.components {
+        for c in self.components.iter_mut() {
             c.forward(&ctx, &view, ports, &mut derivatives, ledger);
         }
         for c in self.components.iter().rev() {
@@ -283,6 +298,31 @@ impl System {
         for (term, id) in EnergyTerm::ALL.iter().zip(self.energy) {
             derivatives.set(id, ledger.rate(*term));
         }
+        self.last_evaluated.clear();
+        self.last_evaluated.extend_from_slice(y);
+    }
+
+    /// Track the summary figures at (t, y), in time order; evaluates unless the last
+    /// evaluation was at `y`.
+    pub fn observe(&mut self, t: f64, y: &[f64]) {
+        if self.last_evaluated != y {
+            let mut scratch = std::mem::take(&mut self.scratch);
+            scratch.resize(y.len(), 0.0);
+            self.evaluate(y, &mut scratch);
+            self.scratch = scratch;
+        }
+        let measured = self.probe.measure(y);
+        self.tracked.observe(t, &measured, &self.ports);
+    }
+
+    /// Take in the peaks of the last evaluation (an output sample between steps).
+    pub fn observe_peaks(&mut self) {
+        self.tracked.observe_peaks(&self.ports);
+    }
+
+    /// Peaks and milestones so far.
+    pub fn tracked(&self) -> &Tracked {
+        &self.tracked
     }
 
     /// Ports of the last evaluation.
@@ -391,6 +431,10 @@ impl OdeSystem for System {
 
     /// The declared dependencies, the energy accounts' rows included (so the coloured
     /// Jacobian is the same as a dense one).
+    fn step_accepted(&mut self, t: f64, y: &[f64]) {
+        self.observe(t, y);
+    }
+
     fn sparsity(&self) -> Option<Sparsity> {
         if !self.coloured {
             return None;

@@ -25,17 +25,10 @@ pub struct Tracked {
 }
 
 impl Tracked {
-    /// Take in the state at time t: its watched values and the ports of an evaluation there.
+    /// Take in the state at time t, observed in time order: its watched values and the ports
+    /// of an evaluation there.
     pub fn observe(&mut self, t: f64, measured: &Measured, ports: &Ports) {
-        self.peak_main_current_a = self.peak_main_current_a.max(ports.circuit.main_current);
-        self.peak_line_current_a = self
-            .peak_line_current_a
-            .max(ports.circuit.line_current.abs());
-        let effort: f64 = ports.wheelsets.iter().map(|w| w.contact_force).sum();
-        self.peak_tractive_effort_n = self.peak_tractive_effort_n.max(effort);
-        for w in &ports.wheelsets {
-            self.peak_creepage = self.peak_creepage.max(w.creepage.abs());
-        }
+        self.observe_peaks(ports);
         let speed = measured.speed * 3.6;
         for (milestone, level) in self.milestones_s.iter_mut().zip(MILESTONE_SPEEDS_KMH) {
             if milestone.is_none() && speed >= level {
@@ -48,6 +41,19 @@ impl Tracked {
             }
         }
         self.last = Some((t, speed, measured.position));
+    }
+
+    /// Take in the peaks of an evaluation at any time (an output sample between steps).
+    pub fn observe_peaks(&mut self, ports: &Ports) {
+        self.peak_main_current_a = self.peak_main_current_a.max(ports.circuit.main_current);
+        self.peak_line_current_a = self
+            .peak_line_current_a
+            .max(ports.circuit.line_current.abs());
+        let effort: f64 = ports.wheelsets.iter().map(|w| w.contact_force).sum();
+        self.peak_tractive_effort_n = self.peak_tractive_effort_n.max(effort);
+        for w in &ports.wheelsets {
+            self.peak_creepage = self.peak_creepage.max(w.creepage.abs());
+        }
     }
 }
 

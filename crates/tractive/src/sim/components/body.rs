@@ -73,7 +73,7 @@ impl Component for Body {
     }
 
     fn forward(
-        &self,
+        &mut self,
         ctx: &Context,
         _y: &StateView,
         ports: &mut Ports,

@@ -20,6 +20,9 @@ pub struct TractionCircuit {
     labels: [String; 2],
     armature: [StateId; 2],
     field: [StateId; 2],
+    /// The last field currents and k(I_sz) of both groups, reused while the currents stay
+    /// bit-identical (k is a pure function of them).
+    last_field_k: Option<([u64; 2], [f64; 2])>,
 }
 
 impl TractionCircuit {
@@ -38,6 +41,7 @@ impl TractionCircuit {
             labels,
             armature,
             field,
+            last_field_k: None,
         }
     }
 
@@ -97,7 +101,7 @@ impl Component for TractionCircuit {
     }
 
     fn forward(
-        &self,
+        &mut self,
         ctx: &Context,
         y: &StateView,
         ports: &mut Ports,
@@ -105,7 +109,15 @@ impl Component for TractionCircuit {
         ledger: &mut PowerLedger,
     ) {
         let currents = Self::effective(ctx.setting, self.currents(y));
-        let k = circuit::field_k(&self.params, &currents);
+        let key = currents.field.map(f64::to_bits);
+        let k = match self.last_field_k {
+            Some((last, k)) if last == key => k,
+            _ => {
+                let k = circuit::field_k(&self.params, &currents);
+                self.last_field_k = Some((key, k));
+                k
+            }
+        };
         let mut torques = [0.0; MAX_MOTORS];
         let torques = &mut torques[..self.motors()];
         circuit::torques_with_field_k(&self.params, &currents, k, torques);

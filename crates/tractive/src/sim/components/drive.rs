@@ -129,7 +129,7 @@ impl Component for Drive {
     }
 
     fn forward(
-        &self,
+        &mut self,
         _ctx: &Context,
         y: &StateView,
         ports: &mut Ports,

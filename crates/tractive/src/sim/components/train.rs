@@ -132,7 +132,7 @@ impl Component for CoupledTrain {
     }
 
     fn forward(
-        &self,
+        &mut self,
         ctx: &Context,
         y: &StateView,
         ports: &mut Ports,

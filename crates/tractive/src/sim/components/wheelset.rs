@@ -10,15 +10,21 @@ use crate::sim::ledger::{EnergyTerm, PowerLedger};
 use crate::sim::ports::Ports;
 use crate::sim::signals::{OutputSink, Signal, SignalGroup};
 use crate::sim::states::{Derivatives, StateDeclarations, StateId, StateView};
-use crate::vehicle::adhesion::WheelOnRail;
+use crate::vehicle::adhesion::{WheelContact, WheelOnRail};
 
 /// How the wheelset meets the rails.
 #[derive(Debug, Clone)]
 enum Rolling {
-    /// Creep forces at each wheel; the wheelset's angular velocity is a state.
+    /// Creep forces at the wheels; the wheelset's angular velocity is a state. In the
+    /// longitudinal model every wheel of the wheelset has the same load and the same
+    /// kinematics on the rail, so one contact, evaluated once, stands for all `wheels`.
     Creeping {
-        wheels: Vec<WheelOnRail>,
+        contact: WheelOnRail,
+        wheels: usize,
         speed: StateId,
+        /// The last (v, ω_w) and the contact there, reused while both stay bit-identical (the
+        /// contact is a pure function of them).
+        last: Option<([u64; 2], WheelContact)>,
     },
     /// No slip: the wheelset turns with the body.
     Ideal { wheels: usize },
@@ -36,12 +42,14 @@ pub struct Wheelset {
 }
 
 impl Wheelset {
-    /// A wheelset held by creep forces at `wheels` (left first), declaring ω_w.
+    /// A wheelset held by creep forces at its `wheels` wheels, each in `contact` with its rail,
+    /// declaring ω_w.
     pub fn creeping(
         index: usize,
         radius: f64,
         inertia: f64,
-        wheels: Vec<WheelOnRail>,
+        contact: WheelOnRail,
+        wheels: usize,
         states: &mut StateDeclarations,
     ) -> Wheelset {
         let speed = states.add(format!("omega_w{}", index + 1), "rad/s", 1.0);
@@ -49,7 +57,12 @@ impl Wheelset {
             index,
             radius,
             inertia,
-            rolling: Rolling::Creeping { wheels, speed },
+            rolling: Rolling::Creeping {
+                contact,
+                wheels,
+                speed,
+                last: None,
+            },
         }
     }
 
@@ -98,7 +111,7 @@ impl Component for Wheelset {
     }
 
     fn forward(
-        &self,
+        &mut self,
         _ctx: &Context,
         _y: &StateView,
         ports: &mut Ports,
@@ -109,19 +122,27 @@ impl Component for Wheelset {
         let r = self.radius;
         let port = &mut ports.wheelsets[self.index];
         let inertia = self.inertia + port.drive_inertia;
-        match &self.rolling {
-            Rolling::Creeping { wheels, speed } => {
-                let (mut force, mut friction_power) = (0.0, 0.0);
-                for (k, wheel) in wheels.iter().enumerate() {
-                    let contact = wheel.contact(v, port.speed);
-                    if k == 0 {
-                        port.left_contact_force = contact.force;
-                        port.creepage = contact.creepage;
+        match &mut self.rolling {
+            Rolling::Creeping {
+                contact,
+                wheels,
+                speed,
+                last,
+            } => {
+                let key = [v.to_bits(), port.speed.to_bits()];
+                let wheel = match last {
+                    Some((k, wheel)) if *k == key => *wheel,
+                    _ => {
+                        let wheel = contact.contact(v, port.speed);
+                        *last = Some((key, wheel));
+                        wheel
                     }
-                    force += contact.force;
-                    friction_power += contact.friction_power;
-                }
-                ledger.book(EnergyTerm::CreepLoss, friction_power);
+                };
+                let n = *wheels as f64;
+                let force = n * wheel.force;
+                port.left_contact_force = wheel.force;
+                port.creepage = wheel.creepage;
+                ledger.book(EnergyTerm::CreepLoss, n * wheel.friction_power);
                 let accel = (port.drive_torque - force * r) / inertia;
                 dy.set(*speed, accel);
                 port.acceleration = accel;

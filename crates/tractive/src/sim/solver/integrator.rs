@@ -651,6 +651,7 @@ impl Solver for Integrator {
             if let Some((te, index)) = event {
                 y.copy_from_slice(&self.interpolated);
                 *t = te;
+                system.step_accepted(te, y);
                 observer.accepted(te, y);
                 self.stats.events += 1;
                 return Ok(StopReason::Event { index });
@@ -659,6 +660,7 @@ impl Solver for Integrator {
             std::mem::swap(&mut self.f0, &mut self.f1);
             std::mem::swap(&mut self.g0, &mut self.g1);
             *t = t1;
+            system.step_accepted(t1, y);
             observer.accepted(t1, y);
             if reaches_stop {
                 return Ok(StopReason::ReachedStop);

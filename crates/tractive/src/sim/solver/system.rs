@@ -39,6 +39,12 @@ pub trait OdeSystem {
         None
     }
 
+    /// Called at the end of every accepted step (or at the located event point) with the new
+    /// (t, y); unless it is an event point, the last `rhs` call was at this point.
+    fn step_accepted(&mut self, t: f64, y: &[f64]) {
+        let _ = (t, y);
+    }
+
     /// Per-state factors s_i of the absolute tolerance, or `None` for all 1: state i is held
     /// to atol·s_i + rtol·|y_i| (in the unit of y_i) in the error norm, the initial-step
     /// estimate and the finite-difference increments. A state in kA next to one in A gets a
