@@ -22,6 +22,16 @@ pub struct Context<'a> {
     pub stretch: &'a Segment,
 }
 
+impl<'a> Context<'a> {
+    /// The inputs of one integration: the circuit setting and the stretch of track.
+    pub fn new(setting: &'a Option<CircuitSetting>, stretch: &'a Segment) -> Context<'a> {
+        Context {
+            setting: setting.as_ref(),
+            stretch,
+        }
+    }
+}
+
 /// One physical part of the system. Its constructor declares its states.
 ///
 /// An evaluation calls `publish` on every component in reverse assembly order (the body before

@@ -124,7 +124,12 @@ pub struct StateView<'a> {
     pub(super) layout: &'a StateLayout,
 }
 
-impl StateView<'_> {
+impl<'a> StateView<'a> {
+    /// A view of `values` laid out by `layout`.
+    pub fn new(values: &'a [f64], layout: &'a StateLayout) -> StateView<'a> {
+        StateView { values, layout }
+    }
+
     /// Value of a declared state.
     pub fn get(&self, id: StateId) -> f64 {
         self.values[self.layout.index(id)]

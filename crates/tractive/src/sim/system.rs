@@ -270,14 +270,8 @@ impl System {
 
     /// Evaluate every component at `y`: derivatives into `dy`; ports and ledger kept.
     pub fn evaluate(&mut self, y: &[f64], dy: &mut [f64]) {
-        let view = StateView {
-            values: y,
-            layout: &self.layout,
-        };
-        let ctx = Context {
-            setting: self.setting.as_ref(),
-            stretch: &self.stretch,
-        };
+        let view = StateView::new(y, &self.layout);
+        let ctx = Context::new(&self.setting, &self.stretch);
         let ports = &mut self.ports;
         let ledger = &mut self.ledger;
         ports.clear_loads();
@@ -339,14 +333,8 @@ impl System {
     pub fn stored_energy(&mut self, y: &[f64]) -> f64 {
         let mut scratch = vec![0.0; y.len()];
         self.evaluate(y, &mut scratch);
-        let view = StateView {
-            values: y,
-            layout: &self.layout,
-        };
-        let ctx = Context {
-            setting: self.setting.as_ref(),
-            stretch: &self.stretch,
-        };
+        let view = StateView::new(y, &self.layout);
+        let ctx = Context::new(&self.setting, &self.stretch);
         self.components
             .iter()
             .map(|c| c.stored_energy(&ctx, &view, &self.ports))
@@ -360,14 +348,8 @@ impl System {
 
     /// Every output of the components after an evaluation at `y`, into `sink`.
     fn outputs(&self, y: &[f64], sink: &mut dyn OutputSink) {
-        let view = StateView {
-            values: y,
-            layout: &self.layout,
-        };
-        let ctx = Context {
-            setting: self.setting.as_ref(),
-            stretch: &self.stretch,
-        };
+        let view = StateView::new(y, &self.layout);
+        let ctx = Context::new(&self.setting, &self.stretch);
         for c in &self.components {
             c.outputs(&ctx, &view, &self.ports, sink);
         }

@@ -75,6 +75,20 @@ fn state(system: &System, scenario: &Scenario, seed: &[f64], closed: bool) -> Ve
     y
 }
 
+/// A system at a random state of `seed`, evaluated there: the system, the state, its derivative.
+fn evaluated(
+    variant: usize,
+    position: u32,
+    field_step: u32,
+    seed: &[f64],
+) -> (System, Vec<f64>, Vec<f64>) {
+    let (mut system, scenario) = system(variant, position, field_step);
+    let y = state(&system, &scenario, seed, position > 0);
+    let mut dy = vec![0.0; y.len()];
+    system.evaluate(&y, &mut dy);
+    (system, y, dy)
+}
+
 fn settings() -> impl Strategy<Value = (u32, u32)> {
     prop_oneof![
         Just((1, 0)),
@@ -95,10 +109,7 @@ proptest! {
         (position, field_step) in settings(),
         seed in prop::collection::vec(0.0..1.0_f64, 8),
     ) {
-        let (mut system, scenario) = system(variant, position, field_step);
-        let y = state(&system, &scenario, &seed, position > 0);
-        let mut dy = vec![0.0; y.len()];
-        system.evaluate(&y, &mut dy);
+        let (mut system, y, _) = evaluated(variant, position, field_step, &seed);
         let ledger = *system.ledger();
         let scale = ledger.magnitude().max(1.0);
         prop_assert!(
@@ -116,10 +127,7 @@ proptest! {
         (position, field_step) in settings(),
         seed in prop::collection::vec(0.0..1.0_f64, 8),
     ) {
-        let (mut system, scenario) = system(variant, position, field_step);
-        let y = state(&system, &scenario, &seed, position > 0);
-        let mut dy = vec![0.0; y.len()];
-        system.evaluate(&y, &mut dy);
+        let (mut system, y, dy) = evaluated(variant, position, field_step, &seed);
         let rate = system.ledger().storage_rate();
         let h = 1e-4;
         let along = |s: f64| -> Vec<f64> { y.iter().zip(&dy).map(|(a, d)| a + s * d).collect() };
