@@ -109,7 +109,7 @@ proptest! {
         (position, field_step) in settings(),
         seed in prop::collection::vec(0.0..1.0_f64, 8),
     ) {
-        let (mut system, y, _) = evaluated(variant, position, field_step, &seed);
+        let (system, _, _) = evaluated(variant, position, field_step, &seed);
         let ledger = *system.ledger();
         let scale = ledger.magnitude().max(1.0);
         prop_assert!(
