@@ -2,7 +2,6 @@
 
 use nalgebra::DMatrix;
 
-use super::colouring::Colouring;
 use super::dense_output::HermiteStep;
 use super::error::SolverError;
 use super::event_location::locate_rising_root;
@@ -12,9 +11,9 @@ use super::method::{Solver, StopReason};
 use super::observer::Observer;
 use super::options::SolverOptions;
 use super::output_clock::OutputClock;
-use super::sparsity::Sparsity;
 use super::stats::SolverStats;
 use super::step_control::StepController;
+use super::structure::Structure;
 use super::system::{EventFunctions, OdeSystem};
 use super::tableau::{Tableau, STAGES};
 
@@ -76,14 +75,8 @@ pub struct Integrator {
     stats: SolverStats,
     jac: DMatrix<f64>,
     dfdt: Vec<f64>,
-    /// Trailing quadrature states of the system being integrated (see `OdeSystem::quadrature_count`).
-    quadratures: usize,
-    /// Absolute tolerance of each state, atol·s_i, in its unit.
-    absolute: Vec<f64>,
-    /// Floor of each finite-difference increment scale, atol_i/rtol, in the state's unit.
-    difference_scales: Vec<f64>,
-    /// The declared sparsity pattern of the system being integrated, with its column colouring.
-    structure: Option<(Sparsity, Colouring)>,
+    /// What the system being integrated declares: quadratures, tolerances, sparsity.
+    structure: Structure,
     /// h·γ of the current factorisation.
     factored_h_gamma: f64,
     /// LU of the leading (n − quadratures) block of I/(hγ) − J.
@@ -113,10 +106,7 @@ impl Integrator {
             stats: SolverStats::default(),
             jac: DMatrix::zeros(n, n),
             dfdt: vec![0.0; n],
-            quadratures: 0,
-            absolute: vec![options.absolute_tolerance; n],
-            difference_scales: vec![options.absolute_tolerance / options.relative_tolerance; n],
-            structure: None,
+            structure: Structure::new(n, &options),
             factored_h_gamma: 0.0,
             lu: DenseLu::new(n),
             stages: vec![0.0; STAGES * n],
@@ -143,59 +133,14 @@ impl Integrator {
         &self.options
     }
 
-    /// Takes the system's declared structure for this call: its quadratures (with the LU size
-    /// they imply), per-state tolerances and sparsity pattern with its colouring.
+    /// Takes the system's declared structure for this call, and sizes the LU for its
+    /// quadratures.
     fn learn_structure(&mut self, system: &impl OdeSystem) -> Result<(), SolverError> {
-        let n = self.n;
-        let quadratures = system.quadrature_count().min(n);
-        if quadratures != self.quadratures {
-            self.quadratures = quadratures;
-            self.lu = DenseLu::new(n - quadratures);
+        let quadratures = self.structure.quadratures;
+        self.structure.learn(system, &self.options)?;
+        if self.structure.quadratures != quadratures {
+            self.lu = DenseLu::new(self.n - self.structure.quadratures);
         }
-        let (atol, rtol) = (
-            self.options.absolute_tolerance,
-            self.options.relative_tolerance,
-        );
-        match system.absolute_tolerance_scales() {
-            None => self.absolute.fill(atol),
-            Some(scales) => {
-                if scales.len() != n {
-                    return Err(SolverError::DimensionMismatch {
-                        what: "absolute tolerance scales",
-                        expected: n,
-                        found: scales.len(),
-                    });
-                }
-                for (index, (a, &value)) in self.absolute.iter_mut().zip(&scales).enumerate() {
-                    if !(value.is_finite() && value > 0.0) {
-                        return Err(SolverError::InvalidToleranceScale { index, value });
-                    }
-                    *a = atol * value;
-                }
-            }
-        }
-        for (d, a) in self.difference_scales.iter_mut().zip(&self.absolute) {
-            *d = a / rtol;
-        }
-        self.structure = match system.sparsity() {
-            None => None,
-            Some(pattern) => {
-                if pattern.dimension() != n {
-                    return Err(SolverError::DimensionMismatch {
-                        what: "sparsity pattern",
-                        expected: n,
-                        found: pattern.dimension(),
-                    });
-                }
-                for index in n - quadratures..n {
-                    if let Some(&row) = pattern.rows_of(index).first() {
-                        return Err(SolverError::QuadratureInPattern { index, row });
-                    }
-                }
-                let colouring = Colouring::greedy(&pattern);
-                Some((pattern, colouring))
-            }
-        };
         Ok(())
     }
 
@@ -262,8 +207,8 @@ impl Integrator {
         remaining: f64,
     ) -> f64 {
         let rtol = self.options.relative_tolerance;
-        let d0 = scaled_rms(y, y, &self.absolute, rtol);
-        let d1 = scaled_rms(&self.f0, y, &self.absolute, rtol);
+        let d0 = scaled_rms(y, y, &self.structure.absolute, rtol);
+        let d1 = scaled_rms(&self.f0, y, &self.structure.absolute, rtol);
         let h0 = if d0 < 1e-5 || d1 < 1e-5 {
             1e-6
         } else {
@@ -278,7 +223,7 @@ impl Integrator {
         for (w, f) in self.work.iter_mut().zip(&self.f0) {
             *w -= f;
         }
-        let d2 = scaled_rms(&self.work, y, &self.absolute, rtol) / h0;
+        let d2 = scaled_rms(&self.work, y, &self.structure.absolute, rtol) / h0;
         let largest = d1.max(d2);
         let h1 = if !largest.is_finite() {
             h0 * 1e-3
@@ -309,28 +254,14 @@ impl Integrator {
                     found: if rows == self.n { cols } else { rows },
                 });
             }
-        } else if let Some((pattern, colouring)) = &self.structure {
-            self.stats.rhs_evaluations += jacobian::coloured_difference(
-                system,
-                t,
-                y,
-                &self.f0,
-                &self.difference_scales,
-                pattern,
-                colouring,
-                &mut self.stage_y,
-                &mut self.work,
-                &mut self.jac,
-            );
         } else {
-            let columns = self.n - self.quadratures;
-            self.stats.rhs_evaluations += jacobian::finite_difference(
+            self.stats.rhs_evaluations += jacobian::approximate(
                 system,
                 t,
                 y,
                 &self.f0,
-                &self.difference_scales,
-                columns,
+                &self.structure,
+                &mut self.stage_y,
                 &mut self.work,
                 &mut self.jac,
             );
@@ -356,7 +287,7 @@ impl Integrator {
     /// LU factors of I/(hγ) − J.
     fn factorize(&mut self, h: f64) -> Result<(), super::lu::Singular> {
         let n = self.n;
-        let m = n - self.quadratures;
+        let m = n - self.structure.quadratures;
         self.factored_h_gamma = h * self.tableau.gamma;
         let diagonal = 1.0 / self.factored_h_gamma;
         let jac = self.jac.as_slice();
@@ -439,7 +370,7 @@ impl Integrator {
                 &self.lu,
                 &self.jac,
                 self.factored_h_gamma,
-                self.quadratures,
+                self.structure.quadratures,
                 u,
             );
         }
@@ -461,7 +392,7 @@ impl Integrator {
         Ok(scaled_rms(
             &self.error,
             &self.work,
-            &self.absolute,
+            &self.structure.absolute,
             self.options.relative_tolerance,
         ))
     }

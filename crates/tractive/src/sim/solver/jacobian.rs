@@ -4,6 +4,7 @@ use nalgebra::DMatrix;
 
 use super::colouring::Colouring;
 use super::sparsity::Sparsity;
+use super::structure::Structure;
 use super::system::OdeSystem;
 
 /// √ε of f64: the increment that balances truncation and rounding in a forward difference.
@@ -85,6 +86,42 @@ pub(crate) fn coloured_difference(
         }
     }
     colouring.colour_count()
+}
+
+/// The finite-difference Jacobian the system's `structure` calls for: coloured when it declared
+/// a pattern, else dense over the columns before its quadratures. `perturbation` and `work` are
+/// work vectors of length n, `f0` is f(t, y), and `y` is restored on return. Returns the
+/// number of right-hand-side evaluations spent.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn approximate(
+    system: &mut impl OdeSystem,
+    t: f64,
+    y: &mut [f64],
+    f0: &[f64],
+    structure: &Structure,
+    perturbation: &mut [f64],
+    work: &mut [f64],
+    jac: &mut DMatrix<f64>,
+) -> usize {
+    let scales = &structure.difference_scales;
+    match &structure.pattern {
+        Some((pattern, colouring)) => coloured_difference(
+            system,
+            t,
+            y,
+            f0,
+            scales,
+            pattern,
+            colouring,
+            perturbation,
+            work,
+            jac,
+        ),
+        None => {
+            let columns = y.len() - structure.quadratures;
+            finite_difference(system, t, y, f0, scales, columns, work, jac)
+        }
+    }
 }
 
 /// Fills `dfdt` with (f(t + δ_t, y) − f(t, y))/δ_t, δ_t = √ε·max(|t|, 1 s).

@@ -21,6 +21,7 @@ mod output_clock;
 mod sparsity;
 mod stats;
 mod step_control;
+mod structure;
 mod system;
 mod tableau;
 pub mod test_problems;
