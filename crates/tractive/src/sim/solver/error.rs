@@ -83,6 +83,15 @@ pub enum SolverError {
         /// Index of the offending component.
         index: usize,
     },
+    /// diffsol's BDF method failed (see `DiffsolBdf`); its message.
+    #[cfg(feature = "diffsol")]
+    #[error("diffsol BDF failed at t = {t} s: {message}")]
+    Diffsol {
+        /// Time of the last accepted point, s.
+        t: f64,
+        /// diffsol's description of the failure.
+        message: String,
+    },
     /// The iteration matrix I/(hγ) − J stayed singular after step-size reductions.
     #[error("singular iteration matrix at t = {t} s (h = {h} s)")]
     SingularMatrix {

@@ -7,7 +7,7 @@ use super::error::SolverError;
 use super::event_location::locate_rising_root;
 use super::jacobian;
 use super::lu::DenseLu;
-use super::method::{Solver, StopReason};
+use super::method::{check_call, Solver, StopReason};
 use super::observer::Observer;
 use super::options::SolverOptions;
 use super::output_clock::OutputClock;
@@ -140,31 +140,6 @@ impl Integrator {
         self.structure.learn(system, &self.options)?;
         if self.structure.quadratures != quadratures {
             self.lu = DenseLu::new(self.n - self.structure.quadratures);
-        }
-        Ok(())
-    }
-
-    fn check_input(
-        &self,
-        system: &impl OdeSystem,
-        t: f64,
-        y: &[f64],
-        t_stop: f64,
-    ) -> Result<(), SolverError> {
-        for (what, found) in [("system dimension", system.dimension()), ("state", y.len())] {
-            if found != self.n {
-                return Err(SolverError::DimensionMismatch {
-                    what,
-                    expected: self.n,
-                    found,
-                });
-            }
-        }
-        if !(t.is_finite() && t_stop.is_finite() && t_stop >= t) {
-            return Err(SolverError::InvalidInterval { t, t_stop });
-        }
-        if let Some(index) = first_non_finite(y) {
-            return Err(SolverError::NonFiniteState { t, index });
         }
         Ok(())
     }
@@ -454,7 +429,7 @@ impl Solver for Integrator {
         observer: &mut O,
         clock: &mut OutputClock,
     ) -> Result<StopReason, SolverError> {
-        self.check_input(system, *t, y, t_stop)?;
+        check_call(self.n, system, *t, y, t_stop)?;
         self.learn_structure(system)?;
         let event_count = events.count();
         for buffer in [&mut self.g0, &mut self.g1, &mut self.g_work] {

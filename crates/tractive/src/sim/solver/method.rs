@@ -6,6 +6,33 @@ use super::output_clock::OutputClock;
 use super::stats::SolverStats;
 use super::system::{EventFunctions, OdeSystem};
 
+/// Checks the arguments of an `integrate` call on a solver of n states: the system and the
+/// state have n components, t ≤ t_stop are finite (s), and y is finite.
+pub(crate) fn check_call(
+    n: usize,
+    system: &impl OdeSystem,
+    t: f64,
+    y: &[f64],
+    t_stop: f64,
+) -> Result<(), SolverError> {
+    for (what, found) in [("system dimension", system.dimension()), ("state", y.len())] {
+        if found != n {
+            return Err(SolverError::DimensionMismatch {
+                what,
+                expected: n,
+                found,
+            });
+        }
+    }
+    if !(t.is_finite() && t_stop.is_finite() && t_stop >= t) {
+        return Err(SolverError::InvalidInterval { t, t_stop });
+    }
+    if let Some(index) = y.iter().position(|v| !v.is_finite()) {
+        return Err(SolverError::NonFiniteState { t, index });
+    }
+    Ok(())
+}
+
 /// Why `Solver::integrate` returned.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum StopReason {

@@ -9,6 +9,8 @@
 
 mod colouring;
 mod dense_output;
+#[cfg(feature = "diffsol")]
+mod diffsol_bdf;
 mod error;
 mod event_location;
 mod integrator;
@@ -30,6 +32,8 @@ pub mod test_problems;
 mod tests;
 
 pub use colouring::Colouring;
+#[cfg(feature = "diffsol")]
+pub use diffsol_bdf::DiffsolBdf;
 pub use error::SolverError;
 pub use integrator::Integrator;
 pub use method::{Solver, StopReason};

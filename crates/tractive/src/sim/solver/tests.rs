@@ -5,6 +5,9 @@ use nalgebra::DMatrix;
 use super::test_problems::{Brusselator, Robertson, VanDerPol};
 use super::*;
 
+#[cfg(feature = "diffsol")]
+mod diffsol;
+
 /// Integrates without events or output and returns the final state and the work counters.
 fn solve(
     system: &mut impl OdeSystem,
