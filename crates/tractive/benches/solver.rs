@@ -1,4 +1,5 @@
-//! Speed of the stiff integrator on standard problems; the step counts are printed once.
+//! Speed of the stiff integrators on standard problems; the step counts are printed once. With
+//! `--features diffsol`, diffsol's BDF runs the Brusselator and Van der Pol as well.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use tractive::sim::solver::test_problems::{Brusselator, StiffChain, VanDerPol};
@@ -6,15 +7,19 @@ use tractive::sim::solver::{
     Integrator, NoEvents, NoObserver, OdeSystem, OutputClock, Solver, SolverOptions,
 };
 
-/// Integrates `system` from `y0` over [0, t_end] with default options; returns the integrator.
-fn run(system: &mut impl OdeSystem, y0: &[f64], t_end: f64) -> Integrator {
-    let mut integrator = match Integrator::new(y0.len(), SolverOptions::default()) {
+/// Our integrator for n states with default options.
+fn ours(n: usize) -> Integrator {
+    match Integrator::new(n, SolverOptions::default()) {
         Ok(integrator) => integrator,
         Err(error) => panic!("default options rejected: {error}"),
-    };
+    }
+}
+
+/// Integrates `system` from `y0` over [0, t_end] with `solver`; returns the solver.
+fn run<V: Solver>(mut solver: V, system: &mut impl OdeSystem, y0: &[f64], t_end: f64) -> V {
     let (mut t, mut y) = (0.0, y0.to_vec());
     let mut clock = OutputClock::never();
-    if let Err(error) = integrator.integrate(
+    if let Err(error) = solver.integrate(
         system,
         &NoEvents,
         &mut t,
@@ -25,7 +30,7 @@ fn run(system: &mut impl OdeSystem, y0: &[f64], t_end: f64) -> Integrator {
     ) {
         panic!("integration failed: {error}");
     }
-    integrator
+    solver
 }
 
 fn van_der_pol(c: &mut Criterion) {
@@ -35,10 +40,10 @@ fn van_der_pol(c: &mut Criterion) {
     };
     println!(
         "van der pol mu=1000 [0, 2000], FD Jacobian: {:?}",
-        run(&mut system, &[2.0, 0.0], 2000.0).stats()
+        run(ours(2), &mut system, &[2.0, 0.0], 2000.0).stats()
     );
     c.bench_function("van_der_pol_mu1000_0_2000", |b| {
-        b.iter(|| run(&mut system, &[2.0, 0.0], 2000.0))
+        b.iter(|| run(ours(2), &mut system, &[2.0, 0.0], 2000.0))
     });
 }
 
@@ -47,10 +52,10 @@ fn stiff_chain(c: &mut Criterion) {
     let y0 = vec![0.0; 20];
     println!(
         "stiff chain n=20, rates 1e6..0.1 1/s, [0, 100], FD Jacobian: {:?}",
-        run(&mut system, &y0, 100.0).stats()
+        run(ours(20), &mut system, &y0, 100.0).stats()
     );
     c.bench_function("stiff_chain_20_0_100", |b| {
-        b.iter(|| run(&mut system, &y0, 100.0))
+        b.iter(|| run(ours(20), &mut system, &y0, 100.0))
     });
 }
 
@@ -60,10 +65,7 @@ fn stiff_chain_restarted(c: &mut Criterion) {
     let mut system = StiffChain::new(20, 1e6, 0.1);
     let y0 = vec![0.0; 20];
     let restarted = |system: &mut StiffChain| {
-        let mut integrator = match Integrator::new(20, SolverOptions::default()) {
-            Ok(integrator) => integrator,
-            Err(error) => panic!("default options rejected: {error}"),
-        };
+        let mut integrator = ours(20);
         let (mut t, mut y) = (0.0, y0.clone());
         let mut clock = OutputClock::never();
         for k in 1..=40 {
@@ -104,18 +106,67 @@ fn brusselator(c: &mut Criterion) {
         let y0 = system.initial_state();
         println!(
             "brusselator N=64 (128 states) [0, 10], {name}: {:?}",
-            run(&mut system, &y0, 10.0).stats()
+            run(ours(128), &mut system, &y0, 10.0).stats()
         );
-        group.bench_function(name, |b| b.iter(|| run(&mut system, &y0, 10.0)));
+        group.bench_function(name, |b| b.iter(|| run(ours(128), &mut system, &y0, 10.0)));
     }
     group.finish();
 }
 
+/// diffsol's BDF (our finite-difference Jacobians, dense or coloured) on the Brusselator and
+/// on Van der Pol μ = 1000, default options.
+#[cfg(feature = "diffsol")]
+fn diffsol_bdf(c: &mut Criterion) {
+    use tractive::sim::solver::DiffsolBdf;
+    let bdf = |n: usize| match DiffsolBdf::new(n, SolverOptions::default()) {
+        Ok(solver) => solver,
+        Err(error) => panic!("default options rejected: {error}"),
+    };
+    let mut group = c.benchmark_group("diffsol_bdf");
+    for (name, declare_sparsity) in [
+        ("brusselator_128_dense_jacobian", false),
+        ("brusselator_128_coloured_jacobian", true),
+    ] {
+        let mut system = Brusselator {
+            points: 64,
+            declare_sparsity,
+        };
+        let y0 = system.initial_state();
+        println!(
+            "diffsol BDF, brusselator N=64 [0, 10], {name}: {:?}",
+            run(bdf(128), &mut system, &y0, 10.0).stats()
+        );
+        group.bench_function(name, |b| b.iter(|| run(bdf(128), &mut system, &y0, 10.0)));
+    }
+    let mut system = VanDerPol {
+        mu: 1000.0,
+        analytic_jacobian: false,
+    };
+    println!(
+        "diffsol BDF, van der pol mu=1000 [0, 2000]: {:?}",
+        run(bdf(2), &mut system, &[2.0, 0.0], 2000.0).stats()
+    );
+    group.bench_function("van_der_pol_mu1000_0_2000", |b| {
+        b.iter(|| run(bdf(2), &mut system, &[2.0, 0.0], 2000.0))
+    });
+    group.finish();
+}
+
+#[cfg(not(feature = "diffsol"))]
 criterion_group!(
     benches,
     van_der_pol,
     stiff_chain,
     stiff_chain_restarted,
     brusselator
+);
+#[cfg(feature = "diffsol")]
+criterion_group!(
+    benches,
+    van_der_pol,
+    stiff_chain,
+    stiff_chain_restarted,
+    brusselator,
+    diffsol_bdf
 );
 criterion_main!(benches);
