@@ -6,7 +6,7 @@ use super::error::SolverError;
 ///
 /// Defaults: `relative_tolerance = 1e-5`, `absolute_tolerance = 1e-6` (in the state's SI unit),
 /// no prescribed initial step (estimated at each start), no step limit, `max_steps = 100_000`
-/// per call of `Integrator::integrate`.
+/// per call of `Solver::integrate`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SolverOptions {
     /// Relative local error tolerance, dimensionless, in (0, 1).

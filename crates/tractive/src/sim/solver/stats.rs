@@ -1,6 +1,6 @@
 //! Work counters of an integrator.
 
-/// Counters accumulated over the whole life of an `Integrator`.
+/// Counters accumulated over the whole life of a solver (an `Integrator` or another `Solver`).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize)]
 pub struct SolverStats {
     /// Accepted steps.
