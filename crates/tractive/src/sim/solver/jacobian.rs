@@ -33,17 +33,16 @@ pub(crate) fn finite_difference(
 ) -> usize {
     let n = y.len();
     let columns = columns.min(n);
-    for j in columns..n {
-        jac.column_mut(j).fill(0.0);
-    }
-    for j in 0..columns {
+    let (differenced, quadratures) = jac.as_mut_slice().split_at_mut(columns * n);
+    quadratures.fill(0.0);
+    for (j, column) in differenced.chunks_exact_mut(n).enumerate() {
         let yj = y[j];
         y[j] = perturbed(yj, scales[j]);
         let delta = y[j] - yj;
         system.rhs(t, y, work);
         y[j] = yj;
-        for (i, w) in work.iter().enumerate() {
-            jac[(i, j)] = (w - f0[i]) / delta;
+        for ((entry, w), f) in column.iter_mut().zip(work.iter()).zip(f0) {
+            *entry = (w - f) / delta;
         }
     }
     columns
@@ -70,7 +69,9 @@ pub(crate) fn coloured_difference(
     work: &mut [f64],
     jac: &mut DMatrix<f64>,
 ) -> usize {
-    jac.fill(0.0);
+    // Through the slice: a memset, where `DMatrix::fill` goes element by element (it cost as
+    // much as the whole coloured difference on the 128-state Brusselator).
+    jac.as_mut_slice().fill(0.0);
     perturbation.copy_from_slice(y);
     for group in colouring.groups() {
         for &j in group {

@@ -34,7 +34,8 @@ impl Structure {
 
     /// Takes what `system` (of the n states this structure was made for) declares: scales
     /// s_i positive and finite, one per state, giving atol_i = atol·s_i; a pattern of
-    /// dimension n whose trailing quadrature columns are empty, coloured here.
+    /// dimension n whose trailing quadrature columns are empty, coloured here (or the colouring
+    /// of the last call kept, when the pattern is the same).
     pub(crate) fn learn(
         &mut self,
         system: &impl OdeSystem,
@@ -79,8 +80,13 @@ impl Structure {
                         return Err(SolverError::QuadratureInPattern { index, row });
                     }
                 }
-                let colouring = Colouring::greedy(&pattern);
-                Some((pattern, colouring))
+                match self.pattern.take() {
+                    Some((known, colouring)) if known == pattern => Some((known, colouring)),
+                    _ => {
+                        let colouring = Colouring::greedy(&pattern);
+                        Some((pattern, colouring))
+                    }
+                }
             }
         };
         Ok(())
