@@ -4,6 +4,7 @@ use nalgebra::DMatrix;
 
 use super::colouring::Colouring;
 use super::sparsity::Sparsity;
+use super::structure::Structure;
 use super::system::OdeSystem;
 
 /// √ε of f64: the increment that balances truncation and rounding in a forward difference.
@@ -32,17 +33,16 @@ pub(crate) fn finite_difference(
 ) -> usize {
     let n = y.len();
     let columns = columns.min(n);
-    for j in columns..n {
-        jac.column_mut(j).fill(0.0);
-    }
-    for j in 0..columns {
+    let (differenced, quadratures) = jac.as_mut_slice().split_at_mut(columns * n);
+    quadratures.fill(0.0);
+    for (j, column) in differenced.chunks_exact_mut(n).enumerate() {
         let yj = y[j];
         y[j] = perturbed(yj, scales[j]);
         let delta = y[j] - yj;
         system.rhs(t, y, work);
         y[j] = yj;
-        for (i, w) in work.iter().enumerate() {
-            jac[(i, j)] = (w - f0[i]) / delta;
+        for ((entry, w), f) in column.iter_mut().zip(work.iter()).zip(f0) {
+            *entry = (w - f) / delta;
         }
     }
     columns
@@ -69,7 +69,9 @@ pub(crate) fn coloured_difference(
     work: &mut [f64],
     jac: &mut DMatrix<f64>,
 ) -> usize {
-    jac.fill(0.0);
+    // Through the slice: a memset, where `DMatrix::fill` goes element by element (it cost as
+    // much as the whole coloured difference on the 128-state Brusselator).
+    jac.as_mut_slice().fill(0.0);
     perturbation.copy_from_slice(y);
     for group in colouring.groups() {
         for &j in group {
@@ -85,6 +87,42 @@ pub(crate) fn coloured_difference(
         }
     }
     colouring.colour_count()
+}
+
+/// The finite-difference Jacobian the system's `structure` calls for: coloured when it declared
+/// a pattern, else dense over the columns before its quadratures. `perturbation` and `work` are
+/// work vectors of length n, `f0` is f(t, y), and `y` is restored on return. Returns the
+/// number of right-hand-side evaluations spent.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn approximate(
+    system: &mut impl OdeSystem,
+    t: f64,
+    y: &mut [f64],
+    f0: &[f64],
+    structure: &Structure,
+    perturbation: &mut [f64],
+    work: &mut [f64],
+    jac: &mut DMatrix<f64>,
+) -> usize {
+    let scales = &structure.difference_scales;
+    match &structure.pattern {
+        Some((pattern, colouring)) => coloured_difference(
+            system,
+            t,
+            y,
+            f0,
+            scales,
+            pattern,
+            colouring,
+            perturbation,
+            work,
+            jac,
+        ),
+        None => {
+            let columns = y.len() - structure.quadratures;
+            finite_difference(system, t, y, f0, scales, columns, work, jac)
+        }
+    }
 }
 
 /// Fills `dfdt` with (f(t + δ_t, y) − f(t, y))/δ_t, δ_t = √ε·max(|t|, 1 s).
