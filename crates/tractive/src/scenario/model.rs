@@ -32,6 +32,8 @@ pub struct Simulation {
     pub relative_tolerance: f64,
     pub absolute_tolerance: f64,
     pub max_step_s: f64,
+    /// Most solver step attempts (accepted and rejected) of the whole run.
+    pub max_steps: usize,
     /// Which signals the time series holds.
     #[serde(default)]
     pub signals: SignalSet,
@@ -220,7 +222,19 @@ pub struct RunningResistance {
 #[serde(deny_unknown_fields)]
 pub struct Track {
     pub start_m: f64,
+    /// What the run does when the vehicle passes the end of the last segment.
+    pub beyond_end: BeyondEnd,
     pub segments: Vec<TrackSegment>,
+}
+
+/// What happens when the vehicle passes the end of the track data (`track.beyond_end`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum BeyondEnd {
+    /// The last segment's gradient and curvature go on; the summary warns of it.
+    Continue,
+    /// The run ends where the track data end; the summary says so.
+    Stop,
 }
 
 /// A stretch of constant gradient and curvature.

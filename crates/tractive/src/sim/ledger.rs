@@ -43,6 +43,21 @@ impl EnergyTerm {
         format!("E_{self:?}")
     }
 
+    /// What the account holds, for messages.
+    pub fn meaning(self) -> &'static str {
+        match self {
+            EnergyTerm::Line => "energy drawn from the line",
+            EnergyTerm::CircuitLoss => "heat in the circuit's resistors",
+            EnergyTerm::StartingLoss => "heat in the starting resistors",
+            EnergyTerm::CreepLoss => "heat of the wheel–rail creep",
+            EnergyTerm::GearLoss => "gear mesh loss",
+            EnergyTerm::DampingLoss => "heat in the drive and drawbar dampers",
+            EnergyTerm::RunningWork => "work against the running resistance",
+            EnergyTerm::GradientWork => "work against the gradient",
+            EnergyTerm::CurveWork => "work against the curve resistance",
+        }
+    }
+
     /// Whether the account can only grow: a dissipation (heat) or work against a resistance.
     pub fn never_negative(self) -> bool {
         !matches!(self, EnergyTerm::Line | EnergyTerm::GradientWork)

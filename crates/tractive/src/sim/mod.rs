@@ -4,11 +4,13 @@
 pub mod component;
 pub mod components;
 pub mod dependencies;
+pub mod findings;
 pub mod ledger;
 pub mod ports;
 pub mod recording;
 pub mod run;
 pub mod signals;
+pub mod sink;
 pub mod solver;
 pub mod states;
 pub mod summary;
@@ -17,7 +19,11 @@ pub mod system;
 mod system_tests;
 pub mod tracker;
 
+pub use findings::Findings;
 pub use recording::Recording;
-pub use run::{recorded_signals, simulate, EventKind, LoggedEvent, SimError, Simulation};
+pub use run::{
+    recorded_signals, simulate, simulate_into, EventKind, LoggedEvent, SimError, Simulation,
+};
 pub use signals::{Signal, SignalSet};
+pub use sink::RowSink;
 pub use system::{BuildError, System};

@@ -1,6 +1,8 @@
 //! The recorded time series: one row per output sample, the columns the assembled system names.
 
 use super::signals::Signal;
+use super::sink::RowSink;
+use std::io;
 
 /// Samples of every recorded signal, stored row by row.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -10,14 +12,6 @@ pub struct Recording {
 }
 
 impl Recording {
-    /// An empty recording of the given columns.
-    pub fn new(signals: Vec<Signal>) -> Recording {
-        Recording {
-            signals,
-            values: Vec::new(),
-        }
-    }
-
     /// The signals (columns).
     pub fn signals(&self) -> &[Signal] {
         &self.signals
@@ -53,10 +47,18 @@ impl Recording {
         let k = self.index_of(name)?;
         Some((0..self.len()).map(|i| self.row(i)[k]).collect())
     }
+}
 
-    /// Append a row given as a buffer the caller filled (cleared here).
-    pub(super) fn push_row(&mut self, row: &mut Vec<f64>) {
-        debug_assert_eq!(row.len(), self.signals.len());
-        self.values.append(row);
+/// The in-memory sink: every row kept, for programs that read the signals afterwards.
+impl RowSink for Recording {
+    fn columns(&mut self, signals: &[Signal]) -> io::Result<()> {
+        self.signals = signals.to_vec();
+        Ok(())
+    }
+
+    fn row(&mut self, values: &[f64]) -> io::Result<()> {
+        debug_assert_eq!(values.len(), self.signals.len());
+        self.values.extend_from_slice(values);
+        Ok(())
     }
 }

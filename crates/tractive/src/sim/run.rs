@@ -1,8 +1,10 @@
 //! Running a scenario: integrate between events, let the controller act on each, record.
 
+use super::findings::Findings;
 use super::ledger::EnergyTerm;
 use super::recording::Recording;
 use super::signals::{Signal, SignalSet};
+use super::sink::RowSink;
 use super::solver::{
     EventFunctions, Integrator, Observer, OutputClock, Solver, SolverError, SolverOptions,
     SolverStats, StopReason,
@@ -10,7 +12,7 @@ use super::solver::{
 use super::system::{BuildError, Probe, System};
 use super::tracker::Tracked;
 use crate::control::{self, ControlEvent, Controller, ControllerState, Decision, Measured};
-use crate::scenario::{Scenario, ScenarioError};
+use crate::scenario::{BeyondEnd, Scenario, ScenarioError};
 
 /// Why a run failed.
 #[derive(Debug, thiserror::Error)]
@@ -21,6 +23,20 @@ pub enum SimError {
     Build(#[from] BuildError),
     #[error("the solver failed: {0}")]
     Solver(#[from] SolverError),
+    /// The run used up `simulation.max_steps` solver step attempts.
+    #[error(
+        "the run needed more than simulation.max_steps = {max_steps} solver steps and stopped \
+         at t = {t} s; raise simulation.max_steps or simulation.max_step_s"
+    )]
+    StepCap {
+        /// The budget, step attempts (accepted and rejected).
+        max_steps: usize,
+        /// Time the run reached, s.
+        t: f64,
+    },
+    /// The sink of the time series failed (e.g. a full disk).
+    #[error("cannot write the time series: {0}")]
+    Output(#[source] std::io::Error),
 }
 
 /// What happened at a discrete instant of the run.
@@ -34,7 +50,8 @@ pub enum EventKind {
     TargetSpeed,
     /// The locomotive passed a point where the gradient or curvature changes.
     TrackSegment,
-    /// The locomotive passed the end of the track data; the last segment is continued.
+    /// The locomotive passed the end of the track data; the run goes on along the last segment
+    /// or stops there, as `track.beyond_end` says.
     EndOfTrack,
 }
 
@@ -90,12 +107,44 @@ impl EnergyAccount {
             + self.stored;
         (self.from_line - spent) / self.from_line.abs().max(f64::MIN_POSITIVE)
     }
+
+    /// The account of a ledger term, J.
+    pub fn term(&self, term: EnergyTerm) -> f64 {
+        match term {
+            EnergyTerm::Line => self.from_line,
+            EnergyTerm::CircuitLoss => self.circuit_losses,
+            EnergyTerm::StartingLoss => self.starting_resistor_losses,
+            EnergyTerm::CreepLoss => self.creep_losses,
+            EnergyTerm::GearLoss => self.gear_losses,
+            EnergyTerm::DampingLoss => self.damping_losses,
+            EnergyTerm::RunningWork => self.running_resistance_work,
+            EnergyTerm::GradientWork => self.gradient_work,
+            EnergyTerm::CurveWork => self.curve_resistance_work,
+        }
+    }
+
+    /// The largest magnitude of any account, the stored energy included, J: the scale of the run.
+    pub fn magnitude(&self) -> f64 {
+        EnergyTerm::ALL
+            .into_iter()
+            .map(|t| self.term(t).abs())
+            .chain([self.switching_losses.abs(), self.stored.abs()])
+            .fold(0.0, f64::max)
+    }
 }
 
-/// The result of a run.
+/// The result of a run; `S` is where the time series went (in memory by default).
 #[derive(Debug, Clone)]
-pub struct Simulation {
-    pub recording: Recording,
+pub struct Simulation<S = Recording> {
+    /// The sink that received every output row.
+    pub recording: S,
+    /// Number of output rows handed to the sink.
+    pub output_rows: usize,
+    /// Time the run ended, s: `simulation.duration_s`, or earlier when it stopped at the end of
+    /// the track.
+    pub end_time: f64,
+    /// What the run found about itself at its end.
+    pub findings: Findings,
     pub events: Vec<LoggedEvent>,
     pub energy: EnergyAccount,
     pub stats: SolverStats,
@@ -122,13 +171,6 @@ impl TrackWatch {
     fn chainage(self) -> f64 {
         match self {
             TrackWatch::Jump(x) | TrackWatch::End(x) => x,
-        }
-    }
-
-    fn event(self) -> EventKind {
-        match self {
-            TrackWatch::Jump(_) => EventKind::TrackSegment,
-            TrackWatch::End(_) => EventKind::EndOfTrack,
         }
     }
 }
@@ -216,8 +258,8 @@ pub fn recorded_signals(system: &mut System, set: SignalSet) -> Vec<Signal> {
     signals
 }
 
-/// A run in progress.
-struct Runner {
+/// A run in progress, handing its rows to `S`.
+struct Runner<S> {
     system: System,
     controller: Box<dyn Controller>,
     y: Vec<f64>,
@@ -226,12 +268,14 @@ struct Runner {
     events: Vec<LoggedEvent>,
     tracked: Tracked,
     set: SignalSet,
-    recording: Recording,
+    sink: S,
+    rows: usize,
+    findings: Findings,
     scratch: Vec<f64>,
     row: Vec<f64>,
 }
 
-impl Runner {
+impl<S: RowSink> Runner<S> {
     /// Carry out a decision of the controller at the current point and log it.
     fn apply(&mut self, decision: Option<Decision>) {
         let Some(decision) = decision else {
@@ -275,10 +319,10 @@ impl Runner {
         self.tracked.observe(t, &measured, self.system.ports());
     }
 
-    /// Append one output row at (t, y).
-    fn record(&mut self, t: f64, y: &[f64]) {
+    /// Hand one output row at (t, y) to the sink.
+    fn record(&mut self, t: f64, y: &[f64]) -> Result<(), SimError> {
         if self.set == SignalSet::SummaryOnly {
-            return;
+            return Ok(());
         }
         let state = self.controller.state();
         let setting = self.controller.setting();
@@ -292,7 +336,26 @@ impl Runner {
         ]);
         self.system
             .record(y, self.set, &mut self.scratch, &mut self.row);
-        self.recording.push_row(&mut self.row);
+        self.sink.row(&self.row).map_err(SimError::Output)?;
+        self.row.clear();
+        self.rows += 1;
+        Ok(())
+    }
+
+    /// Log that the vehicle passed the end of the track data at `end_m`; whether the run goes on.
+    fn end_of_track(&mut self, end_m: f64, beyond: BeyondEnd) -> bool {
+        self.log(EventKind::EndOfTrack);
+        let at = format!(
+            "the vehicle passed the end of the track data at {end_m} m at t = {:.3} s",
+            self.t
+        );
+        self.findings.warnings.push(match beyond {
+            BeyondEnd::Continue => format!("{at}; the last segment was continued"),
+            BeyondEnd::Stop => {
+                format!("{at}; the run stopped there (track.beyond_end = \"stop\")")
+            }
+        });
+        beyond == BeyondEnd::Continue
     }
 
     /// The track points ahead of the vehicle.
@@ -335,11 +398,22 @@ impl Runner {
     }
 }
 
-/// Run a scenario; `progress` receives the simulated time now and then.
+/// Run a scenario, keeping the time series in memory; `progress` receives the simulated time
+/// now and then.
 pub fn simulate(
     scenario: &Scenario,
     progress: &mut dyn FnMut(f64),
 ) -> Result<Simulation, SimError> {
+    simulate_into(scenario, Recording::default(), progress)
+}
+
+/// Run a scenario, handing each output row to `sink` as soon as it is recorded; `progress`
+/// receives the simulated time now and then.
+pub fn simulate_into<S: RowSink>(
+    scenario: &Scenario,
+    mut sink: S,
+    progress: &mut dyn FnMut(f64),
+) -> Result<Simulation<S>, SimError> {
     scenario.validate()?;
     let mut system = System::from_scenario(scenario)?;
     let sim = &scenario.simulation;
@@ -347,6 +421,7 @@ pub fn simulate(
         relative_tolerance: sim.relative_tolerance,
         absolute_tolerance: sim.absolute_tolerance,
         max_step: Some(sim.max_step_s),
+        max_steps: sim.max_steps,
         ..SolverOptions::default()
     };
     let mut integrator = Integrator::new(system.layout().len(), options)?;
@@ -356,6 +431,9 @@ pub fn simulate(
     let start_position = system.probe().measure(&y).position;
     let set = sim.signals;
     let signals = recorded_signals(&mut system, set);
+    if set != SignalSet::SummaryOnly {
+        sink.columns(&signals).map_err(SimError::Output)?;
+    }
     let n = y.len();
     let mut run = Runner {
         system,
@@ -366,7 +444,9 @@ pub fn simulate(
         events: Vec::new(),
         tracked: Tracked::default(),
         set,
-        recording: Recording::new(signals),
+        sink,
+        rows: 0,
+        findings: Findings::default(),
         scratch: vec![0.0; n],
         row: Vec::new(),
     };
@@ -383,6 +463,15 @@ pub fn simulate(
         let x = run.system.probe().measure(&run.y).position;
         run.system.enter_stretch_at(x);
         let track = run.track_watch();
+        let used = integrator.stats().steps + integrator.stats().rejected_steps;
+        let budget = sim.max_steps.saturating_sub(used);
+        if budget == 0 {
+            return Err(SimError::StepCap {
+                max_steps: sim.max_steps,
+                t: run.t,
+            });
+        }
+        integrator.set_max_steps(budget);
         let mut collected = Collected::default();
         let stop = {
             let events = RunEvents {
@@ -398,11 +487,20 @@ pub fn simulate(
                 t_stop,
                 &mut collected,
                 &mut clock,
-            )?
+            )
+        };
+        let stop = match stop {
+            Err(SolverError::TooManySteps { t, .. }) => {
+                return Err(SimError::StepCap {
+                    max_steps: sim.max_steps,
+                    t,
+                })
+            }
+            other => other?,
         };
         for (ts, ys, sample) in collected.in_time_order() {
             if sample {
-                run.record(ts, ys);
+                run.record(ts, ys)?;
                 progress(ts);
             }
             run.observe_evaluated(ts, ys, sample);
@@ -420,17 +518,28 @@ pub fn simulate(
                         let decision = run.controller.on_event(index, run.t);
                         run.apply(decision);
                     }
-                    Some(k) => run.log(track[k].event()),
+                    Some(k) => match track[k] {
+                        TrackWatch::End(end) => {
+                            if !run.end_of_track(end, scenario.track.beyond_end) {
+                                break;
+                            }
+                        }
+                        TrackWatch::Jump(_) => run.log(EventKind::TrackSegment),
+                    },
                 }
             }
         }
     }
     progress(run.t);
     let energy = run.energy(stored_at_start);
+    run.findings.check_energy(&energy);
     Ok(Simulation {
         end: run.system.probe().measure(&run.y),
         final_controller: run.controller.state(),
-        recording: run.recording,
+        recording: run.sink,
+        output_rows: run.rows,
+        end_time: run.t,
+        findings: run.findings,
         energy,
         events: run.events,
         stats: integrator.stats(),

@@ -9,6 +9,12 @@ use serde::Serialize;
 pub struct Summary {
     pub scenario: String,
     pub duration_s: f64,
+    /// Time the run ended: `duration_s`, or earlier when it stopped at the end of the track.
+    pub end_time_s: f64,
+    /// Why the run's numbers cannot be trusted, one sentence each; empty for a sound run.
+    pub problems: Vec<String>,
+    /// What the user should know about the run that is no failure, one sentence each.
+    pub warnings: Vec<String>,
     pub peak_main_current_a: f64,
     pub peak_line_current_a: f64,
     pub time_to_40_kmh_s: Option<f64>,
@@ -51,7 +57,7 @@ const MJ: f64 = 1.0e6;
 
 impl Summary {
     /// Summarise a finished run.
-    pub fn of(name: &str, duration_s: f64, sim: &Simulation) -> Summary {
+    pub fn of<S>(name: &str, duration_s: f64, sim: &Simulation<S>) -> Summary {
         let tracked = &sim.tracked;
         let trips: Vec<f64> = sim
             .events
@@ -64,6 +70,9 @@ impl Summary {
         Summary {
             scenario: name.to_string(),
             duration_s,
+            end_time_s: sim.end_time,
+            problems: sim.findings.problems.clone(),
+            warnings: sim.findings.warnings.clone(),
             peak_main_current_a: tracked.peak_main_current_a,
             peak_line_current_a: tracked.peak_line_current_a,
             time_to_40_kmh_s: t40,
@@ -98,7 +107,7 @@ impl Summary {
                 relative_residual: e.relative_residual(),
             },
             solver: sim.stats,
-            output_rows: sim.recording.len(),
+            output_rows: sim.output_rows,
         }
     }
 }

@@ -103,6 +103,7 @@ mod tests {
     fn track() -> Track {
         let s = scenario::Track {
             start_m: 100.0,
+            beyond_end: scenario::BeyondEnd::Continue,
             segments: vec![
                 scenario::TrackSegment {
                     length_m: 50.0,
@@ -146,6 +147,7 @@ mod tests {
         };
         let t = Track::from_scenario(&scenario::Track {
             start_m: 0.0,
+            beyond_end: scenario::BeyondEnd::Continue,
             segments: vec![flat(10.0), flat(20.0)],
         });
         assert!(t.is_uniform());

@@ -143,6 +143,12 @@ impl Integrator {
         &self.options
     }
 
+    /// Set the step budget (`SolverOptions::max_steps`) of the following `integrate` calls; a
+    /// caller with a budget over several calls passes what is left of it (at least 1).
+    pub fn set_max_steps(&mut self, max_steps: usize) {
+        self.options.max_steps = max_steps.max(1);
+    }
+
     /// Takes the system's declared structure for this call: its quadratures (with the LU size
     /// they imply), per-state tolerances and sparsity pattern with its colouring.
     fn learn_structure(&mut self, system: &impl OdeSystem) -> Result<(), SolverError> {
