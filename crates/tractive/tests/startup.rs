@@ -217,11 +217,12 @@ fn tractive_effort_at_600_a_series_full_field_no_resistance_is_the_derived_272_k
     use tractive::control::{ControllerState, PositionTable};
     use tractive::electric::circuit;
     use tractive::sim::System;
-    // A very heavy train keeps the acceleration negligible, so the effort is the steady one.
+    // A train of the heaviest plausible mass keeps the acceleration negligible, so the effort
+    // is the steady one.
     let overrides = [
         "adhesion.model=ideal",
         "drive.flexible=false",
-        "train.mass_t=1e7",
+        "train.mass_t=1e5",
     ]
     .map(String::from);
     let scenario = Scenario::from_sources(None, &overrides).unwrap();

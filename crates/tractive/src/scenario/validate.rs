@@ -1,9 +1,203 @@
 //! Physical plausibility checks of a deserialised scenario; all broken rules are collected.
+//!
+//! Beyond its sign, every magnitude a user sets lies within a [`Limit`]: the range a real
+//! electric locomotive and its train can have, with the reason. The limits are in SI units; a
+//! value the scenario holds in another unit (t, km/h) is converted before the check and reported
+//! as written. Where the contact models have a limit of the same quantity, it is theirs
+//! ([`crate::contact::limits`]).
 
 use super::{ControlMode, Scenario, ScenarioIssue};
+use crate::contact::limits::{Limit, WHEEL_LOAD, WHEEL_RADIUS};
 
 /// Most coaches a drawbar train may have.
 const MAX_COACHES: usize = 100;
+
+/// Standard gravity, m/s², for the static wheel load.
+const GRAVITY: f64 = 9.81;
+
+/// Most solver steps a run may be given: a hundred million steps take hours.
+const MAX_STEPS_LIMIT: usize = 100_000_000;
+
+/// Simulated time: (0, 10⁶] s.
+const DURATION: Limit = Limit {
+    quantity: "simulated time",
+    min: 0.0,
+    min_allowed: false,
+    max: 1.0e6,
+    display_unit: ("s", 1.0),
+    reason: "11.6 days, longer than any train journey (the Trans-Siberian takes 7)",
+};
+
+/// Output interval: [1 µs, 10⁶ s].
+const OUTPUT_INTERVAL: Limit = Limit {
+    quantity: "output interval",
+    min: 1.0e-6,
+    min_allowed: true,
+    max: 1.0e6,
+    display_unit: ("s", 1.0),
+    reason: "the fastest signals of the model, the motor currents, change over milliseconds",
+};
+
+/// Shortest time on a notch of the automatic start: (0, 60] s.
+const DWELL: Limit = Limit {
+    quantity: "dwell time",
+    min: 0.0,
+    min_allowed: false,
+    max: 60.0,
+    display_unit: ("s", 1.0),
+    reason: "a start-up relay holds a notch for a fraction of a second to a few seconds",
+};
+
+/// Line voltage: [400, 3900] V.
+const LINE_VOLTAGE: Limit = Limit {
+    quantity: "line voltage",
+    min: 400.0,
+    min_allowed: true,
+    max: 3900.0,
+    display_unit: ("V", 1.0),
+    reason: "EN 50163: DC traction supplies of 600 V to 3 kV range from 400 V to 3.9 kV",
+};
+
+/// Resistance of the supply (substation and catenary): [0, 10] Ω.
+const SUPPLY_RESISTANCE: Limit = Limit {
+    quantity: "supply resistance",
+    min: 0.0,
+    min_allowed: true,
+    max: 10.0,
+    display_unit: ("Ω", 1.0),
+    reason: "a substation and its catenary feed a train through well under 1 Ω",
+};
+
+/// Resistance of one motor winding: [0, 10] Ω.
+const WINDING_RESISTANCE: Limit = Limit {
+    quantity: "winding resistance",
+    min: 0.0,
+    min_allowed: true,
+    max: 10.0,
+    display_unit: ("Ω", 1.0),
+    reason: "traction-motor windings have hundredths to tenths of an ohm",
+};
+
+/// Inductance of one motor winding: [10 µH, 1 H].
+const WINDING_INDUCTANCE: Limit = Limit {
+    quantity: "winding inductance",
+    min: 1.0e-5,
+    min_allowed: true,
+    max: 1.0,
+    display_unit: ("mH", 1.0e3),
+    reason: "traction-motor windings have milli-henries to tenths of a henry",
+};
+
+/// A resistor of the traction circuit (fixed, starting or field shunt): [0, 100] Ω.
+const CIRCUIT_RESISTANCE: Limit = Limit {
+    quantity: "circuit resistance",
+    min: 0.0,
+    min_allowed: true,
+    max: 100.0,
+    display_unit: ("Ω", 1.0),
+    reason: "the starting resistors of a 3 kV locomotive have at most a few tens of ohms \
+             (EU07: 25 Ω)",
+};
+
+/// A relay's current setting: (0, 5000] A.
+const RELAY_CURRENT: Limit = Limit {
+    quantity: "relay current",
+    min: 0.0,
+    min_allowed: false,
+    max: 5000.0,
+    display_unit: ("A", 1.0),
+    reason: "DC traction motors carry at most about 2 kA",
+};
+
+/// Rotor inertia of one motor: (0, 500] kg·m².
+const ROTOR_INERTIA: Limit = Limit {
+    quantity: "rotor inertia",
+    min: 0.0,
+    min_allowed: false,
+    max: 500.0,
+    display_unit: ("kg·m²", 1.0),
+    reason: "traction-motor armatures have 10 to 100 kg·m²",
+};
+
+/// Inertia of one wheelset with its gear wheel: (0, 2000] kg·m².
+const WHEELSET_INERTIA: Limit = Limit {
+    quantity: "wheelset inertia",
+    min: 0.0,
+    min_allowed: false,
+    max: 2000.0,
+    display_unit: ("kg·m²", 1.0),
+    reason: "a locomotive wheelset with its gear wheel has 100 to 500 kg·m²",
+};
+
+/// Gear ratio, motor speed over wheelset speed: [1, 10].
+const GEAR_RATIO: Limit = Limit {
+    quantity: "gear ratio",
+    min: 1.0,
+    min_allowed: true,
+    max: 10.0,
+    display_unit: ("", 1.0),
+    reason: "traction gears reduce from about 2 (high-speed trains) to 7 (shunters, trams)",
+};
+
+/// Locomotive mass: [10, 400] t.
+const LOCOMOTIVE_MASS: Limit = Limit {
+    quantity: "locomotive mass",
+    min: 10.0e3,
+    min_allowed: true,
+    max: 400.0e3,
+    display_unit: ("t", 1.0e-3),
+    reason: "a light shunter has about 20 t, the heaviest multi-section locomotives about 360 t",
+};
+
+/// Mass of the trailing load: [0, 100 000] t.
+const TRAILING_MASS: Limit = Limit {
+    quantity: "trailing mass",
+    min: 0.0,
+    min_allowed: true,
+    max: 100.0e6,
+    display_unit: ("t", 1.0e-3),
+    reason: "the heaviest trains ever run had about 100 000 t",
+};
+
+/// Wheel diameter: twice the contact models' wheel radius limit.
+const WHEEL_DIAMETER: Limit = Limit {
+    quantity: "wheel diameter",
+    min: 2.0 * WHEEL_RADIUS.min,
+    min_allowed: WHEEL_RADIUS.min_allowed,
+    max: 2.0 * WHEEL_RADIUS.max,
+    display_unit: ("m", 1.0),
+    reason: WHEEL_RADIUS.reason,
+};
+
+/// Target speed of the automatic start: (0, 400] km/h.
+const TARGET_SPEED: Limit = Limit {
+    quantity: "target speed",
+    min: 0.0,
+    min_allowed: false,
+    max: 400.0 / 3.6,
+    display_unit: ("km/h", 3.6),
+    reason: "the fastest trains in service run 350 km/h",
+};
+
+/// Speed below which the creepage is regularised: (0, 1] m/s.
+const REGULARISATION_SPEED: Limit = Limit {
+    quantity: "regularisation speed",
+    min: 0.0,
+    min_allowed: false,
+    max: 1.0,
+    display_unit: ("m/s", 1.0),
+    reason: "it smooths the creepage near standstill only; above 1 m/s it distorts slip at speed",
+};
+
+/// Crown radius of the rail head: [0.08, 1] m.
+const RAIL_CROWN_RADIUS: Limit = Limit {
+    quantity: "rail crown radius",
+    min: 0.08,
+    min_allowed: true,
+    max: 1.0,
+    display_unit: ("m", 1.0),
+    reason: "rail heads are crowned with radii of 0.08 to 0.6 m (UIC60: 0.3 m)",
+};
 
 /// Collects broken rules with their scenario paths.
 struct Checker {
@@ -40,6 +234,35 @@ impl Checker {
         }
     }
 
+    /// `v` (SI times `to_si`, in the unit the scenario holds it) within `limit`.
+    fn within(&mut self, path: &str, v: f64, to_si: f64, limit: &Limit) {
+        if let Err(e) = limit.check(v * to_si) {
+            self.fail(path, &e.rule, v);
+        }
+    }
+
+    /// `v` finite and > 0, then within `limit` (`to_si` as for [`Checker::within`]).
+    fn positive_within(&mut self, path: &str, v: f64, to_si: f64, limit: &Limit) {
+        if self.finite(path, v) {
+            if v <= 0.0 {
+                self.fail(path, "must be > 0", v);
+            } else {
+                self.within(path, v, to_si, limit);
+            }
+        }
+    }
+
+    /// `v` finite and >= 0, then within `limit` (`to_si` as for [`Checker::within`]).
+    fn non_negative_within(&mut self, path: &str, v: f64, to_si: f64, limit: &Limit) {
+        if self.finite(path, v) {
+            if v < 0.0 {
+                self.fail(path, "must be >= 0", v);
+            } else {
+                self.within(path, v, to_si, limit);
+            }
+        }
+    }
+
     fn fraction(&mut self, path: &str, v: f64) {
         if self.finite(path, v) && !(v > 0.0 && v <= 1.0) {
             self.fail(path, "must be in (0, 1]", v);
@@ -51,7 +274,7 @@ impl Checker {
             self.fail(path, "must list at least one resistance", "[]");
         }
         for (i, &v) in values.iter().enumerate() {
-            self.non_negative(&format!("{path}[{i}]"), v);
+            self.non_negative_within(&format!("{path}[{i}]"), v, 1.0, &CIRCUIT_RESISTANCE);
         }
     }
 }
@@ -61,9 +284,15 @@ pub(super) fn check(s: &Scenario) -> Vec<ScenarioIssue> {
     let mut c = Checker { issues: Vec::new() };
 
     let sim = &s.simulation;
-    c.positive("simulation.duration_s", sim.duration_s);
-    c.positive("simulation.output_interval_s", sim.output_interval_s);
+    c.positive_within("simulation.duration_s", sim.duration_s, 1.0, &DURATION);
+    c.positive_within(
+        "simulation.output_interval_s",
+        sim.output_interval_s,
+        1.0,
+        &OUTPUT_INTERVAL,
+    );
     c.positive("simulation.max_step_s", sim.max_step_s);
+    check_step_cap(&mut c, sim);
     c.positive("simulation.absolute_tolerance", sim.absolute_tolerance);
     if c.finite("simulation.relative_tolerance", sim.relative_tolerance)
         && !(sim.relative_tolerance > 0.0 && sim.relative_tolerance < 0.1)
@@ -86,15 +315,33 @@ pub(super) fn check(s: &Scenario) -> Vec<ScenarioIssue> {
         );
     }
 
-    c.positive("line.voltage_v", s.line.voltage_v);
-    c.non_negative("line.supply_resistance_ohm", s.line.supply_resistance_ohm);
+    c.positive_within("line.voltage_v", s.line.voltage_v, 1.0, &LINE_VOLTAGE);
+    c.non_negative_within(
+        "line.supply_resistance_ohm",
+        s.line.supply_resistance_ohm,
+        1.0,
+        &SUPPLY_RESISTANCE,
+    );
 
     let m = &s.motor;
-    c.non_negative("motor.armature_resistance_ohm", m.armature_resistance_ohm);
-    c.non_negative("motor.field_resistance_ohm", m.field_resistance_ohm);
-    c.positive("motor.armature_inductance_h", m.armature_inductance_h);
-    c.positive("motor.field_inductance_h", m.field_inductance_h);
-    c.positive("motor.rotor_inertia_kgm2", m.rotor_inertia_kgm2);
+    for (path, r) in [
+        ("motor.armature_resistance_ohm", m.armature_resistance_ohm),
+        ("motor.field_resistance_ohm", m.field_resistance_ohm),
+    ] {
+        c.non_negative_within(path, r, 1.0, &WINDING_RESISTANCE);
+    }
+    for (path, l) in [
+        ("motor.armature_inductance_h", m.armature_inductance_h),
+        ("motor.field_inductance_h", m.field_inductance_h),
+    ] {
+        c.positive_within(path, l, 1.0, &WINDING_INDUCTANCE);
+    }
+    c.positive_within(
+        "motor.rotor_inertia_kgm2",
+        m.rotor_inertia_kgm2,
+        1.0,
+        &ROTOR_INERTIA,
+    );
     check_magnetisation(
         &mut c,
         &m.magnetisation.current_a,
@@ -102,7 +349,12 @@ pub(super) fn check(s: &Scenario) -> Vec<ScenarioIssue> {
     );
 
     let circuit = &s.circuit;
-    c.non_negative("circuit.fixed_resistance_ohm", circuit.fixed_resistance_ohm);
+    c.non_negative_within(
+        "circuit.fixed_resistance_ohm",
+        circuit.fixed_resistance_ohm,
+        1.0,
+        &CIRCUIT_RESISTANCE,
+    );
     c.resistances(
         "circuit.series_resistance_ohm",
         &circuit.series_resistance_ohm,
@@ -112,7 +364,12 @@ pub(super) fn check(s: &Scenario) -> Vec<ScenarioIssue> {
         &circuit.series_parallel_resistance_ohm,
     );
     for (i, &v) in circuit.field_shunt_ohm.iter().enumerate() {
-        c.positive(&format!("circuit.field_shunt_ohm[{i}]"), v);
+        c.positive_within(
+            &format!("circuit.field_shunt_ohm[{i}]"),
+            v,
+            1.0,
+            &CIRCUIT_RESISTANCE,
+        );
     }
     let motors = s.locomotive.wheelsets as f64;
     let loop_resistance = motors * (m.armature_resistance_ohm + m.field_resistance_ohm)
@@ -129,9 +386,14 @@ pub(super) fn check(s: &Scenario) -> Vec<ScenarioIssue> {
     check_control(&mut c, s);
 
     let d = &s.drive;
-    c.positive("drive.gear_ratio", d.gear_ratio);
+    c.positive_within("drive.gear_ratio", d.gear_ratio, 1.0, &GEAR_RATIO);
     c.fraction("drive.gear_efficiency", d.gear_efficiency);
-    c.positive("drive.wheelset_inertia_kgm2", d.wheelset_inertia_kgm2);
+    c.positive_within(
+        "drive.wheelset_inertia_kgm2",
+        d.wheelset_inertia_kgm2,
+        1.0,
+        &WHEELSET_INERTIA,
+    );
     if d.flexible {
         c.positive(
             "drive.torsional_stiffness_nm_per_rad",
@@ -140,7 +402,8 @@ pub(super) fn check(s: &Scenario) -> Vec<ScenarioIssue> {
         c.non_negative("drive.damping_ratio", d.damping_ratio);
     }
 
-    c.positive("locomotive.mass_t", s.locomotive.mass_t);
+    let mass_t = s.locomotive.mass_t;
+    c.positive_within("locomotive.mass_t", mass_t, 1.0e3, &LOCOMOTIVE_MASS);
     let wheelsets = s.locomotive.wheelsets;
     if !(2..=12).contains(&wheelsets) || wheelsets % 2 != 0 {
         c.fail(
@@ -148,22 +411,47 @@ pub(super) fn check(s: &Scenario) -> Vec<ScenarioIssue> {
             "must be an even number from 2 to 12 (two equal groups of motors)",
             wheelsets,
         );
+    } else if LOCOMOTIVE_MASS.check(mass_t * 1.0e3).is_ok() {
+        let wheel_load = mass_t * 1.0e3 * GRAVITY / (2 * wheelsets) as f64;
+        if let Err(e) = WHEEL_LOAD.check(wheel_load) {
+            c.fail(
+                "locomotive.mass_t",
+                &format!(
+                    "its static wheel load over {wheelsets} wheelsets is {:.0} kN: {}",
+                    wheel_load / 1.0e3,
+                    e.rule
+                ),
+                mass_t,
+            );
+        }
     }
-    c.positive("locomotive.wheel_diameter_m", s.locomotive.wheel_diameter_m);
+    c.positive_within(
+        "locomotive.wheel_diameter_m",
+        s.locomotive.wheel_diameter_m,
+        1.0,
+        &WHEEL_DIAMETER,
+    );
 
     let a = &s.adhesion;
     // Checked whatever the model, so that switching to `polach` later cannot expose nonsense.
     if let Err(e) = a.polach().validate() {
         c.fail(&format!("adhesion.{}", e.field), &e.rule, e.value);
     }
-    c.positive(
+    c.positive_within(
         "adhesion.regularisation_speed_m_s",
         a.regularisation_speed_m_s,
+        1.0,
+        &REGULARISATION_SPEED,
     );
-    c.positive("adhesion.rail_crown_radius_m", a.rail_crown_radius_m);
+    c.positive_within(
+        "adhesion.rail_crown_radius_m",
+        a.rail_crown_radius_m,
+        1.0,
+        &RAIL_CROWN_RADIUS,
+    );
 
     let t = &s.train;
-    c.non_negative("train.mass_t", t.mass_t);
+    c.non_negative_within("train.mass_t", t.mass_t, 1.0e3, &TRAILING_MASS);
     if c.finite("train.rotating_mass_factor", t.rotating_mass_factor)
         && t.rotating_mass_factor < 1.0
     {
@@ -232,6 +520,35 @@ pub(super) fn check(s: &Scenario) -> Vec<ScenarioIssue> {
     c.issues
 }
 
+/// The step budget: within its limit, and enough for the run at its largest step.
+fn check_step_cap(c: &mut Checker, sim: &super::Simulation) {
+    if !(1..=MAX_STEPS_LIMIT).contains(&sim.max_steps) {
+        c.fail(
+            "simulation.max_steps",
+            &format!("must be from 1 to {MAX_STEPS_LIMIT} (a hundred million steps take hours)"),
+            sim.max_steps,
+        );
+        return;
+    }
+    let (duration, h) = (sim.duration_s, sim.max_step_s);
+    if !(duration.is_finite() && h.is_finite() && duration > 0.0 && h > 0.0) {
+        return;
+    }
+    // No step is longer than max_step_s: fewer steps cannot reach the end.
+    let fewest = (duration / h).ceil();
+    if fewest > sim.max_steps as f64 {
+        c.fail(
+            "simulation.max_steps",
+            &format!(
+                "the run needs at least simulation.duration_s / simulation.max_step_s = \
+                 {duration} s / {h} s = {fewest} solver steps; raise simulation.max_steps or \
+                 simulation.max_step_s, or shorten the run"
+            ),
+            sim.max_steps,
+        );
+    }
+}
+
 /// The magnetisation table, checked by the library's own rules, reported at its scenario path.
 fn check_magnetisation(c: &mut Checker, current: &[f64], k: &[f64]) {
     use crate::electric::magnetisation::{Magnetisation, MagnetisationError as E};
@@ -296,20 +613,41 @@ fn check_magnetisation(c: &mut Checker, current: &[f64], k: &[f64]) {
 /// Relays, automatic settings and the schedule (time-ordered, positions that exist).
 fn check_control(c: &mut Checker, s: &Scenario) {
     let ctl = &s.control;
-    c.positive("control.overload_current_a", ctl.overload_current_a);
+    c.positive_within(
+        "control.overload_current_a",
+        ctl.overload_current_a,
+        1.0,
+        &RELAY_CURRENT,
+    );
     let auto = &ctl.automatic;
-    c.positive(
+    c.positive_within(
         "control.automatic.notching_current_a",
         auto.notching_current_a,
+        1.0,
+        &RELAY_CURRENT,
     );
-    if c.finite("control.automatic.min_dwell_s", auto.min_dwell_s) && auto.min_dwell_s <= 0.0 {
-        c.fail(
-            "control.automatic.min_dwell_s",
-            "must be > 0: the start-up relay notches only after the current had time to rise",
-            auto.min_dwell_s,
-        );
+    if c.finite("control.automatic.min_dwell_s", auto.min_dwell_s) {
+        if auto.min_dwell_s <= 0.0 {
+            c.fail(
+                "control.automatic.min_dwell_s",
+                "must be > 0: the start-up relay notches only after the current had time to rise",
+                auto.min_dwell_s,
+            );
+        } else {
+            c.within(
+                "control.automatic.min_dwell_s",
+                auto.min_dwell_s,
+                1.0,
+                &DWELL,
+            );
+        }
     }
-    c.positive("control.automatic.target_speed_kmh", auto.target_speed_kmh);
+    c.positive_within(
+        "control.automatic.target_speed_kmh",
+        auto.target_speed_kmh,
+        1.0 / 3.6,
+        &TARGET_SPEED,
+    );
     if auto.notching_current_a.is_finite()
         && ctl.overload_current_a.is_finite()
         && auto.notching_current_a >= ctl.overload_current_a
@@ -500,6 +838,108 @@ mod tests {
         assert!(s.adhesion.creep_law().is_err());
         s.adhesion.model = crate::scenario::AdhesionModel::Ideal;
         assert_eq!(s.adhesion.creep_law(), Ok(None));
+    }
+
+    #[test]
+    fn implausible_magnitudes_name_their_rule_and_value_as_written() {
+        let msg = issues_of("[locomotive]\nmass_t = 1e-9");
+        assert_eq!(
+            msg,
+            "locomotive.mass_t: locomotive mass must be in [10, 400] t (a light shunter has \
+             about 20 t, the heaviest multi-section locomotives about 360 t), got 0.000000001"
+        );
+        let cases = [
+            (
+                "[locomotive]\nwheel_diameter_m = 12",
+                "locomotive.wheel_diameter_m: wheel diameter must be in [0.3, 2] m",
+            ),
+            (
+                "[drive]\ngear_ratio = 0.01",
+                "drive.gear_ratio: gear ratio must be in [1, 10]",
+            ),
+            (
+                "[line]\nvoltage_v = 25000",
+                "line.voltage_v: line voltage must be in [400, 3900] V",
+            ),
+            (
+                "[motor]\nfield_inductance_h = 1e-9",
+                "motor.field_inductance_h: winding inductance must be in [0.01, 1000] mH",
+            ),
+            (
+                "[motor]\narmature_resistance_ohm = 50",
+                "motor.armature_resistance_ohm: winding resistance must be in [0, 10] Ω",
+            ),
+            (
+                "[circuit]\nseries_resistance_ohm = [1e4, 0]",
+                "circuit.series_resistance_ohm[0]: circuit resistance must be in [0, 100] Ω",
+            ),
+            (
+                "[control]\noverload_current_a = 1e6",
+                "control.overload_current_a: relay current must be in (0, 5000] A",
+            ),
+            (
+                "[control.automatic]\ntarget_speed_kmh = 1000",
+                "control.automatic.target_speed_kmh: target speed must be in (0, 400] km/h",
+            ),
+            (
+                "[control.automatic]\nmin_dwell_s = 3600",
+                "control.automatic.min_dwell_s: dwell time must be in (0, 60] s",
+            ),
+            (
+                "[train]\nmass_t = 1e6",
+                "train.mass_t: trailing mass must be in [0, 100000] t",
+            ),
+            (
+                "[adhesion]\nregularisation_speed_m_s = 30",
+                "adhesion.regularisation_speed_m_s: regularisation speed must be in (0, 1] m/s",
+            ),
+            (
+                "[simulation]\noutput_interval_s = 1e-9",
+                "simulation.output_interval_s: output interval must be in [0.000001, 1000000] s",
+            ),
+        ];
+        for (text, start) in cases {
+            let msg = issues_of(text);
+            assert!(msg.starts_with(start), "{text}: {msg}");
+        }
+        // A sign error keeps its own rule.
+        assert_eq!(
+            issues_of("[drive]\ngear_ratio = -4"),
+            "drive.gear_ratio: must be > 0, got -4"
+        );
+    }
+
+    #[test]
+    fn the_wheel_load_uses_the_contact_models_limit() {
+        let msg = issues_of("[locomotive]\nmass_t = 250\nwheelsets = 2");
+        assert!(
+            msg.starts_with(
+                "locomotive.mass_t: its static wheel load over 2 wheelsets is 613 kN: wheel load \
+                 must be in (0, 500] kN"
+            ),
+            "{msg}"
+        );
+        assert!(issues_of("[locomotive]\nmass_t = 250\nwheelsets = 4").is_empty());
+    }
+
+    #[test]
+    fn a_run_that_cannot_fit_in_its_step_cap_is_refused_naming_both_values() {
+        let msg = issues_of("[simulation]\nduration_s = 1e6\noutput_interval_s = 1");
+        assert_eq!(
+            msg,
+            "simulation.max_steps: the run needs at least simulation.duration_s / \
+             simulation.max_step_s = 1000000 s / 1 s = 1000000 solver steps; raise \
+             simulation.max_steps or simulation.max_step_s, or shorten the run, got 100000"
+        );
+        assert!(issues_of(
+            "[simulation]\nduration_s = 1e6\noutput_interval_s = 1\nmax_steps = 1000000"
+        )
+        .is_empty());
+        let msg = issues_of("[simulation]\nmax_steps = 0");
+        assert!(
+            msg.starts_with("simulation.max_steps: must be from 1 to 100000000"),
+            "{msg}"
+        );
     }
 
     #[test]
