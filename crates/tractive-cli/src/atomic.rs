@@ -182,8 +182,19 @@ pub fn write_file<F>(path: &Path, fill: F) -> io::Result<()>
 where
     F: FnOnce(&mut BufWriter<Checkpointed>) -> io::Result<()>,
 {
-    let mut writer = BufWriter::new(Checkpointed(File::create(path)?));
+    let mut writer = create_file(path)?;
     fill(&mut writer)?;
+    finish_file(writer)
+}
+
+/// A new file of a result, buffered, for a caller that writes it piece by piece; end it with
+/// [`finish_file`].
+pub fn create_file(path: &Path) -> io::Result<BufWriter<Checkpointed>> {
+    Ok(BufWriter::new(Checkpointed(File::create(path)?)))
+}
+
+/// Write out what is buffered and wait until the file is on disk.
+pub fn finish_file(mut writer: BufWriter<Checkpointed>) -> io::Result<()> {
     writer.flush()?;
     writer.get_ref().0.sync_all()
 }

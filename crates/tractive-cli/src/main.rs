@@ -2,6 +2,7 @@
 
 mod atomic;
 mod commands;
+mod csv_rows;
 mod error;
 mod interrupt;
 mod plot;

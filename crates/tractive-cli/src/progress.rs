@@ -1,4 +1,5 @@
-//! A progress bar that appears only for runs longer than a second.
+//! A progress bar that appears only for runs longer than a second, and then names each phase
+//! of writing the results.
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::time::{Duration, Instant};
@@ -39,6 +40,19 @@ impl Progress {
         if self.visible {
             self.bar.set_position((t * 1000.0) as u64);
             self.bar.set_message(format!("{t:.1} s"));
+        }
+    }
+
+    /// Show, in place of the bar, what the program is doing after the simulation (writing a
+    /// file, drawing the plots), with the time it has taken so far.
+    pub fn phase(&self, what: &str) {
+        if self.visible {
+            self.bar.set_style(
+                ProgressStyle::with_template("{spinner} {msg}, {elapsed} elapsed")
+                    .unwrap_or_else(|_| ProgressStyle::default_spinner()),
+            );
+            self.bar.set_message(what.to_string());
+            self.bar.enable_steady_tick(Duration::from_millis(100));
         }
     }
 

@@ -157,28 +157,27 @@ impl SignalTable {
     /// the shortest text that parses back to the identical `f64`.
     pub fn write_csv(&self, path: &Path) -> Result<(), TableError> {
         let rows = self.columns.first().map_or(0, Vec::len);
-        let problem = if self.names.len() != self.units.len()
-            || self.names.len() != self.columns.len()
-        {
-            Some(format!(
-                "{} names, {} units and {} columns",
-                self.names.len(),
-                self.units.len(),
-                self.columns.len()
-            ))
-        } else if let Some(i) = self.columns.iter().position(|c| c.len() != rows) {
-            Some(format!(
-                "column `{}` has {} samples, expected {rows}",
-                self.names[i],
-                self.columns[i].len()
-            ))
-        } else {
-            self.names
-                .iter()
-                .zip(&self.units)
-                .find(|(n, u)| split_title(&format!("{n} [{u}]")) != Some((n.as_str(), u.as_str())))
-                .map(|(n, u)| format!("`{n} [{u}]` would not read back as a column title"))
-        };
+        let problem =
+            if self.names.len() != self.units.len() || self.names.len() != self.columns.len() {
+                Some(format!(
+                    "{} names, {} units and {} columns",
+                    self.names.len(),
+                    self.units.len(),
+                    self.columns.len()
+                ))
+            } else if let Some(i) = self.columns.iter().position(|c| c.len() != rows) {
+                Some(format!(
+                    "column `{}` has {} samples, expected {rows}",
+                    self.names[i],
+                    self.columns[i].len()
+                ))
+            } else {
+                self.names
+                    .iter()
+                    .zip(&self.units)
+                    .find(|(n, u)| split_title(&title(n, u)) != Some((n.as_str(), u.as_str())))
+                    .map(|(n, u)| format!("`{n} [{u}]` would not read back as a column title"))
+            };
         if let Some(problem) = problem {
             return Err(TableError::Inconsistent {
                 path: path.to_path_buf(),
@@ -191,7 +190,7 @@ impl SignalTable {
                 .names
                 .iter()
                 .zip(&self.units)
-                .map(|(n, u)| format!("{n} [{u}]"))
+                .map(|(n, u)| title(n, u))
                 .collect();
             writeln!(w, "{}", header.join(","))?;
             let mut line = String::new();
@@ -227,6 +226,11 @@ impl SignalTable {
     }
 }
 
+/// The column title of a signal: `name [unit]`.
+pub fn title(name: &str, unit: &str) -> String {
+    format!("{name} [{unit}]")
+}
+
 /// Splits a column title `name [unit]` into its parts; `None` if it has another form.
 fn split_title(title: &str) -> Option<(&str, &str)> {
     let inner = title.strip_suffix(']')?;
@@ -241,7 +245,7 @@ fn split_title(title: &str) -> Option<(&str, &str)> {
 }
 
 /// Appends `value` as the shortest decimal text that parses back to exactly `value`.
-fn push_number(out: &mut String, value: f64) {
+pub fn push_number(out: &mut String, value: f64) {
     let magnitude = value.abs();
     // Rust's `{}` and `{:e}` both print the shortest round-trip digits; the exponent form
     // keeps very large and very small magnitudes compact.

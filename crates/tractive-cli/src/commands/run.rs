@@ -1,16 +1,35 @@
 //! `tractive run`: run a scenario and write its results.
 
 use crate::atomic::{write_file, ResultDir};
+use crate::csv_rows::CsvRows;
 use crate::error::CliError;
+use crate::plot::Thinned;
 use crate::progress::Progress;
 use crate::stdout::outln;
-use crate::table::SignalTable;
-use std::io::Write;
+use std::io::{self, Write};
 use std::path::Path;
 use std::time::Instant;
 use tractive::scenario::Scenario;
 use tractive::sim::summary::Summary;
-use tractive::sim::{simulate, EventKind, Simulation};
+use tractive::sim::{simulate_into, EventKind, RowSink, Signal, Simulation};
+
+/// Where a run's rows go: streamed to `timeseries.csv`, and thinned for the plots.
+struct RunRows {
+    csv: CsvRows,
+    plots: Thinned,
+}
+
+impl RowSink for RunRows {
+    fn columns(&mut self, signals: &[Signal]) -> io::Result<()> {
+        self.csv.columns(signals)?;
+        self.plots.columns(signals)
+    }
+
+    fn row(&mut self, values: &[f64]) -> io::Result<()> {
+        self.csv.row(values)?;
+        self.plots.row(values)
+    }
+}
 
 /// Load, run and write: timeseries.csv, summary.json, events.csv, scenario.toml and the plots.
 pub fn run(
@@ -23,42 +42,68 @@ pub fn run(
         Scenario::load(scenario_path, overrides).map_err(|e| CliError::Input(e.to_string()))?;
     scenario.name = name_with_overrides(&scenario.name, overrides);
     let result_dir = ResultDir::create(out)?;
+    let dir = result_dir.path();
+    let fail = |what: &str, e: &dyn std::fmt::Display| CliError::Failure(format!("{what}: {e}"));
+    let rows = RunRows {
+        csv: CsvRows::create(&dir.join("timeseries.csv"))
+            .map_err(|e| CliError::Failure(e.to_string()))?,
+        plots: Thinned::new(scenario.simulation.duration_s),
+    };
     let mut progress = Progress::new(scenario.simulation.duration_s, quiet);
     let started = Instant::now();
-    let result = simulate(&scenario, &mut |t| {
+    let result = simulate_into(&scenario, rows, &mut |t| {
         progress.update(t);
         crate::interrupt::checkpoint();
     });
-    progress.finish();
-    let sim = result.map_err(|e| CliError::Failure(e.to_string()))?;
+    let sim = result.map_err(|e| {
+        progress.finish();
+        CliError::Failure(e.to_string())
+    })?;
     let wall = started.elapsed();
     let summary = Summary::of(&scenario.name, scenario.simulation.duration_s, &sim);
+    let events = events_csv(&sim);
+    let event_count = sim.events.len();
+    let RunRows { csv, plots } = sim.recording;
 
-    let table = recording_table(&sim);
-    let fail = |what: &str, e: &dyn std::fmt::Display| CliError::Failure(format!("{what}: {e}"));
-    let dir = result_dir.path();
-    table
-        .write_csv(&dir.join("timeseries.csv"))
-        .map_err(|e| fail("timeseries.csv", &e))?;
+    progress.phase(&format!(
+        "writing timeseries.csv ({:.1} MB) to disk",
+        csv.bytes() as f64 / 1e6
+    ));
+    csv.finish().map_err(|e| CliError::Failure(e.to_string()))?;
+    progress.phase("writing summary.json, scenario.toml and events.csv");
     let json = serde_json::to_string_pretty(&summary).map_err(|e| fail("summary.json", &e))?;
     write_text(&dir.join("summary.json"), &(json + "\n"))?;
     write_text(&dir.join("scenario.toml"), &scenario.to_toml())?;
-    write_text(&dir.join("events.csv"), &events_csv(&sim))?;
+    write_text(&dir.join("events.csv"), &events)?;
+    progress.phase("drawing the plots");
     let label = scenario_label(scenario_path);
+    let table = plots.into_table();
     let figures = crate::plot::write_figures(&[(label.as_str(), &table)], &dir.join("plots"))
         .map_err(|e| fail("plots", &e))?;
+    progress.phase("moving the results into place");
     result_dir.commit()?;
+    progress.finish();
 
     if !quiet {
         print_summary(
             &summary,
-            sim.events.len(),
+            event_count,
             wall.as_secs_f64(),
             out,
             figures.len(),
         )?;
     }
-    Ok(())
+    for warning in &summary.warnings {
+        writeln!(io::stderr(), "warning: {warning}").ok();
+    }
+    if summary.problems.is_empty() {
+        Ok(())
+    } else {
+        Err(CliError::Failure(format!(
+            "the run failed its own checks (listed under `problems` in summary.json):\n  {}",
+            summary.problems.join("\n  ")
+        )))
+    }
 }
 
 /// The scenario's name followed by the overrides that changed what it describes, e.g.
@@ -87,21 +132,7 @@ fn scenario_label(path: Option<&Path>) -> String {
     )
 }
 
-/// The recording as a table of named columns.
-pub fn recording_table(sim: &Simulation) -> SignalTable {
-    let rec = &sim.recording;
-    let signals = rec.signals();
-    SignalTable {
-        names: signals.iter().map(|s| s.name.to_string()).collect(),
-        units: signals.iter().map(|s| s.unit.to_string()).collect(),
-        columns: signals
-            .iter()
-            .map(|s| rec.column(&s.name).unwrap_or_default())
-            .collect(),
-    }
-}
-
-fn events_csv(sim: &Simulation) -> String {
+fn events_csv<S>(sim: &Simulation<S>) -> String {
     let mut text = String::from("t [s],event,position [-],field_step [-],I_t [A]\n");
     for e in &sim.events {
         let kind = match e.kind {
@@ -148,7 +179,7 @@ fn print_summary(
     )?;
     outln!(
         "  after {:.0} s             {:.1} km/h, {:.0} m",
-        s.duration_s,
+        s.end_time_s,
         s.final_speed_kmh,
         s.final_distance_m
     )?;

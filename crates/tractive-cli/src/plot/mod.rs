@@ -12,6 +12,7 @@ mod output;
 mod range;
 mod spec;
 mod stroke;
+mod thinned;
 
 use std::io;
 use std::path::{Path, PathBuf};
@@ -24,6 +25,7 @@ use self::figure::Figure;
 use self::output::{Format, OutputFailure};
 pub use self::spec::FigureSpec;
 use self::spec::FIGURES;
+pub use self::thinned::Thinned;
 use crate::table::SignalTable;
 
 /// Failure to produce the figures; names the file concerned.

@@ -76,4 +76,13 @@ pub trait Component {
 
     /// The component's output signals, after a full evaluation.
     fn outputs(&self, ctx: &Context, y: &StateView, ports: &Ports, sink: &mut dyn OutputSink);
+
+    /// A copy of the component, settings included (for a twin of the assembled system).
+    fn boxed_clone(&self) -> Box<dyn Component>;
+}
+
+impl Clone for Box<dyn Component> {
+    fn clone(&self) -> Self {
+        self.boxed_clone()
+    }
 }

@@ -7,9 +7,11 @@ use super::run::EnergyAccount;
 /// Largest magnitude of the energy balance's relative residual a run may end with.
 ///
 /// The residual is the solver's accumulated error on the energy quadratures: the ready scenarios
-/// end within 4.1e-6 at the default relative tolerance 1e-4, and it grows about in proportion to
-/// the tolerance. 1e-3 leaves room for tolerances far looser than the default, while a power
-/// flow booked on no account, or booked with the wrong sign, leaves a residual of percents.
+/// end within 4.1e-6 at the default relative tolerance 1e-4, and on the default run it grows
+/// with the tolerance (6e-7 at 1e-5, 2e-5 at 1e-3, 4.6e-4 at 1e-2, 3e-3 at 3e-2). 1e-3 passes
+/// every tolerance up to 1e-2, a hundred times the default, and fails a run whose energies are
+/// off by more than a thousandth, as a power flow booked on no account or with the wrong sign
+/// leaves them.
 pub const MAX_ENERGY_RESIDUAL: f64 = 1e-3;
 
 /// How far below zero, relative to the run's energy scale, an account that can only grow may
@@ -34,7 +36,8 @@ impl Findings {
     /// [`MAX_ENERGY_RESIDUAL`], and no loss or work against a resistance is negative.
     pub fn check_energy(&mut self, energy: &EnergyAccount) {
         let residual = energy.relative_residual();
-        if !(residual.abs() <= MAX_ENERGY_RESIDUAL) {
+        // A NaN residual fails too.
+        if residual.is_nan() || residual.abs() > MAX_ENERGY_RESIDUAL {
             self.problems.push(format!(
                 "the energy balance does not close: {residual:.3e} of the energy drawn from the \
                  line is unaccounted for (at most ±{MAX_ENERGY_RESIDUAL:e} is allowed)"
@@ -47,7 +50,7 @@ impl Findings {
             .map(|t| (t.meaning(), energy.term(t)))
             .chain([("energy destroyed by switching", energy.switching_losses)]);
         for (meaning, value) in growing {
-            if !(value >= -ROUNDING * scale) {
+            if value.is_nan() || value < -ROUNDING * scale {
                 self.problems.push(format!(
                     "the {meaning} ends negative ({value:.6e} J): it can only grow"
                 ));

@@ -7,6 +7,7 @@ pub mod dependencies;
 pub mod findings;
 pub mod ledger;
 pub mod ports;
+mod recorder;
 pub mod recording;
 pub mod run;
 pub mod signals;

@@ -2,12 +2,13 @@
 
 use super::findings::Findings;
 use super::ledger::EnergyTerm;
+use super::recorder::{Recorder, Streaming};
 use super::recording::Recording;
 use super::signals::{Signal, SignalSet};
 use super::sink::RowSink;
 use super::solver::{
-    EventFunctions, Integrator, Observer, OutputClock, Solver, SolverError, SolverOptions,
-    SolverStats, StopReason,
+    EventFunctions, Integrator, OutputClock, Solver, SolverError, SolverOptions, SolverStats,
+    StopReason,
 };
 use super::system::{BuildError, Probe, System};
 use super::tracker::Tracked;
@@ -197,38 +198,6 @@ impl EventFunctions for RunEvents<'_> {
     }
 }
 
-/// The points the solver reports during one integration, kept until it returns.
-#[derive(Default)]
-struct Collected {
-    samples: Vec<(f64, Vec<f64>)>,
-    accepted: Vec<(f64, Vec<f64>)>,
-}
-
-impl Collected {
-    /// Samples and accepted points merged by time (a sample first at a shared time), each with
-    /// whether it is a sample.
-    fn in_time_order(&self) -> Vec<(f64, &[f64], bool)> {
-        let mut points: Vec<(f64, &[f64], bool)> = self
-            .samples
-            .iter()
-            .map(|(t, y)| (*t, y.as_slice(), true))
-            .chain(self.accepted.iter().map(|(t, y)| (*t, y.as_slice(), false)))
-            .collect();
-        points.sort_by(|a, b| a.0.total_cmp(&b.0));
-        points
-    }
-}
-
-impl Observer for Collected {
-    fn sample(&mut self, t: f64, y: &[f64]) {
-        self.samples.push((t, y.to_vec()));
-    }
-
-    fn accepted(&mut self, t: f64, y: &[f64]) {
-        self.accepted.push((t, y.to_vec()));
-    }
-}
-
 /// The controller's recorded signals: position, field step, grouping, starting resistance.
 fn controller_signals() -> [Signal; 4] {
     [
@@ -266,13 +235,8 @@ struct Runner<S> {
     t: f64,
     switching_losses: f64,
     events: Vec<LoggedEvent>,
-    tracked: Tracked,
-    set: SignalSet,
-    sink: S,
-    rows: usize,
+    recorder: Recorder<S>,
     findings: Findings,
-    scratch: Vec<f64>,
-    row: Vec<f64>,
 }
 
 impl<S: RowSink> Runner<S> {
@@ -300,46 +264,8 @@ impl<S: RowSink> Runner<S> {
 
     /// Track the summary figures at the current point.
     fn observe_now(&mut self) {
-        let (t, y) = (self.t, std::mem::take(&mut self.y));
-        self.observe(t, &y);
-        self.y = y;
-    }
-
-    fn observe(&mut self, t: f64, y: &[f64]) {
-        self.observe_evaluated(t, y, false);
-    }
-
-    /// Track the summary figures at (t, y); `evaluated` when the system was just evaluated there
-    /// (by recording a sample).
-    fn observe_evaluated(&mut self, t: f64, y: &[f64], evaluated: bool) {
-        if !evaluated || self.set == SignalSet::SummaryOnly {
-            self.system.evaluate(y, &mut self.scratch);
-        }
-        let measured = self.system.probe().measure(y);
-        self.tracked.observe(t, &measured, self.system.ports());
-    }
-
-    /// Hand one output row at (t, y) to the sink.
-    fn record(&mut self, t: f64, y: &[f64]) -> Result<(), SimError> {
-        if self.set == SignalSet::SummaryOnly {
-            return Ok(());
-        }
-        let state = self.controller.state();
-        let setting = self.controller.setting();
-        let table = self.controller.table();
-        self.row.extend_from_slice(&[
-            t,
-            state.position as f64,
-            state.field_step as f64,
-            table.grouping_code(state),
-            setting.map_or(0.0, |s| s.starting_resistance),
-        ]);
-        self.system
-            .record(y, self.set, &mut self.scratch, &mut self.row);
-        self.sink.row(&self.row).map_err(SimError::Output)?;
-        self.row.clear();
-        self.rows += 1;
-        Ok(())
+        self.recorder
+            .observe(&mut self.system, self.t, &self.y, false);
     }
 
     /// Log that the vehicle passed the end of the track data at `end_m`; whether the run goes on.
@@ -434,7 +360,7 @@ pub fn simulate_into<S: RowSink>(
     if set != SignalSet::SummaryOnly {
         sink.columns(&signals).map_err(SimError::Output)?;
     }
-    let n = y.len();
+    let recorder = Recorder::new(set, sink, y.len());
     let mut run = Runner {
         system,
         controller: control::from_scenario(scenario),
@@ -442,13 +368,8 @@ pub fn simulate_into<S: RowSink>(
         t: 0.0,
         switching_losses: 0.0,
         events: Vec::new(),
-        tracked: Tracked::default(),
-        set,
-        sink,
-        rows: 0,
+        recorder,
         findings: Findings::default(),
-        scratch: vec![0.0; n],
-        row: Vec::new(),
     };
     let first = run.controller.start();
     run.apply(first);
@@ -472,12 +393,17 @@ pub fn simulate_into<S: RowSink>(
             });
         }
         integrator.set_max_steps(budget);
-        let mut collected = Collected::default();
         let stop = {
             let events = RunEvents {
                 controller: run.controller.as_ref(),
                 probe: run.system.probe(),
                 track: &track,
+            };
+            let mut streaming = Streaming {
+                recorder: &mut run.recorder,
+                twin: run.system.clone(),
+                controller: run.controller.as_ref(),
+                progress: &mut *progress,
             };
             integrator.integrate(
                 &mut run.system,
@@ -485,10 +411,13 @@ pub fn simulate_into<S: RowSink>(
                 &mut run.t,
                 &mut run.y,
                 t_stop,
-                &mut collected,
+                &mut streaming,
                 &mut clock,
             )
         };
+        if let Some(e) = run.recorder.failure.take() {
+            return Err(SimError::Output(e));
+        }
         let stop = match stop {
             Err(SolverError::TooManySteps { t, .. }) => {
                 return Err(SimError::StepCap {
@@ -498,13 +427,6 @@ pub fn simulate_into<S: RowSink>(
             }
             other => other?,
         };
-        for (ts, ys, sample) in collected.in_time_order() {
-            if sample {
-                run.record(ts, ys)?;
-                progress(ts);
-            }
-            run.observe_evaluated(ts, ys, sample);
-        }
         match stop {
             StopReason::ReachedStop if run.t >= sim.duration_s => break,
             StopReason::ReachedStop => {
@@ -536,14 +458,14 @@ pub fn simulate_into<S: RowSink>(
     Ok(Simulation {
         end: run.system.probe().measure(&run.y),
         final_controller: run.controller.state(),
-        recording: run.sink,
-        output_rows: run.rows,
+        recording: run.recorder.sink,
+        output_rows: run.recorder.rows,
         end_time: run.t,
         findings: run.findings,
         energy,
         events: run.events,
         stats: integrator.stats(),
-        tracked: run.tracked,
+        tracked: run.recorder.tracked,
         start_position,
     })
 }

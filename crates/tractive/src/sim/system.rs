@@ -58,7 +58,8 @@ impl Probe {
     }
 }
 
-/// The vehicle and its train as one ODE system.
+/// The vehicle and its train as one ODE system; a clone is a twin with the same settings.
+#[derive(Clone)]
 pub struct System {
     /// In evaluation order: circuit, drives, wheelsets, body, coupled train.
     components: Vec<Box<dyn Component>>,

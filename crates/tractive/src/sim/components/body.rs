@@ -160,4 +160,8 @@ impl Component for Body {
             body.train_resistance,
         );
     }
+
+    fn boxed_clone(&self) -> Box<dyn Component> {
+        Box::new(self.clone())
+    }
 }

@@ -249,6 +249,10 @@ impl Component for TractionCircuit {
             line * self.params.line_voltage,
         );
     }
+
+    fn boxed_clone(&self) -> Box<dyn Component> {
+        Box::new(self.clone())
+    }
 }
 
 /// d/dt of the magnetic energy, Σ_groups m·(L_t·I_t·İ_t + L_sz·I_sz·İ_sz), W.

@@ -211,4 +211,8 @@ impl Component for Drive {
             self.shaft_torque(y, ports),
         );
     }
+
+    fn boxed_clone(&self) -> Box<dyn Component> {
+        Box::new(self.clone())
+    }
 }

@@ -184,4 +184,8 @@ impl Component for CoupledTrain {
             );
         }
     }
+
+    fn boxed_clone(&self) -> Box<dyn Component> {
+        Box::new(self.clone())
+    }
 }

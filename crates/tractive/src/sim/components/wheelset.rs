@@ -239,4 +239,8 @@ impl Component for Wheelset {
             port.left_contact_force * self.radius,
         );
     }
+
+    fn boxed_clone(&self) -> Box<dyn Component> {
+        Box::new(self.clone())
+    }
 }

@@ -1,0 +1,104 @@
+//! What a run keeps of the points the solver reports: the output rows, handed to the sink as
+//! they come, and the summary figures, tracked on every sample, accepted step and event.
+//!
+//! During an integration the solver holds the system, so the points are evaluated on a twin of
+//! it ([`Streaming`]), cloned after the controller and the track set it up for the integration:
+//! the same settings give the same evaluation, and nothing waits in memory for the solver to
+//! return.
+
+use std::io;
+
+use super::signals::SignalSet;
+use super::sink::RowSink;
+use super::solver::Observer;
+use super::system::System;
+use super::tracker::Tracked;
+use crate::control::Controller;
+
+/// The rows handed on and the figures tracked so far.
+pub(super) struct Recorder<S> {
+    pub set: SignalSet,
+    pub sink: S,
+    /// Rows handed to the sink.
+    pub rows: usize,
+    pub tracked: Tracked,
+    /// The first failure of the sink; later rows are not handed on.
+    pub failure: Option<io::Error>,
+    scratch: Vec<f64>,
+    row: Vec<f64>,
+}
+
+impl<S: RowSink> Recorder<S> {
+    /// A recorder for systems of `states` states, recording `set` into `sink`.
+    pub fn new(set: SignalSet, sink: S, states: usize) -> Recorder<S> {
+        Recorder {
+            set,
+            sink,
+            rows: 0,
+            tracked: Tracked::default(),
+            failure: None,
+            scratch: vec![0.0; states],
+            row: Vec::new(),
+        }
+    }
+
+    /// Track the summary figures at (t, y); `evaluated` when `system` was just evaluated there
+    /// (by recording a row).
+    pub fn observe(&mut self, system: &mut System, t: f64, y: &[f64], evaluated: bool) {
+        if !evaluated {
+            system.evaluate(y, &mut self.scratch);
+        }
+        let measured = system.probe().measure(y);
+        self.tracked.observe(t, &measured, system.ports());
+    }
+
+    /// Hand the row at (t, y) to the sink; whether `system` was evaluated at y for it.
+    pub fn record(
+        &mut self,
+        system: &mut System,
+        controller: &dyn Controller,
+        t: f64,
+        y: &[f64],
+    ) -> bool {
+        if self.set == SignalSet::SummaryOnly || self.failure.is_some() {
+            return false;
+        }
+        let state = controller.state();
+        let setting = controller.setting();
+        self.row.extend_from_slice(&[
+            t,
+            state.position as f64,
+            state.field_step as f64,
+            controller.table().grouping_code(state),
+            setting.map_or(0.0, |s| s.starting_resistance),
+        ]);
+        system.record(y, self.set, &mut self.scratch, &mut self.row);
+        match self.sink.row(&self.row) {
+            Ok(()) => self.rows += 1,
+            Err(e) => self.failure = Some(e),
+        }
+        self.row.clear();
+        true
+    }
+}
+
+/// The observer of one integration: every sample recorded and every point tracked at once, on
+/// a twin of the system the solver integrates.
+pub(super) struct Streaming<'a, S> {
+    pub recorder: &'a mut Recorder<S>,
+    pub twin: System,
+    pub controller: &'a dyn Controller,
+    pub progress: &'a mut dyn FnMut(f64),
+}
+
+impl<S: RowSink> Observer for Streaming<'_, S> {
+    fn sample(&mut self, t: f64, y: &[f64]) {
+        let evaluated = self.recorder.record(&mut self.twin, self.controller, t, y);
+        (self.progress)(t);
+        self.recorder.observe(&mut self.twin, t, y, evaluated);
+    }
+
+    fn accepted(&mut self, t: f64, y: &[f64]) {
+        self.recorder.observe(&mut self.twin, t, y, false);
+    }
+}
