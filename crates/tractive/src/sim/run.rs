@@ -1,16 +1,19 @@
 //! Running a scenario: integrate between events, let the controller act on each, record.
 
+use super::findings::Findings;
 use super::ledger::EnergyTerm;
+use super::recorder::{Recorder, Streaming};
 use super::recording::Recording;
 use super::signals::{Signal, SignalSet};
+use super::sink::RowSink;
 use super::solver::{
-    EventFunctions, Integrator, Observer, OutputClock, Solver, SolverError, SolverOptions,
-    SolverStats, StopReason,
+    EventFunctions, Integrator, OutputClock, Solver, SolverError, SolverOptions, SolverStats,
+    StopReason,
 };
 use super::system::{BuildError, Probe, System};
 use super::tracker::Tracked;
 use crate::control::{self, ControlEvent, Controller, ControllerState, Decision, Measured};
-use crate::scenario::{Scenario, ScenarioError};
+use crate::scenario::{BeyondEnd, Scenario, ScenarioError};
 
 /// Why a run failed.
 #[derive(Debug, thiserror::Error)]
@@ -21,6 +24,20 @@ pub enum SimError {
     Build(#[from] BuildError),
     #[error("the solver failed: {0}")]
     Solver(#[from] SolverError),
+    /// The run used up `simulation.max_steps` solver step attempts.
+    #[error(
+        "the run needed more than simulation.max_steps = {max_steps} solver steps and stopped \
+         at t = {t} s; raise simulation.max_steps or simulation.max_step_s"
+    )]
+    StepCap {
+        /// The budget, step attempts (accepted and rejected).
+        max_steps: usize,
+        /// Time the run reached, s.
+        t: f64,
+    },
+    /// The sink of the time series failed (e.g. a full disk).
+    #[error("cannot write the time series: {0}")]
+    Output(#[source] std::io::Error),
 }
 
 /// What happened at a discrete instant of the run.
@@ -34,7 +51,8 @@ pub enum EventKind {
     TargetSpeed,
     /// The locomotive passed a point where the gradient or curvature changes.
     TrackSegment,
-    /// The locomotive passed the end of the track data; the last segment is continued.
+    /// The locomotive passed the end of the track data; the run goes on along the last segment
+    /// or stops there, as `track.beyond_end` says.
     EndOfTrack,
 }
 
@@ -90,12 +108,44 @@ impl EnergyAccount {
             + self.stored;
         (self.from_line - spent) / self.from_line.abs().max(f64::MIN_POSITIVE)
     }
+
+    /// The account of a ledger term, J.
+    pub fn term(&self, term: EnergyTerm) -> f64 {
+        match term {
+            EnergyTerm::Line => self.from_line,
+            EnergyTerm::CircuitLoss => self.circuit_losses,
+            EnergyTerm::StartingLoss => self.starting_resistor_losses,
+            EnergyTerm::CreepLoss => self.creep_losses,
+            EnergyTerm::GearLoss => self.gear_losses,
+            EnergyTerm::DampingLoss => self.damping_losses,
+            EnergyTerm::RunningWork => self.running_resistance_work,
+            EnergyTerm::GradientWork => self.gradient_work,
+            EnergyTerm::CurveWork => self.curve_resistance_work,
+        }
+    }
+
+    /// The largest magnitude of any account, the stored energy included, J: the scale of the run.
+    pub fn magnitude(&self) -> f64 {
+        EnergyTerm::ALL
+            .into_iter()
+            .map(|t| self.term(t).abs())
+            .chain([self.switching_losses.abs(), self.stored.abs()])
+            .fold(0.0, f64::max)
+    }
 }
 
-/// The result of a run.
+/// The result of a run; `S` is where the time series went (in memory by default).
 #[derive(Debug, Clone)]
-pub struct Simulation {
-    pub recording: Recording,
+pub struct Simulation<S = Recording> {
+    /// The sink that received every output row.
+    pub recording: S,
+    /// Number of output rows handed to the sink.
+    pub output_rows: usize,
+    /// Time the run ended, s: `simulation.duration_s`, or earlier when it stopped at the end of
+    /// the track.
+    pub end_time: f64,
+    /// What the run found about itself at its end.
+    pub findings: Findings,
     pub events: Vec<LoggedEvent>,
     pub energy: EnergyAccount,
     pub stats: SolverStats,
@@ -124,13 +174,6 @@ impl TrackWatch {
             TrackWatch::Jump(x) | TrackWatch::End(x) => x,
         }
     }
-
-    fn event(self) -> EventKind {
-        match self {
-            TrackWatch::Jump(_) => EventKind::TrackSegment,
-            TrackWatch::End(_) => EventKind::EndOfTrack,
-        }
-    }
 }
 
 /// Event functions of one integration: the controller's, then the track's (x − x_k).
@@ -152,18 +195,6 @@ impl EventFunctions for RunEvents<'_> {
         for (g, w) in track.iter_mut().zip(self.track) {
             *g = m.position - w.chainage();
         }
-    }
-}
-
-/// The output samples the solver reports during one integration, kept until it returns.
-#[derive(Default)]
-struct Collected {
-    samples: Vec<(f64, Vec<f64>)>,
-}
-
-impl Observer for Collected {
-    fn sample(&mut self, t: f64, y: &[f64]) {
-        self.samples.push((t, y.to_vec()));
     }
 }
 
@@ -196,21 +227,19 @@ pub fn recorded_signals(system: &mut System, set: SignalSet) -> Vec<Signal> {
     signals
 }
 
-/// A run in progress.
-struct Runner {
+/// A run in progress, handing its rows to `S`.
+struct Runner<S> {
     system: System,
     controller: Box<dyn Controller>,
     y: Vec<f64>,
     t: f64,
     switching_losses: f64,
     events: Vec<LoggedEvent>,
-    set: SignalSet,
-    recording: Recording,
-    scratch: Vec<f64>,
-    row: Vec<f64>,
+    recorder: Recorder<S>,
+    findings: Findings,
 }
 
-impl Runner {
+impl<S: RowSink> Runner<S> {
     /// Carry out a decision of the controller at the current point and log it.
     fn apply(&mut self, decision: Option<Decision>) {
         let Some(decision) = decision else {
@@ -238,25 +267,20 @@ impl Runner {
         self.system.observe(self.t, &self.y);
     }
 
-    /// Append one output row at (t, y).
-    fn record(&mut self, t: f64, y: &[f64]) {
-        if self.set == SignalSet::SummaryOnly {
-            return;
-        }
-        let state = self.controller.state();
-        let setting = self.controller.setting();
-        let table = self.controller.table();
-        self.row.extend_from_slice(&[
-            t,
-            state.position as f64,
-            state.field_step as f64,
-            table.grouping_code(state),
-            setting.map_or(0.0, |s| s.starting_resistance),
-        ]);
-        self.system
-            .record(y, self.set, &mut self.scratch, &mut self.row);
-        self.system.observe_peaks();
-        self.recording.push_row(&mut self.row);
+    /// Log that the vehicle passed the end of the track data at `end_m`; whether the run goes on.
+    fn end_of_track(&mut self, end_m: f64, beyond: BeyondEnd) -> bool {
+        self.log(EventKind::EndOfTrack);
+        let at = format!(
+            "the vehicle passed the end of the track data at {end_m} m at t = {:.3} s",
+            self.t
+        );
+        self.findings.warnings.push(match beyond {
+            BeyondEnd::Continue => format!("{at}; the last segment was continued"),
+            BeyondEnd::Stop => {
+                format!("{at}; the run stopped there (track.beyond_end = \"stop\")")
+            }
+        });
+        beyond == BeyondEnd::Continue
     }
 
     /// The track points ahead of the vehicle.
@@ -299,11 +323,22 @@ impl Runner {
     }
 }
 
-/// Run a scenario; `progress` receives the simulated time now and then.
+/// Run a scenario, keeping the time series in memory; `progress` receives the simulated time
+/// now and then.
 pub fn simulate(
     scenario: &Scenario,
     progress: &mut dyn FnMut(f64),
 ) -> Result<Simulation, SimError> {
+    simulate_into(scenario, Recording::default(), progress)
+}
+
+/// Run a scenario, handing each output row to `sink` as soon as it is recorded; `progress`
+/// receives the simulated time now and then.
+pub fn simulate_into<S: RowSink>(
+    scenario: &Scenario,
+    mut sink: S,
+    progress: &mut dyn FnMut(f64),
+) -> Result<Simulation<S>, SimError> {
     scenario.validate()?;
     let mut system = System::from_scenario(scenario)?;
     let sim = &scenario.simulation;
@@ -311,6 +346,7 @@ pub fn simulate(
         relative_tolerance: sim.relative_tolerance,
         absolute_tolerance: sim.absolute_tolerance,
         max_step: Some(sim.max_step_s),
+        max_steps: sim.max_steps,
         ..SolverOptions::default()
     };
     let mut integrator = Integrator::new(system.layout().len(), options)?;
@@ -320,7 +356,10 @@ pub fn simulate(
     let start_position = system.probe().measure(&y).position;
     let set = sim.signals;
     let signals = recorded_signals(&mut system, set);
-    let n = y.len();
+    if set != SignalSet::SummaryOnly {
+        sink.columns(&signals).map_err(SimError::Output)?;
+    }
+    let recorder = Recorder::new(set, sink, y.len());
     let mut run = Runner {
         system,
         controller: control::from_scenario(scenario),
@@ -328,10 +367,8 @@ pub fn simulate(
         t: 0.0,
         switching_losses: 0.0,
         events: Vec::new(),
-        set,
-        recording: Recording::new(signals),
-        scratch: vec![0.0; n],
-        row: Vec::new(),
+        recorder,
+        findings: Findings::default(),
     };
     let first = run.controller.start();
     run.apply(first);
@@ -346,12 +383,26 @@ pub fn simulate(
         let x = run.system.probe().measure(&run.y).position;
         run.system.enter_stretch_at(x);
         let track = run.track_watch();
-        let mut collected = Collected::default();
+        let used = integrator.stats().steps + integrator.stats().rejected_steps;
+        let budget = sim.max_steps.saturating_sub(used);
+        if budget == 0 {
+            return Err(SimError::StepCap {
+                max_steps: sim.max_steps,
+                t: run.t,
+            });
+        }
+        integrator.set_max_steps(budget);
         let stop = {
             let events = RunEvents {
                 controller: run.controller.as_ref(),
                 probe: run.system.probe(),
                 track: &track,
+            };
+            let mut streaming = Streaming {
+                recorder: &mut run.recorder,
+                twin: run.system.clone(),
+                controller: run.controller.as_ref(),
+                progress: &mut *progress,
             };
             integrator.integrate(
                 &mut run.system,
@@ -359,14 +410,22 @@ pub fn simulate(
                 &mut run.t,
                 &mut run.y,
                 t_stop,
-                &mut collected,
+                &mut streaming,
                 &mut clock,
-            )?
+            )
         };
-        for (ts, ys) in &collected.samples {
-            run.record(*ts, ys);
-            progress(*ts);
+        if let Some(e) = run.recorder.failure.take() {
+            return Err(SimError::Output(e));
         }
+        let stop = match stop {
+            Err(SolverError::TooManySteps { t, .. }) => {
+                return Err(SimError::StepCap {
+                    max_steps: sim.max_steps,
+                    t,
+                })
+            }
+            other => other?,
+        };
         match stop {
             StopReason::ReachedStop if run.t >= sim.duration_s => break,
             StopReason::ReachedStop => {
@@ -380,21 +439,32 @@ pub fn simulate(
                         let decision = run.controller.on_event(index, run.t);
                         run.apply(decision);
                     }
-                    Some(k) => run.log(track[k].event()),
+                    Some(k) => match track[k] {
+                        TrackWatch::End(end) => {
+                            if !run.end_of_track(end, scenario.track.beyond_end) {
+                                break;
+                            }
+                        }
+                        TrackWatch::Jump(_) => run.log(EventKind::TrackSegment),
+                    },
                 }
             }
         }
     }
     progress(run.t);
     let energy = run.energy(stored_at_start);
+    run.findings.check_energy(&energy);
     Ok(Simulation {
         end: run.system.probe().measure(&run.y),
         final_controller: run.controller.state(),
-        recording: run.recording,
+        recording: run.recorder.sink,
+        output_rows: run.recorder.rows,
+        end_time: run.t,
+        findings: run.findings,
         energy,
         events: run.events,
         stats: integrator.stats(),
-        tracked: *run.system.tracked(),
+        tracked: run.system.tracked().with_peaks_of(&run.recorder.peaks),
         start_position,
     })
 }

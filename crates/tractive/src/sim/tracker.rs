@@ -43,6 +43,17 @@ impl Tracked {
         self.last = Some((t, speed, measured.position));
     }
 
+    /// These figures with the larger of each peak of `other`.
+    pub fn with_peaks_of(&self, other: &Tracked) -> Tracked {
+        Tracked {
+            peak_main_current_a: self.peak_main_current_a.max(other.peak_main_current_a),
+            peak_line_current_a: self.peak_line_current_a.max(other.peak_line_current_a),
+            peak_tractive_effort_n: self.peak_tractive_effort_n.max(other.peak_tractive_effort_n),
+            peak_creepage: self.peak_creepage.max(other.peak_creepage),
+            ..*self
+        }
+    }
+
     /// Take in the peaks of an evaluation at any time (an output sample between steps).
     pub fn observe_peaks(&mut self, ports: &Ports) {
         self.peak_main_current_a = self.peak_main_current_a.max(ports.circuit.main_current);
