@@ -5,7 +5,7 @@ use tractive::scenario::Scenario;
 use tractive::sim::simulate;
 
 fn startup(c: &mut Criterion) {
-    let variants: [(&str, Vec<String>); 3] = [
+    let mut variants: Vec<(&str, Vec<String>)> = vec![
         ("default_120s", vec![]),
         ("rigid_drive_120s", vec!["drive.flexible=false".into()]),
         (
@@ -13,6 +13,9 @@ fn startup(c: &mut Criterion) {
             vec!["drive.flexible=false".into(), "adhesion.model=ideal".into()],
         ),
     ];
+    if cfg!(feature = "diffsol") {
+        variants.push(("default_120s_bdf", vec!["simulation.solver=bdf".into()]));
+    }
     let mut group = c.benchmark_group("startup");
     group.sample_size(20);
     for (name, overrides) in variants {

@@ -3,6 +3,7 @@
 
 use std::io;
 use tractive::scenario::Scenario;
+use tractive::sim::summary::Summary;
 use tractive::sim::{simulate, simulate_into, EventKind, RowSink, Signal, SimError, Simulation};
 
 fn scenario(overrides: &[&str]) -> Scenario {
@@ -147,4 +148,41 @@ fn a_failing_sink_ends_the_run_with_its_error() {
         error.to_string(),
         "cannot write the time series: no space left"
     );
+}
+
+/// The summary's figures do not depend on how often the time series is sampled: they are
+/// tracked on every accepted solver step (issue: 7 s sampling reported 115.1 km/h and 429 A,
+/// 500 s sampling 0 A and 0 km/h).
+#[test]
+fn summary_figures_do_not_depend_on_the_output_interval() {
+    let summary = |interval: &str| {
+        let s = scenario(&[&format!("simulation.output_interval_s={interval}")]);
+        let sim = simulate(&s, &mut |_| {}).expect("runs");
+        Summary::of(&s.name, s.simulation.duration_s, &sim)
+    };
+    let fine = summary("0.05");
+    for interval in ["7", "500"] {
+        let coarse = summary(interval);
+        let close = |a: f64, b: f64, what: &str| {
+            assert!(
+                (a - b).abs() <= 1e-3 * b.abs(),
+                "{what} at {interval} s sampling: {a} vs {b}"
+            )
+        };
+        close(coarse.final_speed_kmh, fine.final_speed_kmh, "final speed");
+        close(coarse.final_distance_m, fine.final_distance_m, "distance");
+        close(
+            coarse.peak_main_current_a,
+            fine.peak_main_current_a,
+            "peak current",
+        );
+        close(
+            coarse.peak_tractive_effort_kn,
+            fine.peak_tractive_effort_kn,
+            "peak effort",
+        );
+        let t40 = |s: &Summary| s.time_to_40_kmh_s.expect("reaches 40 km/h");
+        close(t40(&coarse), t40(&fine), "time to 40 km/h");
+    }
+    assert!(fine.final_speed_kmh > 115.0 && fine.peak_main_current_a > 440.0);
 }

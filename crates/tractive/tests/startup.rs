@@ -314,3 +314,35 @@ fn default_run_solver_work_is_pinned() {
         "{stats:?}"
     );
 }
+
+/// The same start-up with diffsol's BDF (builds with `--features diffsol`): the same physics to
+/// the solvers' tolerance, and the work each needs, printed for the record.
+#[cfg(feature = "diffsol")]
+#[test]
+fn bdf_and_ros34pw2_agree_on_the_default_start_up() {
+    let ours = run(&[]);
+    let bdf = run(&["simulation.solver=bdf"]);
+    let speed = |s: &Simulation| {
+        let v = column(s, "speed");
+        v[v.len() - 1]
+    };
+    let relative = |a: f64, b: f64| (a - b).abs() / b.abs();
+    assert!(
+        relative(speed(&bdf), speed(&ours)) < 1e-3,
+        "{} vs {} km/h",
+        speed(&bdf),
+        speed(&ours)
+    );
+    assert!(relative(bdf.energy.from_line, ours.energy.from_line) < 1e-3);
+    assert_eq!(
+        bdf.events
+            .iter()
+            .filter(|e| e.kind == EventKind::Notch)
+            .count(),
+        ours.events
+            .iter()
+            .filter(|e| e.kind == EventKind::Notch)
+            .count()
+    );
+    println!("ROS34PW2 {:?}\nBDF      {:?}", ours.stats, bdf.stats);
+}

@@ -40,6 +40,21 @@ pub struct Simulation {
     /// How the solver forms the Jacobian.
     #[serde(default)]
     pub jacobian: JacobianMethod,
+    /// Which integration method runs.
+    #[serde(default)]
+    pub solver: SolverChoice,
+}
+
+/// The integration method (`simulation.solver`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SolverChoice {
+    /// Our Rosenbrock-W method ROS34PW2 (order 3, L-stable), with exact event location.
+    #[default]
+    Ros34pw2,
+    /// diffsol's BDF method, in builds with the `diffsol` feature; it takes no largest step,
+    /// so `max_step_s` does not apply.
+    Bdf,
 }
 
 /// How the solver forms the Jacobian by finite differences (`simulation.jacobian`).

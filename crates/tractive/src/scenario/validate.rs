@@ -284,6 +284,13 @@ pub(super) fn check(s: &Scenario) -> Vec<ScenarioIssue> {
     let mut c = Checker { issues: Vec::new() };
 
     let sim = &s.simulation;
+    if sim.solver == super::SolverChoice::Bdf && !cfg!(feature = "diffsol") {
+        c.fail(
+            "simulation.solver",
+            "this build has no BDF solver (build tractive with --features diffsol)",
+            "bdf",
+        );
+    }
     c.positive_within("simulation.duration_s", sim.duration_s, 1.0, &DURATION);
     c.positive_within(
         "simulation.output_interval_s",

@@ -13,7 +13,7 @@ use super::solver::{
 use super::system::{BuildError, Probe, System};
 use super::tracker::Tracked;
 use crate::control::{self, ControlEvent, Controller, ControllerState, Decision, Measured};
-use crate::scenario::{BeyondEnd, Scenario, ScenarioError};
+use crate::scenario::{BeyondEnd, Scenario, ScenarioError, SolverChoice};
 
 /// Why a run failed.
 #[derive(Debug, thiserror::Error)]
@@ -336,11 +336,11 @@ pub fn simulate(
 /// receives the simulated time now and then.
 pub fn simulate_into<S: RowSink>(
     scenario: &Scenario,
-    mut sink: S,
+    sink: S,
     progress: &mut dyn FnMut(f64),
 ) -> Result<Simulation<S>, SimError> {
     scenario.validate()?;
-    let mut system = System::from_scenario(scenario)?;
+    let system = System::from_scenario(scenario)?;
     let sim = &scenario.simulation;
     let options = SolverOptions {
         relative_tolerance: sim.relative_tolerance,
@@ -349,7 +349,35 @@ pub fn simulate_into<S: RowSink>(
         max_steps: sim.max_steps,
         ..SolverOptions::default()
     };
-    let mut integrator = Integrator::new(system.layout().len(), options)?;
+    let n = system.layout().len();
+    match sim.solver {
+        SolverChoice::Ros34pw2 => {
+            let integrator = Integrator::new(n, options)?;
+            run_with(scenario, system, integrator, sink, progress)
+        }
+        #[cfg(feature = "diffsol")]
+        SolverChoice::Bdf => {
+            let options = SolverOptions {
+                max_step: None,
+                ..options
+            };
+            let integrator = super::solver::DiffsolBdf::new(n, options)?;
+            run_with(scenario, system, integrator, sink, progress)
+        }
+        #[cfg(not(feature = "diffsol"))]
+        SolverChoice::Bdf => unreachable!("validation refuses the BDF solver in this build"),
+    }
+}
+
+/// The run of a validated scenario on its assembled system with the given solver.
+fn run_with<S: RowSink, V: Solver>(
+    scenario: &Scenario,
+    mut system: System,
+    mut integrator: V,
+    mut sink: S,
+    progress: &mut dyn FnMut(f64),
+) -> Result<Simulation<S>, SimError> {
+    let sim = &scenario.simulation;
     let mut clock = OutputClock::new(sim.output_interval_s)?;
     let y = system.initial_state();
     let stored_at_start = system.stored_energy(&y);

@@ -48,7 +48,9 @@ impl Tracked {
         Tracked {
             peak_main_current_a: self.peak_main_current_a.max(other.peak_main_current_a),
             peak_line_current_a: self.peak_line_current_a.max(other.peak_line_current_a),
-            peak_tractive_effort_n: self.peak_tractive_effort_n.max(other.peak_tractive_effort_n),
+            peak_tractive_effort_n: self
+                .peak_tractive_effort_n
+                .max(other.peak_tractive_effort_n),
             peak_creepage: self.peak_creepage.max(other.peak_creepage),
             ..*self
         }

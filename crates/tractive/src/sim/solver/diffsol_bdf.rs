@@ -208,6 +208,10 @@ impl Solver for DiffsolBdf {
         self.stats
     }
 
+    fn set_max_steps(&mut self, max_steps: usize) {
+        self.options.max_steps = max_steps.max(1);
+    }
+
     fn integrate<S: OdeSystem, E: EventFunctions, O: Observer>(
         &mut self,
         system: &mut S,

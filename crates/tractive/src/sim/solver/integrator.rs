@@ -133,12 +133,6 @@ impl Integrator {
         &self.options
     }
 
-    /// Set the step budget (`SolverOptions::max_steps`) of the following `integrate` calls; a
-    /// caller with a budget over several calls passes what is left of it (at least 1).
-    pub fn set_max_steps(&mut self, max_steps: usize) {
-        self.options.max_steps = max_steps.max(1);
-    }
-
     /// Takes the system's declared structure for this call, and sizes the LU for its
     /// quadratures.
     fn learn_structure(&mut self, system: &impl OdeSystem) -> Result<(), SolverError> {
@@ -423,6 +417,10 @@ impl Integrator {
 impl Solver for Integrator {
     fn stats(&self) -> SolverStats {
         self.stats
+    }
+
+    fn set_max_steps(&mut self, max_steps: usize) {
+        self.options.max_steps = max_steps.max(1);
     }
 
     fn integrate<S: OdeSystem, E: EventFunctions, O: Observer>(

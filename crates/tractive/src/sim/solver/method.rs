@@ -67,4 +67,8 @@ pub trait Solver {
 
     /// Work counters since construction.
     fn stats(&self) -> SolverStats;
+
+    /// Set the step budget (`SolverOptions::max_steps`) of the following `integrate` calls; a
+    /// caller with a budget over several calls passes what is left of it (at least 1).
+    fn set_max_steps(&mut self, max_steps: usize);
 }
