@@ -201,6 +201,13 @@ fn print_summary(
         s.solver.rejected_steps,
         wall_s * 1000.0
     )?;
+    if figures == 0 {
+        return outln!(
+            "Results in {}: summary.json, events.csv, scenario.toml; timeseries.csv and plots/ \
+             are empty (simulation.signals = \"summary_only\")",
+            out.display()
+        );
+    }
     outln!(
         "Results in {}: timeseries.csv, summary.json, events.csv, scenario.toml, {} plot files",
         out.display(),
