@@ -12,10 +12,10 @@ use tractive::contact::profile::{
     s1002, smoothing, uic60, Inclination, Profile, ProfileError, ProfileKind, S1002Params,
     TrackGauge, WheelsetDims,
 };
-use tractive::contact::tangential::choice::{PolachChoice, PolachSet};
-use tractive::contact::tangential::fastsim::{Fastsim, TractionBound};
-use tractive::contact::tangential::kalker::KalkerLinear;
-use tractive::contact::tangential::polach::Polach;
+use tractive::contact::tangential::choice::{
+    CreepLawChoice, PolachChoice, PolachSet, FASTSIM_MAX_GRID,
+};
+use tractive::contact::tangential::fastsim::TractionBound;
 use tractive::contact::tangential::CreepForceLaw;
 
 use crate::error::CliError;
@@ -318,11 +318,13 @@ const FASTSIM_MU: f64 = 0.3;
 
 /// FASTSIM grid `NXxNY`.
 fn grid(text: &str) -> Result<(usize, usize), String> {
-    let bad = || format!("`{text}` is not a grid NXxNY with 1 ≤ NX, NY ≤ 1000, e.g. 25x25");
+    let bad =
+        || format!("`{text}` is not a grid NXxNY with 1 ≤ NX, NY ≤ {FASTSIM_MAX_GRID}, e.g. 25x25");
     let (nx, ny) = text.split_once(['x', 'X']).ok_or_else(bad)?;
     let nx: usize = nx.trim().parse().map_err(|_| bad())?;
     let ny: usize = ny.trim().parse().map_err(|_| bad())?;
-    if (1..=1000).contains(&nx) && (1..=1000).contains(&ny) {
+    let allowed = 1..=FASTSIM_MAX_GRID;
+    if allowed.contains(&nx) && allowed.contains(&ny) {
         Ok((nx, ny))
     } else {
         Err(bad())
@@ -364,49 +366,37 @@ pub struct Law {
 }
 
 impl LawArgs {
-    /// Builds `model` with these parameters and `material`; a Polach set must pass
-    /// [`PolachChoice::validate`].
+    /// Builds `model` with these parameters and `material` through the library's
+    /// [`CreepLawChoice::validate`], naming the option whose value breaks a rule.
     pub fn law(&self, model: CreepModel, material: Material) -> Result<Law, CliError> {
-        let polach = |rail: PolachSet| -> Result<Law, CliError> {
-            let choice = PolachChoice {
+        let polach = |rail: PolachSet| {
+            CreepLawChoice::Polach(PolachChoice {
                 rail,
                 friction_coefficient: self.mu,
-            };
-            let params = choice
-                .validate()
-                .map_err(|e| CliError::Input(format!("--mu {}: {}", e.value, e.rule)))?;
-            Ok(Law {
-                model,
-                law: Box::new(Polach { params, material }),
-                mu: Some(params.mu0),
             })
         };
-        match model {
+        let choice = match model {
             CreepModel::PolachDry => polach(PolachSet::Dry),
             CreepModel::PolachWet => polach(PolachSet::Wet),
             CreepModel::PolachWetFit => polach(PolachSet::WetLinearFit),
-            CreepModel::Kalker => Ok(Law {
-                model,
-                law: Box::new(KalkerLinear { material }),
-                mu: None,
-            }),
-            CreepModel::Fastsim => {
-                let mu = self.mu.unwrap_or(FASTSIM_MU);
-                Ok(Law {
-                    model,
-                    law: Box::new(Fastsim {
-                        material,
-                        friction_coefficient: mu,
-                        grid_x: self.fastsim_grid.0,
-                        grid_y: self.fastsim_grid.1,
-                        bound: match self.fastsim_bound {
-                            BoundChoice::Elliptic => TractionBound::Elliptic,
-                            BoundChoice::Parabolic => TractionBound::Parabolic,
-                        },
-                    }),
-                    mu: Some(mu),
-                })
-            }
-        }
+            CreepModel::Kalker => CreepLawChoice::KalkerLinear,
+            CreepModel::Fastsim => CreepLawChoice::Fastsim {
+                friction_coefficient: self.mu.unwrap_or(FASTSIM_MU),
+                grid_x: self.fastsim_grid.0,
+                grid_y: self.fastsim_grid.1,
+                bound: match self.fastsim_bound {
+                    BoundChoice::Elliptic => TractionBound::Elliptic,
+                    BoundChoice::Parabolic => TractionBound::Parabolic,
+                },
+            },
+        };
+        let (law, mu) = choice.validate(material).map_err(|e| {
+            let option = match e.field {
+                "friction_coefficient" => "--mu",
+                _ => "--fastsim-grid",
+            };
+            CliError::Input(format!("{option} {}: {}", e.value, e.rule))
+        })?;
+        Ok(Law { model, law, mu })
     }
 }

@@ -1,12 +1,18 @@
-//! Polach's creep-force law as a user chooses it — a named parameter set and an optional static
-//! friction — and the rules that make the resulting parameters physical. Scenario files
-//! (`[adhesion]`: `rail`, `friction_coefficient`) and the command line (`--creep`, `--mu`) both
-//! go through [`PolachChoice::validate`], so a rule holds wherever the law is used.
+//! A creep-force law as a user chooses it, and the rules that make it physical. [`PolachChoice`]
+//! is Polach's law by named parameter set and optional static friction; [`CreepLawChoice`] is
+//! any of the laws (Polach, Kalker's linear theory, FASTSIM) with its settings. Scenario files
+//! (`[adhesion]`: `rail`, `friction_coefficient`) and the command line (`--creep`, `--mu`,
+//! `--fastsim-grid`, `--fastsim-bound`) both go through these `validate` functions, so a rule
+//! holds wherever the law is used.
 
 use serde::{Deserialize, Serialize};
 
-use super::polach::PolachParams;
+use super::fastsim::{Fastsim, TractionBound};
+use super::kalker::KalkerLinear;
+use super::polach::{Polach, PolachParams};
+use super::CreepForceLaw;
 use crate::contact::limits::FRICTION_COEFFICIENT;
+use crate::contact::normal::Material;
 
 /// A named set of Polach's parameters.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -85,6 +91,78 @@ impl PolachChoice {
     }
 }
 
+/// Largest FASTSIM grid dimension: 1000 elements per strip or strips.
+pub const FASTSIM_MAX_GRID: usize = 1000;
+
+/// Any of the creep-force laws, with its settings.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "law", rename_all = "snake_case", deny_unknown_fields)]
+pub enum CreepLawChoice {
+    /// Polach's saturating law (Polach 1999, 2005).
+    Polach(PolachChoice),
+    /// Kalker's linear theory: unsaturated, valid for small creepages only.
+    KalkerLinear,
+    /// Kalker's FASTSIM strip method with Coulomb friction.
+    Fastsim {
+        /// Coulomb friction coefficient μ.
+        friction_coefficient: f64,
+        /// Elements per strip, 1 to [`FASTSIM_MAX_GRID`].
+        grid_x: usize,
+        /// Strips across the patch, 1 to [`FASTSIM_MAX_GRID`].
+        grid_y: usize,
+        /// Pressure shape of the traction bound.
+        bound: TractionBound,
+    },
+}
+
+impl CreepLawChoice {
+    /// The law when every rule holds, for wheel and rail of `material`, with its static friction
+    /// coefficient (`None` for Kalker's linear law, which has none).
+    pub fn validate(
+        &self,
+        material: Material,
+    ) -> Result<(Box<dyn CreepForceLaw>, Option<f64>), CreepLawError> {
+        match *self {
+            CreepLawChoice::Polach(choice) => {
+                let params = choice.validate()?;
+                Ok((Box::new(Polach { params, material }), Some(params.mu0)))
+            }
+            CreepLawChoice::KalkerLinear => Ok((Box::new(KalkerLinear { material }), None)),
+            CreepLawChoice::Fastsim {
+                friction_coefficient,
+                grid_x,
+                grid_y,
+                bound,
+            } => {
+                FRICTION_COEFFICIENT
+                    .check(friction_coefficient)
+                    .map_err(|e| CreepLawError {
+                        field: "friction_coefficient",
+                        rule: e.rule,
+                        value: friction_coefficient,
+                    })?;
+                for (field, n) in [("grid_x", grid_x), ("grid_y", grid_y)] {
+                    if !(1..=FASTSIM_MAX_GRID).contains(&n) {
+                        return Err(CreepLawError {
+                            field,
+                            rule: format!("must be from 1 to {FASTSIM_MAX_GRID}"),
+                            value: n as f64,
+                        });
+                    }
+                }
+                let law = Fastsim {
+                    material,
+                    friction_coefficient,
+                    grid_x,
+                    grid_y,
+                    bound,
+                };
+                Ok((Box::new(law), Some(friction_coefficient)))
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -141,5 +219,51 @@ mod tests {
             toml::from_str("rail = \"wet_linear_fit\"\nfriction_coefficient = 0.35").unwrap();
         assert_eq!(c, choice(PolachSet::WetLinearFit, Some(0.35)));
         assert!(toml::from_str::<PolachChoice>("rail = \"dry\"\nmu = 0.3").is_err());
+    }
+
+    #[test]
+    fn every_law_validates_its_settings() {
+        let steel = Material::steel();
+        let polach = CreepLawChoice::Polach(choice(PolachSet::Dry, None));
+        assert_eq!(
+            polach.validate(steel).unwrap().1,
+            Some(PolachParams::dry().mu0)
+        );
+        assert_eq!(
+            CreepLawChoice::KalkerLinear.validate(steel).unwrap().1,
+            None
+        );
+        let fastsim = |mu: f64, nx: usize| CreepLawChoice::Fastsim {
+            friction_coefficient: mu,
+            grid_x: nx,
+            grid_y: 25,
+            bound: TractionBound::Elliptic,
+        };
+        assert_eq!(fastsim(0.3, 25).validate(steel).unwrap().1, Some(0.3));
+        let e = fastsim(5.0, 25).validate(steel).err().unwrap();
+        assert_eq!((e.field, e.value), ("friction_coefficient", 5.0));
+        let e = fastsim(0.3, 0).validate(steel).err().unwrap();
+        assert_eq!((e.field, e.value), ("grid_x", 0.0));
+        let wet_fit = CreepLawChoice::Polach(choice(PolachSet::WetLinearFit, Some(0.2)));
+        assert!(wet_fit.validate(steel).is_err());
+    }
+
+    #[test]
+    fn a_law_reads_from_toml_with_its_name() {
+        let c: CreepLawChoice = toml::from_str(
+            "law = \"fastsim\"\nfriction_coefficient = 0.3\ngrid_x = 20\ngrid_y = 10\nbound = \"parabolic\"",
+        )
+        .unwrap();
+        assert_eq!(
+            c,
+            CreepLawChoice::Fastsim {
+                friction_coefficient: 0.3,
+                grid_x: 20,
+                grid_y: 10,
+                bound: TractionBound::Parabolic,
+            }
+        );
+        let p: CreepLawChoice = toml::from_str("law = \"polach\"\nrail = \"wet\"").unwrap();
+        assert_eq!(p, CreepLawChoice::Polach(choice(PolachSet::Wet, None)));
     }
 }

@@ -26,7 +26,8 @@ use super::{ContactPatch, CreepForceLaw, CreepForces, Creepage};
 use crate::contact::normal::Material;
 
 /// Pressure distribution defining the traction bound μ·p_z.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum TractionBound {
     /// Hertz pressure p_z ∝ √(1 − x²/a² − y²/b²).
     Elliptic,
