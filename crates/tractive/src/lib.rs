@@ -10,6 +10,7 @@ pub mod drive;
 pub mod electric;
 pub mod scenario;
 pub mod sim;
+pub mod study;
 pub mod track;
 pub mod train;
 pub mod vehicle;

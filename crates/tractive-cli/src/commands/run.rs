@@ -9,7 +9,7 @@ use crate::stdout::outln;
 use std::io::{self, Write};
 use std::path::Path;
 use std::time::Instant;
-use tractive::scenario::Scenario;
+use tractive::scenario::{name_with_overrides, Scenario};
 use tractive::sim::summary::Summary;
 use tractive::sim::{simulate_into, EventKind, RowSink, Signal, Simulation};
 
@@ -103,24 +103,6 @@ pub fn run(
             "the run failed its own checks (listed under `problems` in summary.json):\n  {}",
             summary.problems.join("\n  ")
         )))
-    }
-}
-
-/// The scenario's name followed by the overrides that changed what it describes, e.g.
-/// `EU07 start-up (--set train.mass_t=400)`; an override of the name itself is the name.
-fn name_with_overrides(name: &str, overrides: &[String]) -> String {
-    let changes: Vec<String> = overrides
-        .iter()
-        .filter(|o| {
-            o.split_once('=')
-                .is_none_or(|(path, _)| path.trim() != "name")
-        })
-        .map(|o| format!("--set {}", o.trim()))
-        .collect();
-    if changes.is_empty() {
-        name.to_string()
-    } else {
-        format!("{name} ({})", changes.join(" "))
     }
 }
 

@@ -13,6 +13,14 @@ pub struct ScenarioIssue {
     pub value: String,
 }
 
+impl ScenarioIssue {
+    /// Whether the issue is a key the scenario does not have (a misspelt path), rather than a
+    /// value that breaks a rule.
+    pub fn is_unknown_key(&self) -> bool {
+        self.rule.starts_with("unknown field")
+    }
+}
+
 impl fmt::Display for ScenarioIssue {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let path = if self.path.is_empty() || self.path == "." {

@@ -84,6 +84,24 @@ impl Scenario {
     }
 }
 
+/// The scenario's name followed by the overrides that changed what it describes, e.g.
+/// `EU07 start-up (--set train.mass_t=400)`; an override of the name itself is the name.
+pub fn name_with_overrides(name: &str, overrides: &[String]) -> String {
+    let changes: Vec<String> = overrides
+        .iter()
+        .filter(|o| {
+            o.split_once('=')
+                .is_none_or(|(path, _)| path.trim() != "name")
+        })
+        .map(|o| format!("--set {}", o.trim()))
+        .collect();
+    if changes.is_empty() {
+        name.to_string()
+    } else {
+        format!("{name} ({})", changes.join(" "))
+    }
+}
+
 /// The first line of a deserialiser message (the rest repeats the location).
 fn first_line(message: &str) -> String {
     message

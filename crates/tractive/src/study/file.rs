@@ -1,0 +1,50 @@
+//! The study file as written: TOML read into plain structs, unknown keys refused. What each
+//! `[[vary]]` entry means is decided in [`super::dimension`], so that all its problems can be
+//! reported with their paths.
+
+use serde::Deserialize;
+use toml::Value;
+
+/// A study file.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct StudyFile {
+    /// Base scenario file, relative to the study file; absent for the embedded default.
+    pub base: Option<String>,
+    /// `path=value` overrides applied to every case.
+    #[serde(default)]
+    pub set: Vec<String>,
+    /// What varies; several entries combine as a cartesian grid.
+    #[serde(default)]
+    pub vary: Vec<VaryEntry>,
+    /// Count a case whose overload relay tripped as failed.
+    #[serde(default)]
+    pub fail_on_overload_trip: bool,
+}
+
+/// One `[[vary]]` entry, every form's keys optional: which form it is follows from the keys
+/// given.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct VaryEntry {
+    /// The scenario path of a list, a range or random samples.
+    pub path: Option<String>,
+    /// The scenario paths of paired lists.
+    pub paths: Option<Vec<String>>,
+    /// The values of a list, or the rows of paired lists (one array per case).
+    pub values: Option<Vec<Value>>,
+    /// First value of a range.
+    pub from: Option<f64>,
+    /// Last value of a range.
+    pub to: Option<f64>,
+    /// Number of values of a range, both ends included.
+    pub steps: Option<i64>,
+    /// Bounds `[lo, hi]` of uniform random samples.
+    pub uniform: Option<Vec<f64>>,
+    /// Mean and standard deviation `[mean, sd]` of normal random samples.
+    pub normal: Option<Vec<f64>>,
+    /// Number of random samples.
+    pub samples: Option<i64>,
+    /// Seed of the random samples.
+    pub seed: Option<u64>,
+}
