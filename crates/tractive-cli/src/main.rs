@@ -60,6 +60,21 @@ enum Command {
         #[arg(long)]
         quiet: bool,
     },
+    /// Run every case of a study (a scenario with values varied) and write the results table.
+    #[command(after_help = EXIT_CODES)]
+    Sweep {
+        /// Study file (TOML): the base scenario, overrides for every case, what varies.
+        study: PathBuf,
+        /// Directory for the results (created if needed).
+        #[arg(long, default_value = "sweep")]
+        out: PathBuf,
+        /// Worker threads; 0 uses every core.
+        #[arg(long, default_value_t = 0)]
+        jobs: usize,
+        /// No progress bar and no table on the terminal.
+        #[arg(long)]
+        quiet: bool,
+    },
     /// Scenario files.
     Scenario {
         #[command(subcommand)]
@@ -126,6 +141,12 @@ fn main() -> ExitCode {
             overrides,
             quiet,
         } => commands::run::run(scenario.as_deref(), &out, &overrides, quiet),
+        Command::Sweep {
+            study,
+            out,
+            jobs,
+            quiet,
+        } => commands::sweep::sweep(&study, &out, jobs, quiet),
         Command::Scenario {
             action: ScenarioAction::Default,
         } => {

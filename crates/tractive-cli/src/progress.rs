@@ -61,3 +61,38 @@ impl Progress {
         self.bar.finish_and_clear();
     }
 }
+
+/// Progress over the cases of a study: cases done of all, and the time left. Updated from the
+/// worker threads.
+pub struct CaseProgress {
+    bar: ProgressBar,
+}
+
+impl CaseProgress {
+    /// A bar over `cases` cases on standard error; `quiet` hides it.
+    pub fn new(cases: usize, quiet: bool) -> CaseProgress {
+        let target = if quiet {
+            ProgressDrawTarget::hidden()
+        } else {
+            ProgressDrawTarget::stderr()
+        };
+        let bar = ProgressBar::with_draw_target(Some(cases as u64), target);
+        bar.set_style(
+            ProgressStyle::with_template(
+                "{bar:40} {pos}/{len} cases, {elapsed} elapsed, {eta} left",
+            )
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+        );
+        CaseProgress { bar }
+    }
+
+    /// One more case is done.
+    pub fn case_done(&self) {
+        self.bar.inc(1);
+    }
+
+    /// Remove the bar.
+    pub fn finish(&self) {
+        self.bar.finish_and_clear();
+    }
+}

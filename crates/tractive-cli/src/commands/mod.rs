@@ -5,3 +5,4 @@ pub mod contact;
 pub mod motor;
 pub mod run;
 pub mod signals;
+pub mod sweep;

@@ -12,6 +12,7 @@ mod output;
 mod range;
 mod spec;
 mod stroke;
+mod sweep;
 mod thinned;
 
 use std::io;
@@ -25,6 +26,7 @@ use self::figure::Figure;
 use self::output::{Format, OutputFailure};
 pub use self::spec::FigureSpec;
 use self::spec::FIGURES;
+pub use self::sweep::write_sweep_figures;
 pub use self::thinned::Thinned;
 use crate::table::SignalTable;
 

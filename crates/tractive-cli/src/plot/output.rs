@@ -48,9 +48,8 @@ impl Format {
                 write_file(path, |w| w.write_all(text.as_bytes()))
             }
             Format::Png => {
-                let size = figure.size();
                 let rgb = render_rgb(figure).map_err(OutputFailure::Draw)?;
-                write_file(path, |w| encode_png(w, size, &rgb))
+                write_png(path, figure.size(), &rgb)
             }
         }
         .map_err(OutputFailure::Write)
@@ -75,6 +74,11 @@ fn render_rgb(figure: &Figure<'_>) -> Result<Vec<u8>, String> {
         draw_figure(&root, figure, Joins::Separate).map_err(|e| e.to_string())?;
     }
     Ok(rgb)
+}
+
+/// Write an RGB image of `size` pixels as a PNG file.
+pub fn write_png(path: &Path, size: (u32, u32), rgb: &[u8]) -> io::Result<()> {
+    write_file(path, |w| encode_png(w, size, rgb))
 }
 
 fn encode_png<W: Write>(writer: W, (width, height): (u32, u32), rgb: &[u8]) -> io::Result<()> {

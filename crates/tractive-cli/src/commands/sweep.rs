@@ -1,0 +1,185 @@
+//! `tractive sweep`: run every case of a study and write the results table, each case's
+//! scenario and summary, the resolved study and the plots.
+
+use crate::atomic::{write_file, ResultDir};
+use crate::error::CliError;
+use crate::progress::CaseProgress;
+use crate::stdout::outln;
+use std::io::{self, Write};
+use std::path::Path;
+use std::time::Instant;
+use tractive::study::{CaseResult, CaseStatus, Cell, Study, StudyTable};
+
+/// The metrics of the end-of-sweep table and the plots: column and heading.
+pub const KEY_METRICS: [(&str, &str); 4] = [
+    ("time_to_80_kmh_s", "to 80 km/h [s]"),
+    ("peak_main_current_a", "peak I [A]"),
+    ("energy_from_line_mj", "E line [MJ]"),
+    ("final_speed_kmh", "v end [km/h]"),
+];
+
+/// Check the study, run its cases on `jobs` threads (0: every core) and write the results.
+pub fn sweep(study_path: &Path, out: &Path, jobs: usize, quiet: bool) -> Result<(), CliError> {
+    let study = Study::load(study_path).map_err(|e| CliError::Input(e.to_string()))?;
+    let result_dir = ResultDir::create(out)?;
+    let dir = result_dir.path();
+    let progress = CaseProgress::new(study.cases.len(), quiet);
+    let started = Instant::now();
+    let results = study
+        .run(jobs, &|_| {
+            progress.case_done();
+            crate::interrupt::checkpoint();
+        })
+        .map_err(|e| CliError::Failure(e.to_string()))?;
+    let wall = started.elapsed();
+    progress.finish();
+
+    let table = StudyTable::of(&study, &results);
+    write_text(&dir.join("study.csv"), &csv_text(&table)?)?;
+    write_text(&dir.join("study.toml"), &study.resolved_toml())?;
+    write_cases(&study, &results, &dir.join("cases"))?;
+    let figures = crate::plot::write_sweep_figures(&study, &table, &dir.join("plots"))
+        .map_err(|e| CliError::Failure(format!("plots: {e}")))?;
+    result_dir.commit()?;
+
+    let ok = results
+        .iter()
+        .filter(|r| r.status == CaseStatus::Ok)
+        .count();
+    if !quiet {
+        print_table(&study, &table)?;
+        outln!(
+            "{ok} of {} cases ok in {:.1} s. Results in {}: study.csv, study.toml, cases/, {} plot files",
+            results.len(),
+            wall.as_secs_f64(),
+            out.display(),
+            figures.len()
+        )?;
+    }
+    for failed in results.iter().filter(|r| r.status == CaseStatus::Failed) {
+        let error = failed.error.as_deref().unwrap_or_default();
+        writeln!(io::stderr(), "case {}: failed: {error}", failed.number).ok();
+    }
+    if ok == 0 && !results.is_empty() {
+        return Err(CliError::Failure(
+            "every case of the study failed (see study.csv)".into(),
+        ));
+    }
+    Ok(())
+}
+
+/// The results table as CSV.
+fn csv_text(table: &StudyTable) -> Result<String, CliError> {
+    let fail = |e: csv::Error| CliError::Failure(format!("study.csv: {e}"));
+    let mut writer = csv::Writer::from_writer(Vec::new());
+    writer.write_record(&table.columns).map_err(fail)?;
+    for row in &table.rows {
+        writer
+            .write_record(row.iter().map(Cell::to_string))
+            .map_err(fail)?;
+    }
+    let bytes = writer
+        .into_inner()
+        .map_err(|e| CliError::Failure(format!("study.csv: {e}")))?;
+    String::from_utf8(bytes).map_err(|e| CliError::Failure(format!("study.csv: {e}")))
+}
+
+/// `cases/NNNN/`: the resolved `scenario.toml`, the `summary.json`, and `error.txt` for a
+/// failed case.
+fn write_cases(study: &Study, results: &[CaseResult], dir: &Path) -> Result<(), CliError> {
+    for (case, result) in study.cases.iter().zip(results) {
+        let case_dir = dir.join(format!("{:04}", case.number));
+        std::fs::create_dir_all(&case_dir)
+            .map_err(|e| CliError::Failure(format!("cannot create {}: {e}", case_dir.display())))?;
+        if let Ok(scenario) = &case.scenario {
+            write_text(&case_dir.join("scenario.toml"), &scenario.to_toml())?;
+        }
+        if let Some(summary) = &result.summary {
+            let json = serde_json::to_string_pretty(summary)
+                .map_err(|e| CliError::Failure(format!("summary.json: {e}")))?;
+            write_text(&case_dir.join("summary.json"), &(json + "\n"))?;
+        }
+        if let Some(error) = &result.error {
+            write_text(&case_dir.join("error.txt"), &format!("{error}\n"))?;
+        }
+    }
+    Ok(())
+}
+
+fn write_text(path: &Path, text: &str) -> Result<(), CliError> {
+    write_file(path, |w| w.write_all(text.as_bytes())).map_err(|e| {
+        let name = path.file_name().unwrap_or_default().to_string_lossy();
+        CliError::Failure(format!("cannot write {name}: {e}"))
+    })
+}
+
+/// A short table: case, varied inputs, status and the key metrics.
+fn print_table(study: &Study, table: &StudyTable) -> Result<(), CliError> {
+    let varied = study.varied_paths();
+    let mut wanted: Vec<&str> = vec!["case"];
+    wanted.extend(&varied);
+    wanted.push("status");
+    wanted.extend(KEY_METRICS.iter().map(|(name, _)| *name));
+    let headings: Vec<&str> = wanted
+        .iter()
+        .map(|name| {
+            KEY_METRICS
+                .iter()
+                .find(|(metric, _)| metric == name)
+                .map_or(*name, |(_, heading)| *heading)
+        })
+        .collect();
+    let indices: Vec<Option<usize>> = wanted
+        .iter()
+        .map(|name| table.columns.iter().position(|c| c == name))
+        .collect();
+    let cells: Vec<Vec<String>> = table
+        .rows
+        .iter()
+        .map(|row| {
+            indices
+                .iter()
+                .map(|i| i.map_or(String::new(), |i| short(&row[i])))
+                .collect()
+        })
+        .collect();
+    let widths: Vec<usize> = headings
+        .iter()
+        .enumerate()
+        .map(|(j, h)| {
+            cells
+                .iter()
+                .map(|row| row[j].chars().count())
+                .chain([h.chars().count()])
+                .max()
+                .unwrap_or(0)
+        })
+        .collect();
+    let line = |fields: &[String]| {
+        fields
+            .iter()
+            .zip(&widths)
+            .map(|(f, w)| format!("{f:>w$}"))
+            .collect::<Vec<_>>()
+            .join("  ")
+    };
+    let headings: Vec<String> = headings.iter().map(|h| h.to_string()).collect();
+    outln!("{}", line(&headings))?;
+    for row in &cells {
+        outln!("{}", line(row))?;
+    }
+    Ok(())
+}
+
+/// A cell for the terminal: numbers to at most four decimals, `-` for none.
+fn short(cell: &Cell) -> String {
+    match cell {
+        Cell::Number(x) if x.fract() == 0.0 && x.abs() < 1e9 => format!("{x}"),
+        Cell::Number(x) => format!("{x:.4}")
+            .trim_end_matches('0')
+            .trim_end_matches('.')
+            .to_string(),
+        Cell::Text(text) => text.clone(),
+        Cell::Empty => "-".to_string(),
+    }
+}
