@@ -1,0 +1,143 @@
+//! `tractive sweep` end to end: bad study files refused before anything runs, results that
+//! match single runs, failed cases recorded.
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn tractive(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_tractive"))
+        .args(args)
+        .output()
+        .expect("the binary starts")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// Write `text` as `study.toml` in `dir` and sweep it into `dir/out`.
+fn sweep(dir: &Path, text: &str, jobs: &str) -> Output {
+    let study = dir.join("study.toml");
+    std::fs::write(&study, text).unwrap();
+    let out = dir.join("out");
+    tractive(&[
+        "sweep",
+        study.to_str().unwrap(),
+        "--quiet",
+        "--jobs",
+        jobs,
+        "--out",
+        out.to_str().unwrap(),
+    ])
+}
+
+/// A summary without `output_rows`, the one field a run with a time series has and a sweep's
+/// summary-only case has not.
+fn without_rows(path: &Path) -> serde_json::Value {
+    let mut summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    summary.as_object_mut().unwrap().remove("output_rows");
+    summary
+}
+
+#[test]
+fn bad_study_files_exit_2_naming_the_place_and_write_nothing() {
+    let cases = [
+        ("[[vary]]\npath = \"drive.gear_ratio\"\nvalue = [4.0]\n", "vary[0].value: unknown field"),
+        (
+            "[[vary]]\npath = \"drive.gear_ratio\"\nfrom = 3.5\nto = 5.5\nsteps = 1\n",
+            "vary[0].steps: must be at least 2",
+        ),
+        (
+            "[[vary]]\npaths = [\"train.mass_t\", \"drive.gear_ratio\"]\nvalues = [[200, 4.0], [300]]\n",
+            "vary[0].values[1]: has 1 values but `paths` names 2",
+        ),
+        (
+            "[[vary]]\npath = \"drive.gear_ratoi\"\nvalues = [4.0]\n",
+            "vary[0]: the scenario has no path drive.gear_ratoi",
+        ),
+        ("base = \"missing.toml\"\n", "base: cannot read"),
+    ];
+    for (text, expected) in cases {
+        let dir = tempfile::tempdir().unwrap();
+        let o = sweep(dir.path(), text, "1");
+        assert_eq!(o.status.code(), Some(2), "{text}: {}", stderr(&o));
+        assert!(stderr(&o).contains(expected), "{text}: {}", stderr(&o));
+        assert!(
+            !dir.path().join("out").exists(),
+            "{text}: nothing is written"
+        );
+    }
+}
+
+#[test]
+fn a_sweep_over_8_gear_ratios_matches_8_single_runs_with_1_and_2_jobs() {
+    let dir = tempfile::tempdir().unwrap();
+    let study = "set = [\"simulation.duration_s=20\"]\n\
+                 [[vary]]\npath = \"drive.gear_ratio\"\nfrom = 3.5\nto = 5.25\nsteps = 8\n";
+    let ratios = ["3.5", "3.75", "4.0", "4.25", "4.5", "4.75", "5.0", "5.25"];
+    let singles: Vec<serde_json::Value> = ratios
+        .iter()
+        .map(|ratio| {
+            let out = dir.path().join(format!("run-{ratio}"));
+            let o = tractive(&[
+                "run",
+                "--quiet",
+                "--out",
+                out.to_str().unwrap(),
+                "--set",
+                "simulation.duration_s=20",
+                "--set",
+                &format!("drive.gear_ratio={ratio}"),
+            ]);
+            assert!(o.status.success(), "{}", stderr(&o));
+            without_rows(&out.join("summary.json"))
+        })
+        .collect();
+    for jobs in ["1", "2"] {
+        let o = sweep(dir.path(), study, jobs);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let out = dir.path().join("out");
+        for (i, single) in singles.iter().enumerate() {
+            let case = out.join(format!("cases/{:04}/summary.json", i + 1));
+            assert_eq!(
+                &without_rows(&case),
+                single,
+                "case {} with --jobs {jobs}",
+                i + 1
+            );
+        }
+        let csv = std::fs::read_to_string(out.join("study.csv")).unwrap();
+        assert_eq!(csv.lines().count(), 1 + 8);
+        assert!(
+            csv.starts_with("case,drive.gear_ratio,status,error,"),
+            "{csv}"
+        );
+        assert!(csv.contains("energy_balance.from_line_mj"));
+        assert!(out.join("plots/time_to_80_kmh_s.svg").exists());
+    }
+}
+
+#[test]
+fn a_failed_case_is_recorded_and_the_others_run() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = sweep(
+        dir.path(),
+        "set = [\"simulation.duration_s=10\"]\n\
+         [[vary]]\npath = \"drive.gear_ratio\"\nvalues = [4.0, -2.0, 5.0]\n",
+        "2",
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stderr(&o).contains("case 2: failed"), "{}", stderr(&o));
+    let out = dir.path().join("out");
+    let csv = std::fs::read_to_string(out.join("study.csv")).unwrap();
+    let status: Vec<&str> = csv
+        .lines()
+        .skip(1)
+        .map(|line| line.split(',').nth(2).unwrap())
+        .collect();
+    assert_eq!(status, ["ok", "failed", "ok"]);
+    let error = std::fs::read_to_string(out.join("cases/0002/error.txt")).unwrap();
+    assert!(error.contains("drive.gear_ratio"), "{error}");
+    assert!(out.join("cases/0003/summary.json").exists());
+}
