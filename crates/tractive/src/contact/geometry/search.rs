@@ -8,6 +8,9 @@
 //! contact line, whose (y, z) projection is compared with the rail profile in the rail's own
 //! inclined frame:
 //! 1. coarse scan of the vertical gap over s, step [`COARSE_STEP`], to find its local minima;
+//!    a station whose wheel point is not above the rail's data has no rail below it, an infinite
+//!    gap, so a minimum next to the end of the data (a flange against a gauge face that ends
+//!    within one step, as a measured or pre-inclined rail's may) still counts;
 //! 2. at each, minimise the distance d(s) measured along the wheel normal from the wheel point
 //!    to the rail (line–curve intersection by Newton). d′(s) = 0 exactly where the rail tangent
 //!    is parallel to the wheel tangent, so the minimiser is the common normal and d is the
@@ -234,9 +237,10 @@ impl<'a> ContactGeometry<'a> {
             let g = if st.q.0 >= self.rail_range.0 && st.q.0 <= self.rail_range.1 {
                 st.q.1 - self.rail.value(st.q.0)
             } else {
-                f64::NAN
+                f64::INFINITY
             };
-            // g1 is a local minimum if it is below both neighbours (NaN compares false).
+            // g1 is a local minimum if it is below both neighbours (NaN, before the first
+            // station, compares false).
             if g1 < g2 && g1 <= g {
                 let worst = candidates
                     .iter_mut()

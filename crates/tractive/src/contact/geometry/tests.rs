@@ -12,6 +12,23 @@ fn s1002_uic60() -> (Profile, Profile) {
     )
 }
 
+/// The built-in UIC60 head already inclined, as a measured rail file holds it: its exact points,
+/// every 0.02 mm along the curve (the steep gauge face stays resolved), turned by 1:40 about the
+/// rail's own origin, top towards the gauge side, and splined as a point profile.
+fn uic60_inclined_1_in_40() -> Profile {
+    let upright = uic60::rail();
+    let (lo, hi) = upright.y_range();
+    let (sin, cos) = Inclination::OneIn40.angle().sin_cos();
+    let mut points = Vec::new();
+    let mut y = lo;
+    while y < hi {
+        let z = upright.value(y);
+        points.push([y * cos - z * sin, y * sin + z * cos]);
+        y += 2e-5 / upright.slope(y).hypot(1.0);
+    }
+    Profile::from_points(ProfileKind::Rail, &points).unwrap()
+}
+
 /// Straight-line wheel of conicity γ and a rail whose head is one circle of radius R.
 fn cone_on_circle(gamma: f64, radius: f64) -> (Profile, Profile, TrackGauge) {
     let w: Vec<[f64; 2]> = (0..=120)
@@ -326,4 +343,56 @@ fn vertical_equilibrium_carries_the_wheel_loads() {
             );
         }
     }
+}
+
+#[test]
+fn an_inclined_rail_file_gives_the_contacts_of_the_upright_rail_inclined_by_the_track() {
+    use crate::contact::normal::Material;
+    // The set-up of issue 8: 460 mm wheels, 10 kN each; from y ≈ 6.3 mm the left wheel is on
+    // its flange, which the search lost on the pre-inclined rail.
+    let wheel = s1002::wheel(&S1002Params::default()).unwrap();
+    let (upright, inclined) = (uic60::rail(), uic60_inclined_1_in_40());
+    let dims = WheelsetDims {
+        nominal_rolling_radius: 0.46,
+        ..WheelsetDims::default()
+    };
+    let track = TrackGauge::default();
+    let as_data = TrackGauge {
+        inclination: Inclination::None,
+        ..track
+    };
+    let reference = ContactGeometry::new(&wheel, &upright, &track, &dims).unwrap();
+    let from_data = ContactGeometry::new(&wheel, &inclined, &as_data, &dims).unwrap();
+    let loads = WheelLoads {
+        left: 10e3,
+        right: 10e3,
+    };
+    let mut flange = 0;
+    for i in 0..=36 {
+        let lateral = i as f64 * 0.25e-3;
+        let solve = |g: &ContactGeometry| {
+            g.vertical_equilibrium(lateral, 0.0, loads, &Material::steel())
+                .unwrap_or_else(|e| panic!("y = {lateral}: {e}"))
+        };
+        let (a, b) = (solve(&reference), solve(&from_data));
+        for (side, (pa, pb)) in [
+            (0, (&a.contacts.left, &b.contacts.left)),
+            (1, (&a.contacts.right, &b.contacts.right)),
+        ] {
+            assert_eq!(pa.len(), pb.len(), "y = {lateral}, side {side}");
+            for (k, (p, q)) in pa.iter().zip(pb.iter()).enumerate() {
+                assert_eq!(p.kind, q.kind, "y = {lateral}, side {side}");
+                for (x, y) in p.position.iter().zip(q.position) {
+                    assert!((x - y).abs() < 1e-5, "y = {lateral}: {p:?} vs {q:?}");
+                }
+                let (na, nb) = (a.normal_forces[side][k], b.normal_forces[side][k]);
+                assert!(
+                    (na - nb).abs() <= 1e-3 * na.max(nb),
+                    "y = {lateral}, side {side}: N {na} vs {nb}"
+                );
+                flange += usize::from(p.kind == PatchKind::Flange);
+            }
+        }
+    }
+    assert!(flange > 5, "flange contact at {flange} positions only");
 }
