@@ -697,6 +697,29 @@ fn implausible_values_name_the_option_the_value_and_the_rule() {
 }
 
 #[test]
+fn a_wheel_beside_its_rail_is_named_with_the_roll_the_rigid_contact_solver_tried() {
+    // Issue 8: the message blamed the profiles where the solver had lost the flange; now a wheel
+    // beside its rail is named as such, with the roll the solver tried.
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("never");
+    let out = out.to_str().unwrap();
+    fails_with(
+        &["contact", "point", "--y-mm", "100"],
+        &[
+            "--y-mm 100",
+            "tried by the rigid contact solver",
+            "the right wheel has no point above its rail",
+            "--gauge-mm 1435",
+        ],
+    );
+    fails_with(
+        &["contact", "creep", "--y-mm", "-100", "--out", out],
+        &["--y-mm -100", "the left wheel has no point above its rail"],
+    );
+    assert!(!Path::new(out).exists(), "output left behind");
+}
+
+#[test]
 fn a_profile_with_a_spike_is_refused_at_the_spike() {
     let dir = tempfile::tempdir().unwrap();
     let smooth = s1002_file(dir.path(), 0.0);

@@ -4,7 +4,6 @@
 use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
-use tractive::contact::geometry::GeometryError;
 use tractive::contact::limits;
 use tractive::contact::normal::HertzEllipse;
 use tractive::contact::tangential::{ContactPatch, Creepage};
@@ -108,14 +107,12 @@ pub fn run(args: &CreepArgs) -> Result<(), CliError> {
     let geometry = profiles.geometry()?;
     let (_, contacts) = geometry
         .rigid_contact(args.y_mm * 1e-3, 0.0, None)
-        .map_err(|e| match e {
-            GeometryError::NoEquilibrium { .. } => CliError::Input(format!(
-                "--y-mm {}: no rigid contact position found: the solver found no height and roll \
-                 at which both wheels touch their rails (the profiles do not meet there, placed by {})",
+        .map_err(|e| {
+            CliError::Input(format!(
+                "--y-mm {}: {e} (profiles placed by {})",
                 args.y_mm,
                 args.profiles.placement()
-            )),
-            other => CliError::Input(other.to_string()),
+            ))
         })?;
     let point = contacts.left.deepest().ok_or_else(|| {
         CliError::Input(format!(

@@ -194,9 +194,17 @@ fn geometry_failure(e: GeometryError, args: &PointArgs) -> CliError {
             "the vertical equilibrium needs Hertz contacts, but at {state} a contact is not Hertzian ({h}); \
              give --penetration-mm instead of loads to see the patches"
         )),
-        GeometryError::NoEquilibrium { .. } => CliError::Input(format!(
-            "{state}: no rigid contact position found: the solver found no height and roll at \
-             which both wheels touch their rails (the profiles do not meet there, placed by {})",
+        GeometryError::RollNotBracketed { max_roll, .. } => CliError::Input(format!(
+            "{state}: the rigid contact solver failed: it found no roll up to {} mrad at which \
+             both wheels touch their rails (profiles placed by {})",
+            max_roll * 1e3,
+            args.profiles.placement()
+        )),
+        GeometryError::WheelOffRail { roll, side, .. } => CliError::Input(format!(
+            "{state}: no rigid contact: at roll {:.3} mrad, tried by the rigid contact solver, \
+             the {side} wheel has no point above its rail, the wheelset is off its rails there \
+             (profiles placed by {})",
+            roll * 1e3,
             args.profiles.placement()
         )),
         GeometryError::LoadsNotCarried { .. } => CliError::Input(format!(

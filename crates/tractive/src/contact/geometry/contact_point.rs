@@ -37,6 +37,15 @@ pub enum Side {
     Right,
 }
 
+impl std::fmt::Display for Side {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Side::Left => "left",
+            Side::Right => "right",
+        })
+    }
+}
+
 impl Side {
     /// +1 for the left side, −1 for the right side (the sign of its field-side y direction).
     pub fn sign(self) -> f64 {

@@ -1,6 +1,6 @@
 //! Placing the rails in the track: inclination, top of rail and the gauge point.
 
-use super::contact_point::FLANGE_CONTACT_ANGLE;
+use super::contact_point::{Side, FLANGE_CONTACT_ANGLE};
 use crate::contact::profile::{Profile, ProfileKind, TrackGauge, WheelsetDims};
 
 /// Why a contact geometry cannot be set up.
@@ -50,6 +50,31 @@ pub enum GeometryError {
     NoEquilibrium {
         /// Lateral displacement (m).
         lateral: f64,
+    },
+    /// The contact search found no point of a wheel above its rail (the wheel is beside its
+    /// rail: a loss of contact, not a solver failure).
+    #[error(
+        "at lateral {lateral} m and roll {roll} rad the {side} wheel has no point above its \
+         rail: it is off its rail"
+    )]
+    WheelOffRail {
+        /// Lateral displacement (m).
+        lateral: f64,
+        /// Roll at which the wheel was off its rail (rad).
+        roll: f64,
+        /// Which wheel.
+        side: Side,
+    },
+    /// The rigid contact solver found no roll bracketing equal clearances of the two wheels.
+    #[error(
+        "the rigid contact solver found no roll up to {max_roll} rad at which both wheels touch \
+         their rails at lateral {lateral} m"
+    )]
+    RollNotBracketed {
+        /// Lateral displacement (m).
+        lateral: f64,
+        /// Widest roll bracket searched (rad).
+        max_roll: f64,
     },
     /// The vertical equilibrium under wheel loads did not converge.
     #[error("no height and roll carrying the wheel loads found at lateral {lateral} m")]

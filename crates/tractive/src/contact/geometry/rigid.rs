@@ -6,15 +6,27 @@ use super::search::{ContactGeometry, Frame};
 
 /// Gap tolerance of the rigid contact position (m).
 pub const RIGID_TOLERANCE: f64 = 1e-11;
+/// Widest roll bracket searched for the rigid contact position (rad).
+pub const MAX_ROLL: f64 = 0.2;
 
 impl ContactGeometry<'_> {
     /// Vertical clearances (left, right) of the wheelset in `pose`: how far each wheel may be
-    /// lowered before touching its rail (m).
-    fn clearances(&self, pose: &WheelsetPose) -> Option<(f64, f64)> {
+    /// lowered before touching its rail (m); [`GeometryError::WheelOffRail`] for a wheel with no
+    /// point above its rail.
+    fn clearances(&self, pose: &WheelsetPose) -> Result<(f64, f64), GeometryError> {
         let r0 = self.nominal_radius();
-        let left = self.vertical_clearance(&Frame::new(pose, r0))?;
-        let right = self.vertical_clearance(&Frame::new(&pose.mirrored(), r0))?;
-        Some((left, right))
+        let off = |side| GeometryError::WheelOffRail {
+            lateral: pose.lateral,
+            roll: pose.roll,
+            side,
+        };
+        let left = self
+            .vertical_clearance(&Frame::new(pose, r0))
+            .ok_or_else(|| off(Side::Left))?;
+        let right = self
+            .vertical_clearance(&Frame::new(&pose.mirrored(), r0))
+            .ok_or_else(|| off(Side::Right))?;
+        Ok((left, right))
     }
 
     /// Vertical position and roll with both wheels just touching their rails, for the given
@@ -29,25 +41,23 @@ impl ContactGeometry<'_> {
         start: Option<(f64, f64)>,
     ) -> Result<(WheelsetPose, WheelsetContacts), GeometryError> {
         let (z0, phi0) = start.unwrap_or((0.0, 0.0));
-        let fail = GeometryError::NoEquilibrium { lateral };
         let pose_at = |roll: f64| WheelsetPose {
             lateral,
             vertical: z0,
             roll,
             yaw,
         };
-        let f = |roll: f64| {
-            self.clearances(&pose_at(roll))
-                .map(|(l, r)| l - r)
-                .ok_or_else(|| fail.clone())
-        };
+        let f = |roll: f64| self.clearances(&pose_at(roll)).map(|(l, r)| l - r);
         let mut width = 1e-4;
         let (mut a, mut b) = (phi0 - width, phi0 + width);
         let (mut fa, mut fb) = (f(a)?, f(b)?);
         while fa * fb > 0.0 {
             width *= 2.0;
-            if width > 0.2 {
-                return Err(fail);
+            if width > MAX_ROLL {
+                return Err(GeometryError::RollNotBracketed {
+                    lateral,
+                    max_roll: MAX_ROLL,
+                });
             }
             // Lifting the left wheel (roll > 0) raises its clearance: move towards the root.
             if fa > 0.0 {
@@ -82,9 +92,7 @@ impl ContactGeometry<'_> {
                 side = -1;
             }
         }
-        let (cl, cr) = self
-            .clearances(&pose_at(roll))
-            .ok_or_else(|| fail.clone())?;
+        let (cl, cr) = self.clearances(&pose_at(roll))?;
         let pose = WheelsetPose {
             vertical: z0 - 0.5 * (cl + cr),
             ..pose_at(roll)
