@@ -179,7 +179,7 @@ impl Study {
         })
     }
 
-    /// The study as resolved, as TOML (see [`ResolvedStudy`]).
+    /// The study as resolved, as TOML (every entry as paired lists of the values used).
     pub fn resolved_toml(&self) -> String {
         let base = self.base.as_ref().map(|b| {
             std::path::absolute(b)
