@@ -49,6 +49,12 @@ pub(super) fn apply_override(tree: &mut Value, assignment: &str) -> Result<(), S
         return Err(fail("the path must be dotted keys such as train.mass_t"));
     }
     let keys: Vec<&str> = path.split('.').map(str::trim).collect();
+    if keys.len() > MAX_PATH_KEYS {
+        return Err(fail(&format!(
+            "the path has {} keys; a scenario path has at most {MAX_PATH_KEYS}",
+            keys.len()
+        )));
+    }
     let (last, parents) = keys
         .split_last()
         .ok_or_else(|| fail("the path must be dotted keys such as train.mass_t"))?;
@@ -70,6 +76,10 @@ pub(super) fn apply_override(tree: &mut Value, assignment: &str) -> Result<(), S
     table.insert(last.to_string(), value);
     Ok(())
 }
+
+/// Most keys in a `--set` path. The scenario's own paths have three at most; without a bound a
+/// made-up path nests tables deep enough to overflow the stack when they are read or dropped.
+const MAX_PATH_KEYS: usize = 8;
 
 /// Why an override value cannot be used.
 #[derive(Debug, thiserror::Error)]
@@ -162,5 +172,25 @@ mod tests {
         assert_eq!(tree["simulation"]["duration_s"].as_float(), Some(1e20));
         apply_override(&mut tree, "simulation.duration_s=1e300").unwrap();
         assert_eq!(tree["simulation"]["duration_s"].as_float(), Some(1e300));
+    }
+
+    #[test]
+    fn a_path_of_too_many_keys_is_refused_before_it_nests_tables() {
+        // Found by fuzzing: `--set a.a.…=1` with 65 000 keys overflowed the stack (exit 134).
+        let mut tree = parse_toml("a", "[simulation]\nduration_s = 1.0").unwrap();
+        let path = vec!["a"; 100_000].join(".");
+        let error = apply_override(&mut tree, &format!("{path}=1")).unwrap_err();
+        assert!(
+            error
+                .to_string()
+                .ends_with(": the path has 100000 keys; a scenario path has at most 8"),
+            "{error}"
+        );
+        assert!(tree.get("a").is_none());
+        apply_override(&mut tree, "a.b.c.d.e.f.g.h=1").unwrap();
+        assert_eq!(
+            tree["a"]["b"]["c"]["d"]["e"]["f"]["g"]["h"].as_integer(),
+            Some(1)
+        );
     }
 }
