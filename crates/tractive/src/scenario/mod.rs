@@ -56,7 +56,7 @@ impl Scenario {
             merge::apply_override(&mut tree, assignment)?;
         }
         let scenario: Scenario = serde_path_to_error::deserialize(tree).map_err(|e| {
-            let path = e.path().to_string();
+            let path = toml_path(e.path());
             ScenarioError::Invalid(vec![ScenarioIssue {
                 path,
                 rule: first_line(&e.into_inner().to_string()),
@@ -82,6 +82,35 @@ impl Scenario {
     pub fn to_toml(&self) -> String {
         toml::to_string_pretty(self).unwrap_or_else(|e| format!("# could not serialise: {e}\n"))
     }
+}
+
+/// A deserialiser path as a scenario file spells it: indices in brackets, and quoted the keys
+/// that are not bare TOML keys (the empty key, keys with dots, spaces or other characters), so
+/// that `'' = 1` is reported at `""`, not at an empty path.
+fn toml_path(path: &serde_path_to_error::Path) -> String {
+    use serde_path_to_error::Segment;
+    let mut text = String::new();
+    for segment in path.iter() {
+        if !matches!(segment, Segment::Seq { .. }) && !text.is_empty() {
+            text.push('.');
+        }
+        match segment {
+            Segment::Seq { index } => text.push_str(&format!("[{index}]")),
+            Segment::Map { key } | Segment::Enum { variant: key } => {
+                let bare = !key.is_empty()
+                    && key
+                        .chars()
+                        .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-');
+                if bare {
+                    text.push_str(key);
+                } else {
+                    text.push_str(&format!("{key:?}"));
+                }
+            }
+            Segment::Unknown => text.push('?'),
+        }
+    }
+    text
 }
 
 /// The first line of a deserialiser message (the rest repeats the location).

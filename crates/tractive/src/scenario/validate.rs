@@ -460,6 +460,23 @@ mod tests {
     }
 
     #[test]
+    fn a_key_that_is_not_bare_is_named_quoted() {
+        // Found by fuzzing: `'' = 1` was reported at an empty path, "(top level)".
+        let msg = issues_of("'' = 1");
+        assert!(msg.starts_with("\"\": unknown field ``"), "{msg}");
+        let msg = issues_of("[train]\n\"mass t\" = 1");
+        assert!(
+            msg.starts_with("train.\"mass t\": unknown field `mass t`"),
+            "{msg}"
+        );
+        let msg = issues_of("[[track.segments]]\nlength_m = 1\ngradient_permille = \"x\"");
+        assert!(
+            msg.starts_with("track.segments[0].gradient_permille: "),
+            "{msg}"
+        );
+    }
+
+    #[test]
     fn every_broken_rule_is_reported_not_only_the_first() {
         let msg = issues_of("[locomotive]\nmass_t = -1\nwheel_diameter_m = 0");
         assert_eq!(msg.lines().count(), 2, "{msg}");
