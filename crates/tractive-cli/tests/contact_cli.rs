@@ -624,6 +624,51 @@ fn sizes_a_user_sets_are_bounded_before_anything_is_allocated() {
 }
 
 #[test]
+fn a_creep_sweep_too_large_for_fastsim_is_refused_at_once() {
+    // Found while fuzzing: each within its own bound, 100 000 points on a 1000 × 1000 FASTSIM
+    // grid computed for about a quarter of an hour.
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("never");
+    let out = out.to_str().unwrap();
+    let started = std::time::Instant::now();
+    fails_with(
+        &[
+            "contact",
+            "creep",
+            "--models",
+            "kalker,fastsim",
+            "--fastsim-grid",
+            "1000x1000",
+            "--points",
+            "100000",
+            "--out",
+            out,
+        ],
+        &[
+            "--points 100000 with --fastsim-grid 1000x1000",
+            "100000000000 FASTSIM cells",
+            "more than 100000000",
+        ],
+    );
+    assert!(started.elapsed().as_secs() < 5, "{:?}", started.elapsed());
+    assert!(!Path::new(out).exists(), "output left behind");
+    // Without FASTSIM the same sweep is quick and runs.
+    let o = tractive(&[
+        "contact",
+        "creep",
+        "--models",
+        "kalker",
+        "--fastsim-grid",
+        "1000x1000",
+        "--points",
+        "100000",
+        "--out",
+        out,
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
+#[test]
 fn implausible_values_name_the_option_the_value_and_the_rule() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("never");

@@ -58,7 +58,8 @@ pub struct CreepArgs {
     /// Largest creepage of the sweep (from 0), -.
     #[arg(long, value_name = "S", default_value_t = 0.05, value_parser = max_creepage)]
     pub max_creepage: f64,
-    /// Number of creepage values from 0 to the maximum.
+    /// Number of creepage values from 0 to the maximum (2 to 100000; with fastsim, points times
+    /// grid cells at most 100000000).
     #[arg(long, value_name = "N", default_value_t = 200, value_parser = points)]
     pub points: usize,
     /// Vertical wheel load, kN (at most 500); the normal force is Q/cos δ at the contact angle δ.
@@ -85,6 +86,11 @@ pub struct CreepArgs {
     pub out: PathBuf,
 }
 
+/// Most FASTSIM grid cells of one sweep (points × NX × NY): about a second of work. Each of
+/// `--points` and `--fastsim-grid` is bounded alone, but their largest values together would
+/// take a quarter of an hour.
+const MAX_FASTSIM_CELLS: usize = 100_000_000;
+
 /// Kalker's unsaturated line is drawn up to this multiple of the largest μN of the other laws.
 const KALKER_PLOT_LIMIT: f64 = 1.25;
 
@@ -98,6 +104,15 @@ pub fn run(args: &CreepArgs) -> Result<(), CliError> {
     }
     if models.is_empty() {
         return Err(CliError::Input("--models: give at least one model".into()));
+    }
+    let (nx, ny) = args.law.fastsim_grid;
+    let cells = args.points * nx * ny;
+    if models.contains(&CreepModel::Fastsim) && cells > MAX_FASTSIM_CELLS {
+        return Err(CliError::Input(format!(
+            "--points {} with --fastsim-grid {nx}x{ny}: {cells} FASTSIM cells in the sweep, more \
+             than {MAX_FASTSIM_CELLS}; use fewer points or a coarser grid",
+            args.points
+        )));
     }
     let profiles = args.profiles.load()?;
     let material = args.material.material();
