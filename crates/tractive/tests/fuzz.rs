@@ -116,15 +116,8 @@ fn run_checked(case: &mut Case, scenario: &Scenario) -> Result<(), String> {
             ));
         }
     }
-    // The quadratures of the energy are as exact as the solver's error control; a loose
-    // absolute tolerance lets small states (currents, speeds) drift.
-    let sim_options = &scenario.simulation;
-    let loose = if sim_options.absolute_tolerance > 1e-3 {
-        10.0
-    } else {
-        1.0
-    };
-    let tolerance = (50.0 * sim_options.relative_tolerance).max(1e-2) * loose;
+    // The quadratures of the energy are as exact as the solver's error control.
+    let tolerance = (50.0 * scenario.simulation.relative_tolerance).max(1e-2);
     let spent = losses.iter().map(|(_, v)| v).sum::<f64>() - e.starting_resistor_losses
         + e.gradient_work
         + e.stored;

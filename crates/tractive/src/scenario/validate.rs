@@ -5,6 +5,10 @@ use super::{ControlMode, Scenario, ScenarioIssue};
 /// Most coaches a drawbar train may have.
 const MAX_COACHES: usize = 100;
 
+/// Largest absolute tolerance of the solver. Beyond it the error control stops resolving the
+/// small states; at 1e18 a two-second run booked 1e20 J of damping losses.
+const MAX_ABSOLUTE_TOLERANCE: f64 = 1e-3;
+
 /// Collects broken rules with their scenario paths.
 struct Checker {
     issues: Vec<ScenarioIssue>,
@@ -64,7 +68,19 @@ pub(super) fn check(s: &Scenario) -> Vec<ScenarioIssue> {
     c.positive("simulation.duration_s", sim.duration_s);
     c.positive("simulation.output_interval_s", sim.output_interval_s);
     c.positive("simulation.max_step_s", sim.max_step_s);
-    c.positive("simulation.absolute_tolerance", sim.absolute_tolerance);
+    let atol = sim.absolute_tolerance;
+    if c.finite("simulation.absolute_tolerance", atol)
+        && !(atol > 0.0 && atol <= MAX_ABSOLUTE_TOLERANCE)
+    {
+        c.fail(
+            "simulation.absolute_tolerance",
+            &format!(
+                "must be in (0, {MAX_ABSOLUTE_TOLERANCE}]: in SI units it must resolve the \
+                 smallest states, a drive's twist of about 0.01 rad"
+            ),
+            atol,
+        );
+    }
     if c.finite("simulation.relative_tolerance", sim.relative_tolerance)
         && !(sim.relative_tolerance > 0.0 && sim.relative_tolerance < 0.1)
     {
@@ -474,6 +490,26 @@ mod tests {
             msg.starts_with("track.segments[0].gradient_permille: "),
             "{msg}"
         );
+    }
+
+    #[test]
+    fn an_absolute_tolerance_too_loose_to_control_the_states_is_rejected() {
+        // Found by fuzzing: 5e18 was accepted and a 2 s run reported −5e17 J of gear losses.
+        let rule = "must be in (0, 0.001]: in SI units it must resolve the smallest states, \
+                    a drive's twist of about 0.01 rad";
+        for v in ["5039768327993814657", "1.0", "0.0011", "0", "-1e-6"] {
+            let msg = issues_of(&format!("[simulation]\nabsolute_tolerance = {v}"));
+            assert!(
+                msg.starts_with(&format!("simulation.absolute_tolerance: {rule}, got ")),
+                "{msg}"
+            );
+        }
+        for v in ["1e-3", "1e-6", "1e-12"] {
+            assert_eq!(
+                issues_of(&format!("[simulation]\nabsolute_tolerance = {v}")),
+                ""
+            );
+        }
     }
 
     #[test]
