@@ -9,6 +9,10 @@ const MAX_COACHES: usize = 100;
 /// small states; at 1e18 a two-second run booked 1e20 J of damping losses.
 const MAX_ABSOLUTE_TOLERANCE: f64 = 1e-3;
 
+/// Largest rotating-mass factor of the trailing load; 1.04–1.10 is usual. Near f64::MAX the
+/// train's effective mass overflowed and a run ended with a NaN energy account.
+const MAX_ROTATING_MASS_FACTOR: f64 = 2.0;
+
 /// Collects broken rules with their scenario paths.
 struct Checker {
     issues: Vec<ScenarioIssue>,
@@ -180,13 +184,17 @@ pub(super) fn check(s: &Scenario) -> Vec<ScenarioIssue> {
 
     let t = &s.train;
     c.non_negative("train.mass_t", t.mass_t);
-    if c.finite("train.rotating_mass_factor", t.rotating_mass_factor)
-        && t.rotating_mass_factor < 1.0
+    let factor = t.rotating_mass_factor;
+    if c.finite("train.rotating_mass_factor", factor)
+        && !(1.0..=MAX_ROTATING_MASS_FACTOR).contains(&factor)
     {
         c.fail(
             "train.rotating_mass_factor",
-            "must be >= 1",
-            t.rotating_mass_factor,
+            &format!(
+                "must be from 1 to {MAX_ROTATING_MASS_FACTOR} (the rotating parts of coaches \
+                 add a few per cent to their mass)"
+            ),
+            factor,
         );
     }
     if t.coupling == super::Coupling::Drawbar {
@@ -507,6 +515,27 @@ mod tests {
         for v in ["1e-3", "1e-6", "1e-12"] {
             assert_eq!(
                 issues_of(&format!("[simulation]\nabsolute_tolerance = {v}")),
+                ""
+            );
+        }
+    }
+
+    #[test]
+    fn a_rotating_mass_factor_beyond_2_is_rejected() {
+        // Found by fuzzing: 1.7976931348623157e308 ran and ended with a NaN stored energy.
+        let rule = "must be from 1 to 2 (the rotating parts of coaches add a few per cent to \
+                    their mass)";
+        for v in ["1.7976931348623157e308", "2.01", "0.99"] {
+            let msg = issues_of(&format!("[train]\nrotating_mass_factor = {v}"));
+            let shown: f64 = v.parse().unwrap();
+            assert_eq!(
+                msg,
+                format!("train.rotating_mass_factor: {rule}, got {shown}")
+            );
+        }
+        for v in ["1", "1.04", "2"] {
+            assert_eq!(
+                issues_of(&format!("[train]\nrotating_mass_factor = {v}")),
                 ""
             );
         }
