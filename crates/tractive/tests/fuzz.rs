@@ -34,7 +34,8 @@ fn names_where(error: &ScenarioError, origin: &str) -> Result<(), String> {
     let fine = match error {
         ScenarioError::Read { path, .. } => !path.is_empty(),
         ScenarioError::Syntax { origin: o, .. } => o == origin,
-        ScenarioError::Override { assignment, .. } => !assignment.is_empty(),
+        // Shown as `--set ASSIGNMENT: …`, which names the option even when it is empty.
+        ScenarioError::Override { .. } => true,
         ScenarioError::Invalid(issues) => {
             !issues.is_empty()
                 && issues
