@@ -198,6 +198,13 @@ const RAIL_CROWN_RADIUS: Limit = Limit {
     display_unit: ("m", 1.0),
     reason: "rail heads are crowned with radii of 0.08 to 0.6 m (UIC60: 0.3 m)",
 };
+/// Largest absolute tolerance of the solver. Beyond it the error control stops resolving the
+/// small states; at 1e18 a two-second run booked 1e20 J of damping losses.
+const MAX_ABSOLUTE_TOLERANCE: f64 = 1e-3;
+
+/// Largest rotating-mass factor of the trailing load; 1.04–1.10 is usual. Near f64::MAX the
+/// train's effective mass overflowed and a run ended with a NaN energy account.
+const MAX_ROTATING_MASS_FACTOR: f64 = 2.0;
 
 /// Collects broken rules with their scenario paths.
 struct Checker {
@@ -300,7 +307,19 @@ pub(super) fn check(s: &Scenario) -> Vec<ScenarioIssue> {
     );
     c.positive("simulation.max_step_s", sim.max_step_s);
     check_step_cap(&mut c, sim);
-    c.positive("simulation.absolute_tolerance", sim.absolute_tolerance);
+    let atol = sim.absolute_tolerance;
+    if c.finite("simulation.absolute_tolerance", atol)
+        && !(atol > 0.0 && atol <= MAX_ABSOLUTE_TOLERANCE)
+    {
+        c.fail(
+            "simulation.absolute_tolerance",
+            &format!(
+                "must be in (0, {MAX_ABSOLUTE_TOLERANCE}]: in SI units it must resolve the \
+                 smallest states, a drive's twist of about 0.01 rad"
+            ),
+            atol,
+        );
+    }
     if c.finite("simulation.relative_tolerance", sim.relative_tolerance)
         && !(sim.relative_tolerance > 0.0 && sim.relative_tolerance < 0.1)
     {
@@ -459,13 +478,17 @@ pub(super) fn check(s: &Scenario) -> Vec<ScenarioIssue> {
 
     let t = &s.train;
     c.non_negative_within("train.mass_t", t.mass_t, 1.0e3, &TRAILING_MASS);
-    if c.finite("train.rotating_mass_factor", t.rotating_mass_factor)
-        && t.rotating_mass_factor < 1.0
+    let factor = t.rotating_mass_factor;
+    if c.finite("train.rotating_mass_factor", factor)
+        && !(1.0..=MAX_ROTATING_MASS_FACTOR).contains(&factor)
     {
         c.fail(
             "train.rotating_mass_factor",
-            "must be >= 1",
-            t.rotating_mass_factor,
+            &format!(
+                "must be from 1 to {MAX_ROTATING_MASS_FACTOR} (the rotating parts of coaches \
+                 add a few per cent to their mass)"
+            ),
+            factor,
         );
     }
     if t.coupling == super::Coupling::Drawbar {
@@ -802,6 +825,64 @@ mod tests {
             msg.starts_with("train.mass_t: invalid type: string \"heavy\""),
             "{msg}"
         );
+    }
+
+    #[test]
+    fn a_key_that_is_not_bare_is_named_quoted() {
+        // Found by fuzzing: `'' = 1` was reported at an empty path, "(top level)".
+        let msg = issues_of("'' = 1");
+        assert!(msg.starts_with("\"\": unknown field ``"), "{msg}");
+        let msg = issues_of("[train]\n\"mass t\" = 1");
+        assert!(
+            msg.starts_with("train.\"mass t\": unknown field `mass t`"),
+            "{msg}"
+        );
+        let msg = issues_of("[[track.segments]]\nlength_m = 1\ngradient_permille = \"x\"");
+        assert!(
+            msg.starts_with("track.segments[0].gradient_permille: "),
+            "{msg}"
+        );
+    }
+
+    #[test]
+    fn an_absolute_tolerance_too_loose_to_control_the_states_is_rejected() {
+        // Found by fuzzing: 5e18 was accepted and a 2 s run reported −5e17 J of gear losses.
+        let rule = "must be in (0, 0.001]: in SI units it must resolve the smallest states, \
+                    a drive's twist of about 0.01 rad";
+        for v in ["5039768327993814657", "1.0", "0.0011", "0", "-1e-6"] {
+            let msg = issues_of(&format!("[simulation]\nabsolute_tolerance = {v}"));
+            assert!(
+                msg.starts_with(&format!("simulation.absolute_tolerance: {rule}, got ")),
+                "{msg}"
+            );
+        }
+        for v in ["1e-3", "1e-6", "1e-12"] {
+            assert_eq!(
+                issues_of(&format!("[simulation]\nabsolute_tolerance = {v}")),
+                ""
+            );
+        }
+    }
+
+    #[test]
+    fn a_rotating_mass_factor_beyond_2_is_rejected() {
+        // Found by fuzzing: 1.7976931348623157e308 ran and ended with a NaN stored energy.
+        let rule = "must be from 1 to 2 (the rotating parts of coaches add a few per cent to \
+                    their mass)";
+        for v in ["1.7976931348623157e308", "2.01", "0.99"] {
+            let msg = issues_of(&format!("[train]\nrotating_mass_factor = {v}"));
+            let shown: f64 = v.parse().unwrap();
+            assert_eq!(
+                msg,
+                format!("train.rotating_mass_factor: {rule}, got {shown}")
+            );
+        }
+        for v in ["1", "1.04", "2"] {
+            assert_eq!(
+                issues_of(&format!("[train]\nrotating_mass_factor = {v}")),
+                ""
+            );
+        }
     }
 
     #[test]
