@@ -139,6 +139,47 @@ const GEAR_RATIO: Limit = Limit {
     reason: "traction gears reduce from about 2 (high-speed trains) to 7 (shunters, trams)",
 };
 
+/// Torsional stiffness of a flexible drive, referred to the wheelset: [10⁴, 10⁹] N·m/rad.
+const TORSIONAL_STIFFNESS: Limit = Limit {
+    quantity: "torsional stiffness",
+    min: 1.0e4,
+    min_allowed: true,
+    max: 1.0e9,
+    display_unit: ("N·m/rad", 1.0),
+    reason: "quill drives and axles are 10⁵ to 10⁸ N·m/rad; stiffer is a rigid drive (`drive.flexible = false`)",
+};
+
+/// Damping ratio of a flexible drive: [0, 2].
+const DRIVE_DAMPING_RATIO: Limit = Limit {
+    quantity: "damping ratio",
+    min: 0.0,
+    min_allowed: true,
+    max: 2.0,
+    display_unit: ("", 1.0),
+    reason: "drive dampers give a few per cent of critical damping; far beyond critical the \
+             drive is a stiff dashpot the solver cannot resolve (4e9 gave negative gear losses)",
+};
+
+/// Drawbar stiffness: (0, 10⁹] N/m.
+const DRAWBAR_STIFFNESS: Limit = Limit {
+    quantity: "drawbar stiffness",
+    min: 0.0,
+    min_allowed: false,
+    max: 1.0e9,
+    display_unit: ("N/m", 1.0),
+    reason: "draw gear springs are 10⁶ to 10⁸ N/m",
+};
+
+/// Drawbar damping: [0, 10⁸] N·s/m.
+const DRAWBAR_DAMPING: Limit = Limit {
+    quantity: "drawbar damping",
+    min: 0.0,
+    min_allowed: true,
+    max: 1.0e8,
+    display_unit: ("N·s/m", 1.0),
+    reason: "draw gear dampers are 10⁴ to 10⁶ N·s/m",
+};
+
 /// Locomotive mass: [10, 400] t.
 const LOCOMOTIVE_MASS: Limit = Limit {
     quantity: "locomotive mass",
@@ -421,11 +462,18 @@ pub(super) fn check(s: &Scenario) -> Vec<ScenarioIssue> {
         &WHEELSET_INERTIA,
     );
     if d.flexible {
-        c.positive(
+        c.positive_within(
             "drive.torsional_stiffness_nm_per_rad",
             d.torsional_stiffness_nm_per_rad,
+            1.0,
+            &TORSIONAL_STIFFNESS,
         );
-        c.non_negative("drive.damping_ratio", d.damping_ratio);
+        c.non_negative_within(
+            "drive.damping_ratio",
+            d.damping_ratio,
+            1.0,
+            &DRIVE_DAMPING_RATIO,
+        );
     }
 
     let mass_t = s.locomotive.mass_t;
@@ -500,13 +548,17 @@ pub(super) fn check(s: &Scenario) -> Vec<ScenarioIssue> {
                 t.coaches,
             );
         }
-        c.positive(
+        c.positive_within(
             "train.drawbar_stiffness_n_per_m",
             t.drawbar_stiffness_n_per_m,
+            1.0,
+            &DRAWBAR_STIFFNESS,
         );
-        c.non_negative(
+        c.non_negative_within(
             "train.drawbar_damping_n_s_per_m",
             t.drawbar_damping_n_s_per_m,
+            1.0,
+            &DRAWBAR_DAMPING,
         );
     }
     c.non_negative("train.resistance.a_n_per_t", t.resistance.a_n_per_t);
@@ -1035,5 +1087,19 @@ mod tests {
         let e = Scenario::from_sources(Some(("my.toml".into(), "[train\n")), &[]).unwrap_err();
         assert!(matches!(e, ScenarioError::Syntax { .. }));
         assert!(e.to_string().starts_with("my.toml: not valid TOML"), "{e}");
+    }
+
+    #[test]
+    fn a_drive_damper_far_beyond_critical_is_refused() {
+        // Found by fuzzing: damping_ratio = 4294967295 ran and booked negative gear losses.
+        for (key, value) in [
+            ("drive]\ndamping_ratio", "4294967295"),
+            ("drive]\ntorsional_stiffness_nm_per_rad", "1e12"),
+        ] {
+            let text = format!("[{key} = {value}");
+            let s = Scenario::from_sources(Some(("fuzz".into(), &text)), &[]);
+            let e = s.expect_err("refused").to_string();
+            assert!(e.contains(key.split('\n').last().unwrap()), "{e}");
+        }
     }
 }
