@@ -1099,7 +1099,7 @@ mod tests {
             let text = format!("[{key} = {value}");
             let s = Scenario::from_sources(Some(("fuzz".into(), &text)), &[]);
             let e = s.expect_err("refused").to_string();
-            assert!(e.contains(key.split('\n').last().unwrap()), "{e}");
+            assert!(e.contains(key.split('\n').next_back().unwrap()), "{e}");
         }
     }
 }
