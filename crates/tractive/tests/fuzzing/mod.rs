@@ -566,7 +566,7 @@ fn shorten(input: &str) -> String {
 /// Each failure is printed at once with its seed and the command that replays it; the test
 /// fails at the end if any case did. The whole input of a failure is written to
 /// `$TMPDIR/tractive-fuzz-<target>-<seed>.txt`, and the seed of the running case is kept in
-/// `$TMPDIR/tractive-fuzz-<target>.seed`, for a case that aborts the whole process.
+/// `$TMPDIR/tractive-fuzz-<target>-<process id>.seed`, for a case that aborts the process.
 pub fn fuzz(
     package: &str,
     test: &str,
@@ -575,7 +575,15 @@ pub fn fuzz(
 ) {
     let budget = budget();
     let last_panic = capture_panics();
-    let seed_file = std::env::temp_dir().join(format!("tractive-fuzz-{target}.seed"));
+    // The process id keeps apart runs of several worktrees sharing one temporary directory.
+    let seed_file = std::env::temp_dir().join(format!(
+        "tractive-fuzz-{target}-{}.seed",
+        std::process::id()
+    ));
+    eprintln!(
+        "FUZZ {target}: the running case's seed is kept in {}",
+        seed_file.display()
+    );
     let running: Arc<Mutex<Option<(u64, Instant)>>> = Arc::new(Mutex::new(None));
     let done = Arc::new(AtomicBool::new(false));
     let watchdog = {
