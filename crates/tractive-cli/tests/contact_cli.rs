@@ -776,3 +776,28 @@ fn a_profile_with_a_spike_is_refused_at_the_spike() {
         &["s1002_spike_50.txt:152", "off the chord"],
     );
 }
+
+/// A table range that puts a wheel beside its rail is the range's fault (found by fuzzing: the
+/// rigid solver's message named no option).
+#[test]
+fn a_geometry_range_beyond_the_flange_names_the_range_options() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("geometry");
+    let o = tractive(&[
+        "contact",
+        "geometry",
+        "--y-min-mm",
+        "-60",
+        "--y-max-mm",
+        "60",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    let message = stderr(&o);
+    assert!(
+        message.contains("--y-min-mm/--y-max-mm") && message.contains("above its rail"),
+        "{message}"
+    );
+    assert!(!out.exists(), "nothing is written");
+}

@@ -91,6 +91,9 @@ fn table_failure(e: GeometryError) -> CliError {
              height and roll at which both wheels touch their rails (the profiles do not meet there)",
             lateral * 1e3
         )),
+        GeometryError::WheelOffRail { .. } | GeometryError::RollNotBracketed { .. } => {
+            CliError::Input(format!("--y-min-mm/--y-max-mm: {e}"))
+        }
         other => CliError::Input(other.to_string()),
     }
 }
