@@ -62,11 +62,14 @@ impl StateDeclarations {
         for (position, &k) in order.iter().enumerate() {
             index[k] = position;
         }
-        let mut specs: Vec<Option<StateSpec>> = self.specs.into_iter().map(Some).collect();
-        let specs = order
-            .iter()
-            .map(|&k| specs[k].take().expect("each state placed once"))
+        let mut placed: Vec<(usize, StateSpec)> = self
+            .specs
+            .into_iter()
+            .enumerate()
+            .map(|(k, spec)| (index[k], spec))
             .collect();
+        placed.sort_by_key(|(position, _)| *position);
+        let specs = placed.into_iter().map(|(_, spec)| spec).collect();
         StateLayout {
             specs,
             index,
