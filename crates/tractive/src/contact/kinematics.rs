@@ -6,8 +6,9 @@
 //! Track axes x forward, y left, z up (those of [`crate::contact::geometry`]). A wheelset in
 //! [`WheelsetPose`] (lateral y, height z, roll φ, yaw ψ) turns about its axle
 //! a = (−sin ψ cos φ, cos ψ cos φ, sin φ) at ω (positive rolling forward) while yawing at ψ̇; its
-//! centre C = (0, y, r₀ + z) moves at (V, ẏ, 0). The wheel's material point at a contact point P
-//! slides over the fixed rail at w = (V, ẏ, 0) + Ω × (P − C) with Ω = ω a + ψ̇ e_z.
+//! centre C = (0, y, r₀ + z) moves at (V, ẏ, ż) while rolling at φ̇. The wheel's material point
+//! at a contact point P slides over the fixed rail at w = (V, ẏ, ż) + Ω × (P − C) with
+//! Ω = ω a + φ̇ e_x + ψ̇ e_z.
 //! Contact frame: n the rail's surface normal into the wheel (it leans by the contact angle δ
 //! towards the track centre), x = a × n/|a × n| the wheel's rolling direction, y = n × x (lateral
 //! in the contact plane, up a flange); then ξ = w·x/V_ref, η = w·y/V_ref, φ = Ω·n/V_ref.
@@ -28,6 +29,10 @@ pub struct WheelsetVelocity {
     pub rolling: f64,
     /// Yaw rate ψ̇ about the vertical, positive turning the front to the left (rad/s).
     pub yaw_rate: f64,
+    /// Vertical velocity ż of the wheelset centre, positive up (m/s).
+    pub vertical: f64,
+    /// Roll rate φ̇ about x, positive lifting the left wheel (rad/s).
+    pub roll_rate: f64,
 }
 
 /// Unit axle direction a = (−sin ψ cos φ, cos ψ cos φ, sin φ), pointing to the left wheel (-).
@@ -42,9 +47,10 @@ pub fn wheelset_centre(pose: &WheelsetPose, nominal_radius: f64) -> Vector3<f64>
     Vector3::new(0.0, pose.lateral, nominal_radius + pose.vertical)
 }
 
-/// Angular velocity of the wheelset Ω = ω a + ψ̇ e_z (rad/s).
+/// Angular velocity of the wheelset Ω = ω a + φ̇ e_x + ψ̇ e_z (rad/s).
 pub fn angular_velocity(pose: &WheelsetPose, velocity: &WheelsetVelocity) -> Vector3<f64> {
     let mut omega = axle_direction(pose) * velocity.rolling;
+    omega.x += velocity.roll_rate;
     omega.z += velocity.yaw_rate;
     omega
 }
@@ -118,7 +124,7 @@ impl ContactKinematics {
         let omega = angular_velocity(pose, velocity);
         let arm = Vector3::from(point.position) - wheelset_centre(pose, nominal_radius);
         let slip_velocity =
-            Vector3::new(velocity.forward, velocity.lateral, 0.0) + omega.cross(&arm);
+            Vector3::new(velocity.forward, velocity.lateral, velocity.vertical) + omega.cross(&arm);
         let spin_velocity = omega.dot(&frame.n);
         let v_ref = reference_speed(
             velocity.forward,
@@ -282,6 +288,7 @@ pub(crate) mod tests {
             lateral: 0.2,
             rolling: 25.3 / R0,
             yaw_rate: 0.01,
+            ..WheelsetVelocity::default()
         };
         let mirrored_v = WheelsetVelocity {
             lateral: -v.lateral,

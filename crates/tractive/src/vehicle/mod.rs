@@ -2,3 +2,4 @@
 //! same contact module and turning the same drive and motor models.
 
 pub mod adhesion;
+pub mod multibody;

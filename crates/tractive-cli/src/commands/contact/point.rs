@@ -263,7 +263,7 @@ pub fn run(args: &PointArgs) -> Result<(), CliError> {
         forward: speed,
         lateral: args.lateral_velocity_m_s,
         rolling: args.omega_rad_s.unwrap_or(speed / r0),
-        yaw_rate: 0.0,
+        ..WheelsetVelocity::default()
     };
     let model = WheelsetContactModel {
         pose,

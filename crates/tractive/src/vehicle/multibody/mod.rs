@@ -1,0 +1,67 @@
+//! The vehicle as a multibody system in track-following frames.
+//!
+//! # Coordinates
+//! Every body rides in its own frame, which moves along the track centre line at the
+//! vehicle's reference speed v, at the chainage s + x_c of the body's nominal position (s the
+//! reference chainage, that of the carbody when there is one). The frame is rolled by the
+//! track's cant and turns with its curvature (see [`track_frame`]). Relative to its frame a
+//! body has the coordinates q = (x, y, z, φ, θ, ψ): x forward, y left, z up from its nominal
+//! centre, small roll, pitch and yaw. The carbody's x is zero by definition (its chainage is
+//! the reference); a wheelset's pitch is its spin, of which only the rate ω is a state.
+//!
+//! # Equations of motion
+//! With F and M the resultant force and moment on a body (own frame axes, about its centre),
+//! ρ = (0, 0, h) + r its centre in the frame, and the frame's angular velocity ω_f, angular
+//! acceleration α_f and origin acceleration a_O (from v, v̇, κ, κ′, φ_t, φ_t′):
+//!
+//!     m (r̈ + a_O + α_f × ρ + ω_f × (ω_f × ρ) + 2 ω_f × ṙ) = F + m g_f
+//!     I_x (φ̈ + α_f,x) = M_x,   I_y (θ̈ + α_f,y) = M_y,   I_z (ψ̈ + α_f,z) = M_z
+//!
+//! with principal inertias (the bodies' own gyroscopic terms ω × Iω are of second order in
+//! the small rotations and left out), except for a wheelset, which spins at ω about its axle:
+//!
+//!     I_x (φ̈ + α_f,x) = M_x + I_y ω Ω_z,   I_z (ψ̈ + α_f,z) = M_z − I_y ω φ̇,
+//!     (I_y + J_drive) ω̇ = T_drive + M_contact,y,
+//!
+//! Ω_z = ψ̇ + ω_f,z its yaw rate; the axleboxes' moments about the axle go into the bearings,
+//! not into the spin. The reference acceleration v̇ is the x-equation of the carbody (a_O,x =
+//! v̇), or zero when the speed is prescribed; every other body's x-equation then gives its
+//! ẍ relative to the moving frame.
+//!
+//! # Forces
+//! Gravity in each frame; the suspension elements ([`suspension`]) between pairs of bodies,
+//! preloaded by the static equilibrium ([`statics`]); the wheel–rail contact of every wheel
+//! ([`wheel_rail`]); each motor's torque on its wheelset and its reaction on the frame
+//! ([`vehicle::MotorMounting`]); the running resistance at the carbody's centre and the
+//! train's pull at the coupler. The load transfer between axles during a start-up is not
+//! added anywhere: it follows from these forces and the heights at which they act.
+//!
+//! # Approximations, stated once
+//! Rotations are small: attachment points move by θ × p, and forces act at the nominal arms,
+//! so that the elements' work is exact on straight track; the geometric stiffness of preloaded
+//! springs under rotation is left out. The contact geometry comes from a rigid-contact table
+//! over the wheelset's lateral position at zero yaw (yaw enters the creepages, not the contact
+//! points). Frames relative to each other are taken to first order in their relative angle
+//! (at most the angle a curve turns over the vehicle's length).
+
+pub mod body;
+pub mod bump_stop;
+pub mod statics;
+pub mod suspension;
+pub mod track_frame;
+pub mod vehicle;
+pub mod wheel_rail;
+
+#[cfg(test)]
+mod tests;
+
+pub use body::{BodyKind, BodyState, RigidBody};
+pub use bump_stop::BumpStop;
+pub use statics::{settle, StaticsError};
+pub use suspension::{ElementLoad, Suspension};
+pub use track_frame::{FramePoint, SteadyCurve, StraightTrack, TrackLine};
+pub use vehicle::{
+    MotorMounting, MultibodyVehicle, VehicleError, VehicleEvaluation, VehicleLoads, VehicleState,
+    WheelsetDrive,
+};
+pub use wheel_rail::{ContactLoss, WheelForce, WheelRail, WheelsetWrench};

@@ -1,0 +1,189 @@
+//! The vehicle at rest: its static equilibrium on its wheels, and the suspension preloads that
+//! make that equilibrium the nominal position.
+//!
+//! Newton's method on every position coordinate (velocities zero) drives the resultant force
+//! and moment of every body to zero, starting from the nominal position with each wheelset
+//! pressed into its rails by the penetration of its share of the weight. The deflected
+//! equilibrium q* found with unloaded springs is then moved back to the nominal position: each
+//! element gets the preload f₀ = f(q*) − f(q₀) (and m₀ likewise), q₀ being q* with every body
+//! but the wheelsets at zero. Element forces and moments are linear in the coordinates, so q₀
+//! is an exact equilibrium with the same element forces and wheel loads as q*.
+
+use nalgebra::{DMatrix, DVector, Vector3};
+
+use super::body::{BodyKind, BodyState, Z};
+use super::track_frame::TrackLine;
+use super::vehicle::{MultibodyVehicle, VehicleEvaluation, VehicleLoads, VehicleState};
+
+/// Newton iterations allowed.
+const MAX_ITERATIONS: usize = 60;
+/// Converged when every body's resultant is below this fraction of the vehicle's weight (-).
+const FORCE_TOLERANCE: f64 = 1e-10;
+/// Finite-difference step of the static Jacobian (m or rad).
+const STEP: f64 = 1e-8;
+
+/// Why no static equilibrium was found.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum StaticsError {
+    /// Newton's method did not converge (an unrestrained body, or a mechanism).
+    #[error("no static equilibrium found after {MAX_ITERATIONS} Newton iterations (largest residual force {residual:.3e} N): is a body without support in some direction?")]
+    NotConverged {
+        /// Largest residual force or moment (N, N·m).
+        residual: f64,
+    },
+}
+
+/// The free position coordinates as (body, coordinate) pairs.
+fn coordinates(vehicle: &MultibodyVehicle) -> Vec<(usize, usize)> {
+    vehicle
+        .bodies()
+        .iter()
+        .enumerate()
+        .flat_map(|(i, b)| {
+            (0..6)
+                .filter(move |&k| b.kind.has_position(k))
+                .map(move |k| (i, k))
+        })
+        .collect()
+}
+
+/// Resultant force or moment on every free coordinate at the positions `x` (N, N·m).
+fn residual(
+    vehicle: &MultibodyVehicle,
+    track: &dyn TrackLine,
+    free: &[(usize, usize)],
+    x: &DVector<f64>,
+    scratch: &mut VehicleEvaluation,
+) -> DVector<f64> {
+    let state = place(vehicle, free, x);
+    let n = vehicle.drives().len();
+    let zeros = vec![0.0; n];
+    let loads = VehicleLoads {
+        drive_torque: &zeros,
+        drive_inertia: &zeros,
+        ..VehicleLoads::default()
+    };
+    vehicle.evaluate(track, &state, &loads, scratch);
+    DVector::from_iterator(
+        free.len(),
+        free.iter().map(|&(i, k)| {
+            let (force, moment) = &scratch.wrenches[i];
+            if k < 3 {
+                force[k]
+            } else {
+                moment[k - 3]
+            }
+        }),
+    )
+}
+
+fn place(vehicle: &MultibodyVehicle, free: &[(usize, usize)], x: &DVector<f64>) -> VehicleState {
+    let mut state = vehicle.nominal_state(0.0, 0.0);
+    for (&(i, k), value) in free.iter().zip(x.iter()) {
+        state.bodies[i].q[k] = *value;
+    }
+    state
+}
+
+/// The static equilibrium q* with unloaded springs, by damped Newton.
+fn equilibrium(
+    vehicle: &MultibodyVehicle,
+    track: &dyn TrackLine,
+    free: &[(usize, usize)],
+) -> Result<DVector<f64>, StaticsError> {
+    let mut scratch = VehicleEvaluation::default();
+    let weight = vehicle.total_mass() * crate::track::GRAVITY;
+    let mut x = DVector::zeros(free.len());
+    let per_wheel = weight / (2.0 * vehicle.wheelsets().len().max(1) as f64);
+    let stiffness = vehicle.contact().centred_hertz_constants()[0];
+    let touching = vehicle
+        .contact()
+        .table()
+        .at(0.0)
+        .map_or(0.0, |s| s.vertical);
+    if stiffness > 0.0 {
+        let sink = touching - (per_wheel / stiffness).powf(2.0 / 3.0);
+        for (row, &(i, k)) in free.iter().enumerate() {
+            if vehicle.bodies()[i].kind == BodyKind::Wheelset && k == Z {
+                x[row] = sink;
+            }
+        }
+    }
+    let mut r = residual(vehicle, track, free, &x, &mut scratch);
+    for _ in 0..MAX_ITERATIONS {
+        if r.amax() < FORCE_TOLERANCE * weight {
+            return Ok(x);
+        }
+        let mut jac = DMatrix::zeros(free.len(), free.len());
+        for c in 0..free.len() {
+            let mut shifted = x.clone();
+            shifted[c] += STEP;
+            let column = (residual(vehicle, track, free, &shifted, &mut scratch) - &r) / STEP;
+            jac.set_column(c, &column);
+        }
+        let Some(step) = jac.lu().solve(&(-&r)) else {
+            break;
+        };
+        let mut scale = 1.0;
+        loop {
+            let trial = &x + &step * scale;
+            let r_trial = residual(vehicle, track, free, &trial, &mut scratch);
+            if r_trial.norm() < r.norm() || scale < 1e-3 {
+                x = trial;
+                r = r_trial;
+                break;
+            }
+            scale *= 0.5;
+        }
+    }
+    if r.amax() < FORCE_TOLERANCE * weight {
+        Ok(x)
+    } else {
+        Err(StaticsError::NotConverged { residual: r.amax() })
+    }
+}
+
+/// Finds the static equilibrium, sets every element's preload so that it is the nominal
+/// position (see the module docs), and returns that state at chainage s, at rest.
+pub fn settle(
+    vehicle: &mut MultibodyVehicle,
+    track: &dyn TrackLine,
+    s: f64,
+) -> Result<VehicleState, StaticsError> {
+    let free = coordinates(vehicle);
+    for e in vehicle.suspensions_mut() {
+        e.preload = Vector3::zeros();
+        e.moment_preload = Vector3::zeros();
+    }
+    let deflected = equilibrium(vehicle, track, &free)?;
+    let mut nominal = deflected.clone();
+    for (row, &(i, _)) in free.iter().enumerate() {
+        if vehicle.bodies()[i].kind != BodyKind::Wheelset {
+            nominal[row] = 0.0;
+        }
+    }
+    let mut scratch = VehicleEvaluation::default();
+    let loads_at =
+        |vehicle: &MultibodyVehicle, x: &DVector<f64>, scratch: &mut VehicleEvaluation| {
+            residual(vehicle, track, &free, x, scratch);
+            scratch.elements.clone()
+        };
+    let at_deflected = loads_at(vehicle, &deflected, &mut scratch);
+    let at_nominal = loads_at(vehicle, &nominal, &mut scratch);
+    for ((e, d), n) in vehicle
+        .suspensions_mut()
+        .iter_mut()
+        .zip(&at_deflected)
+        .zip(&at_nominal)
+    {
+        e.preload = d.force - n.force;
+        e.moment_preload = d.moment - n.moment;
+    }
+    let mut state = place(vehicle, &free, &nominal);
+    state.s = s;
+    state
+        .bodies
+        .iter_mut()
+        .for_each(|b: &mut BodyState| b.u = [0.0; 6]);
+    Ok(state)
+}

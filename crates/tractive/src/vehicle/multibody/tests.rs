@@ -1,0 +1,518 @@
+//! Checks of the multibody vehicle against statics, Klingel's kinematic oscillation and the
+//! linearised stability of a restrained wheelset.
+
+use nalgebra::{DMatrix, Vector3};
+
+use super::body::{BodyKind, BodyState, RigidBody, PITCH, ROLL, Y, Z};
+use super::statics::settle;
+use super::suspension::Suspension;
+use super::track_frame::{StraightTrack, TrackLine};
+use super::vehicle::{
+    MotorMounting, MultibodyVehicle, VehicleEvaluation, VehicleLoads, VehicleState, WheelsetDrive,
+};
+use super::wheel_rail::WheelRail;
+use crate::contact::geometry::ContactTable;
+use crate::contact::normal::Material;
+use crate::contact::profile::{s1002, uic60, S1002Params, TrackGauge, WheelsetDims};
+use crate::contact::tangential::choice::{CreepLawChoice, PolachChoice, PolachSet};
+use crate::sim::solver::{
+    Integrator, NoEvents, NoObserver, OdeSystem, OutputClock, Solver, SolverOptions,
+};
+use crate::track::GRAVITY;
+
+/// S1002 on UIC60 1:40, standard gauge, the given nominal radius, Polach dry.
+fn contact(nominal_radius: f64) -> WheelRail {
+    let wheel = s1002::wheel(&S1002Params::default()).unwrap();
+    let rail = uic60::rail();
+    let dims = WheelsetDims {
+        nominal_rolling_radius: nominal_radius,
+        ..WheelsetDims::default()
+    };
+    let table = ContactTable::build(
+        &wheel,
+        &rail,
+        &TrackGauge::default(),
+        &dims,
+        -0.008,
+        0.008,
+        5e-5,
+    )
+    .unwrap();
+    let law = CreepLawChoice::Polach(PolachChoice {
+        rail: PolachSet::Dry,
+        friction_coefficient: None,
+    });
+    WheelRail::new(table, nominal_radius, Material::steel(), law, 0.01).unwrap()
+}
+
+fn body(name: &str, kind: BodyKind, mass: f64, inertia: [f64; 3], centre: [f64; 3]) -> RigidBody {
+    RigidBody {
+        name: name.into(),
+        kind,
+        mass,
+        inertia: Vector3::from(inertia),
+        centre: Vector3::from(centre),
+    }
+}
+
+fn element(
+    name: String,
+    a: usize,
+    b: usize,
+    point: [f64; 3],
+    k: [f64; 3],
+    c: [f64; 3],
+) -> Suspension {
+    Suspension {
+        name,
+        body_a: a,
+        body_b: b,
+        point: Vector3::from(point),
+        stiffness: Vector3::from(k),
+        damping: Vector3::from(c),
+        rotational_stiffness: Vector3::zeros(),
+        rotational_damping: Vector3::zeros(),
+        bump_stop: None,
+        preload: Vector3::zeros(),
+        moment_preload: Vector3::zeros(),
+    }
+}
+
+/// The EU07 estimate of vehicle.md \[est\], carbody centre of gravity `offset` ahead of centre.
+fn eu07(offset: f64) -> MultibodyVehicle {
+    let (half_pivot, half_base, r0) = (8.55 / 2.0, 3.05 / 2.0, 0.625);
+    let motor_half = 1800.0;
+    let mut bodies = vec![body(
+        "carbody",
+        BodyKind::Carbody,
+        41_800.0,
+        [73_000.0, 920_000.0, 910_000.0],
+        [offset, 0.0, 1.6],
+    )];
+    let mut elements = Vec::new();
+    for (f, xf) in [half_pivot, -half_pivot].into_iter().enumerate() {
+        let frame = bodies.len();
+        bodies.push(body(
+            &format!("frame{}", f + 1),
+            BodyKind::Frame,
+            7_500.0 + 2.0 * motor_half,
+            [4_000.0, 10_000.0, 14_000.0],
+            [xf, 0.0, 0.7],
+        ));
+        for side in [1.0, -1.0] {
+            elements.push(element(
+                format!("secondary{f}{side}"),
+                0,
+                frame,
+                [xf, side * 1.0, 0.9],
+                [0.0, 0.25e6, 0.9e6],
+                [0.0, 30e3, 40e3],
+            ));
+        }
+        elements.push(element(
+            format!("traction link{f}"),
+            0,
+            frame,
+            [xf, 0.0, 0.5],
+            [10e6, 0.0, 0.0],
+            [0.0; 3],
+        ));
+        for xw in [xf + half_base, xf - half_base] {
+            let w = bodies.len();
+            bodies.push(body(
+                &format!("wheelset{}", w - 1 - f),
+                BodyKind::Wheelset,
+                2_200.0 + motor_half,
+                [1_200.0, 230.0, 1_200.0],
+                [xw, 0.0, r0],
+            ));
+            for side in [1.0, -1.0] {
+                elements.push(element(
+                    format!("primary{w}{side}"),
+                    frame,
+                    w,
+                    [xw, side * 1.0, r0],
+                    [10e6, 5e6, 1.2e6],
+                    [0.0, 0.0, 20e3],
+                ));
+            }
+        }
+    }
+    let drives = (0..4)
+        .map(|j| WheelsetDrive {
+            wheelset: [2, 3, 5, 6][j],
+            frame: if j < 2 { 1 } else { 4 },
+            mounting: MotorMounting::Nose {
+                arm: if j % 2 == 0 { -0.5 } else { 0.5 },
+            },
+        })
+        .collect();
+    MultibodyVehicle::new(
+        bodies,
+        elements,
+        contact(r0),
+        drives,
+        Vector3::new(-8.0, 0.0, 1.06),
+        false,
+    )
+    .unwrap()
+}
+
+#[test]
+fn at_rest_the_wheel_loads_carry_the_weight_and_split_by_the_centre_of_gravity() {
+    let offset = 0.3;
+    let mut vehicle = eu07(offset);
+    let state = settle(&mut vehicle, &StraightTrack, 0.0).unwrap();
+    let mut out = VehicleEvaluation::default();
+    let zeros = [0.0; 4];
+    let loads = VehicleLoads {
+        drive_torque: &zeros,
+        drive_inertia: &zeros,
+        ..VehicleLoads::default()
+    };
+    vehicle.evaluate(&StraightTrack, &state, &loads, &mut out);
+    let weight = vehicle.total_mass() * GRAVITY;
+    let q: Vec<f64> = out
+        .contacts
+        .iter()
+        .map(|c| c.wheels[0].force.z + c.wheels[1].force.z)
+        .collect();
+    let total: f64 = q.iter().sum();
+    assert!((total / weight - 1.0).abs() < 1e-6, "{total} vs {weight}");
+    // The front bogie carries its own weight and the carbody's share by the lever rule.
+    let carbody = 41_800.0 * GRAVITY;
+    let bogie = (7_500.0 + 3_600.0 + 2.0 * 4_000.0) * GRAVITY;
+    let front = bogie + carbody * (0.5 + offset / 8.55);
+    assert!(
+        ((q[0] + q[1]) / front - 1.0).abs() < 1e-6,
+        "{} vs {front}",
+        q[0] + q[1]
+    );
+    // Each secondary spring of the front bogie carries a quarter... by the lever rule, half a side.
+    let spring = &vehicle.suspensions()[0];
+    let expected = -carbody * (0.5 + offset / 8.55) / 2.0;
+    assert!(
+        (spring.preload.z / expected - 1.0).abs() < 1e-6,
+        "{} vs {expected}",
+        spring.preload.z
+    );
+    // At rest every body is in equilibrium in the nominal position.
+    for (i, r) in out.rates.iter().enumerate() {
+        let worst = r.u.iter().fold(0.0f64, |m, a| m.max(a.abs()));
+        assert!(worst < 1e-6, "body {i}: acceleration {worst}");
+    }
+    // Left and right alike.
+    for c in &out.contacts {
+        assert!((c.wheels[0].normal_force / c.wheels[1].normal_force - 1.0).abs() < 1e-9);
+    }
+}
+
+/// The vehicle as an ODE: y = (s, v, then per body its position states and its velocities).
+struct Packed<'a> {
+    vehicle: &'a MultibodyVehicle,
+    track: &'a dyn TrackLine,
+    slots: Vec<(usize, usize, bool)>,
+    out: VehicleEvaluation,
+}
+
+impl<'a> Packed<'a> {
+    fn new(vehicle: &'a MultibodyVehicle, track: &'a dyn TrackLine) -> Self {
+        let mut slots = Vec::new();
+        for (i, b) in vehicle.bodies().iter().enumerate() {
+            for k in 0..6 {
+                if b.kind.has_position(k) {
+                    slots.push((i, k, false));
+                }
+            }
+            for k in 0..6 {
+                if b.kind.is_free(k) {
+                    slots.push((i, k, true));
+                }
+            }
+        }
+        Self {
+            vehicle,
+            track,
+            slots,
+            out: VehicleEvaluation::default(),
+        }
+    }
+
+    fn pack(&self, state: &VehicleState) -> Vec<f64> {
+        let mut y = vec![state.s, state.v];
+        y.extend(self.slots.iter().map(|&(i, k, rate)| {
+            let b = &state.bodies[i];
+            if rate {
+                b.u[k]
+            } else {
+                b.q[k]
+            }
+        }));
+        y
+    }
+
+    fn unpack(&self, y: &[f64]) -> VehicleState {
+        let mut state = self.vehicle.nominal_state(y[0], y[1]);
+        state
+            .bodies
+            .iter_mut()
+            .for_each(|b| *b = BodyState::default());
+        for (&(i, k, rate), value) in self.slots.iter().zip(&y[2..]) {
+            let b = &mut state.bodies[i];
+            if rate {
+                b.u[k] = *value
+            } else {
+                b.q[k] = *value
+            }
+        }
+        state
+    }
+}
+
+impl OdeSystem for Packed<'_> {
+    fn dimension(&self) -> usize {
+        2 + self.slots.len()
+    }
+
+    fn rhs(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) {
+        let state = self.unpack(y);
+        let zeros = vec![0.0; self.vehicle.drives().len()];
+        let loads = VehicleLoads {
+            drive_torque: &zeros,
+            drive_inertia: &zeros,
+            ..VehicleLoads::default()
+        };
+        self.vehicle
+            .evaluate(self.track, &state, &loads, &mut self.out);
+        dy[0] = y[1];
+        dy[1] = self.out.acceleration;
+        for (slot, d) in self.slots.iter().zip(dy[2..].iter_mut()) {
+            let r = &self.out.rates[slot.0];
+            *d = if slot.2 { r.u[slot.1] } else { r.q[slot.1] };
+        }
+    }
+
+    fn is_autonomous(&self) -> bool {
+        true
+    }
+}
+
+/// A lone wheelset of the Manchester benchmark vehicle \[pub\] (1813 kg), or restrained to a
+/// guided frame by primary springs `k = (k_x, k_y)` per axlebox at ±1.0 m.
+fn wheelset(restraint: Option<[f64; 2]>) -> MultibodyVehicle {
+    let r0 = 0.46;
+    let mut bodies = vec![body(
+        "wheelset",
+        BodyKind::Wheelset,
+        1_813.0,
+        [1_120.0, 112.0, 1_120.0],
+        [0.0, 0.0, r0],
+    )];
+    let mut elements = Vec::new();
+    if let Some([kx, ky]) = restraint {
+        bodies.push(body(
+            "guide",
+            BodyKind::Guided,
+            1.0,
+            [1.0; 3],
+            [0.0, 0.0, r0],
+        ));
+        for side in [1.0, -1.0] {
+            elements.push(element(
+                format!("primary{side}"),
+                1,
+                0,
+                [0.0, side, r0],
+                [kx, ky, 0.0],
+                [0.0; 3],
+            ));
+        }
+    }
+    MultibodyVehicle::new(
+        bodies,
+        elements,
+        contact(r0),
+        Vec::new(),
+        Vector3::zeros(),
+        true,
+    )
+    .unwrap()
+}
+
+/// The lone wheelset at lateral offset y on its rails, pressed in under its weight, rolling at v.
+fn placed(vehicle: &MultibodyVehicle, y: f64, v: f64) -> VehicleState {
+    let sample = vehicle.contact().table().at(y).unwrap();
+    let k = vehicle.contact().centred_hertz_constants()[0];
+    let sink = (0.5 * vehicle.bodies()[0].mass * GRAVITY / k).powf(2.0 / 3.0);
+    let mut state = vehicle.nominal_state(0.0, v);
+    let b = &mut state.bodies[0];
+    b.q[Y] = y;
+    b.q[Z] = sample.vertical - sink;
+    b.q[ROLL] = sample.roll;
+    b.u[PITCH] = v / vehicle.contact().centred_rolling_radius();
+    state
+}
+
+#[test]
+fn a_free_wheelset_oscillates_with_klingels_kinematic_wavelength() {
+    let vehicle = wheelset(None);
+    let (amplitude, v) = (2e-3, 2.0);
+    let expected = vehicle
+        .contact()
+        .table()
+        .kinematic_wavelength(amplitude)
+        .unwrap();
+    let mut system = Packed::new(&vehicle, &StraightTrack);
+    let mut y = system.pack(&placed(&vehicle, amplitude, v));
+    let options = SolverOptions {
+        relative_tolerance: 1e-7,
+        absolute_tolerance: 1e-10,
+        ..SolverOptions::default()
+    };
+    let mut solver = Integrator::new(y.len(), options).unwrap();
+    let lateral = 2 + system
+        .slots
+        .iter()
+        .position(|s| *s == (0, Y, false))
+        .unwrap();
+    // Upward zero crossings of y(s), located between output samples every 5 cm.
+    let (mut t, dt) = (0.0, 0.05 / v);
+    let mut crossings = Vec::new();
+    let mut last = (0.0, y[lateral]);
+    while crossings.len() < 3 && t < 4.0 * expected / v {
+        let mut clock = OutputClock::never();
+        let stop = t + dt;
+        solver
+            .integrate(
+                &mut system,
+                &NoEvents,
+                &mut t,
+                &mut y,
+                stop,
+                &mut NoObserver,
+                &mut clock,
+            )
+            .unwrap();
+        let now = (y[0], y[lateral]);
+        if last.1 < 0.0 && now.1 >= 0.0 {
+            crossings.push(last.0 + (now.0 - last.0) * last.1 / (last.1 - now.1));
+        }
+        last = now;
+    }
+    assert!(crossings.len() >= 3, "only {} crossings", crossings.len());
+    let measured = 0.5 * (crossings[2] - crossings[0]);
+    assert!(
+        (measured / expected - 1.0).abs() < 0.03,
+        "wavelength {measured:.2} m, Klingel {expected:.2} m"
+    );
+}
+
+/// Jacobian of the packed system at y by central differences.
+fn jacobian(system: &mut Packed, y: &[f64]) -> DMatrix<f64> {
+    let n = y.len();
+    let mut jac = DMatrix::zeros(n, n);
+    let (mut up, mut down) = (vec![0.0; n], vec![0.0; n]);
+    for c in 0..n {
+        let h = 1e-7 * (1.0 + y[c].abs());
+        let mut yp = y.to_vec();
+        yp[c] += h;
+        system.rhs(0.0, &yp, &mut up);
+        yp[c] -= 2.0 * h;
+        system.rhs(0.0, &yp, &mut down);
+        for r in 0..n {
+            jac[(r, c)] = (up[r] - down[r]) / (2.0 * h);
+        }
+    }
+    jac
+}
+
+/// The restrained wheelset settled on its rails, offset by `lateral` (m), rolling at v (m/s).
+fn rolling_restrained(vehicle: &mut MultibodyVehicle, lateral: f64, v: f64) -> VehicleState {
+    let mut state = settle(vehicle, &StraightTrack, 0.0).unwrap();
+    state.v = v;
+    state.bodies[0].q[Y] += lateral;
+    state.bodies[0].u[PITCH] = v / vehicle.contact().centred_rolling_radius();
+    state
+}
+
+/// Largest real part of the oscillatory eigenvalues of the restrained wheelset at speed v.
+fn hunting_growth(vehicle: &mut MultibodyVehicle, v: f64) -> f64 {
+    let state = rolling_restrained(vehicle, 0.0, v);
+    let mut system = Packed::new(vehicle, &StraightTrack);
+    let y = system.pack(&state);
+    let jac = jacobian(&mut system, &y);
+    jac.complex_eigenvalues()
+        .iter()
+        .filter(|l| l.im.abs() > 1.0 && l.im.abs() < 200.0)
+        .map(|l| l.re)
+        .fold(f64::NEG_INFINITY, f64::max)
+}
+
+/// Growth of the lateral amplitude over `distance` (m) of a run at v from a 10 µm offset
+/// (small enough to stay within one step of the contact table, where the run is linear): the
+/// ratio of the largest |y| in the last quarter to that in the first quarter.
+fn simulated_growth(vehicle: &mut MultibodyVehicle, v: f64, distance: f64) -> f64 {
+    let state = rolling_restrained(vehicle, 1e-5, v);
+    let mut system = Packed::new(vehicle, &StraightTrack);
+    let mut y = system.pack(&state);
+    let options = SolverOptions {
+        relative_tolerance: 1e-8,
+        absolute_tolerance: 1e-13,
+        ..SolverOptions::default()
+    };
+    let mut solver = Integrator::new(y.len(), options).unwrap();
+    let lateral = 2 + system
+        .slots
+        .iter()
+        .position(|s| *s == (0, Y, false))
+        .unwrap();
+    let (mut t, steps) = (0.0, 400);
+    let dt = distance / v / steps as f64;
+    let (mut first, mut last) = (0.0f64, 0.0f64);
+    for i in 0..steps {
+        let mut clock = OutputClock::never();
+        let stop = t + dt;
+        solver
+            .integrate(
+                &mut system,
+                &NoEvents,
+                &mut t,
+                &mut y,
+                stop,
+                &mut NoObserver,
+                &mut clock,
+            )
+            .unwrap();
+        if i < steps / 4 {
+            first = first.max(y[lateral].abs());
+        } else if i >= 3 * steps / 4 {
+            last = last.max(y[lateral].abs());
+        }
+    }
+    last / first
+}
+
+#[test]
+fn a_restrained_wheelset_hunts_above_the_critical_speed_of_its_linearised_equations() {
+    let mut vehicle = wheelset(Some([0.5e6, 0.25e6]));
+    // The linearised critical speed by bisection on the sign of the hunting mode's real part.
+    let (mut lo, mut hi) = (5.0, 200.0);
+    assert!(hunting_growth(&mut vehicle, lo) < 0.0 && hunting_growth(&mut vehicle, hi) > 0.0);
+    while hi - lo > 0.2 {
+        let mid = 0.5 * (lo + hi);
+        if hunting_growth(&mut vehicle, mid) > 0.0 {
+            hi = mid
+        } else {
+            lo = mid
+        }
+    }
+    let critical = 0.5 * (lo + hi);
+    // The nonlinear run decays 5 % below it and grows 5 % above it.
+    let distance = 300.0;
+    let below = simulated_growth(&mut vehicle, 0.95 * critical, distance);
+    let above = simulated_growth(&mut vehicle, 1.05 * critical, distance);
+    assert!(
+        below < 1.0 && above > 1.0,
+        "critical {critical:.1} m/s: growth {below:.3} below, {above:.3} above"
+    );
+}

@@ -1,0 +1,485 @@
+//! The assembled multibody vehicle: bodies, suspension elements, wheel–rail contact and the
+//! motors' reactions, and the accelerations of every body (see the module docs of
+//! [`super`] for the equations of motion).
+
+use nalgebra::Vector3;
+
+use super::body::{BodyKind, BodyState, RigidBody, PITCH, ROLL, X, Y, YAW, Z};
+use super::suspension::{Attachment, ElementLoad, Suspension};
+use super::track_frame::{FrameMotion, FramePoint, RelativeFrame, TrackLine};
+use super::wheel_rail::{ContactLoss, WheelRail, WheelsetWrench};
+use crate::contact::geometry::WheelsetPose;
+use crate::contact::kinematics::WheelsetVelocity;
+
+/// How a motor's reaction reaches the bogie frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum MotorMounting {
+    /// Motor fixed in the frame, driving through a flexible drive: the frame takes the couple
+    /// −T about the axle.
+    Frame,
+    /// Nose-suspended: the motor pivots on its axle and hangs on the frame by its nose, `arm`
+    /// (m) ahead of the axle (negative behind it); the frame takes the vertical force T/arm at
+    /// the nose and the axle −T/arm.
+    Nose {
+        /// Longitudinal distance from the axle to the nose (m, non-zero).
+        arm: f64,
+    },
+}
+
+/// One motor's wheelset and the frame that carries it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WheelsetDrive {
+    /// Body index of the driven wheelset.
+    pub wheelset: usize,
+    /// Body index of the frame taking the reaction.
+    pub frame: usize,
+    /// Mounting of the motor.
+    pub mounting: MotorMounting,
+}
+
+/// Why a vehicle cannot be assembled.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum VehicleError {
+    /// An element or drive names a body that does not exist.
+    #[error("{what} names body {index}, but the vehicle has {count} bodies")]
+    MissingBody {
+        /// The element or drive.
+        what: String,
+        /// The index named.
+        index: usize,
+        /// Number of bodies.
+        count: usize,
+    },
+    /// An element joins a body to itself.
+    #[error("suspension element {0} joins a body to itself")]
+    SelfJoined(String),
+    /// A body with a mass or inertia that is not positive and finite.
+    #[error("body {name}: {what} must be positive and finite, got {value}")]
+    NotPositive {
+        /// Body name.
+        name: String,
+        /// The quantity.
+        what: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// More than one carbody.
+    #[error("a vehicle has at most one carbody (the reference of its chainage), found {0}")]
+    Carbodies(usize),
+    /// A drive on a body that is not a wheelset, or reacting on one that is not a frame.
+    #[error("drive {0}: the driven body must be a wheelset and the reacting body a frame, with a nose arm that is not zero")]
+    Drive(usize),
+}
+
+/// The external loads on the vehicle at one instant.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct VehicleLoads<'a> {
+    /// Torque of each drive on its wheelset about the axle (N·m, + driving forward).
+    pub drive_torque: &'a [f64],
+    /// Inertia each drive attaches rigidly to its wheelset's spin (kg·m²).
+    pub drive_inertia: &'a [f64],
+    /// Running resistance on the carbody, at its centre of gravity, backwards (N).
+    pub resistance: f64,
+    /// Pull of the train at the coupler, backwards (N).
+    pub coupler_pull: f64,
+}
+
+/// State of the whole vehicle: the reference chainage s and speed v, and every body's
+/// coordinates relative to its frame at s + x_c (x_c its nominal position).
+#[derive(Debug, Clone, PartialEq)]
+pub struct VehicleState {
+    /// Reference chainage s (m).
+    pub s: f64,
+    /// Reference speed v (m/s).
+    pub v: f64,
+    /// Per body.
+    pub bodies: Vec<BodyState>,
+}
+
+/// Everything one evaluation finds.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct VehicleEvaluation {
+    /// Reference acceleration v̇ (m/s²).
+    pub acceleration: f64,
+    /// Per body: q̇ in `q`, u̇ in `u`.
+    pub rates: Vec<BodyState>,
+    /// Per wheelset (in the order of [`MultibodyVehicle::wheelsets`]): the rails' wrench.
+    pub contacts: Vec<WheelsetWrench>,
+    /// Per wheelset: the contact torque about the axle (N·m).
+    pub contact_torque: Vec<f64>,
+    /// Per suspension element.
+    pub elements: Vec<ElementLoad>,
+    /// Per body: force and moment on it, own frame axes (N, N·m).
+    pub wrenches: Vec<(Vector3<f64>, Vector3<f64>)>,
+    /// The first wheelset whose contact was lost, with why.
+    pub loss: Option<(usize, ContactLoss)>,
+}
+
+/// A multibody vehicle on its track.
+#[derive(Debug, Clone)]
+pub struct MultibodyVehicle {
+    bodies: Vec<RigidBody>,
+    suspensions: Vec<Suspension>,
+    attachments: Vec<Attachment>,
+    contact: WheelRail,
+    drives: Vec<WheelsetDrive>,
+    wheelsets: Vec<usize>,
+    reference: Option<usize>,
+    coupler_point: Vector3<f64>,
+    prescribed_speed: bool,
+}
+
+fn check_body(b: &RigidBody) -> Result<(), VehicleError> {
+    let positive = |what, value: f64| {
+        if value.is_finite() && value > 0.0 {
+            Ok(())
+        } else {
+            Err(VehicleError::NotPositive {
+                name: b.name.clone(),
+                what,
+                value,
+            })
+        }
+    };
+    positive("mass", b.mass)?;
+    for (what, value) in ["roll inertia", "pitch inertia", "yaw inertia"]
+        .into_iter()
+        .zip(b.inertia.iter())
+    {
+        positive(what, *value)?;
+    }
+    Ok(())
+}
+
+impl MultibodyVehicle {
+    /// Assembles the vehicle; with `prescribed_speed` the reference moves at a constant speed
+    /// whatever the forces (a vehicle held at speed), else the carbody's x-equation gives v̇.
+    pub fn new(
+        bodies: Vec<RigidBody>,
+        suspensions: Vec<Suspension>,
+        contact: WheelRail,
+        drives: Vec<WheelsetDrive>,
+        coupler_point: Vector3<f64>,
+        prescribed_speed: bool,
+    ) -> Result<Self, VehicleError> {
+        let count = bodies.len();
+        bodies.iter().try_for_each(check_body)?;
+        let carbodies: Vec<usize> = (0..count)
+            .filter(|&i| bodies[i].kind == BodyKind::Carbody)
+            .collect();
+        if carbodies.len() > 1 {
+            return Err(VehicleError::Carbodies(carbodies.len()));
+        }
+        for e in &suspensions {
+            for index in [e.body_a, e.body_b] {
+                if index >= count {
+                    return Err(VehicleError::MissingBody {
+                        what: format!("suspension element {}", e.name),
+                        index,
+                        count,
+                    });
+                }
+            }
+            if e.body_a == e.body_b {
+                return Err(VehicleError::SelfJoined(e.name.clone()));
+            }
+        }
+        for (j, d) in drives.iter().enumerate() {
+            let kind = |i: usize| bodies.get(i).map(|b| b.kind);
+            let nose_ok = !matches!(d.mounting, MotorMounting::Nose { arm } if arm == 0.0 || !arm.is_finite());
+            if kind(d.wheelset) != Some(BodyKind::Wheelset)
+                || kind(d.frame) != Some(BodyKind::Frame)
+                || !nose_ok
+            {
+                return Err(VehicleError::Drive(j));
+            }
+        }
+        let attachments = suspensions.iter().map(|e| e.attachment(&bodies)).collect();
+        let wheelsets = (0..count)
+            .filter(|&i| bodies[i].kind == BodyKind::Wheelset)
+            .collect();
+        Ok(Self {
+            bodies,
+            suspensions,
+            attachments,
+            contact,
+            drives,
+            wheelsets,
+            reference: carbodies.first().copied(),
+            coupler_point,
+            prescribed_speed,
+        })
+    }
+
+    /// The bodies.
+    pub fn bodies(&self) -> &[RigidBody] {
+        &self.bodies
+    }
+
+    /// The suspension elements.
+    pub fn suspensions(&self) -> &[Suspension] {
+        &self.suspensions
+    }
+
+    /// Mutable suspension elements (for their static preloads).
+    pub(crate) fn suspensions_mut(&mut self) -> &mut [Suspension] {
+        &mut self.suspensions
+    }
+
+    /// Body indices of the wheelsets, front to back as given.
+    pub fn wheelsets(&self) -> &[usize] {
+        &self.wheelsets
+    }
+
+    /// The drives.
+    pub fn drives(&self) -> &[WheelsetDrive] {
+        &self.drives
+    }
+
+    /// The wheel–rail contact.
+    pub fn contact(&self) -> &WheelRail {
+        &self.contact
+    }
+
+    /// Total mass Σ m (kg).
+    pub fn total_mass(&self) -> f64 {
+        self.bodies.iter().map(|b| b.mass).sum()
+    }
+
+    /// Whether the reference speed is held constant.
+    pub fn prescribed_speed(&self) -> bool {
+        self.prescribed_speed
+    }
+
+    /// The state at rest in the nominal position at chainage s, moving at v with every
+    /// wheelset rolling at v/r, r its centred rolling radius.
+    pub fn nominal_state(&self, s: f64, v: f64) -> VehicleState {
+        let mut bodies = vec![BodyState::default(); self.bodies.len()];
+        for &w in &self.wheelsets {
+            bodies[w].u[PITCH] = v / self.contact.centred_rolling_radius();
+        }
+        VehicleState { s, v, bodies }
+    }
+
+    /// Evaluates the forces on and the accelerations of every body into `out` (its vectors are
+    /// resized as needed, so one evaluation can be reused without allocating).
+    pub fn evaluate(
+        &self,
+        track: &dyn TrackLine,
+        state: &VehicleState,
+        loads: &VehicleLoads,
+        out: &mut VehicleEvaluation,
+    ) {
+        let v = state.v;
+        let points: Vec<FramePoint> = self
+            .bodies
+            .iter()
+            .map(|b| track.at(state.s + b.centre.x))
+            .collect();
+        let motions: Vec<FrameMotion> = points.iter().map(|p| FrameMotion::of(p, v)).collect();
+        out.wrenches.clear();
+        out.wrenches.extend(
+            self.bodies
+                .iter()
+                .zip(&motions)
+                .map(|(b, m)| (m.gravity * b.mass, Vector3::zeros())),
+        );
+        out.loss = None;
+        self.add_suspensions(state, &points, out);
+        self.add_contacts(state, &points, &motions, out);
+        self.add_drives(loads, out);
+        if let Some(c) = self.reference {
+            let arm = self.coupler_point - self.bodies[c].centre;
+            let pull = Vector3::new(-loads.coupler_pull, 0.0, 0.0);
+            let (force, moment) = &mut out.wrenches[c];
+            *force += pull + Vector3::new(-loads.resistance, 0.0, 0.0);
+            *moment += arm.cross(&pull);
+        }
+        out.acceleration = self.reference_acceleration(state, &motions, out);
+        let rates: Vec<BodyState> = motions
+            .iter()
+            .enumerate()
+            .map(|(i, motion)| self.body_rates(i, state, motion, loads, out))
+            .collect();
+        out.rates = rates;
+    }
+
+    /// Centre of body i in its frame, ρ = (0, 0, h) + r, and its velocity ṙ.
+    fn centre(&self, i: usize, state: &VehicleState) -> (Vector3<f64>, Vector3<f64>) {
+        let b = &state.bodies[i];
+        (
+            Vector3::new(0.0, 0.0, self.bodies[i].centre.z) + b.translation(),
+            b.velocity(),
+        )
+    }
+
+    /// v̇ from the reference body's x-equation m (v̇ + a_t,x) = F_x, a_t,x linear in v̇;
+    /// zero when the speed is prescribed or there is no carbody.
+    fn reference_acceleration(
+        &self,
+        state: &VehicleState,
+        motions: &[FrameMotion],
+        out: &VehicleEvaluation,
+    ) -> f64 {
+        let Some(c) = self.reference.filter(|_| !self.prescribed_speed) else {
+            return 0.0;
+        };
+        let (rho, rho_dot) = self.centre(c, state);
+        let rest = motions[c].transport_acceleration(&rho, &rho_dot, 0.0).x;
+        let per = motions[c].transport_per_acceleration(&rho).x;
+        (out.wrenches[c].0.x / self.bodies[c].mass - rest) / (1.0 + per)
+    }
+
+    fn add_suspensions(
+        &self,
+        state: &VehicleState,
+        points: &[FramePoint],
+        out: &mut VehicleEvaluation,
+    ) {
+        out.elements.clear();
+        for (e, at) in self.suspensions.iter().zip(&self.attachments) {
+            let (a, b) = (e.body_a, e.body_b);
+            let frames = RelativeFrame::between(&points[a], &points[b]);
+            let kinds = (self.bodies[a].kind, self.bodies[b].kind);
+            let load = e.load(
+                at,
+                kinds,
+                &state.bodies[a],
+                &state.bodies[b],
+                &frames,
+                state.v,
+            );
+            let on_b = load.force - frames.rotation.cross(&load.force);
+            let turn_b = load.moment - frames.rotation.cross(&load.moment);
+            let (fa, ma) = &mut out.wrenches[a];
+            *fa -= load.force;
+            *ma -= at.arm_a.cross(&load.force) + load.moment;
+            let (fb, mb) = &mut out.wrenches[b];
+            *fb += on_b;
+            *mb += at.arm_b.cross(&on_b) + turn_b;
+            out.elements.push(load);
+        }
+    }
+
+    fn add_contacts(
+        &self,
+        state: &VehicleState,
+        points: &[FramePoint],
+        motions: &[FrameMotion],
+        out: &mut VehicleEvaluation,
+    ) {
+        out.contacts.clear();
+        out.contact_torque.clear();
+        for (j, &w) in self.wheelsets.iter().enumerate() {
+            let b = &state.bodies[w];
+            let pose = WheelsetPose {
+                lateral: b.q[Y],
+                vertical: b.q[Z],
+                roll: b.q[ROLL],
+                yaw: b.q[YAW],
+            };
+            let velocity = WheelsetVelocity {
+                forward: state.v * (1.0 - points[w].curvature * b.q[Y]) + b.u[X],
+                lateral: b.u[Y],
+                rolling: b.u[PITCH],
+                yaw_rate: b.u[YAW] + motions[w].angular_velocity.z,
+                vertical: b.u[Z],
+                roll_rate: b.u[ROLL],
+            };
+            let wrench = match self.contact.wrench(&pose, &velocity) {
+                Ok(wrench) => wrench,
+                Err(loss) => {
+                    out.loss.get_or_insert((j, loss));
+                    WheelsetWrench::default()
+                }
+            };
+            let (force, moment) = &mut out.wrenches[w];
+            *force += wrench.force;
+            *moment += wrench.moment;
+            out.contact_torque.push(wrench.moment.y);
+            out.contacts.push(wrench);
+        }
+    }
+
+    fn add_drives(&self, loads: &VehicleLoads, out: &mut VehicleEvaluation) {
+        for (d, &torque) in self.drives.iter().zip(loads.drive_torque) {
+            match d.mounting {
+                MotorMounting::Frame => out.wrenches[d.frame].1.y -= torque,
+                MotorMounting::Nose { arm } => {
+                    let lift = Vector3::new(0.0, 0.0, torque / arm);
+                    let (wheelset, frame) = (&self.bodies[d.wheelset], &self.bodies[d.frame]);
+                    let nose = Vector3::new(
+                        wheelset.centre.x + arm,
+                        wheelset.centre.y,
+                        wheelset.centre.z,
+                    );
+                    let (force, moment) = &mut out.wrenches[d.frame];
+                    *force += lift;
+                    *moment += (nose - frame.centre).cross(&lift);
+                    out.wrenches[d.wheelset].0 -= lift;
+                }
+            }
+        }
+    }
+
+    /// q̇ = u and u̇ of body i: m (u̇ + a_t) = F (with v̇ along x unless it is the reference),
+    /// I (θ̈ + α_f) = M, and for a wheelset the gyroscopic moments I_y ω (Ω_z, −φ̇) about x and
+    /// z and the spin (I_y + J_drive) ω̇ = T_drive + M_contact,y.
+    fn body_rates(
+        &self,
+        i: usize,
+        state: &VehicleState,
+        motion: &FrameMotion,
+        loads: &VehicleLoads,
+        out: &VehicleEvaluation,
+    ) -> BodyState {
+        let body = &self.bodies[i];
+        if body.kind == BodyKind::Guided {
+            return BodyState::default();
+        }
+        let b = &state.bodies[i];
+        let v_dot = out.acceleration;
+        let (force, moment) = &out.wrenches[i];
+        let (rho, rho_dot) = self.centre(i, state);
+        let linear = force / body.mass - motion.transport_acceleration(&rho, &rho_dot, v_dot);
+        let alpha = motion.angular_acceleration(v_dot);
+        let mut rates = BodyState::default();
+        for k in 0..6 {
+            if body.kind.has_position(k) {
+                rates.q[k] = b.u[k];
+            }
+        }
+        rates.u[X] = linear.x - v_dot;
+        rates.u[Y] = linear.y;
+        rates.u[Z] = linear.z;
+        let inertia = &body.inertia;
+        match body.kind {
+            BodyKind::Wheelset => {
+                let j = self.wheelsets.iter().position(|&w| w == i).unwrap_or(0);
+                let drive = self.drives.iter().position(|d| d.wheelset == i);
+                let torque = drive
+                    .and_then(|d| loads.drive_torque.get(d))
+                    .copied()
+                    .unwrap_or(0.0);
+                let attached = drive
+                    .and_then(|d| loads.drive_inertia.get(d))
+                    .copied()
+                    .unwrap_or(0.0);
+                let spin = b.u[PITCH];
+                let yaw_rate = b.u[YAW] + motion.angular_velocity.z;
+                rates.u[ROLL] = (moment.x + inertia.y * spin * yaw_rate) / inertia.x - alpha.x;
+                rates.u[YAW] = (moment.z - inertia.y * spin * b.u[ROLL]) / inertia.z - alpha.z;
+                rates.u[PITCH] = (torque + out.contact_torque[j]) / (inertia.y + attached);
+            }
+            BodyKind::Carbody | BodyKind::Frame | BodyKind::Guided => {
+                rates.u[ROLL] = moment.x / inertia.x - alpha.x;
+                rates.u[PITCH] = moment.y / inertia.y - alpha.y;
+                rates.u[YAW] = moment.z / inertia.z - alpha.z;
+            }
+        }
+        if body.kind == BodyKind::Carbody {
+            rates.u[X] = 0.0;
+        }
+        rates
+    }
+}
