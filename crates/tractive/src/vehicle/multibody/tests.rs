@@ -6,7 +6,7 @@ use nalgebra::{DMatrix, Vector3};
 use super::body::{BodyKind, BodyState, RigidBody, PITCH, ROLL, Y, Z};
 use super::statics::settle;
 use super::suspension::Suspension;
-use super::track_frame::{StraightTrack, TrackLine};
+use super::track_frame::{SteadyCurve, StraightTrack, TrackLine};
 use super::vehicle::{
     MotorMounting, MultibodyVehicle, VehicleEvaluation, VehicleLoads, VehicleState, WheelsetDrive,
 };
@@ -514,5 +514,70 @@ fn a_restrained_wheelset_hunts_above_the_critical_speed_of_its_linearised_equati
     assert!(
         below < 1.0 && above > 1.0,
         "critical {critical:.1} m/s: growth {below:.3} below, {above:.3} above"
+    );
+}
+
+/// Σ of the rails' lateral forces on every wheel after `seconds` at speed v in `curve`, and
+/// the vehicle's mass.
+fn lateral_force_in_curve(curve: &SteadyCurve, v: f64, seconds: f64) -> (f64, f64) {
+    let mut vehicle = eu07(0.0);
+    vehicle.hold_speed();
+    let mut state = settle(&mut vehicle, curve, 0.0).unwrap();
+    state.v = v;
+    for &w in vehicle.wheelsets() {
+        state.bodies[w].u[PITCH] = v / vehicle.contact().centred_rolling_radius();
+    }
+    let mut system = Packed::new(&vehicle, curve);
+    let mut y = system.pack(&state);
+    let options = SolverOptions {
+        relative_tolerance: 1e-6,
+        absolute_tolerance: 1e-9,
+        ..SolverOptions::default()
+    };
+    let mut solver = Integrator::new(y.len(), options).unwrap();
+    let mut t = 0.0;
+    let mut clock = OutputClock::never();
+    solver
+        .integrate(
+            &mut system,
+            &NoEvents,
+            &mut t,
+            &mut y,
+            seconds,
+            &mut NoObserver,
+            &mut clock,
+        )
+        .unwrap();
+    let mut dy = vec![0.0; y.len()];
+    system.rhs(t, &y, &mut dy);
+    let total = system
+        .out
+        .contacts
+        .iter()
+        .map(|c| c.wheels[0].force.y + c.wheels[1].force.y)
+        .sum();
+    (total, vehicle.total_mass())
+}
+
+#[test]
+fn in_a_steady_curve_the_rails_carry_the_uncompensated_lateral_acceleration() {
+    // R = 1200 m, 50 mm of cant over 1.5 m between the rail centres, at 30 m/s (tread
+    // contact only) and at the balance speed √(g h R / s).
+    let (radius, cant, base) = (1200.0, 0.05, 1.5);
+    let curve = SteadyCurve {
+        curvature: 1.0 / radius,
+        cant_angle: -(cant / base as f64).asin(),
+    };
+    let (force, mass) = lateral_force_in_curve(&curve, 30.0, 8.0);
+    let expected = mass * (30.0 * 30.0 / radius - GRAVITY * cant / base);
+    assert!(
+        (force / expected - 1.0).abs() < 0.01,
+        "Σ Y = {force:.0} N, m·a = {expected:.0} N"
+    );
+    let balance = (GRAVITY * cant * radius / base).sqrt();
+    let (at_balance, _) = lateral_force_in_curve(&curve, balance, 8.0);
+    assert!(
+        at_balance.abs() < 0.01 * mass * GRAVITY * cant / base,
+        "Σ Y at balance {at_balance:.0} N"
     );
 }

@@ -246,6 +246,11 @@ impl MultibodyVehicle {
         self.bodies.iter().map(|b| b.mass).sum()
     }
 
+    /// Hold the reference speed constant from now on (a vehicle driven at a set speed).
+    pub fn hold_speed(&mut self) {
+        self.prescribed_speed = true;
+    }
+
     /// Whether the reference speed is held constant.
     pub fn prescribed_speed(&self) -> bool {
         self.prescribed_speed
