@@ -563,10 +563,10 @@ fn lateral_force_in_curve(curve: &SteadyCurve, v: f64, seconds: f64) -> (f64, f6
 fn in_a_steady_curve_the_rails_carry_the_uncompensated_lateral_acceleration() {
     // R = 1200 m, 50 mm of cant over 1.5 m between the rail centres, at 30 m/s (tread
     // contact only) and at the balance speed √(g h R / s).
-    let (radius, cant, base) = (1200.0, 0.05, 1.5);
+    let (radius, cant, base): (f64, f64, f64) = (1200.0, 0.05, 1.5);
     let curve = SteadyCurve {
         curvature: 1.0 / radius,
-        cant_angle: -(cant / base as f64).asin(),
+        cant_angle: -(cant / base).asin(),
     };
     let (force, mass) = lateral_force_in_curve(&curve, 30.0, 8.0);
     let expected = mass * (30.0 * 30.0 / radius - GRAVITY * cant / base);
