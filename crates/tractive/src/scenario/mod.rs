@@ -10,10 +10,12 @@ mod build;
 mod error;
 mod merge;
 mod model;
+mod multibody;
 mod validate;
 
 pub use error::{ScenarioError, ScenarioIssue};
 pub use model::*;
+pub use multibody::*;
 
 use std::path::Path;
 

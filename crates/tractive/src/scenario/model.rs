@@ -21,6 +21,9 @@ pub struct Scenario {
     pub adhesion: Adhesion,
     pub train: Train,
     pub track: Track,
+    /// The vehicle model; the longitudinal one when the section is absent.
+    #[serde(default)]
+    pub vehicle: super::Vehicle,
 }
 
 /// Time span, output sampling and solver tolerances.

@@ -451,6 +451,7 @@ pub(super) fn check(s: &Scenario) -> Vec<ScenarioIssue> {
     }
 
     check_control(&mut c, s);
+    check_multibody(&mut c, s);
 
     let d = &s.drive;
     c.positive_within("drive.gear_ratio", d.gear_ratio, 1.0, &GEAR_RATIO);
@@ -784,6 +785,111 @@ fn check_control(c: &mut Checker, s: &Scenario) {
                 e.field_step,
             );
         }
+    }
+}
+
+/// The multibody vehicle's data, read only with `vehicle.model = "multibody"`.
+fn check_multibody(c: &mut Checker, s: &Scenario) {
+    if s.vehicle.model != super::VehicleModel::Multibody {
+        return;
+    }
+    let Some(m) = &s.vehicle.multibody else {
+        c.fail(
+            "vehicle.multibody",
+            "is needed with vehicle.model = \"multibody\"",
+            "none",
+        );
+        return;
+    };
+    if s.adhesion.model != super::AdhesionModel::Polach {
+        c.fail(
+            "adhesion.model",
+            "must be \"polach\" with the multibody vehicle (its wheels creep)",
+            "ideal",
+        );
+    }
+    let p = "vehicle.multibody";
+    let bodies = [
+        (
+            "carbody",
+            m.carbody.mass_t,
+            m.carbody.inertia_kgm2,
+            Some(m.carbody.cog_height_m),
+        ),
+        (
+            "bogie_frame",
+            m.bogie_frame.mass_t,
+            m.bogie_frame.inertia_kgm2,
+            Some(m.bogie_frame.cog_height_m),
+        ),
+        ("wheelset", m.wheelset.mass_t, m.wheelset.inertia_kgm2, None),
+    ];
+    for (name, mass, inertia, height) in bodies {
+        c.positive(&format!("{p}.{name}.mass_t"), mass);
+        for (i, v) in inertia.iter().enumerate() {
+            c.positive(&format!("{p}.{name}.inertia_kgm2[{i}]"), *v);
+        }
+        if let Some(h) = height {
+            c.positive(&format!("{p}.{name}.cog_height_m"), h);
+        }
+    }
+    c.non_negative(&format!("{p}.motor_mass_t"), m.motor_mass_t);
+    if m.motor_mounting == super::MountingChoice::Nose {
+        c.positive(&format!("{p}.nose_arm_m"), m.nose_arm_m);
+    }
+    c.positive(&format!("{p}.bogie_wheelbase_m"), m.bogie_wheelbase_m);
+    c.positive(&format!("{p}.coupler_height_m"), m.coupler_height_m);
+    c.non_negative(&format!("{p}.coupler_distance_m"), m.coupler_distance_m);
+    if c.finite(&format!("{p}.pivot_distance_m"), m.pivot_distance_m)
+        && m.pivot_distance_m <= m.bogie_wheelbase_m
+    {
+        c.fail(
+            &format!("{p}.pivot_distance_m"),
+            "must exceed the bogie wheelbase (the bogies would overlap)",
+            m.pivot_distance_m,
+        );
+    }
+    for (name, spring) in [("primary", &m.primary), ("secondary", &m.secondary)] {
+        c.positive(
+            &format!("{p}.{name}.lateral_semi_spacing_m"),
+            spring.lateral_semi_spacing_m,
+        );
+        c.non_negative(&format!("{p}.{name}.height_m"), spring.height_m);
+        for (i, v) in spring.stiffness_n_per_m.iter().enumerate() {
+            c.non_negative(&format!("{p}.{name}.stiffness_n_per_m[{i}]"), *v);
+        }
+        for (i, v) in spring.damping_n_s_per_m.iter().enumerate() {
+            c.non_negative(&format!("{p}.{name}.damping_n_s_per_m[{i}]"), *v);
+        }
+    }
+    c.non_negative(
+        &format!("{p}.traction_link.height_m"),
+        m.traction_link.height_m,
+    );
+    c.positive(
+        &format!("{p}.traction_link.stiffness_n_per_m"),
+        m.traction_link.stiffness_n_per_m,
+    );
+    c.positive(&format!("{p}.contact_range_mm"), m.contact_range_mm);
+    if c.finite(&format!("{p}.contact_step_mm"), m.contact_step_mm)
+        && !(m.contact_step_mm > 0.0 && m.contact_range_mm / m.contact_step_mm <= 2000.0)
+    {
+        c.fail(
+            &format!("{p}.contact_step_mm"),
+            "must be > 0 and give at most 2000 steps over the range",
+            m.contact_step_mm,
+        );
+    }
+    let wheelsets = s.locomotive.wheelsets as f64;
+    let total = m.carbody.mass_t
+        + 2.0 * m.bogie_frame.mass_t
+        + wheelsets * (m.wheelset.mass_t + m.motor_mass_t);
+    if total.is_finite() && (total / s.locomotive.mass_t - 1.0).abs() > 0.01 {
+        c.fail(
+            "locomotive.mass_t",
+            &format!("must equal the multibody vehicle's mass within 1 % (carbody + 2 bogie frames + wheelsets and motors = {total:.2} t)"),
+            s.locomotive.mass_t,
+        );
     }
 }
 

@@ -2,7 +2,8 @@
 //! declarations give, and the solver's interface.
 
 use super::component::{Component, Context};
-use super::components::{Body, CoupledTrain, Drive, TractionCircuit, Wheelset};
+use super::components::multibody::{LumpedTrain, StretchLine};
+use super::components::{Body, CoupledTrain, Drive, Multibody, TractionCircuit, Wheelset};
 use super::dependencies::{DependencyError, DependencyGraph};
 use super::ledger::{EnergyTerm, PowerLedger};
 use super::ports::Ports;
@@ -14,7 +15,7 @@ use crate::control::Measured;
 use crate::drive::{Gear, Torsion};
 use crate::electric::circuit::CircuitSetting;
 use crate::electric::magnetisation::MagnetisationError;
-use crate::scenario::{Coupling, JacobianMethod, Scenario};
+use crate::scenario::{Coupling, JacobianMethod, Scenario, VehicleModel};
 use crate::track::{Segment, Track, GRAVITY};
 use crate::train::RunningResistance;
 use crate::vehicle::adhesion::WheelOnRail;
@@ -30,6 +31,10 @@ pub enum BuildError {
     CreepLaw(#[from] crate::contact::tangential::choice::CreepLawError),
     #[error("the components do not fit together: {0}")]
     Assembly(#[from] DependencyError),
+    #[error("{0}")]
+    Multibody(#[from] crate::vehicle::multibody::build::MultibodyBuildError),
+    #[error("vehicle.multibody: {0}")]
+    Statics(#[from] crate::vehicle::multibody::StaticsError),
 }
 
 /// Wheels on each wheelset.
@@ -88,6 +93,117 @@ pub struct System {
     tracked: Tracked,
 }
 
+/// Chainage, speed and initial values of a vehicle's states.
+type VehicleStates = (StateId, StateId, Vec<(StateId, f64)>);
+
+/// The longitudinal vehicle: wheelsets turning on one body, the train behind it.
+fn longitudinal_vehicle(
+    s: &Scenario,
+    states: &mut StateDeclarations,
+    components: &mut Vec<Box<dyn Component>>,
+) -> Result<VehicleStates, BuildError> {
+    let d = &s.drive;
+    let radius = s.locomotive.wheel_diameter_m / 2.0;
+    let loco_mass = s.locomotive.mass_t * 1000.0;
+    let wheelsets = s.locomotive.wheelsets;
+    let wheel_load = loco_mass * GRAVITY / (wheelsets * WHEELS_PER_WHEELSET) as f64;
+    let a = &s.adhesion;
+    let law = a.creep_law()?;
+    for j in 0..wheelsets {
+        let wheelset = match law {
+            None => Wheelset::ideal(j, radius, d.wheelset_inertia_kgm2, WHEELS_PER_WHEELSET),
+            Some(params) => {
+                let wheel = WheelOnRail::new(
+                    wheel_load,
+                    radius,
+                    a.rail_crown_radius_m,
+                    params,
+                    a.regularisation_speed_m_s,
+                )?;
+                Wheelset::creeping(
+                    j,
+                    radius,
+                    d.wheelset_inertia_kgm2,
+                    wheel,
+                    WHEELS_PER_WHEELSET,
+                    states,
+                )
+            }
+        };
+        components.push(Box::new(wheelset));
+    }
+
+    let t = &s.train;
+    let train_mass = t.mass_t * 1000.0;
+    let running = RunningResistance::from_scenario(&t.resistance);
+    let (inertial_mass, resisted_mass) = match t.coupling {
+        Coupling::Lumped => (
+            loco_mass + train_mass * t.rotating_mass_factor,
+            loco_mass + train_mass,
+        ),
+        Coupling::Drawbar => (loco_mass, loco_mass),
+    };
+    let body = Body::new(inertial_mass, resisted_mass, running, states);
+    let mut initial = vec![(body.position(), s.track.start_m)];
+    let (speed, position) = (body.speed(), body.position());
+    components.push(Box::new(body));
+    if let Some(train) = drawbar_train(s, states, &mut initial) {
+        components.push(Box::new(train));
+    }
+    Ok((speed, position, initial))
+}
+
+/// The train behind the vehicle when it hangs on a drawbar, with its coaches' initial chainages.
+fn drawbar_train(
+    s: &Scenario,
+    states: &mut StateDeclarations,
+    initial: &mut Vec<(StateId, f64)>,
+) -> Option<CoupledTrain> {
+    let t = &s.train;
+    if t.coupling != Coupling::Drawbar {
+        return None;
+    }
+    let coach_mass = t.mass_t * 1000.0 / t.coaches as f64;
+    let train = CoupledTrain::new(
+        t.coaches,
+        coach_mass * t.rotating_mass_factor,
+        coach_mass,
+        t.drawbar_stiffness_n_per_m,
+        t.drawbar_damping_n_s_per_m,
+        RunningResistance::from_scenario(&t.resistance),
+        states,
+    );
+    initial.extend(train.positions().map(|id| (id, s.track.start_m)));
+    Some(train)
+}
+
+/// The multibody vehicle settled at the start of the track, its train on a drawbar behind it.
+fn multibody_vehicle(
+    s: &Scenario,
+    stretch: &Segment,
+    states: &mut StateDeclarations,
+    components: &mut Vec<Box<dyn Component>>,
+) -> Result<VehicleStates, BuildError> {
+    let mut vehicle = crate::vehicle::multibody::build::from_scenario(s)?;
+    let rest =
+        crate::vehicle::multibody::settle(&mut vehicle, &StretchLine(stretch), s.track.start_m)?;
+    let t = &s.train;
+    let running = RunningResistance::from_scenario(&t.resistance);
+    let lumped = (t.coupling == Coupling::Lumped).then_some(LumpedTrain {
+        inertial_mass: t.mass_t * 1000.0 * t.rotating_mass_factor,
+        mass: t.mass_t * 1000.0,
+    });
+    let component = Multibody::new(vehicle, rest, running, lumped, states);
+    let (speed, position) = (component.speed(), component.position());
+    let mut initial = component.initial();
+    initial.push((position, s.track.start_m));
+    if let Some(train) = drawbar_train(s, states, &mut initial) {
+        components.push(Box::new(train));
+    }
+    components.push(Box::new(component));
+    Ok((speed, position, initial))
+}
+
 impl System {
     /// Assemble the system of a validated scenario.
     pub fn from_scenario(s: &Scenario) -> Result<System, BuildError> {
@@ -120,69 +236,17 @@ impl System {
             components.push(Box::new(drive));
         }
 
-        let radius = s.locomotive.wheel_diameter_m / 2.0;
-        let loco_mass = s.locomotive.mass_t * 1000.0;
         let wheelsets = s.locomotive.wheelsets;
-        let wheel_load = loco_mass * GRAVITY / (wheelsets * WHEELS_PER_WHEELSET) as f64;
-        let a = &s.adhesion;
-        let law = a.creep_law()?;
-        for j in 0..wheelsets {
-            let wheelset = match law {
-                None => Wheelset::ideal(j, radius, d.wheelset_inertia_kgm2, WHEELS_PER_WHEELSET),
-                Some(params) => {
-                    let wheel = WheelOnRail::new(
-                        wheel_load,
-                        radius,
-                        a.rail_crown_radius_m,
-                        params,
-                        a.regularisation_speed_m_s,
-                    )?;
-                    Wheelset::creeping(
-                        j,
-                        radius,
-                        d.wheelset_inertia_kgm2,
-                        wheel,
-                        WHEELS_PER_WHEELSET,
-                        &mut states,
-                    )
-                }
-            };
-            components.push(Box::new(wheelset));
-        }
-
-        let t = &s.train;
-        let train_mass = t.mass_t * 1000.0;
-        let running = RunningResistance::from_scenario(&t.resistance);
         let start = s.track.start_m;
-        let (inertial_mass, resisted_mass) = match t.coupling {
-            Coupling::Lumped => (
-                loco_mass + train_mass * t.rotating_mass_factor,
-                loco_mass + train_mass,
-            ),
-            Coupling::Drawbar => (loco_mass, loco_mass),
+        let track = Track::from_scenario(&s.track);
+        let (speed, position, initial) = match s.vehicle.model {
+            VehicleModel::Longitudinal => longitudinal_vehicle(s, &mut states, &mut components)?,
+            VehicleModel::Multibody => {
+                multibody_vehicle(s, &track.at(start), &mut states, &mut components)?
+            }
         };
-        let body = Body::new(inertial_mass, resisted_mass, running, &mut states);
-        let mut initial = vec![(body.position(), start)];
-        let (speed, position) = (body.speed(), body.position());
-        components.push(Box::new(body));
-        if t.coupling == Coupling::Drawbar {
-            let count = t.coaches;
-            let coach_mass = train_mass / count as f64;
-            let train = CoupledTrain::new(
-                count,
-                coach_mass * t.rotating_mass_factor,
-                coach_mass,
-                t.drawbar_stiffness_n_per_m,
-                t.drawbar_damping_n_s_per_m,
-                running,
-                &mut states,
-            );
-            initial.extend(train.positions().map(|id| (id, start)));
-            components.push(Box::new(train));
-        }
         let energy = EnergyTerm::ALL.map(|term| states.add(term.state_name(), "J", 1.0));
 
-        let track = Track::from_scenario(&s.track);
         let stretch = track.at(start);
         let mut graph = DependencyGraph::default();
         let ctx = Context {

@@ -14,14 +14,18 @@
 //! ρ = (0, 0, h) + r its centre in the frame, and the frame's angular velocity ω_f, angular
 //! acceleration α_f and origin acceleration a_O (from v, v̇, κ, κ′, φ_t, φ_t′):
 //!
-//!     m (r̈ + a_O + α_f × ρ + ω_f × (ω_f × ρ) + 2 ω_f × ṙ) = F + m g_f
-//!     I_x (φ̈ + α_f,x) = M_x,   I_y (θ̈ + α_f,y) = M_y,   I_z (ψ̈ + α_f,z) = M_z
+//! ```text
+//! m (r̈ + a_O + α_f × ρ + ω_f × (ω_f × ρ) + 2 ω_f × ṙ) = F + m g_f
+//! I_x (φ̈ + α_f,x) = M_x,   I_y (θ̈ + α_f,y) = M_y,   I_z (ψ̈ + α_f,z) = M_z
+//! ```
 //!
 //! with principal inertias (the bodies' own gyroscopic terms ω × Iω are of second order in
 //! the small rotations and left out), except for a wheelset, which spins at ω about its axle:
 //!
-//!     I_x (φ̈ + α_f,x) = M_x + I_y ω Ω_z,   I_z (ψ̈ + α_f,z) = M_z − I_y ω φ̇,
-//!     (I_y + J_drive) ω̇ = T_drive + M_contact,y,
+//! ```text
+//! I_x (φ̈ + α_f,x) = M_x + I_y ω Ω_z,   I_z (ψ̈ + α_f,z) = M_z − I_y ω φ̇,
+//! (I_y + J_drive) ω̇ = T_drive + M_contact,y,
+//! ```
 //!
 //! Ω_z = ψ̇ + ω_f,z its yaw rate; the axleboxes' moments about the axle go into the bearings,
 //! not into the spin. The reference acceleration v̇ is the x-equation of the carbody (a_O,x =
@@ -45,6 +49,7 @@
 //! (at most the angle a curve turns over the vehicle's length).
 
 pub mod body;
+pub mod build;
 pub mod bump_stop;
 pub mod statics;
 pub mod suspension;

@@ -3,11 +3,15 @@
 //! An element joins body A to body B at the point P (vehicle axes: x forward from the vehicle
 //! centre, y left, z above the rail). Its deflection d is the displacement of B's attachment
 //! point relative to A's, in A's frame axes:
-//!     d = T_AB + (I + [Δ]×)(c_B + r_B + p_B + θ_B × p_B) − (c_A + r_A + p_A + θ_A × p_A),
+//! ```text
+//! d = T_AB + (I + [Δ]×)(c_B + r_B + p_B + θ_B × p_B) − (c_A + r_A + p_A + θ_A × p_A),
+//! ```
 //! with c = (0, 0, h) a body's nominal centre in its own frame, p = P − (x_c, 0, h) the
 //! attachment arm, r and θ the body's coordinates and (T_AB, Δ) frame B seen from frame A; on
 //! straight track d vanishes in the nominal position. Its rate, with both frames moving at v,
-//!     ḋ = v (T′_AB + Δ′ × ρ_B) + (I + [Δ]×)(ṙ_B + θ̇_B × p_B) − ṙ_A − θ̇_A × p_A,
+//! ```text
+//! ḋ = v (T′_AB + Δ′ × ρ_B) + (I + [Δ]×)(ṙ_B + θ̇_B × p_B) − ṙ_A − θ̇_A × p_A,
+//! ```
 //! ρ_B = c_B + r_B + p_B + θ_B × p_B the attachment in B's frame.
 //! The force on B is f = f₀ − K d − C ḋ − F_stop(d_y) (f₀ the static preload), the moment
 //! m = m₀ − K_θ (θ_B + Δ − θ_A) − C_θ (θ̇_B + vΔ′ − θ̇_A); A receives −f and −m. Forces act at

@@ -80,8 +80,10 @@ pub struct VehicleLoads<'a> {
     pub drive_inertia: &'a [f64],
     /// Running resistance on the carbody, at its centre of gravity, backwards (N).
     pub resistance: f64,
-    /// Pull of the train at the coupler, backwards (N).
+    /// Pull of the train at the coupler besides its inertia, backwards (N).
     pub coupler_pull: f64,
+    /// Mass of a train lumped onto the vehicle, pulling at the coupler with its inertia (kg).
+    pub trailing_mass: f64,
 }
 
 /// State of the whole vehicle: the reference chainage s and speed v, and every body's
@@ -293,14 +295,15 @@ impl MultibodyVehicle {
         self.add_suspensions(state, &points, out);
         self.add_contacts(state, &points, &motions, out);
         self.add_drives(loads, out);
+        out.acceleration = self.reference_acceleration(state, &motions, loads, out);
         if let Some(c) = self.reference {
             let arm = self.coupler_point - self.bodies[c].centre;
-            let pull = Vector3::new(-loads.coupler_pull, 0.0, 0.0);
+            let pull = loads.coupler_pull + loads.trailing_mass * out.acceleration;
+            let pull = Vector3::new(-pull, 0.0, 0.0);
             let (force, moment) = &mut out.wrenches[c];
             *force += pull + Vector3::new(-loads.resistance, 0.0, 0.0);
             *moment += arm.cross(&pull);
         }
-        out.acceleration = self.reference_acceleration(state, &motions, out);
         let rates: Vec<BodyState> = motions
             .iter()
             .enumerate()
@@ -318,21 +321,25 @@ impl MultibodyVehicle {
         )
     }
 
-    /// v̇ from the reference body's x-equation m (v̇ + a_t,x) = F_x, a_t,x linear in v̇;
-    /// zero when the speed is prescribed or there is no carbody.
+    /// v̇ from the reference body's x-equation m (v̇ + a_t,x) = F_x − R − P − m_t v̇ (a_t,x
+    /// linear in v̇, P the coupler pull and m_t a lumped train); zero when the speed is
+    /// prescribed or there is no carbody.
     fn reference_acceleration(
         &self,
         state: &VehicleState,
         motions: &[FrameMotion],
+        loads: &VehicleLoads,
         out: &VehicleEvaluation,
     ) -> f64 {
         let Some(c) = self.reference.filter(|_| !self.prescribed_speed) else {
             return 0.0;
         };
+        let m = self.bodies[c].mass;
         let (rho, rho_dot) = self.centre(c, state);
         let rest = motions[c].transport_acceleration(&rho, &rho_dot, 0.0).x;
         let per = motions[c].transport_per_acceleration(&rho).x;
-        (out.wrenches[c].0.x / self.bodies[c].mass - rest) / (1.0 + per)
+        let force = out.wrenches[c].0.x - loads.resistance - loads.coupler_pull;
+        (force - m * rest) / (m * (1.0 + per) + loads.trailing_mass)
     }
 
     fn add_suspensions(

@@ -1,0 +1,103 @@
+//! Scenario types of the vehicle model: longitudinal (the default) or multibody, with the
+//! multibody vehicle's bodies and suspension as data.
+
+use serde::{Deserialize, Serialize};
+
+/// Which vehicle model a run uses (`vehicle.model`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum VehicleModel {
+    /// One body moving along the track, wheelsets turning on it.
+    #[default]
+    Longitudinal,
+    /// Carbody, bogie frames and wheelsets in 3D on their suspensions, every wheel on its rail.
+    Multibody,
+}
+
+/// The vehicle section.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Vehicle {
+    #[serde(default)]
+    pub model: VehicleModel,
+    /// The multibody vehicle's data, needed with `model = "multibody"`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub multibody: Option<MultibodyVehicleData>,
+}
+
+/// One rigid body: mass, principal inertias and height of its centre of gravity.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BodyData {
+    pub mass_t: f64,
+    /// Roll, pitch and yaw inertia about the centre of gravity.
+    pub inertia_kgm2: [f64; 3],
+    /// Height of the centre of gravity above the rail.
+    pub cog_height_m: f64,
+}
+
+/// A wheelset: mass and principal inertias (its centre is at its rolling radius).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WheelsetData {
+    pub mass_t: f64,
+    /// Roll, spin and yaw inertia about the centre.
+    pub inertia_kgm2: [f64; 3],
+}
+
+/// A spring–damper acting in the three track directions (x, y, z).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpringDamper {
+    /// Half the lateral distance between the left and right elements.
+    pub lateral_semi_spacing_m: f64,
+    /// Height of the elements above the rail.
+    pub height_m: f64,
+    pub stiffness_n_per_m: [f64; 3],
+    pub damping_n_s_per_m: [f64; 3],
+}
+
+/// The longitudinal link between carbody and bogie (pivot or traction rod).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TractionLink {
+    pub height_m: f64,
+    pub stiffness_n_per_m: f64,
+}
+
+/// How each motor's reaction reaches its bogie frame.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MountingChoice {
+    /// Nose-suspended: half the motor rides on the axle, the nose hangs on the frame.
+    Nose,
+    /// Frame-mounted with a flexible drive: the whole motor is part of the frame.
+    Frame,
+}
+
+/// A two-bogie vehicle: carbody on two bogies, each with `locomotive.wheelsets / 2` wheelsets
+/// spread evenly over its wheelbase; primary springs at every axlebox, secondary springs on
+/// each side of each bogie, one traction link per bogie, the motors hung as `motor_mounting`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MultibodyVehicleData {
+    pub carbody: BodyData,
+    pub bogie_frame: BodyData,
+    pub wheelset: WheelsetData,
+    pub motor_mass_t: f64,
+    pub motor_mounting: MountingChoice,
+    /// Distance from the axle to the motor's nose (towards the bogie centre), nose mounting.
+    pub nose_arm_m: f64,
+    pub pivot_distance_m: f64,
+    pub bogie_wheelbase_m: f64,
+    pub primary: SpringDamper,
+    pub secondary: SpringDamper,
+    pub traction_link: TractionLink,
+    pub coupler_height_m: f64,
+    /// Half the length over the buffers, where the train pulls.
+    pub coupler_distance_m: f64,
+    /// Lateral range of the contact table, ± from the centred wheelset.
+    pub contact_range_mm: f64,
+    /// Step of the contact table.
+    pub contact_step_mm: f64,
+}

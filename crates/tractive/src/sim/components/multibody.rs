@@ -1,0 +1,605 @@
+//! The multibody vehicle as one component: the carbody's chainage and speed, every body's
+//! coordinates and velocities, and every wheelset's spin (see [`crate::vehicle::multibody`]).
+//!
+//! It takes the place of the longitudinal model's body and wheelsets: it reads each drive's
+//! torque and the train's pull, and writes the wheelsets' speeds and accelerations and the
+//! body's chainage, speed and acceleration for the drives, the train and the controller.
+//! Every derivative of the vehicle is declared to read every state of the vehicle (the bodies
+//! are coupled through their suspensions and contacts) and every drive.
+
+use crate::sim::component::{Component, Context};
+use crate::sim::dependencies::{DependencyGraph, PortKey, Source};
+use crate::sim::ledger::{EnergyTerm, PowerLedger};
+use crate::sim::ports::Ports;
+use crate::sim::signals::{OutputSink, Signal, SignalGroup};
+use crate::sim::states::{Derivatives, StateDeclarations, StateId, StateView};
+use crate::track::{Segment, GRAVITY};
+use crate::train::RunningResistance;
+use crate::vehicle::multibody::body::{BodyKind, PITCH, X, Z};
+use crate::vehicle::multibody::track_frame::{FramePoint, TrackLine};
+use crate::vehicle::multibody::{MultibodyVehicle, VehicleEvaluation, VehicleLoads, VehicleState};
+
+/// Names of a body's six coordinates, for its states.
+const COORDINATES: [&str; 6] = ["x", "y", "z", "roll", "pitch", "yaw"];
+/// Units of the six coordinates and of their rates.
+const UNITS: [(&str, &str); 6] = [
+    ("m", "m/s"),
+    ("m", "m/s"),
+    ("m", "m/s"),
+    ("rad", "rad/s"),
+    ("rad", "rad/s"),
+    ("rad", "rad/s"),
+];
+
+/// The held stretch of track as frames see it: constant gradient and curvature (to the left).
+pub(crate) struct StretchLine<'a>(pub(crate) &'a Segment);
+
+impl TrackLine for StretchLine<'_> {
+    fn at(&self, s: f64) -> FramePoint {
+        let k = self.0.curve_radius_m.map_or(0.0, |r| 1.0 / r);
+        let heading = k * s;
+        let position = if k == 0.0 {
+            [s, 0.0]
+        } else {
+            [heading.sin() / k, (1.0 - heading.cos()) / k]
+        };
+        FramePoint {
+            curvature: k,
+            gradient: self.0.gradient,
+            heading,
+            position,
+            ..FramePoint::default()
+        }
+    }
+}
+
+/// One body's declared states: (coordinate index, position state, velocity state).
+type Slots = Vec<(usize, Option<StateId>, StateId)>;
+
+/// A train lumped onto the vehicle (`train.coupling = "lumped"`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LumpedTrain {
+    /// Inertial mass, the rotating-mass factor applied (kg).
+    pub inertial_mass: f64,
+    /// Mass the resistances act on (kg).
+    pub mass: f64,
+}
+
+/// The multibody vehicle component.
+#[derive(Clone)]
+pub struct Multibody {
+    vehicle: MultibodyVehicle,
+    running: RunningResistance,
+    lumped: Option<LumpedTrain>,
+    position: StateId,
+    speed: StateId,
+    slots: Vec<Slots>,
+    /// The settled state, from which every body starts.
+    rest: VehicleState,
+    evaluation: VehicleEvaluation,
+    state: VehicleState,
+    wheelset_speeds: Vec<StateId>,
+}
+
+impl Multibody {
+    /// The component of `vehicle` settled in `rest`, declaring the chainage x, speed v, each
+    /// body's free coordinates and velocities, and each wheelset's spin ω_wj.
+    pub fn new(
+        vehicle: MultibodyVehicle,
+        rest: VehicleState,
+        running: RunningResistance,
+        lumped: Option<LumpedTrain>,
+        states: &mut StateDeclarations,
+    ) -> Multibody {
+        let speed = states.add("v", "m/s", 1.0);
+        let position = states.add("x", "m", 1.0);
+        let mut wheelset_speeds = Vec::new();
+        let slots = vehicle
+            .bodies()
+            .iter()
+            .map(|b| {
+                let name = b.name.replace(' ', "");
+                (0..6)
+                    .filter(|&k| b.kind.is_free(k))
+                    .map(|k| {
+                        if b.kind == BodyKind::Wheelset && k == PITCH {
+                            let id = states.add(
+                                format!("omega_w{}", wheelset_speeds.len() + 1),
+                                "rad/s",
+                                1.0,
+                            );
+                            wheelset_speeds.push(id);
+                            return (k, None, id);
+                        }
+                        let q = states.add(format!("{name}_{}", COORDINATES[k]), UNITS[k].0, 1.0);
+                        let u =
+                            states.add(format!("{name}_{}_rate", COORDINATES[k]), UNITS[k].1, 1.0);
+                        (k, Some(q), u)
+                    })
+                    .collect()
+            })
+            .collect();
+        Multibody {
+            state: rest.clone(),
+            rest,
+            vehicle,
+            running,
+            lumped,
+            position,
+            speed,
+            slots,
+            evaluation: VehicleEvaluation::default(),
+            wheelset_speeds,
+        }
+    }
+
+    /// The declared speed.
+    pub fn speed(&self) -> StateId {
+        self.speed
+    }
+
+    /// The declared chainage.
+    pub fn position(&self) -> StateId {
+        self.position
+    }
+
+    /// Every declared state and its value at rest (the settled vehicle).
+    pub fn initial(&self) -> Vec<(StateId, f64)> {
+        let mut values = Vec::new();
+        for (slots, b) in self.slots.iter().zip(&self.rest.bodies) {
+            for &(k, q, u) in slots {
+                if let Some(q) = q {
+                    values.push((q, b.q[k]));
+                }
+                values.push((u, b.u[k]));
+            }
+        }
+        values
+    }
+
+    fn own_states(&self) -> Vec<Source> {
+        let mut all = vec![Source::State(self.position), Source::State(self.speed)];
+        for &(_, q, u) in self.slots.iter().flatten() {
+            all.extend(q.map(Source::State));
+            all.push(Source::State(u));
+        }
+        all
+    }
+
+    fn read(&mut self, y: &StateView) {
+        self.state.s = y.get(self.position);
+        self.state.v = y.get(self.speed);
+        for (slots, b) in self.slots.iter().zip(self.state.bodies.iter_mut()) {
+            for &(k, q, u) in slots {
+                if let Some(q) = q {
+                    b.q[k] = y.get(q);
+                }
+                b.u[k] = y.get(u);
+            }
+        }
+    }
+
+    /// Σ m_i (v + ẋ_i)(v̇ + ẍ_i) + m ẏÿ + m żz̈ + Σ I θ̇θ̈ (W): the rate of the bodies'
+    /// kinetic energy, with the gravity and spring potential rates.
+    fn storage_rate(&self) -> f64 {
+        let (v, v_dot) = (self.state.v, self.evaluation.acceleration);
+        let mut rate = 0.0;
+        for ((body, b), r) in self
+            .vehicle
+            .bodies()
+            .iter()
+            .zip(&self.state.bodies)
+            .zip(&self.evaluation.rates)
+        {
+            if body.kind == BodyKind::Guided {
+                continue;
+            }
+            let m = body.mass;
+            rate += m * (v + b.u[X]) * (v_dot + r.u[X]);
+            rate += m * (b.u[1] * r.u[1] + b.u[Z] * r.u[Z]);
+            rate += m * GRAVITY * b.u[Z];
+            for (k, inertia) in (3..6).zip(body.inertia.iter()) {
+                rate += inertia * b.u[k] * r.u[k];
+            }
+        }
+        rate + self
+            .evaluation
+            .elements
+            .iter()
+            .map(|e| e.storage_rate)
+            .sum::<f64>()
+    }
+}
+
+impl Component for Multibody {
+    fn dependencies(&self, graph: &mut DependencyGraph, _ctx: &Context) {
+        let mut reads = self.own_states();
+        reads.push(Source::Port(PortKey::BodyLoad));
+        for j in 0..self.wheelset_speeds.len() {
+            reads.push(Source::Port(PortKey::WheelsetDrive(j)));
+        }
+        graph.port(PortKey::BodyPosition, &[Source::State(self.position)]);
+        graph.port(PortKey::BodySpeed, &[Source::State(self.speed)]);
+        graph.port(PortKey::BodyAcceleration, &reads);
+        for (j, &w) in self.wheelset_speeds.iter().enumerate() {
+            graph.port(PortKey::WheelsetSpeed(j), &[Source::State(w)]);
+            graph.port(PortKey::WheelsetAcceleration(j), &reads);
+        }
+        graph.row(self.position, &[Source::State(self.speed)]);
+        graph.row(self.speed, &reads);
+        for &(_, q, u) in self.slots.iter().flatten() {
+            if let Some(q) = q {
+                graph.row(q, &[Source::State(u)]);
+            }
+            graph.row(u, &reads);
+        }
+        for term in [
+            EnergyTerm::CreepLoss,
+            EnergyTerm::DampingLoss,
+            EnergyTerm::RunningWork,
+            EnergyTerm::GradientWork,
+        ] {
+            graph.books(term, &reads);
+        }
+    }
+
+    fn publish(&self, y: &StateView, ports: &mut Ports) {
+        ports.body.position = y.get(self.position);
+        ports.body.speed = y.get(self.speed);
+        for (port, &w) in ports.wheelsets.iter_mut().zip(&self.wheelset_speeds) {
+            port.speed = y.get(w);
+        }
+    }
+
+    fn forward(
+        &mut self,
+        ctx: &Context,
+        y: &StateView,
+        ports: &mut Ports,
+        dy: &mut Derivatives,
+        ledger: &mut PowerLedger,
+    ) {
+        self.read(y);
+        let torque: Vec<f64> = ports.wheelsets.iter().map(|w| w.drive_torque).collect();
+        let inertia: Vec<f64> = ports.wheelsets.iter().map(|w| w.drive_inertia).collect();
+        let v = self.state.v;
+        let mass = self.vehicle.total_mass();
+        let resistance = self.running.force(mass, v);
+        let gradient = ctx.stretch.gradient;
+        let (trailing_mass, train_pull) = match self.lumped {
+            Some(t) => {
+                let running = self.running.force(t.mass, v);
+                let climbing = t.mass * GRAVITY * gradient;
+                ledger.book(EnergyTerm::RunningWork, running * v);
+                ledger.book(EnergyTerm::GradientWork, climbing * v);
+                ports.body.train_resistance += running + climbing;
+                (t.inertial_mass, running + climbing)
+            }
+            None => (0.0, ports.body.coupler_force),
+        };
+        let loads = VehicleLoads {
+            drive_torque: &torque,
+            drive_inertia: &inertia,
+            resistance,
+            coupler_pull: train_pull,
+            trailing_mass,
+        };
+        let mut evaluation = std::mem::take(&mut self.evaluation);
+        self.vehicle.evaluate(
+            &StretchLine(ctx.stretch),
+            &self.state,
+            &loads,
+            &mut evaluation,
+        );
+        self.evaluation = evaluation;
+        let e = &self.evaluation;
+        dy.set(self.position, v);
+        dy.set(self.speed, e.acceleration);
+        for (slots, r) in self.slots.iter().zip(&e.rates) {
+            for &(k, q, u) in slots {
+                if let Some(q) = q {
+                    dy.set(q, r.q[k]);
+                }
+                dy.set(u, r.u[k]);
+            }
+        }
+        let mut tractive = 0.0;
+        for (j, (port, c)) in ports.wheelsets.iter_mut().zip(&e.contacts).enumerate() {
+            let w = self.vehicle.wheelsets()[j];
+            port.acceleration = e.rates[w].u[PITCH];
+            port.contact_force = c.wheels[0].force.x + c.wheels[1].force.x;
+            port.left_contact_force = c.wheels[0].force.x;
+            port.creepage = c.wheels[0].creepage.longitudinal;
+            tractive += port.contact_force;
+        }
+        let body = &mut ports.body;
+        body.force = tractive;
+        body.resistance = resistance;
+        body.train_resistance += resistance;
+        body.acceleration = e.acceleration;
+        let creep: f64 = e
+            .contacts
+            .iter()
+            .flat_map(|c| c.wheels.iter())
+            .map(|w| w.friction_power)
+            .sum();
+        ledger.book(EnergyTerm::CreepLoss, creep);
+        ledger.book(
+            EnergyTerm::DampingLoss,
+            e.elements.iter().map(|l| l.dissipation).sum(),
+        );
+        ledger.book(EnergyTerm::RunningWork, resistance * v);
+        let climbing: f64 = self
+            .vehicle
+            .bodies()
+            .iter()
+            .zip(&self.state.bodies)
+            .map(|(body, b)| body.mass * GRAVITY * gradient * (v + b.u[X]))
+            .sum();
+        ledger.book(EnergyTerm::GradientWork, climbing);
+        let train_rate = trailing_mass * v * self.evaluation.acceleration;
+        ledger.store(self.storage_rate() + train_rate);
+    }
+
+    fn stored_energy(&self, _ctx: &Context, y: &StateView, _ports: &Ports) -> f64 {
+        let v = y.get(self.speed);
+        let mut energy = 0.5 * self.lumped.map_or(0.0, |t| t.inertial_mass) * v * v;
+        for ((body, slots), rest) in self
+            .vehicle
+            .bodies()
+            .iter()
+            .zip(&self.slots)
+            .zip(&self.rest.bodies)
+        {
+            if body.kind == BodyKind::Guided {
+                continue;
+            }
+            let mut q = rest.q;
+            let mut u = [0.0; 6];
+            for &(k, qs, us) in slots {
+                if let Some(qs) = qs {
+                    q[k] = y.get(qs);
+                }
+                u[k] = y.get(us);
+            }
+            let m = body.mass;
+            energy += 0.5 * m * ((v + u[X]).powi(2) + u[1] * u[1] + u[Z] * u[Z]);
+            energy += m * GRAVITY * q[Z];
+            for (k, inertia) in (3..6).zip(body.inertia.iter()) {
+                energy += 0.5 * inertia * u[k] * u[k];
+            }
+        }
+        energy
+            + self
+                .vehicle
+                .suspensions()
+                .iter()
+                .zip(&self.evaluation.elements)
+                .map(|(s, load)| s.potential_energy(load))
+                .sum::<f64>()
+    }
+
+    fn outputs(&self, _ctx: &Context, _y: &StateView, ports: &Ports, sink: &mut dyn OutputSink) {
+        use SignalGroup::{Detail, Figures};
+        let e = &self.evaluation;
+        let body = &ports.body;
+        sink.put(
+            Figures,
+            &|| Signal::new("speed", "km/h", "locomotive speed"),
+            body.speed * 3.6,
+        );
+        sink.put(
+            Detail,
+            &|| Signal::new("a", "m/s²", "locomotive acceleration"),
+            body.acceleration,
+        );
+        sink.put(
+            Figures,
+            &|| {
+                Signal::new(
+                    "F_t",
+                    "N",
+                    "tractive effort: sum of the longitudinal contact forces",
+                )
+            },
+            body.force,
+        );
+        sink.put(
+            Detail,
+            &|| {
+                Signal::new(
+                    "F_drawbar",
+                    "N",
+                    "drawbar force (0 with the lumped trailing load)",
+                )
+            },
+            body.coupler_force,
+        );
+        sink.put(Detail, &|| Signal::new("F_res", "N", "running and gradient resistance of the whole train (the locomotive's gradient acts on its bodies)"), body.train_resistance);
+        for (j, (&w, c)) in self.vehicle.wheelsets().iter().zip(&e.contacts).enumerate() {
+            let n = j + 1;
+            let centre = self.vehicle.bodies()[w].centre;
+            let b = &self.state.bodies[w];
+            let first = if n == 1 { Figures } else { Detail };
+            let port = &ports.wheelsets[j];
+            sink.put(
+                Detail,
+                &|| {
+                    Signal::new(
+                        format!("omega_w{n}"),
+                        "rad/s",
+                        format!("angular velocity of wheelset {n}"),
+                    )
+                },
+                port.speed,
+            );
+            sink.put(
+                first,
+                &|| {
+                    Signal::new(
+                        format!("x_w{n}"),
+                        "m",
+                        format!("chainage of the centre of wheelset {n}"),
+                    )
+                },
+                self.state.s + centre.x + b.q[X],
+            );
+            sink.put(
+                first,
+                &|| {
+                    Signal::new(
+                        format!("v_w{n}"),
+                        "m/s",
+                        format!("velocity of the centre of wheelset {n}"),
+                    )
+                },
+                self.state.v + b.u[X],
+            );
+            sink.put(Figures, &|| Signal::new(format!("s_{n}"), "-", format!("longitudinal creepage of the left wheel of wheelset {n} (< 0 when driving)")), port.creepage);
+            sink.put(first, &|| Signal::new(format!("M_t{n}L"), "N·m", format!("traction torque at the contact of the left wheel of wheelset {n}, F_x{n}L·r")), c.wheels[0].force.x * c.wheels[0].rolling_radius);
+            sink.put(
+                Detail,
+                &|| {
+                    Signal::new(
+                        format!("dx_w{n}"),
+                        "mm",
+                        format!("longitudinal displacement of wheelset {n} relative to its frame"),
+                    )
+                },
+                b.q[X] * 1e3,
+            );
+            sink.put(
+                Detail,
+                &|| {
+                    Signal::new(
+                        format!("y_w{n}"),
+                        "mm",
+                        format!("lateral displacement of wheelset {n}"),
+                    )
+                },
+                b.q[1] * 1e3,
+            );
+            sink.put(
+                Detail,
+                &|| {
+                    Signal::new(
+                        format!("yaw_w{n}"),
+                        "mrad",
+                        format!("yaw angle of wheelset {n}"),
+                    )
+                },
+                b.q[5] * 1e3,
+            );
+            for (k, side) in ["L", "R"].into_iter().enumerate() {
+                let wheel = &c.wheels[k];
+                let group = if n == 1 && k == 0 { Figures } else { Detail };
+                let name = if k == 0 { "left" } else { "right" };
+                sink.put(group, &|| Signal::new(format!("F_x{n}{side}"), "N", format!("longitudinal contact force of the rail on the {name} wheel of wheelset {n}")), wheel.force.x);
+                sink.put(group, &|| Signal::new(format!("F_y{n}{side}"), "N", format!("lateral contact force of the rail on the {name} wheel of wheelset {n} (+ left)")), wheel.force.y);
+                sink.put(
+                    Detail,
+                    &|| {
+                        Signal::new(
+                            format!("Q_{n}{side}"),
+                            "N",
+                            format!("vertical wheel load on the {name} rail of wheelset {n}"),
+                        )
+                    },
+                    wheel.force.z,
+                );
+                sink.put(Detail, &|| Signal::new(format!("YQ_{n}{side}"), "-", format!("derailment quotient Y/Q of the {name} wheel of wheelset {n}, Y towards the field side")), if wheel.force.z > 0.0 { -(if k == 0 { 1.0 } else { -1.0 }) * wheel.force.y / wheel.force.z } else { 0.0 });
+                sink.put(
+                    Detail,
+                    &|| {
+                        Signal::new(
+                            format!("wheel_y_{n}{side}"),
+                            "mm",
+                            format!("contact point on the {name} wheel profile of wheelset {n}"),
+                        )
+                    },
+                    wheel.wheel_y * 1e3,
+                );
+                sink.put(
+                    Detail,
+                    &|| {
+                        Signal::new(
+                            format!("rail_y_{n}{side}"),
+                            "mm",
+                            format!("contact point on the {name} rail profile under wheelset {n}"),
+                        )
+                    },
+                    wheel.rail_y * 1e3,
+                );
+                sink.put(Detail, &|| Signal::new(format!("a_{n}{side}"), "mm", format!("longitudinal semi-axis of the {name} contact ellipse of wheelset {n}")), wheel.semi_axes[0] * 1e3);
+                sink.put(
+                    Detail,
+                    &|| {
+                        Signal::new(
+                            format!("b_{n}{side}"),
+                            "mm",
+                            format!(
+                                "lateral semi-axis of the {name} contact ellipse of wheelset {n}"
+                            ),
+                        )
+                    },
+                    wheel.semi_axes[1] * 1e3,
+                );
+                sink.put(
+                    Detail,
+                    &|| {
+                        Signal::new(
+                            format!("eta_{n}{side}"),
+                            "-",
+                            format!("lateral creepage of the {name} wheel of wheelset {n}"),
+                        )
+                    },
+                    wheel.creepage.lateral,
+                );
+                sink.put(
+                    Detail,
+                    &|| {
+                        Signal::new(
+                            format!("P_f{n}{side}"),
+                            "W",
+                            format!("frictional power Tγ in the {name} contact of wheelset {n}"),
+                        )
+                    },
+                    wheel.friction_power,
+                );
+            }
+        }
+        for (body, b) in self.vehicle.bodies().iter().zip(&self.state.bodies) {
+            if body.kind == BodyKind::Wheelset || body.kind == BodyKind::Guided {
+                continue;
+            }
+            let name = body.name.replace(' ', "");
+            let free = |k: usize| body.kind.is_free(k);
+            for (k, (what, scale, unit)) in [
+                (0, ("longitudinal displacement", 1e3, "mm")),
+                (1, ("lateral displacement", 1e3, "mm")),
+                (2, ("vertical displacement", 1e3, "mm")),
+                (3, ("roll", 1e3, "mrad")),
+                (4, ("pitch", 1e3, "mrad")),
+                (5, ("yaw", 1e3, "mrad")),
+            ] {
+                if free(k) {
+                    sink.put(
+                        Detail,
+                        &|| {
+                            Signal::new(
+                                format!("{name}_{}", COORDINATES[k]),
+                                unit,
+                                format!("{what} of the {} relative to its frame", body.name),
+                            )
+                        },
+                        b.q[k] * scale,
+                    );
+                }
+            }
+        }
+    }
+
+    fn boxed_clone(&self) -> Box<dyn Component> {
+        Box::new(self.clone())
+    }
+}
