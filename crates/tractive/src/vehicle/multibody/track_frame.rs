@@ -84,7 +84,7 @@ impl TrackLine for SteadyCurve {
 pub struct RelativeFrame {
     /// Origin of B in A's axes, T (m).
     pub translation: Vector3<f64>,
-    /// Small rotation Δ of B's axes relative to A's: R_AB ≈ I + [Δ]× (rad).
+    /// Small rotation Δ of B's axes relative to A's: R_AB ≈ I + \[Δ\]× (rad).
     pub rotation: Vector3<f64>,
     /// dT/dσ while both frames move along the track together (-).
     pub translation_rate: Vector3<f64>,
