@@ -36,7 +36,7 @@ pub use contact_point::{
 pub use equilibrium::{Equilibrium, WheelLoads, LOAD_TOLERANCE};
 pub use layout::{GeometryError, RailPlacement};
 pub use rigid::RIGID_TOLERANCE;
-pub use search::{search, ContactGeometry, COARSE_STEP, REPORT_GAP};
+pub use search::{search, ContactGeometry, SeparationSample, COARSE_STEP, REPORT_GAP};
 pub use table::{ContactTable, TableSample};
 pub use yaw_table::YawContactTable;
 

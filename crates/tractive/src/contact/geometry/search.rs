@@ -35,6 +35,20 @@ const MAX_WALK: f64 = 20.0;
 /// Coarse candidates examined per wheel.
 const MAX_CANDIDATES: usize = 4;
 
+/// The undeformed wheel–rail separation at one wheel profile station.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SeparationSample {
+    /// Wheel profile y of the station (m).
+    pub wheel_y: f64,
+    /// Distance along the wheel normal to the rail, < 0 interpenetration, infinite where the
+    /// rail has no point below the station (m).
+    pub separation: f64,
+    /// Rolling radius of the station (m).
+    pub rolling_radius: f64,
+    /// Wheel profile slope dz/dy at the station (-).
+    pub slope: f64,
+}
+
 /// Wheel and rail profiles placed in the track, ready for repeated searches.
 #[derive(Debug, Clone)]
 pub struct ContactGeometry<'a> {
@@ -140,6 +154,42 @@ impl<'a> ContactGeometry<'a> {
             p.position[1] = -p.position[1];
         });
         WheelsetContacts { left, right }
+    }
+
+    /// The undeformed separation of `side`'s wheel from its rail at `count` (≥ 2) stations evenly
+    /// spaced over the wheel profile y from `from` to `to`: the distance along each station's
+    /// wheel normal to the rail (the same d(s) the search minimises; < 0 interpenetration) (m).
+    /// A station with no rail below it (or a failed ray) gets an infinite separation.
+    pub fn separation(
+        &self,
+        pose: &WheelsetPose,
+        side: Side,
+        from: f64,
+        to: f64,
+        count: usize,
+    ) -> Vec<SeparationSample> {
+        let frame = match side {
+            Side::Left => Frame::new(pose, self.nominal_radius),
+            Side::Right => Frame::new(&pose.mirrored(), self.nominal_radius),
+        };
+        let (w_lo, w_hi) = self.wheel.y_range();
+        let (r_lo, r_hi) = self.rail_range;
+        let count = count.max(2);
+        let step = (to - from) / (count - 1) as f64;
+        (0..count)
+            .map(|i| {
+                let s = (from + i as f64 * step).clamp(w_lo, w_hi);
+                let st = self.station(&frame, s);
+                let (d, u) = self.normal_distance(&st);
+                let above = u >= r_lo && u <= r_hi && d.is_finite();
+                SeparationSample {
+                    wheel_y: s,
+                    separation: if above { d } else { f64::INFINITY },
+                    rolling_radius: st.radius,
+                    slope: st.slope,
+                }
+            })
+            .collect()
     }
 
     /// Potential contact point of wheel station `s` (left wheel in `frame`).

@@ -1,8 +1,10 @@
-//! Normal wheel–rail contact: Hertz's elliptic contact and the hysteresis-damped normal force.
+//! Normal wheel–rail contact: Hertz's elliptic contact, the semi-Hertzian (non-elliptic) patch
+//! by virtual penetration and the hysteresis-damped normal force.
 
 pub mod damping;
 pub mod elliptic;
 pub mod hertz;
+pub mod semi_hertz;
 
 pub use hertz::{HertzEllipse, HertzError};
 

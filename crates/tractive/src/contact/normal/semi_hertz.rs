@@ -1,0 +1,464 @@
+//! Semi-Hertzian normal contact by virtual penetration, strip by strip (Kik & Piotrowski 1996;
+//! Piotrowski & Kik, VSD 46 (2008) 27), with the penetration factor and the longitudinal
+//! curvature fitted to Hertz's ellipse as Ayasse & Chollet do in STRIPES (VSD 43 (2005) 161).
+//!
+//! # Input
+//! Strips across the contact, side by side along the lateral coordinate η of the contact
+//! surface, each with its width w, the undeformed interpenetration h(η) of wheel and rail at the
+//! rigid approach (h > 0 overlap, h < 0 gap; the negative separation along the wheel normal) and
+//! the wheel's longitudinal radius R(η), so that the separation along a strip is
+//! f(x, η) = −h(η) + A(η)x², A = 1/(2R) (the rail is straight along x).
+//!
+//! # Method
+//! 1. **Rigid-overlap spans.** The connected ranges of η with h > 0. The true contact area lies
+//!    inside the rigid overlap (outside it the gap f + u_z is positive because the elastic
+//!    displacement u_z of a compressive pressure is), so two spans can never be one patch; each
+//!    span is one candidate patch ([`overlap_spans`]).
+//! 2. **Penetration factor fitted to Hertz.** In a span of half-width w_r with the largest
+//!    interpenetration δ, the lateral curvature is B = δ/w_r² (exact for a quadratic h) and the
+//!    longitudinal one A = 1/(2R) at the deepest strip. Hertz's ellipse of (A, B) gives the
+//!    factors ε_y = B b²/δ and ε_x = A a²/δ by which its semi-axes are smaller than those of the
+//!    rigid overlap (both ½ for a sphere). The virtual interpenetration is then
+//!    g(x, η) = h(η) − (1 − ε_y)δ − κA(η)x² with κ = ε_y/ε_x, so that g > 0 is exactly Hertz's
+//!    ellipse when h is quadratic; Kik and Piotrowski use one ε ≈ 0.55 and κ = 1 instead, which
+//!    reproduces Hertz's ellipse only for circular contact (and then with ε = ½).
+//! 3. **Combination rule.** Inside a span, the strips with g > 0 that are contiguous form one
+//!    patch: two interpenetration regions are one patch when the undeformed separation between
+//!    them stays within the virtual penetration (the neck's h exceeds (1 − ε_y)δ); where the
+//!    neck opens wider they are separate patches. Tread and flange contacts have separate rigid
+//!    overlaps and stay separate patches.
+//! 4. **Patch shape.** Half-length a(η) = √(g(0, η)/(κA(η))) per strip.
+//! 5. **Pressure.** p(x, η) = p₀√(g(x, η)/g_max), i.e. p = p₀√(g(η)/g_max)·√(1 − x²/a(η)²),
+//!    Hertz's distribution when h is quadratic (Kik & Piotrowski's form).
+//! 6. **Peak pressure** from Boussinesq's displacement at the deepest point (0, η₀): the total
+//!    normal displacement of both bodies there equals the interpenetration δ (Kik & Piotrowski),
+//!    δ = (1/(πE*)) ∫∫ p/r dA with 1/E* = 2(1 − ν²)/E. The x-integral of each strip is closed,
+//!    ∫ √(1 − x²/a²)/√(x² + d²) dx = 2√(a² + d²)(K(k) − E(k))/a with k′ = d/√(a² + d²); the
+//!    logarithmic singularity of the deepest strip is integrated over its width,
+//!    ∫ over |d| < w/2 of that ≈ 2w ln(8a/w); its neighbours take a 3-point Gauss rule in d.
+//! 7. **Normal force** N = Σ w p₀(η)·πa(η)/2, and its stiffness dN/dδ by a central difference of
+//!    the approach.
+//!
+//! The elastic interaction between two separate patches of one span is neglected (each satisfies
+//! the displacement condition with its own pressure), as in Kik & Piotrowski's method.
+
+use std::f64::consts::PI;
+
+use super::elliptic::complete_elliptic_integrals;
+use super::hertz::{HertzEllipse, HertzError};
+use super::Material;
+
+/// One strip of the undeformed separation across a contact.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SeparationStrip {
+    /// Lateral coordinate η of the strip centre along the contact surface (m).
+    pub lateral: f64,
+    /// Strip width along η (m, > 0).
+    pub width: f64,
+    /// Interpenetration at the rigid approach, h > 0 overlap, h < 0 gap (m).
+    pub interpenetration: f64,
+    /// Longitudinal radius of the wheel surface at the strip R; A = 1/(2R) (m).
+    pub rolling_radius: f64,
+}
+
+/// One strip of a semi-Hertzian patch: pressure p(x) = peak·√(1 − x²/a²) on |x| < a.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PatchStrip {
+    /// Lateral coordinate η of the strip centre (m).
+    pub lateral: f64,
+    /// Strip width (m).
+    pub width: f64,
+    /// Half-length a(η) along the rolling direction (m).
+    pub half_length: f64,
+    /// Pressure at the strip centre x = 0 (Pa).
+    pub peak_pressure: f64,
+    /// Index of the strip in the input slice (for its creepage and radius).
+    pub source: usize,
+}
+
+/// A non-elliptic contact patch from the virtual penetration.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SemiHertzPatch {
+    /// The loaded strips, increasing η.
+    pub strips: Vec<PatchStrip>,
+    /// Largest interpenetration δ of the patch (m).
+    pub approach: f64,
+    /// Index into `strips` of the deepest strip (where δ and p_max are).
+    pub deepest: usize,
+    /// Penetration factor ε_y of the span (virtual level (1 − ε_y)δ_span) (-).
+    pub penetration_factor: f64,
+    /// Normal force N = ∫∫ p dA (N).
+    pub normal_force: f64,
+    /// Largest pressure (Pa).
+    pub max_pressure: f64,
+    /// Lateral extent: where the virtual interpenetration g crosses zero, interpolated (m).
+    pub extent: (f64, f64),
+}
+
+/// Why a semi-Hertzian patch cannot be computed.
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+pub enum SemiHertzError {
+    /// A strip has a non-positive or non-finite width or radius, or a NaN interpenetration.
+    #[error(
+        "separation strip at {lateral} m: width {width} m and radius {radius} m must be positive \
+         and finite, interpenetration {interpenetration} m not NaN"
+    )]
+    InvalidStrip {
+        /// Lateral coordinate (m).
+        lateral: f64,
+        /// Width (m).
+        width: f64,
+        /// Rolling radius (m).
+        radius: f64,
+        /// Interpenetration (m).
+        interpenetration: f64,
+    },
+    /// The Hertz fit of the penetration factor failed.
+    #[error("semi-Hertzian fit of the penetration factor: {0}")]
+    Hertz(#[from] HertzError),
+}
+
+/// Gauss–Legendre nodes (on [−1, 1]) and weights of the 3-point rule.
+const GAUSS3: [(f64, f64); 3] = [
+    (-0.774_596_669_241_483_4, 5.0 / 9.0),
+    (0.0, 8.0 / 9.0),
+    (0.774_596_669_241_483_4, 5.0 / 9.0),
+];
+
+fn check(strips: &[SeparationStrip]) -> Result<(), SemiHertzError> {
+    for s in strips {
+        let ok = s.width > 0.0
+            && s.width.is_finite()
+            && s.rolling_radius > 0.0
+            && s.rolling_radius.is_finite()
+            && !s.interpenetration.is_nan()
+            && s.lateral.is_finite();
+        if !ok {
+            return Err(SemiHertzError::InvalidStrip {
+                lateral: s.lateral,
+                width: s.width,
+                radius: s.rolling_radius,
+                interpenetration: s.interpenetration,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Where h crosses zero between strips `i` and `j` (linear interpolation of h in η) (m).
+fn crossing(strips: &[SeparationStrip], inside: usize, outside: usize) -> f64 {
+    let (a, b) = (&strips[inside], &strips[outside]);
+    let (ha, hb) = (a.interpenetration, b.interpenetration);
+    let t = if hb.is_finite() && ha - hb > 0.0 {
+        ha / (ha - hb)
+    } else {
+        0.5
+    };
+    a.lateral + t * (b.lateral - a.lateral)
+}
+
+/// The rigid-overlap spans (h > 0) of `strips`: index ranges and their η edges (m).
+pub fn overlap_spans(strips: &[SeparationStrip]) -> Vec<(std::ops::Range<usize>, (f64, f64))> {
+    let mut spans = Vec::new();
+    let mut i = 0;
+    while i < strips.len() {
+        if strips[i].interpenetration > 0.0 {
+            let start = i;
+            while i < strips.len() && strips[i].interpenetration > 0.0 {
+                i += 1;
+            }
+            let first = &strips[start];
+            let last = &strips[i - 1];
+            let lo = if start > 0 {
+                crossing(strips, start, start - 1)
+            } else {
+                first.lateral - 0.5 * first.width
+            };
+            let hi = if i < strips.len() {
+                crossing(strips, i - 1, i)
+            } else {
+                last.lateral + 0.5 * last.width
+            };
+            spans.push((start..i, (lo, hi)));
+        } else {
+            i += 1;
+        }
+    }
+    spans
+}
+
+/// Penetration factors (ε_x, ε_y) = (A a²/δ, B b²/δ) of Hertz's ellipse for curvatures A, B
+/// (1/m): the semi-axes over those of the rigid overlap, squared (-).
+fn hertz_factors(curv_a: f64, curv_b: f64, material: &Material) -> Result<(f64, f64), HertzError> {
+    let e = HertzEllipse::from_curvatures(curv_a, curv_b, 1.0, material)?;
+    Ok((
+        curv_a * e.a * e.a / e.approach,
+        curv_b * e.b * e.b / e.approach,
+    ))
+}
+
+/// Strip x-integral of Boussinesq's kernel, ∫ √(1 − x²/a²)/√(x² + d²) dx over |x| < a,
+/// = 2√(a² + d²)(K − E)/a with k′ = d/√(a² + d²) (m⁰, dimensionless).
+fn strip_kernel(half_length: f64, distance: f64) -> f64 {
+    let hyp = half_length.hypot(distance);
+    let i = complete_elliptic_integrals(distance / hyp);
+    2.0 * hyp * i.first_minus_second / half_length
+}
+
+/// Boussinesq's displacement integral at the deepest strip per unit p₀ and 1/(πE*):
+/// Σ w s(η) ∫ √(1 − x²/a²)/r dx over the strips (m).
+fn influence(strips: &[PatchStrip], shapes: &[f64], deepest: usize) -> f64 {
+    let centre = strips[deepest].lateral;
+    strips
+        .iter()
+        .zip(shapes)
+        .enumerate()
+        .map(|(k, (s, &shape))| {
+            let w = s.width;
+            let d = (s.lateral - centre).abs();
+            let integral = if k == deepest {
+                2.0 * w * (8.0 * s.half_length / w).ln()
+            } else if k.abs_diff(deepest) <= 2 {
+                GAUSS3
+                    .iter()
+                    .map(|&(t, weight)| {
+                        0.5 * w * weight * strip_kernel(s.half_length, d + 0.5 * w * t)
+                    })
+                    .sum()
+            } else {
+                w * strip_kernel(s.half_length, d)
+            };
+            shape * integral
+        })
+        .sum()
+}
+
+/// Patches of one rigid-overlap span (`range` of `all`, h > 0, with `edges` its η limits).
+fn span_patches(
+    all: &[SeparationStrip],
+    range: std::ops::Range<usize>,
+    edges: (f64, f64),
+    material: &Material,
+) -> Result<Vec<SemiHertzPatch>, SemiHertzError> {
+    let strips = &all[range.clone()];
+    let Some((deep_k, deep)) = strips
+        .iter()
+        .enumerate()
+        .max_by(|a, b| a.1.interpenetration.total_cmp(&b.1.interpenetration))
+    else {
+        return Ok(Vec::new());
+    };
+    let base = deep.interpenetration;
+    let half_width = 0.5 * (edges.1 - edges.0);
+    if !(base > 0.0 && half_width > 0.0) {
+        return Ok(Vec::new());
+    }
+    let curv_b = base / (half_width * half_width);
+    let curv_a = 0.5 / strips[deep_k].rolling_radius;
+    let (eps_x, eps_y) = hertz_factors(curv_a, curv_b, material)?;
+    let kappa = eps_y / eps_x;
+    let level = (1.0 - eps_y) * base;
+    let e_star = material.contact_modulus();
+
+    let mut patches = Vec::new();
+    let mut k = 0;
+    while k < strips.len() {
+        if strips[k].interpenetration - level <= 0.0 {
+            k += 1;
+            continue;
+        }
+        let start = k;
+        let mut run = Vec::new();
+        let mut virtual_depth = Vec::new();
+        while k < strips.len() && strips[k].interpenetration - level > 0.0 {
+            let s = &strips[k];
+            let g = s.interpenetration - level;
+            run.push(PatchStrip {
+                lateral: s.lateral,
+                width: s.width,
+                half_length: (2.0 * s.rolling_radius * g / kappa).sqrt(),
+                peak_pressure: 0.0,
+                source: range.start + k,
+            });
+            virtual_depth.push(g);
+            k += 1;
+        }
+        let (deepest, g_max) = virtual_depth
+            .iter()
+            .copied()
+            .enumerate()
+            .max_by(|a, b| a.1.total_cmp(&b.1))
+            .unwrap_or((0, 0.0));
+        let edge = |inside: usize, outside: Option<usize>, limit: f64| {
+            let (eta_in, g_in) = (
+                strips[inside].lateral,
+                strips[inside].interpenetration - level,
+            );
+            let (eta_out, g_out) = outside.map_or((limit, -level), |o| {
+                (strips[o].lateral, strips[o].interpenetration - level)
+            });
+            eta_in + g_in / (g_in - g_out) * (eta_out - eta_in)
+        };
+        let extent = (
+            edge(start, start.checked_sub(1), edges.0),
+            edge(k - 1, (k < strips.len()).then_some(k), edges.1),
+        );
+        let shapes: Vec<f64> = virtual_depth.iter().map(|g| (g / g_max).sqrt()).collect();
+        let approach = g_max + level;
+        let p0 = PI * e_star * approach / influence(&run, &shapes, deepest);
+        let mut normal_force = 0.0;
+        for (s, shape) in run.iter_mut().zip(&shapes) {
+            s.peak_pressure = p0 * shape;
+            normal_force += s.width * s.peak_pressure * 0.5 * PI * s.half_length;
+        }
+        patches.push(SemiHertzPatch {
+            strips: run,
+            approach,
+            deepest,
+            penetration_factor: eps_y,
+            normal_force,
+            max_pressure: p0,
+            extent,
+        });
+    }
+    Ok(patches)
+}
+
+/// The semi-Hertzian patches of `strips` (increasing η) by the method of the module docs:
+/// pressure p = p₀√(g/g_max), p₀ from δ = (1/(πE*))∫∫p/r dA (Pa), N = ∫∫p dA (N).
+pub fn patches(
+    strips: &[SeparationStrip],
+    material: &Material,
+) -> Result<Vec<SemiHertzPatch>, SemiHertzError> {
+    check(strips)?;
+    let mut out = Vec::new();
+    for (range, edges) in overlap_spans(strips) {
+        out.extend(span_patches(strips, range, edges, material)?);
+    }
+    Ok(out)
+}
+
+/// Total normal force of `strips` and its stiffness dN/dδ under a rigid approach along the
+/// normal, by a central difference of ±0.1 % of the largest interpenetration (N, N/m).
+pub fn force_and_stiffness(
+    strips: &[SeparationStrip],
+    material: &Material,
+) -> Result<(f64, f64), SemiHertzError> {
+    let delta = strips
+        .iter()
+        .map(|s| s.interpenetration)
+        .fold(0.0, f64::max);
+    if delta <= 0.0 {
+        check(strips)?;
+        return Ok((0.0, 0.0));
+    }
+    let total = |shift: f64| -> Result<f64, SemiHertzError> {
+        let shifted: Vec<SeparationStrip> = strips
+            .iter()
+            .map(|s| SeparationStrip {
+                interpenetration: s.interpenetration + shift,
+                ..*s
+            })
+            .collect();
+        Ok(patches(&shifted, material)?
+            .iter()
+            .map(|p| p.normal_force)
+            .sum())
+    };
+    let h = 1e-3 * delta;
+    Ok((total(0.0)?, (total(h)? - total(-h)?) / (2.0 * h)))
+}
+
+impl SemiHertzPatch {
+    /// Area Σ 2a(η)w (m²).
+    pub fn area(&self) -> f64 {
+        self.strips
+            .iter()
+            .map(|s| 2.0 * s.half_length * s.width)
+            .sum()
+    }
+
+    /// Longest half-length along the rolling direction (m).
+    pub fn max_half_length(&self) -> f64 {
+        self.strips
+            .iter()
+            .map(|s| s.half_length)
+            .fold(0.0, f64::max)
+    }
+
+    /// Equivalent ellipse of the same area and lateral extent: b = half the extent, a = area/(πb) (m, m).
+    pub fn equivalent_ellipse(&self) -> (f64, f64) {
+        let (lo, hi) = self.extent;
+        let b = 0.5 * (hi - lo);
+        if b > 0.0 {
+            (self.area() / (PI * b), b)
+        } else {
+            (0.0, 0.0)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::contact::normal::hertz::hertz_constant;
+
+    /// Strips of a quadratic interpenetration h = δ − Bη² over 1.2 times the rigid overlap.
+    fn quadratic(delta: f64, curv_b: f64, radius: f64, count: usize) -> Vec<SeparationStrip> {
+        let half = 1.2 * (delta / curv_b).sqrt();
+        let width = 2.0 * half / count as f64;
+        (0..count)
+            .map(|i| {
+                let eta = -half + (i as f64 + 0.5) * width;
+                SeparationStrip {
+                    lateral: eta,
+                    width,
+                    interpenetration: delta - curv_b * eta * eta,
+                    rolling_radius: radius,
+                }
+            })
+            .collect()
+    }
+
+    #[test]
+    fn hertzian_cases_agree_with_hertz_within_3_percent() {
+        let steel = Material::steel();
+        // Wheel 0.46 m on a 0.3 m crown; a sphere; an elongated flange-like ellipse; A > B.
+        for (radius, curv_b) in [
+            (0.46, 1.0 / 0.6),
+            (0.46, 0.5 / 0.46),
+            (0.46, 40.0),
+            (0.3, 0.3),
+        ] {
+            let curv_a = 0.5 / radius;
+            for delta in [2e-5, 8e-5] {
+                let strips = quadratic(delta, curv_b, radius, 120);
+                let found = patches(&strips, &steel).unwrap();
+                assert_eq!(found.len(), 1);
+                let p = &found[0];
+                let force = hertz_constant(curv_a, curv_b, &steel).unwrap() * delta.powf(1.5);
+                let h = HertzEllipse::from_curvatures(curv_a, curv_b, force, &steel).unwrap();
+                let (lo, hi) = p.extent;
+                let b = 0.5 * (hi - lo);
+                let checks = [
+                    ("a", p.max_half_length(), h.a),
+                    ("b", b, h.b),
+                    ("p_max", p.max_pressure, h.max_pressure),
+                    ("N", p.normal_force, force),
+                ];
+                for (name, got, want) in checks {
+                    let err = got / want - 1.0;
+                    eprintln!("R {radius} B {curv_b} δ {delta}: {name} {got:.4e} Hertz {want:.4e} ({:+.2} %)", 100.0 * err);
+                    assert!(err.abs() < 0.03, "{name}: {got} against Hertz {want}");
+                }
+                let (n, k) = force_and_stiffness(&strips, &steel).unwrap();
+                assert!((n / p.normal_force - 1.0).abs() < 1e-12);
+                // dN/dδ = (3/2)N/δ for Hertz.
+                assert!(
+                    (k / (1.5 * force / delta) - 1.0).abs() < 0.03,
+                    "stiffness {k}"
+                );
+            }
+        }
+    }
+}
