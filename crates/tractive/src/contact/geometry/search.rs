@@ -47,6 +47,11 @@ pub struct SeparationSample {
     pub rolling_radius: f64,
     /// Wheel profile slope dz/dy at the station (-).
     pub slope: f64,
+    /// The wheel point, track axes (m).
+    pub position: [f64; 3],
+    /// Angle of the wheel's normal there from the vertical, signed like
+    /// [`ContactPoint::contact_angle`] (rad).
+    pub contact_angle: f64,
 }
 
 /// Wheel and rail profiles placed in the track, ready for repeated searches.
@@ -78,6 +83,9 @@ struct Station {
     /// Wheel point (u, v) and unit normal (towards the rail) in the rail profile frame.
     q: (f64, f64),
     m: (f64, f64),
+    /// Wheel point in track axes and its outward normal's (y, z) there.
+    track: [f64; 3],
+    normal: (f64, f64),
     /// Wheel point x in track axes, rolling radius, profile slope and second derivative.
     x: f64,
     radius: f64,
@@ -182,11 +190,14 @@ impl<'a> ContactGeometry<'a> {
                 let st = self.station(&frame, s);
                 let (d, u) = self.normal_distance(&st);
                 let above = u >= r_lo && u <= r_hi && d.is_finite();
+                let y = side.sign() * st.track[1];
                 SeparationSample {
                     wheel_y: s,
                     separation: if above { d } else { f64::INFINITY },
                     rolling_radius: st.radius,
                     slope: st.slope,
+                    position: [st.track[0], y, st.track[2]],
+                    contact_angle: st.normal.0.atan2(-st.normal.1),
                 }
             })
             .collect()
@@ -217,6 +228,8 @@ impl<'a> ContactGeometry<'a> {
         let (ny, nz) = (rho[1] - k * frame.axle[1], rho[2] - k * frame.axle[2]);
         let inv = 1.0 / ny.hypot(nz);
         Station {
+            track: p,
+            normal: (ny * inv, nz * inv),
             q: self.placement.to_profile(p[1], p[2]),
             m: self.placement.dir_to_profile(ny * inv, nz * inv),
             x: p[0],

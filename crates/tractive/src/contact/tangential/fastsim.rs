@@ -22,7 +22,7 @@
 //! elliptic bound is the usual advice [pub: CONTACT guide].
 
 use super::kalker::KalkerCoefficients;
-use super::{ContactPatch, CreepForceLaw, CreepForces, Creepage};
+use super::{ContactPatch, CreepForceLaw, CreepForces, Creepage, StripPatch};
 use crate::contact::normal::Material;
 
 /// Pressure distribution defining the traction bound μ·p_z.
@@ -70,7 +70,104 @@ pub struct Fastsim {
     pub bound: TractionBound,
 }
 
+/// Kalker's flexibilities of an ellipse (m/Pa) and the spin length c = √(ab) (m).
+struct Flexibility {
+    l1: f64,
+    l2: f64,
+    l3: f64,
+    c_spin: f64,
+}
+
+impl Flexibility {
+    /// L1 = 8a/(3C11 G), L2 = 8a/(3C22 G), L3 = πa√(a/b)/(4C23 G) of the ellipse a, b (m/Pa).
+    fn of(a: f64, b: f64, material: &Material) -> Self {
+        let g = material.shear_modulus;
+        let c = KalkerCoefficients::at(a / b, material.poisson_ratio);
+        Self {
+            l1: 8.0 * a / (3.0 * c.c11 * g),
+            l2: 8.0 * a / (3.0 * c.c22 * g),
+            l3: std::f64::consts::PI * a * (a / b).sqrt() / (4.0 * c.c23 * g),
+            c_spin: (a * b).sqrt(),
+        }
+    }
+
+    /// 1/L with L = (|ξ|L1 + |η|L2 + c|φ|L3)/√(ξ² + η² + c²φ²) (Pa/m); `None` without creepage.
+    fn inverse(&self, creepage: &Creepage) -> Option<f64> {
+        let (xi, eta, phi) = (creepage.longitudinal, creepage.lateral, creepage.spin);
+        let weight = xi.hypot(eta).hypot(self.c_spin * phi);
+        if weight == 0.0 || weight.is_nan() {
+            return None;
+        }
+        Some(
+            weight / (xi.abs() * self.l1 + eta.abs() * self.l2 + self.c_spin * phi.abs() * self.l3),
+        )
+    }
+}
+
 impl CreepForceLaw for Fastsim {
+    /// FASTSIM strip by strip on a non-elliptic patch (Kik & Piotrowski 2008): each strip keeps
+    /// its own creepages (ξ_j, η_j, φ_j), so the rigid slip along it is (ξ_j, η_j + φ_j x); one
+    /// flexibility L for the patch, Kalker's weighted mean of L1, L2, L3 of the equivalent
+    /// ellipse at the load-weighted mean creepage (L1 if that vanishes); the bound is μ p_j·shape(x/a_j), p_j the patch's strip pressure and the shape the bound's
+    /// along-strip one, scaled so the discrete pressure sums to N (N, N, N·m).
+    fn strip_forces(&self, patch: &StripPatch, _reference_speed: f64) -> CreepForces {
+        let mu = self.friction_coefficient;
+        let eq = &patch.equivalent;
+        if !eq.is_loaded() || mu.is_nan() || mu <= 0.0 {
+            return CreepForces::default();
+        }
+        let flexibility = Flexibility::of(eq.a, eq.b, &self.material);
+        let inv_l = flexibility
+            .inverse(&patch.mean_creepage())
+            .unwrap_or(1.0 / flexibility.l1);
+        let nx = self.grid_x.max(1);
+        let du = 2.0 / nx as f64;
+        let u_at = |i: usize| 1.0 - (i as f64 + 0.5) * du;
+        let bound = self.bound;
+        let sum_x: f64 = (0..nx).map(|i| bound.along_strip(u_at(i)) * du).sum();
+        let weight: f64 = patch
+            .strips
+            .iter()
+            .map(|s| s.width * s.half_length * s.peak_pressure)
+            .sum();
+        if !(weight > 0.0 && weight.is_finite()) {
+            return CreepForces::default();
+        }
+        let scale = mu * eq.normal_force / (sum_x * weight);
+        let mut forces = CreepForces::default();
+        for (strip, creepage) in patch.strips.iter().zip(patch.creepages) {
+            let (xi, eta, phi) = (creepage.longitudinal, creepage.lateral, creepage.spin);
+            let (a, y) = (strip.half_length, strip.lateral);
+            let strip_bound = scale * strip.peak_pressure;
+            let (mut px, mut py) = (0.0_f64, 0.0_f64);
+            let mut x_prev = a;
+            let (mut sum_px, mut sum_py, mut sum_moment) = (0.0, 0.0, 0.0);
+            for i in 0..nx {
+                let u = u_at(i);
+                let x = a * u;
+                let dx = x - x_prev;
+                px += xi * inv_l * dx;
+                py += (eta + phi * 0.5 * (x + x_prev)) * inv_l * dx;
+                let limit = strip_bound * bound.along_strip(u);
+                let magnitude_sq = px * px + py * py;
+                if magnitude_sq > limit * limit {
+                    let shrink = limit / magnitude_sq.sqrt();
+                    px *= shrink;
+                    py *= shrink;
+                }
+                sum_px += px;
+                sum_py += py;
+                sum_moment += x * py - y * px;
+                x_prev = x;
+            }
+            let area = a * du * strip.width;
+            forces.fx += sum_px * area;
+            forces.fy += sum_py * area;
+            forces.mz += sum_moment * area;
+        }
+        forces
+    }
+
     /// Creep forces by Kalker's FASTSIM (Kalker 1982) (N, N, N·m); `reference_speed` is not used.
     fn forces(
         &self,
@@ -83,18 +180,10 @@ impl CreepForceLaw for Fastsim {
             return CreepForces::default();
         }
         let (a, b) = (patch.a, patch.b);
-        let g = self.material.shear_modulus;
-        let c = KalkerCoefficients::at(a / b, self.material.poisson_ratio);
-        let l1 = 8.0 * a / (3.0 * c.c11 * g);
-        let l2 = 8.0 * a / (3.0 * c.c22 * g);
-        let l3 = std::f64::consts::PI * a * (a / b).sqrt() / (4.0 * c.c23 * g);
         let (xi, eta, phi) = (creepage.longitudinal, creepage.lateral, creepage.spin);
-        let c_spin = (a * b).sqrt();
-        let weight = xi.hypot(eta).hypot(c_spin * phi);
-        if weight == 0.0 || weight.is_nan() {
+        let Some(inv_l) = Flexibility::of(a, b, &self.material).inverse(creepage) else {
             return CreepForces::default();
-        }
-        let inv_l = weight / (xi.abs() * l1 + eta.abs() * l2 + c_spin * phi.abs() * l3);
+        };
 
         let nx = self.grid_x.max(1);
         let ny = self.grid_y.max(1);
@@ -292,5 +381,61 @@ mod tests {
         assert_eq!(law.forces(&unloaded, &c, 1.0), CreepForces::default());
         law.friction_coefficient = 0.0;
         assert_eq!(law.forces(&patch(1.0), &c, 1.0), CreepForces::default());
+    }
+
+    #[test]
+    fn strip_wise_on_an_ellipse_equals_fastsim_on_the_ellipse() {
+        use crate::contact::normal::semi_hertz::PatchStrip;
+        let law = fastsim(TractionBound::Elliptic, 30);
+        for g in [0.4, 1.0, 2.5] {
+            let p = patch(g);
+            // Other strips than the ellipse's 30: the two agree to their discretisation.
+            let ny = 45;
+            let dv = 2.0 / ny as f64;
+            let strips: Vec<PatchStrip> = (0..ny)
+                .map(|j| {
+                    let v = -1.0 + (j as f64 + 0.5) * dv;
+                    let root = ((1.0 - v) * (1.0 + v)).sqrt();
+                    PatchStrip {
+                        lateral: p.b * v,
+                        width: p.b * dv,
+                        half_length: p.a * root,
+                        peak_pressure: root,
+                        source: j,
+                    }
+                })
+                .collect();
+            for c in [
+                creep(1e-4, 0.0, 0.0),
+                creep(2e-3, 0.0, 0.0),
+                creep(0.0, -1e-3, 0.0),
+                creep(-4e-4, 6e-4, 0.0),
+                creep(0.0, 0.0, 0.3),
+                creep(5e-4, -2e-4, 0.5),
+                creep(0.05, 0.0, 0.0),
+            ] {
+                let creepages: Vec<Creepage> = strips
+                    .iter()
+                    .map(|s| creep(c.longitudinal - c.spin * s.lateral, c.lateral, c.spin))
+                    .collect();
+                let strip_patch = StripPatch {
+                    strips: &strips,
+                    creepages: &creepages,
+                    equivalent: p,
+                };
+                let f = law.strip_forces(&strip_patch, 1.0);
+                let e = law.forces(&p, &c, 1.0);
+                let scale = e.tangential_magnitude();
+                let err = (f.fx - e.fx).hypot(f.fy - e.fy) / scale;
+                eprintln!(
+                    "a/b {g} {c:?}: strips {f:?} ellipse {e:?} ({:.3} %)",
+                    100.0 * err
+                );
+                assert!(err < 0.015, "a/b {g} {c:?}: {f:?} against {e:?}");
+                if c.spin != 0.0 {
+                    assert!((f.mz / e.mz - 1.0).abs() < 0.02, "Mz {f:?} against {e:?}");
+                }
+            }
+        }
     }
 }

@@ -24,6 +24,7 @@ pub mod polach;
 
 pub use creepage::Creepage;
 
+use crate::contact::normal::semi_hertz::PatchStrip;
 use crate::contact::normal::HertzEllipse;
 
 /// Contact patch seen by a creep-force law: Hertz semi-axes and the normal force.
@@ -76,6 +77,38 @@ impl CreepForces {
     }
 }
 
+/// A non-elliptic patch seen by a creep-force law: its strips, the creepages of each strip and
+/// the equivalent ellipse.
+#[derive(Debug, Clone, Copy)]
+pub struct StripPatch<'a> {
+    /// Strips across the patch; `lateral` is the contact-frame y of the strip centre relative
+    /// to the patch's reference point (m).
+    pub strips: &'a [PatchStrip],
+    /// Creepages of each strip (ξ, η, φ at the strip's own point), parallel to `strips`.
+    pub creepages: &'a [Creepage],
+    /// Equivalent ellipse (same area and lateral extent) carrying the normal force.
+    pub equivalent: ContactPatch,
+}
+
+impl StripPatch<'_> {
+    /// Creepages averaged with the strips' normal forces N_j = w_j p_j πa_j/2 as weights (-, -, 1/m).
+    pub fn mean_creepage(&self) -> Creepage {
+        let (mut sum, mut xi, mut eta, mut phi) = (0.0, 0.0, 0.0, 0.0);
+        for (s, c) in self.strips.iter().zip(self.creepages) {
+            let n = s.width * s.peak_pressure * s.half_length;
+            sum += n;
+            xi += n * c.longitudinal;
+            eta += n * c.lateral;
+            phi += n * c.spin;
+        }
+        if sum > 0.0 {
+            Creepage::new(xi / sum, eta / sum, phi / sum)
+        } else {
+            Creepage::new(0.0, 0.0, 0.0)
+        }
+    }
+}
+
 /// A creep-force law: tangential forces from the patch, the creepages and the reference speed.
 pub trait CreepForceLaw {
     /// Forces of the rail on the wheel; `reference_speed` V_ref (m/s) turns creepage into slip
@@ -86,6 +119,13 @@ pub trait CreepForceLaw {
         creepage: &Creepage,
         reference_speed: f64,
     ) -> CreepForces;
+
+    /// Forces on a non-elliptic patch (N, N, N·m). By default the law's own forces on the
+    /// equivalent ellipse at the load-weighted mean creepage (how Polach and Kalker's linear law
+    /// are adapted); FASTSIM works strip by strip instead.
+    fn strip_forces(&self, patch: &StripPatch, reference_speed: f64) -> CreepForces {
+        self.forces(&patch.equivalent, &patch.mean_creepage(), reference_speed)
+    }
 }
 
 /// Frictional power dissipated in the contact, P = −(F_x ξ + F_y η + M_z φ)·V_ref (W, ≥ 0).
