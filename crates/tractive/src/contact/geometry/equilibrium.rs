@@ -1,5 +1,6 @@
 //! Vertical equilibrium: the wheelset height and roll at which the elastic (Hertz) contact
-//! forces carry the given wheel loads.
+//! forces carry the given wheel loads, and the same for any vertical force model (another
+//! normal contact, or normal and creep forces together).
 
 use crate::contact::normal::Material;
 
@@ -12,6 +13,9 @@ use super::search::ContactGeometry;
 /// Relative tolerance on the carried loads; the search's rounding noise in the penetration
 /// (~1e−13 m against ~5e−5 m) limits it to a few 1e−9.
 pub const LOAD_TOLERANCE: f64 = 1e-8;
+
+/// Pose step of the finite-difference Jacobian of [`ContactGeometry::balance_vertical`] (m).
+pub const BALANCE_STEP: f64 = 1e-8;
 
 /// Vertical loads on the wheels, positive downwards onto the rails (N).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -138,5 +142,58 @@ impl ContactGeometry<'_> {
             pose.roll += dphi.clamp(-1e-4, 1e-4);
         }
         Err(fail)
+    }
+
+    /// Height and roll from `start` at which `vertical(pose)`, the vertical forces (left,
+    /// right) of any contact model (N), equal `loads` within `tolerance` (relative): Newton on
+    /// (z, φ) with a forward-difference Jacobian (steps [`BALANCE_STEP`] and
+    /// [`BALANCE_STEP`]/e₀), steps of at most 0.1 mm / 0.1 mrad; a wheel carrying nothing is
+    /// lowered onto its rail first.
+    pub fn balance_vertical<E: From<GeometryError>>(
+        &self,
+        start: WheelsetPose,
+        loads: WheelLoads,
+        tolerance: f64,
+        mut vertical: impl FnMut(&WheelsetPose) -> Result<(f64, f64), E>,
+    ) -> Result<WheelsetPose, E> {
+        let mut pose = start;
+        let e0 = self.half_tape_distance();
+        for _ in 0..100 {
+            let (fl, fr) = vertical(&pose)?;
+            let (rl, rr) = (fl - loads.left, fr - loads.right);
+            if rl.abs() <= tolerance * loads.left && rr.abs() <= tolerance * loads.right {
+                return Ok(pose);
+            }
+            if fl <= 0.0 || fr <= 0.0 {
+                let lift = 1e-5;
+                pose.vertical -= lift;
+                pose.roll += if fl <= 0.0 { -lift } else { lift } / e0;
+                continue;
+            }
+            let dz = WheelsetPose {
+                vertical: pose.vertical + BALANCE_STEP,
+                ..pose
+            };
+            let dphi = WheelsetPose {
+                roll: pose.roll + BALANCE_STEP / e0,
+                ..pose
+            };
+            let (zl, zr) = vertical(&dz)?;
+            let (pl, pr) = vertical(&dphi)?;
+            let (al, ar) = ((zl - fl) / BALANCE_STEP, (zr - fr) / BALANCE_STEP);
+            let (bl, br) = ((pl - fl) * e0 / BALANCE_STEP, (pr - fr) * e0 / BALANCE_STEP);
+            let det = al * br - bl * ar;
+            if det.is_nan() || det.abs() < f64::MIN_POSITIVE {
+                break;
+            }
+            let step_z = -(rl * br - bl * rr) / det;
+            let step_phi = -(al * rr - ar * rl) / det;
+            pose.vertical += step_z.clamp(-1e-4, 1e-4);
+            pose.roll += step_phi.clamp(-1e-4, 1e-4);
+        }
+        Err(GeometryError::LoadsNotCarried {
+            lateral: pose.lateral,
+        }
+        .into())
     }
 }

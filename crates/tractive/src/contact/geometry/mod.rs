@@ -33,7 +33,7 @@ pub use contact_point::{
     ContactPoint, PatchKind, PrincipalCurvatures, Side, WheelContacts, WheelsetContacts,
     WheelsetPose, FLANGE_CONTACT_ANGLE, MAX_CONTACTS_PER_WHEEL,
 };
-pub use equilibrium::{Equilibrium, WheelLoads, LOAD_TOLERANCE};
+pub use equilibrium::{Equilibrium, WheelLoads, BALANCE_STEP, LOAD_TOLERANCE};
 pub use layout::{GeometryError, RailPlacement};
 pub use rigid::RIGID_TOLERANCE;
 pub use search::{search, ContactGeometry, SeparationSample, COARSE_STEP, REPORT_GAP};

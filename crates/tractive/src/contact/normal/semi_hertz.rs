@@ -22,11 +22,14 @@
 //!    g(x, η) = h(η) − (1 − ε_y)δ − κA(η)x² with κ = ε_y/ε_x, so that g > 0 is exactly Hertz's
 //!    ellipse when h is quadratic; Kik and Piotrowski use one ε ≈ 0.55 and κ = 1 instead, which
 //!    reproduces Hertz's ellipse only for circular contact (and then with ε = ½).
-//! 3. **Combination rule.** Inside a span, the strips with g > 0 that are contiguous form one
-//!    patch: two interpenetration regions are one patch when the undeformed separation between
-//!    them stays within the virtual penetration (the neck's h exceeds (1 − ε_y)δ); where the
-//!    neck opens wider they are separate patches. Tread and flange contacts have separate rigid
-//!    overlaps and stay separate patches.
+//! 3. **Combination rule.** A span may hold several lobes (local maxima δ_i of h) with a neck
+//!    (the lowest h) between neighbours. Two neighbouring lobes are one patch when the neck lies
+//!    within the virtual penetration of the shallower one, h_neck > (1 − ε_y)·min(δ_i, δ_j):
+//!    the region that lobe would occupy on its own reaches past the neck into the other. The
+//!    virtual level of such a group is (1 − ε_y) times its deepest δ, lowered to just below
+//!    (0.99 of) its lowest joined neck, so it is one patch with a narrow neck there. Lobes with
+//!    a deeper gap between them are separate patches, each with its own level. Tread and
+//!    flange contacts have separate rigid overlaps and are always separate patches.
 //! 4. **Patch shape.** Half-length a(η) = √(g(0, η)/(κA(η))) per strip.
 //! 5. **Pressure.** p(x, η) = p₀√(g(x, η)/g_max), i.e. p = p₀√(g(η)/g_max)·√(1 − x²/a(η)²),
 //!    Hertz's distribution when h is quadratic (Kik & Piotrowski's form).
@@ -118,6 +121,10 @@ pub enum SemiHertzError {
     Hertz(#[from] HertzError),
 }
 
+/// Virtual level of a closed neck, as a fraction of its interpenetration: just below it, so the
+/// neck is a narrow part of one patch.
+const NECK_LEVEL: f64 = 0.99;
+
 /// Gauss–Legendre nodes (on [−1, 1]) and weights of the 3-point rule.
 const GAUSS3: [(f64, f64); 3] = [
     (-0.774_596_669_241_483_4, 5.0 / 9.0),
@@ -205,32 +212,162 @@ fn strip_kernel(half_length: f64, distance: f64) -> f64 {
     2.0 * hyp * i.first_minus_second / half_length
 }
 
-/// Boussinesq's displacement integral at the deepest strip per unit p₀ and 1/(πE*):
-/// Σ w s(η) ∫ √(1 − x²/a²)/r dx over the strips (m).
-fn influence(strips: &[PatchStrip], shapes: &[f64], deepest: usize) -> f64 {
-    let centre = strips[deepest].lateral;
-    strips
-        .iter()
-        .zip(shapes)
+/// Boussinesq's compression at the centre of strip `own` of a run of strips,
+/// πE*·u_z = Σ w p₀(η′) ∫ √(1 − x²/a²)/r dx (Pa·m).
+fn compression(run: &[PatchStrip], own: usize) -> f64 {
+    let eta = run[own].lateral;
+    run.iter()
         .enumerate()
-        .map(|(k, (s, &shape))| {
+        .map(|(k, s)| {
             let w = s.width;
-            let d = (s.lateral - centre).abs();
-            let integral = if k == deepest {
+            let d = (s.lateral - eta).abs();
+            let integral = if k == own {
                 2.0 * w * (8.0 * s.half_length / w).ln()
-            } else if k.abs_diff(deepest) <= 2 {
+            } else if d <= 2.5 * w {
                 GAUSS3
                     .iter()
                     .map(|&(t, weight)| {
-                        0.5 * w * weight * strip_kernel(s.half_length, d + 0.5 * w * t)
+                        0.5 * w * weight * strip_kernel(s.half_length, (d + 0.5 * w * t).abs())
                     })
                     .sum()
             } else {
                 w * strip_kernel(s.half_length, d)
             };
-            shape * integral
+            s.peak_pressure * integral
         })
         .sum()
+}
+
+/// Shape of one span: the longitudinal factor κ, the virtual level and ε_y.
+struct SpanFit {
+    kappa: f64,
+    level: f64,
+    eps_y: f64,
+}
+
+/// The contiguous runs of g = h − level > 0 in `strips` (offset `start` in the input) as
+/// patches, each with p₀ from Boussinesq's condition at its deepest strip; `edges` the span's.
+fn runs(
+    strips: &[SeparationStrip],
+    start: usize,
+    edges: (f64, f64),
+    fit: &SpanFit,
+    e_star: f64,
+) -> Vec<SemiHertzPatch> {
+    let level = fit.level;
+    let mut patches = Vec::new();
+    let mut k = 0;
+    while k < strips.len() {
+        if strips[k].interpenetration - level <= 0.0 {
+            k += 1;
+            continue;
+        }
+        let first = k;
+        let mut run = Vec::new();
+        let mut virtual_depth = Vec::new();
+        while k < strips.len() && strips[k].interpenetration - level > 0.0 {
+            let s = &strips[k];
+            let g = s.interpenetration - level;
+            run.push(PatchStrip {
+                lateral: s.lateral,
+                width: s.width,
+                half_length: (2.0 * s.rolling_radius * g / fit.kappa).sqrt(),
+                peak_pressure: 0.0,
+                source: start + k,
+            });
+            virtual_depth.push(g);
+            k += 1;
+        }
+        let (deepest, g_max) = virtual_depth
+            .iter()
+            .copied()
+            .enumerate()
+            .max_by(|a, b| a.1.total_cmp(&b.1))
+            .unwrap_or((0, 0.0));
+        for (s, g) in run.iter_mut().zip(&virtual_depth) {
+            s.peak_pressure = (g / g_max).sqrt();
+        }
+        let edge = |inside: usize, outside: Option<usize>, limit: f64| {
+            let (eta_in, g_in) = (
+                strips[inside].lateral,
+                strips[inside].interpenetration - level,
+            );
+            let (eta_out, g_out) = outside.map_or((limit, -level), |o| {
+                (strips[o].lateral, strips[o].interpenetration - level)
+            });
+            eta_in + g_in / (g_in - g_out) * (eta_out - eta_in)
+        };
+        let extent = (
+            edge(first, first.checked_sub(1), edges.0),
+            edge(k - 1, (k < strips.len()).then_some(k), edges.1),
+        );
+        let approach = g_max + level;
+        let p0 = PI * e_star * approach / compression(&run, deepest);
+        let mut normal_force = 0.0;
+        for s in run.iter_mut() {
+            s.peak_pressure *= p0;
+            normal_force += s.width * s.peak_pressure * 0.5 * PI * s.half_length;
+        }
+        patches.push(SemiHertzPatch {
+            strips: run,
+            approach,
+            deepest,
+            penetration_factor: fit.eps_y,
+            normal_force,
+            max_pressure: p0,
+            extent,
+        });
+    }
+    patches
+}
+
+/// Groups of the interpenetration lobes of a span, combined by the rule of the module docs:
+/// index ranges of `strips` (bounded by the open necks) and the virtual level of each.
+fn lobe_groups(strips: &[SeparationStrip], eps_y: f64) -> Vec<(std::ops::Range<usize>, f64)> {
+    // Lobes (local maxima of h) and the neck (lowest strip) after each but the last.
+    let h = |k: usize| strips[k].interpenetration;
+    let mut lobes: Vec<usize> = Vec::new();
+    let mut necks: Vec<usize> = Vec::new();
+    for k in 0..strips.len() {
+        let rising = k == 0 || h(k) > h(k - 1);
+        let falling = k + 1 == strips.len() || h(k) >= h(k + 1);
+        if rising && falling {
+            if let Some(&last) = lobes.last() {
+                let neck = (last..=k)
+                    .min_by(|&a, &b| h(a).total_cmp(&h(b)))
+                    .unwrap_or(last);
+                necks.push(neck);
+            }
+            lobes.push(k);
+        }
+    }
+    let mut groups = Vec::new();
+    let mut start = 0;
+    let mut deepest = lobes.first().map_or(0.0, |&k| h(k));
+    let mut lowest_closed = f64::INFINITY;
+    for (n, &neck) in necks.iter().enumerate() {
+        let (left, right) = (h(lobes[n]), h(lobes[n + 1]));
+        if h(neck) > (1.0 - eps_y) * left.min(right) {
+            lowest_closed = lowest_closed.min(h(neck));
+            deepest = deepest.max(right);
+        } else {
+            groups.push((start..neck, group_level(deepest, lowest_closed, eps_y)));
+            start = neck + 1;
+            deepest = right;
+            lowest_closed = f64::INFINITY;
+        }
+    }
+    groups.push((
+        start..strips.len(),
+        group_level(deepest, lowest_closed, eps_y),
+    ));
+    groups
+}
+
+/// Virtual level of a group: (1 − ε_y)δ of its deepest lobe, lowered to just below its
+/// lowest closed neck so that the group is one patch (m).
+fn group_level(deepest: f64, lowest_closed_neck: f64, eps_y: f64) -> f64 {
+    ((1.0 - eps_y) * deepest).min(NECK_LEVEL * lowest_closed_neck)
 }
 
 /// Patches of one rigid-overlap span (`range` of `all`, h > 0, with `edges` its η limits).
@@ -256,72 +393,36 @@ fn span_patches(
     let curv_b = base / (half_width * half_width);
     let curv_a = 0.5 / strips[deep_k].rolling_radius;
     let (eps_x, eps_y) = hertz_factors(curv_a, curv_b, material)?;
-    let kappa = eps_y / eps_x;
-    let level = (1.0 - eps_y) * base;
     let e_star = material.contact_modulus();
-
-    let mut patches = Vec::new();
-    let mut k = 0;
-    while k < strips.len() {
-        if strips[k].interpenetration - level <= 0.0 {
-            k += 1;
-            continue;
-        }
-        let start = k;
-        let mut run = Vec::new();
-        let mut virtual_depth = Vec::new();
-        while k < strips.len() && strips[k].interpenetration - level > 0.0 {
-            let s = &strips[k];
-            let g = s.interpenetration - level;
-            run.push(PatchStrip {
-                lateral: s.lateral,
-                width: s.width,
-                half_length: (2.0 * s.rolling_radius * g / kappa).sqrt(),
-                peak_pressure: 0.0,
-                source: range.start + k,
-            });
-            virtual_depth.push(g);
-            k += 1;
-        }
-        let (deepest, g_max) = virtual_depth
-            .iter()
-            .copied()
-            .enumerate()
-            .max_by(|a, b| a.1.total_cmp(&b.1))
-            .unwrap_or((0, 0.0));
-        let edge = |inside: usize, outside: Option<usize>, limit: f64| {
-            let (eta_in, g_in) = (
-                strips[inside].lateral,
-                strips[inside].interpenetration - level,
-            );
-            let (eta_out, g_out) = outside.map_or((limit, -level), |o| {
-                (strips[o].lateral, strips[o].interpenetration - level)
-            });
-            eta_in + g_in / (g_in - g_out) * (eta_out - eta_in)
+    let mut found = Vec::new();
+    for (group, level) in lobe_groups(strips, eps_y) {
+        let fit = SpanFit {
+            kappa: eps_y / eps_x,
+            level,
+            eps_y,
         };
-        let extent = (
-            edge(start, start.checked_sub(1), edges.0),
-            edge(k - 1, (k < strips.len()).then_some(k), edges.1),
+        // A group bounded by an open neck ends there; the span's own edges bound the rest.
+        let group_edges = (
+            if group.start == 0 {
+                edges.0
+            } else {
+                strips[group.start - 1].lateral
+            },
+            if group.end == strips.len() {
+                edges.1
+            } else {
+                strips[group.end].lateral
+            },
         );
-        let shapes: Vec<f64> = virtual_depth.iter().map(|g| (g / g_max).sqrt()).collect();
-        let approach = g_max + level;
-        let p0 = PI * e_star * approach / influence(&run, &shapes, deepest);
-        let mut normal_force = 0.0;
-        for (s, shape) in run.iter_mut().zip(&shapes) {
-            s.peak_pressure = p0 * shape;
-            normal_force += s.width * s.peak_pressure * 0.5 * PI * s.half_length;
-        }
-        patches.push(SemiHertzPatch {
-            strips: run,
-            approach,
-            deepest,
-            penetration_factor: eps_y,
-            normal_force,
-            max_pressure: p0,
-            extent,
-        });
+        found.extend(runs(
+            &strips[group.clone()],
+            range.start + group.start,
+            group_edges,
+            &fit,
+            e_star,
+        ));
     }
-    Ok(patches)
+    Ok(found)
 }
 
 /// The semi-Hertzian patches of `strips` (increasing η) by the method of the module docs:
@@ -460,5 +561,70 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// Strips of h = max over lobes (δ_k − B_k(η − η_k)²) from η `from` to `to`.
+    fn lobes(lobes: &[(f64, f64, f64)], from: f64, to: f64, count: usize) -> Vec<SeparationStrip> {
+        let width = (to - from) / count as f64;
+        (0..count)
+            .map(|i| {
+                let eta = from + (i as f64 + 0.5) * width;
+                let h = lobes
+                    .iter()
+                    .map(|&(centre, delta, curv_b)| delta - curv_b * (eta - centre).powi(2))
+                    .fold(f64::NEG_INFINITY, f64::max);
+                SeparationStrip {
+                    lateral: eta,
+                    width,
+                    interpenetration: h,
+                    rolling_radius: 0.46,
+                }
+            })
+            .collect()
+    }
+
+    #[test]
+    fn tread_and_flange_overlaps_stay_separate_patches_without_interaction() {
+        let steel = Material::steel();
+        // A tread lobe (δ 30 µm, B 1.5/m) and a flange lobe 30 mm away (δ 20 µm, B 60/m).
+        let tread = (0.0, 3e-5, 1.5);
+        let flange = (0.03, 2e-5, 60.0);
+        let both = patches(&lobes(&[tread, flange], -0.01, 0.04, 2000), &steel).unwrap();
+        assert_eq!(both.len(), 2);
+        for (patch, lobe) in both.iter().zip([tread, flange]) {
+            let alone = patches(&lobes(&[lobe], -0.01, 0.04, 2000), &steel).unwrap();
+            assert_eq!(alone.len(), 1);
+            assert!((patch.normal_force / alone[0].normal_force - 1.0).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn close_lobes_combine_when_the_neck_is_within_the_virtual_penetration() {
+        let steel = Material::steel();
+        // Two conformal lobes 11 mm apart (h 15 and 7 µm, B 0.2/m, a neck of 4.3 µm, as the
+        // built-in S1002 on UIC60 has when centred): the neck is above the shallower lobe's
+        // virtual level (1 − ε_y)·7 µm: one patch.
+        let deep = (0.0, 1.5e-5, 0.2);
+        let shallow = (-0.011, 0.7e-5, 0.2);
+        let one = patches(&lobes(&[deep, shallow], -0.02, 0.01, 300), &steel).unwrap();
+        assert_eq!(
+            one.len(),
+            1,
+            "{:?}",
+            one.iter().map(|p| p.extent).collect::<Vec<_>>()
+        );
+        let (lo, hi) = one[0].extent;
+        assert!(lo < -0.011 && hi > 0.0, "{lo} {hi}");
+        // With B 0.35/m the rigid overlap still joins them, by a neck of 0.2 µm, below that
+        // level: two patches in one span.
+        let strips = lobes(
+            &[(0.0, 1.5e-5, 0.35), (-0.011, 0.7e-5, 0.35)],
+            -0.02,
+            0.01,
+            300,
+        );
+        assert_eq!(overlap_spans(&strips).len(), 1);
+        let two = patches(&strips, &steel).unwrap();
+        assert_eq!(two.len(), 2);
     }
 }

@@ -1,0 +1,469 @@
+//! The semi-Hertzian (non-elliptic) patches of one wheel and their forces: the undeformed
+//! separation sampled across the wheel's contact points, cut into patches by
+//! [`crate::contact::normal::semi_hertz`], each evaluated with the creepages of its own strips.
+//!
+//! Sampling. A coarse scan every [`COARSE_SPACING`] over the wheel profile from
+//! [`WINDOW`] before the first contact point to [`WINDOW`] after the last finds the rigid-overlap
+//! spans; each span is resampled with [`STRIPS_PER_SPAN`] strips (from the last coarse station
+//! outside it on either side). The strip coordinate η is the arc length along the wheel profile,
+//! the strip's longitudinal radius R = r√(1 + z′²) (Meusnier), its interpenetration the negative
+//! separation along the wheel normal ([`ContactGeometry::separation`]).
+//!
+//! Forces. Each patch takes its frame, reference speed and normal direction from the search's
+//! contact point nearest to its deepest strip. Every strip gets the creepages of its own wheel
+//! point (its rolling radius and contact angle), so the longitudinal creepage follows the rolling
+//! radius across a wide patch; the strips' forces are summed in the reference frame (the frames
+//! of the strips differ by their contact-angle difference, neglected). The creep law sees the
+//! strips through [`StripPatch`]: FASTSIM strip by strip, Polach and Kalker's linear law on the
+//! equivalent ellipse. The spin moment is taken about the deepest strip.
+
+use nalgebra::Vector3;
+
+use crate::contact::geometry::{
+    ContactGeometry, ContactPoint, GeometryError, SeparationSample, Side, WheelContacts,
+    WheelsetPose,
+};
+use crate::contact::kinematics::ContactKinematics;
+use crate::contact::normal::semi_hertz::{
+    overlap_spans, patches, PatchStrip, SemiHertzError, SemiHertzPatch, SeparationStrip,
+};
+use crate::contact::normal::Material;
+use crate::contact::patch::{TrackWrench, WheelsetContactModel};
+use crate::contact::tangential::{ContactPatch, CreepForces, Creepage, StripPatch};
+
+/// Station spacing of the coarse scan for rigid-overlap spans (m).
+pub const COARSE_SPACING: f64 = 2.5e-4;
+/// Distance scanned beyond the outermost contact points on the wheel profile (m).
+pub const WINDOW: f64 = 0.02;
+/// Strips across one rigid-overlap span.
+pub const STRIPS_PER_SPAN: usize = 100;
+
+/// One semi-Hertzian patch of a wheel with the samples its strips come from.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WheelPatch {
+    /// The patch; `strips[k].source` indexes `samples`.
+    pub patch: SemiHertzPatch,
+    /// The separation samples of the span the patch lies in.
+    pub samples: Vec<SeparationSample>,
+    /// The search's contact point nearest to the deepest strip (frame and kinematics).
+    pub reference: ContactPoint,
+}
+
+impl WheelPatch {
+    /// Wheel profile y of the patch's lateral edges, interpolated between strips (m).
+    pub fn wheel_y_extent(&self) -> (f64, f64) {
+        let strips = &self.patch.strips;
+        let (Some(first), Some(last)) = (strips.first(), strips.last()) else {
+            return (self.reference.wheel_y, self.reference.wheel_y);
+        };
+        let at = |strip: &PatchStrip, eta: f64| {
+            let s = &self.samples[strip.source];
+            s.wheel_y + (eta - strip.lateral) / s.slope.hypot(1.0)
+        };
+        (
+            at(first, self.patch.extent.0),
+            at(last, self.patch.extent.1),
+        )
+    }
+
+    /// Rolling radius of the patch, the strips' radii weighted with their normal forces,
+    /// Σ N_j r_j / Σ N_j with N_j = w_j p_j πa_j/2 (m).
+    pub fn rolling_radius(&self) -> f64 {
+        let (mut sum, mut weighted) = (0.0, 0.0);
+        for s in &self.patch.strips {
+            let n = s.width * s.peak_pressure * s.half_length;
+            sum += n;
+            weighted += n * self.samples[s.source].rolling_radius;
+        }
+        if sum > 0.0 {
+            weighted / sum
+        } else {
+            self.reference.rolling_radius
+        }
+    }
+
+    /// Wheel profile y of the deepest strip (m).
+    pub fn deepest_wheel_y(&self) -> f64 {
+        self.patch
+            .strips
+            .get(self.patch.deepest)
+            .map_or(self.reference.wheel_y, |s| self.samples[s.source].wheel_y)
+    }
+}
+
+/// Strips of `samples` (increasing wheel y): arc-length η, width, h = −separation, R = r√(1 + z′²).
+fn strips_of(samples: &[SeparationSample]) -> Vec<SeparationStrip> {
+    let mut eta = 0.0;
+    let n = samples.len();
+    samples
+        .iter()
+        .enumerate()
+        .map(|(i, s)| {
+            let arc = s.slope.hypot(1.0);
+            if i > 0 {
+                let prev = &samples[i - 1];
+                eta += (s.wheel_y - prev.wheel_y) * 0.5 * (arc + prev.slope.hypot(1.0));
+            }
+            let spacing = match (i.checked_sub(1), (i + 1 < n).then_some(i + 1)) {
+                (Some(a), Some(b)) => 0.5 * (samples[b].wheel_y - samples[a].wheel_y),
+                (Some(a), None) => s.wheel_y - samples[a].wheel_y,
+                (None, Some(b)) => samples[b].wheel_y - s.wheel_y,
+                (None, None) => 0.0,
+            };
+            SeparationStrip {
+                lateral: eta,
+                width: spacing * arc,
+                interpenetration: -s.separation,
+                rolling_radius: s.rolling_radius * arc,
+            }
+        })
+        .collect()
+}
+
+/// The semi-Hertzian patches of `side`'s wheel in `pose`, whose contact points (of
+/// [`ContactGeometry::search`]) are `contacts`; none when no point penetrates.
+pub fn wheel_patches(
+    geometry: &ContactGeometry,
+    pose: &WheelsetPose,
+    side: Side,
+    contacts: &WheelContacts,
+    material: &Material,
+) -> Result<Vec<WheelPatch>, SemiHertzError> {
+    let mut out = Vec::new();
+    if !contacts.iter().any(|p| p.penetration > 0.0) {
+        return Ok(out);
+    }
+    let lo = contacts
+        .iter()
+        .map(|p| p.wheel_y)
+        .fold(f64::INFINITY, f64::min)
+        - WINDOW;
+    let hi = contacts
+        .iter()
+        .map(|p| p.wheel_y)
+        .fold(f64::NEG_INFINITY, f64::max)
+        + WINDOW;
+    let count = ((hi - lo) / COARSE_SPACING).ceil() as usize + 1;
+    let coarse = geometry.separation(pose, side, lo, hi, count);
+    for (range, _) in overlap_spans(&strips_of(&coarse)) {
+        let from = coarse[range.start.saturating_sub(1)].wheel_y;
+        let to = coarse[range.end.min(coarse.len() - 1)].wheel_y;
+        let samples = geometry.separation(pose, side, from, to, STRIPS_PER_SPAN);
+        for patch in patches(&strips_of(&samples), material)? {
+            let Some(deep) = patch.strips.get(patch.deepest) else {
+                continue;
+            };
+            let deep_y = samples[deep.source].wheel_y;
+            let nearest = contacts.iter().min_by(|a, b| {
+                (a.wheel_y - deep_y)
+                    .abs()
+                    .total_cmp(&(b.wheel_y - deep_y).abs())
+            });
+            if let Some(reference) = nearest {
+                out.push(WheelPatch {
+                    patch,
+                    samples: samples.clone(),
+                    reference: *reference,
+                });
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// Why the semi-Hertzian patches of a wheelset cannot be found.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum NonEllipticError {
+    /// The contact geometry failed (search, rigid contact or the vertical balance).
+    #[error(transparent)]
+    Geometry(#[from] GeometryError),
+    /// A patch could not be computed.
+    #[error(transparent)]
+    SemiHertz(#[from] SemiHertzError),
+}
+
+/// The semi-Hertzian patches of both wheels (left, right) in `pose`.
+pub fn wheelset_patches(
+    geometry: &ContactGeometry,
+    pose: &WheelsetPose,
+    material: &Material,
+) -> Result<[Vec<WheelPatch>; 2], SemiHertzError> {
+    let contacts = geometry.search(pose);
+    Ok([
+        wheel_patches(geometry, pose, Side::Left, &contacts.left, material)?,
+        wheel_patches(geometry, pose, Side::Right, &contacts.right, material)?,
+    ])
+}
+
+/// Vertical component of a patch's normal force, N cos δ with δ the reference contact angle (N).
+pub fn normal_vertical(patch: &WheelPatch) -> f64 {
+    patch.patch.normal_force * patch.reference.contact_angle.cos()
+}
+
+/// A semi-Hertzian patch evaluated.
+#[derive(Debug, Clone, PartialEq)]
+pub struct NonEllipticEvaluation {
+    /// Kinematics at the reference contact point.
+    pub kinematics: ContactKinematics,
+    /// Normal force (N).
+    pub normal_force: f64,
+    /// Equivalent ellipse (same area and lateral extent): semi-axes a, b (m).
+    pub equivalent: (f64, f64),
+    /// Creep forces in the reference contact frame (N, N, N·m).
+    pub creep_forces: CreepForces,
+    /// The same forces and the normal force in track axes.
+    pub wrench: TrackWrench,
+}
+
+impl WheelsetContactModel<'_> {
+    /// Evaluates a semi-Hertzian patch: creepages per strip, then the law's
+    /// [`crate::contact::tangential::CreepForceLaw::strip_forces`] (N, N, N·m).
+    pub fn evaluate_non_elliptic(&self, patch: &WheelPatch) -> NonEllipticEvaluation {
+        let kinematics = ContactKinematics::at(
+            &patch.reference,
+            &self.pose,
+            self.nominal_radius,
+            &self.velocity,
+            self.regularisation_speed,
+        );
+        let sign = patch.reference.side.sign();
+        let centre = patch
+            .patch
+            .strips
+            .get(patch.patch.deepest)
+            .map_or(0.0, |s| s.lateral);
+        let (strips, creepages): (Vec<PatchStrip>, Vec<Creepage>) = patch
+            .patch
+            .strips
+            .iter()
+            .map(|s| {
+                let sample = &patch.samples[s.source];
+                let point = ContactPoint {
+                    wheel_y: sample.wheel_y,
+                    position: sample.position,
+                    contact_angle: sample.contact_angle,
+                    rolling_radius: sample.rolling_radius,
+                    ..patch.reference
+                };
+                let creepage = ContactKinematics::at(
+                    &point,
+                    &self.pose,
+                    self.nominal_radius,
+                    &self.velocity,
+                    self.regularisation_speed,
+                )
+                .creepage;
+                let strip = PatchStrip {
+                    lateral: sign * (s.lateral - centre),
+                    ..*s
+                };
+                (strip, creepage)
+            })
+            .unzip();
+        let normal_force = patch.patch.normal_force;
+        let (a, b) = patch.patch.equivalent_ellipse();
+        let strip_patch = StripPatch {
+            strips: &strips,
+            creepages: &creepages,
+            equivalent: ContactPatch { a, b, normal_force },
+        };
+        let creep_forces = self
+            .law
+            .strip_forces(&strip_patch, kinematics.reference_speed);
+        let frame = &kinematics.frame;
+        let (fx, fy, mz) = (creep_forces.fx, creep_forces.fy, creep_forces.mz);
+        NonEllipticEvaluation {
+            kinematics,
+            normal_force,
+            equivalent: (a, b),
+            creep_forces,
+            wrench: TrackWrench {
+                creep_force: frame.to_track(&Vector3::new(fx, fy, 0.0)),
+                force: frame.to_track(&Vector3::new(fx, fy, normal_force)),
+                moment: frame.to_track(&Vector3::new(0.0, 0.0, mz)),
+            },
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::contact::geometry::WheelLoads;
+    use crate::contact::kinematics::WheelsetVelocity;
+    use crate::contact::normal::HertzEllipse;
+    use crate::contact::profile::{s1002, uic60, Profile, S1002Params, TrackGauge, WheelsetDims};
+    use crate::contact::tangential::fastsim::{Fastsim, TractionBound};
+
+    const MU: f64 = 0.3;
+    const LAW: Fastsim = Fastsim {
+        material: Material::steel(),
+        friction_coefficient: MU,
+        grid_x: 30,
+        grid_y: 30,
+        bound: TractionBound::Elliptic,
+    };
+
+    fn profiles() -> (Profile, Profile) {
+        (
+            s1002::wheel(&S1002Params::default()).unwrap(),
+            uic60::rail(),
+        )
+    }
+
+    /// Pose carrying 10 kN per wheel with Hertz contact at `lateral`, and its contacts.
+    fn loaded(g: &ContactGeometry, lateral: f64) -> (WheelsetPose, WheelContacts) {
+        let loads = WheelLoads {
+            left: 10e3,
+            right: 10e3,
+        };
+        let eq = g
+            .vertical_equilibrium(lateral, 0.0, loads, &Material::steel())
+            .unwrap();
+        (eq.pose, eq.contacts.left)
+    }
+
+    /// Pose carrying 10 kN per wheel with semi-Hertzian contact at `lateral`, and its patches.
+    fn semi_loaded(g: &ContactGeometry, lateral: f64) -> (WheelsetPose, [Vec<WheelPatch>; 2]) {
+        let loads = WheelLoads {
+            left: 10e3,
+            right: 10e3,
+        };
+        let steel = Material::steel();
+        let pose = g
+            .balance_vertical(loaded(g, lateral).0, loads, 1e-6, |pose| {
+                let [l, r] = wheelset_patches(g, pose, &steel)?;
+                Ok::<_, NonEllipticError>((
+                    l.iter().map(normal_vertical).sum(),
+                    r.iter().map(normal_vertical).sum(),
+                ))
+            })
+            .unwrap();
+        (pose, wheelset_patches(g, &pose, &steel).unwrap())
+    }
+
+    /// The wheelset in `pose` at 2 m/s rolling freely on radius `rolling`.
+    fn model(pose: WheelsetPose, rolling: f64) -> WheelsetContactModel<'static> {
+        let r0 = WheelsetDims::default().nominal_rolling_radius;
+        WheelsetContactModel {
+            pose,
+            nominal_radius: r0,
+            velocity: WheelsetVelocity {
+                forward: 2.0,
+                rolling: 2.0 / rolling,
+                ..WheelsetVelocity::default()
+            },
+            regularisation_speed: 0.1,
+            material: Material::steel(),
+            law: &LAW,
+        }
+    }
+
+    #[test]
+    fn two_tread_points_of_the_centred_wheelset_are_one_patch_netting_no_longitudinal_force() {
+        // Pure rolling of the patch: ω = V/r with r its load-weighted rolling radius. In the
+        // linear limit (no saturation, μ = 10) the strips' opposite longitudinal forces cancel
+        // to 1e-4 of μN; at μ = 0.3 the lightly loaded strips of the shallow lobe and the neck
+        // slide partly and the net is 2.6 % of μN (FASTSIM's partial slip), above the 1 % that
+        // issue 8 asks of an exact solver.
+        let (w, r) = profiles();
+        let g =
+            ContactGeometry::new(&w, &r, &TrackGauge::default(), &WheelsetDims::default()).unwrap();
+        let (pose, [found, _]) = semi_loaded(&g, 0.0);
+        let contacts = g.search(&pose).left;
+        assert_eq!(
+            contacts.len(),
+            2,
+            "the built-in pair has two tread points here"
+        );
+        assert_eq!(found.len(), 1, "{found:?}");
+        let p = &found[0];
+        let (lo, hi) = p.wheel_y_extent();
+        // The patch spans both points (their wheel y −7.7 and 3.3 mm).
+        for c in contacts.iter() {
+            assert!(
+                c.wheel_y > lo && c.wheel_y < hi,
+                "{} outside {lo}..{hi}",
+                c.wheel_y
+            );
+        }
+        let rolling = p.rolling_radius();
+        let e = model(pose, rolling).evaluate_non_elliptic(p);
+        let hertz_net: f64 = contacts
+            .iter()
+            .map(|c| model(pose, rolling).evaluate(c, None))
+            .filter_map(|e| match e.load {
+                crate::contact::patch::PatchLoad::Loaded(l) => Some(l.creep_forces.fx),
+                _ => None,
+            })
+            .sum();
+        eprintln!(
+            "patch {:.2}..{:.2} mm, r {:.3} mm, N {:.0} N, p_max {:.0} MPa, a_max {:.2} mm, Fx {:.1} N \
+             (two Hertz ellipses: {hertz_net:.1} N), Fy {:.1} N",
+            lo * 1e3,
+            hi * 1e3,
+            rolling * 1e3,
+            e.normal_force,
+            p.patch.max_pressure * 1e-6,
+            p.patch.max_half_length() * 1e3,
+            e.creep_forces.fx,
+            e.creep_forces.fy
+        );
+        assert!(
+            e.creep_forces.fx.abs() < 0.03 * MU * e.normal_force,
+            "net Fx {} N against μN {} N",
+            e.creep_forces.fx,
+            MU * e.normal_force
+        );
+        let mut linear = LAW;
+        linear.friction_coefficient = 10.0;
+        let mut unsaturated = model(pose, rolling);
+        unsaturated.law = &linear;
+        let fx = unsaturated.evaluate_non_elliptic(p).creep_forces.fx;
+        assert!(
+            fx.abs() < 0.01 * MU * e.normal_force,
+            "linear net Fx {fx} N"
+        );
+        // The two Hertz ellipses at the same ω do not cancel (+45 N).
+        assert!(
+            hertz_net.abs() > 0.01 * MU * 10e3,
+            "the Hertz pair nets {hertz_net} N"
+        );
+    }
+
+    #[test]
+    fn a_single_tread_contact_agrees_with_hertz_within_3_percent() {
+        let (w, r) = profiles();
+        let g =
+            ContactGeometry::new(&w, &r, &TrackGauge::default(), &WheelsetDims::default()).unwrap();
+        for lateral in [-0.003, 0.002] {
+            let (pose, contacts) = loaded(&g, lateral);
+            assert_eq!(contacts.len(), 1, "at {lateral}");
+            let c = contacts.iter().next().unwrap();
+            let (n, _) = c.hertz_force(&Material::steel()).unwrap();
+            let (ca, cb) = c.curvatures.relative();
+            let h = HertzEllipse::from_curvatures(ca, cb, n, &Material::steel()).unwrap();
+            let found =
+                wheel_patches(&g, &pose, Side::Left, &contacts, &Material::steel()).unwrap();
+            assert_eq!(found.len(), 1);
+            let p = &found[0].patch;
+            let (lo, hi) = p.extent;
+            for (name, got, want) in [
+                ("a", p.max_half_length(), h.a),
+                ("b", 0.5 * (hi - lo), h.b),
+                ("p_max", p.max_pressure, h.max_pressure),
+                ("N", p.normal_force, n),
+            ] {
+                let err = got / want - 1.0;
+                eprintln!(
+                    "y {lateral}: {name} {got:.4e} Hertz {want:.4e} ({:+.2} %)",
+                    100.0 * err
+                );
+                assert!(
+                    err.abs() < 0.03,
+                    "y {lateral}: {name} {got} against Hertz {want}"
+                );
+            }
+        }
+    }
+}
