@@ -4,8 +4,8 @@
 //!
 //! Sampling. A coarse scan every [`COARSE_SPACING`] over the wheel profile from
 //! [`WINDOW`] before the first contact point to [`WINDOW`] after the last finds the rigid-overlap
-//! spans; each span is resampled with [`STRIPS_PER_SPAN`] strips (from the last coarse station
-//! outside it on either side). The strip coordinate η is the arc length along the wheel profile,
+//! spans; each span is resampled with the chosen number of strips (from the last coarse
+//! station outside it on either side). The strip coordinate η is the arc length along the wheel profile,
 //! the strip's longitudinal radius R = r√(1 + z′²) (Meusnier), its interpenetration the negative
 //! separation along the wheel normal ([`ContactGeometry::separation`]).
 //!
@@ -35,8 +35,6 @@ use crate::contact::tangential::{ContactPatch, CreepForces, Creepage, StripPatch
 pub const COARSE_SPACING: f64 = 2.5e-4;
 /// Distance scanned beyond the outermost contact points on the wheel profile (m).
 pub const WINDOW: f64 = 0.02;
-/// Strips across one rigid-overlap span.
-pub const STRIPS_PER_SPAN: usize = 100;
 
 /// One semi-Hertzian patch of a wheel with the samples its strips come from.
 #[derive(Debug, Clone, PartialEq)]
@@ -121,12 +119,14 @@ fn strips_of(samples: &[SeparationSample]) -> Vec<SeparationStrip> {
 }
 
 /// The semi-Hertzian patches of `side`'s wheel in `pose`, whose contact points (of
-/// [`ContactGeometry::search`]) are `contacts`; none when no point penetrates.
+/// [`ContactGeometry::search`]) are `contacts`, with `strips` strips per rigid-overlap span;
+/// none when no point penetrates.
 pub fn wheel_patches(
     geometry: &ContactGeometry,
     pose: &WheelsetPose,
     side: Side,
     contacts: &WheelContacts,
+    strips: usize,
     material: &Material,
 ) -> Result<Vec<WheelPatch>, SemiHertzError> {
     let mut out = Vec::new();
@@ -148,7 +148,7 @@ pub fn wheel_patches(
     for (range, _) in overlap_spans(&strips_of(&coarse)) {
         let from = coarse[range.start.saturating_sub(1)].wheel_y;
         let to = coarse[range.end.min(coarse.len() - 1)].wheel_y;
-        let samples = geometry.separation(pose, side, from, to, STRIPS_PER_SPAN);
+        let samples = geometry.separation(pose, side, from, to, strips);
         for patch in patches(&strips_of(&samples), material)? {
             let Some(deep) = patch.strips.get(patch.deepest) else {
                 continue;
@@ -182,16 +182,24 @@ pub enum NonEllipticError {
     SemiHertz(#[from] SemiHertzError),
 }
 
-/// The semi-Hertzian patches of both wheels (left, right) in `pose`.
+/// The semi-Hertzian patches of both wheels (left, right) in `pose`, `strips` per span.
 pub fn wheelset_patches(
     geometry: &ContactGeometry,
     pose: &WheelsetPose,
+    strips: usize,
     material: &Material,
 ) -> Result<[Vec<WheelPatch>; 2], SemiHertzError> {
     let contacts = geometry.search(pose);
     Ok([
-        wheel_patches(geometry, pose, Side::Left, &contacts.left, material)?,
-        wheel_patches(geometry, pose, Side::Right, &contacts.right, material)?,
+        wheel_patches(geometry, pose, Side::Left, &contacts.left, strips, material)?,
+        wheel_patches(
+            geometry,
+            pose,
+            Side::Right,
+            &contacts.right,
+            strips,
+            material,
+        )?,
     ])
 }
 
@@ -296,6 +304,7 @@ mod tests {
     use crate::contact::tangential::fastsim::{Fastsim, TractionBound};
 
     const MU: f64 = 0.3;
+    const STRIPS: usize = crate::contact::normal::choice::DEFAULT_SEMI_HERTZ_STRIPS;
     const LAW: Fastsim = Fastsim {
         material: Material::steel(),
         friction_coefficient: MU,
@@ -332,14 +341,14 @@ mod tests {
         let steel = Material::steel();
         let pose = g
             .balance_vertical(loaded(g, lateral).0, loads, 1e-6, |pose| {
-                let [l, r] = wheelset_patches(g, pose, &steel)?;
+                let [l, r] = wheelset_patches(g, pose, STRIPS, &steel)?;
                 Ok::<_, NonEllipticError>((
                     l.iter().map(normal_vertical).sum(),
                     r.iter().map(normal_vertical).sum(),
                 ))
             })
             .unwrap();
-        (pose, wheelset_patches(g, &pose, &steel).unwrap())
+        (pose, wheelset_patches(g, &pose, STRIPS, &steel).unwrap())
     }
 
     /// The wheelset in `pose` at 2 m/s rolling freely on radius `rolling`.
@@ -443,8 +452,8 @@ mod tests {
             let (n, _) = c.hertz_force(&Material::steel()).unwrap();
             let (ca, cb) = c.curvatures.relative();
             let h = HertzEllipse::from_curvatures(ca, cb, n, &Material::steel()).unwrap();
-            let found =
-                wheel_patches(&g, &pose, Side::Left, &contacts, &Material::steel()).unwrap();
+            let found = wheel_patches(&g, &pose, Side::Left, &contacts, STRIPS, &Material::steel())
+                .unwrap();
             assert_eq!(found.len(), 1);
             let p = &found[0].patch;
             let (lo, hi) = p.extent;

@@ -1,6 +1,7 @@
 //! Normal wheel–rail contact: Hertz's elliptic contact, the semi-Hertzian (non-elliptic) patch
 //! by virtual penetration and the hysteresis-damped normal force.
 
+pub mod choice;
 pub mod damping;
 pub mod elliptic;
 pub mod hertz;
