@@ -36,6 +36,10 @@ pub const COARSE_SPACING: f64 = 2.5e-4;
 /// Distance scanned beyond the outermost contact points on the wheel profile (m).
 pub const WINDOW: f64 = 0.02;
 
+/// Relative tolerance of a vertical balance with semi-Hertzian forces: the strips move with the
+/// pose, so N is smooth only to about 1e−7 of itself.
+pub const LOAD_TOLERANCE: f64 = 1e-6;
+
 /// One semi-Hertzian patch of a wheel with the samples its strips come from.
 #[derive(Debug, Clone, PartialEq)]
 pub struct WheelPatch {
@@ -340,7 +344,7 @@ mod tests {
         };
         let steel = Material::steel();
         let pose = g
-            .balance_vertical(loaded(g, lateral).0, loads, 1e-6, |pose| {
+            .balance_vertical(loaded(g, lateral).0, loads, LOAD_TOLERANCE, |pose| {
                 let [l, r] = wheelset_patches(g, pose, STRIPS, &steel)?;
                 Ok::<_, NonEllipticError>((
                     l.iter().map(normal_vertical).sum(),

@@ -1,9 +1,10 @@
 //! The report of one evaluated contact patch (`contact::patch` of the library): Hertz ellipse,
-//! creepages and creep forces, in the contact plane and in track axes. Field names carry their
-//! SI unit.
+//! creepages and creep forces, in the contact plane and in track axes; and that of a
+//! semi-Hertzian patch (`contact::non_elliptic`). Field names carry their SI unit.
 
 use serde::Serialize;
 use tractive::contact::geometry::{ContactPoint, PatchKind, Side};
+use tractive::contact::non_elliptic::{NonEllipticEvaluation, WheelPatch};
 use tractive::contact::patch::{PatchEvaluation, PatchLoad};
 
 /// A vector in track axes, as printed.
@@ -181,5 +182,98 @@ impl PatchReport {
             }
         }
         report
+    }
+}
+
+/// One semi-Hertzian patch (`--normal semi-hertzian`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SemiHertzReport {
+    /// `left` or `right`.
+    pub side: &'static str,
+    /// `tread` or `flange`, that of the reference contact point.
+    pub kind: &'static str,
+    /// Wheel profile y of the patch's edges, from the tape circle, + to the field side (m).
+    pub wheel_profile_y_from_m: f64,
+    /// See `wheel_profile_y_from_m` (m).
+    pub wheel_profile_y_to_m: f64,
+    /// Lateral width along the wheel profile (m).
+    pub width_m: f64,
+    /// Longest half-length along the rolling direction (m).
+    pub max_half_length_m: f64,
+    /// Area (m²).
+    pub area_m2: f64,
+    /// Equivalent ellipse of the same area and width: semi-axis along x (m).
+    pub equivalent_semi_axis_a_m: f64,
+    /// Equivalent ellipse: lateral semi-axis (m).
+    pub equivalent_semi_axis_b_m: f64,
+    /// Largest pressure (Pa).
+    pub max_pressure_pa: f64,
+    /// Largest undeformed interpenetration of the patch (m).
+    pub approach_m: f64,
+    /// Normal force (N).
+    pub normal_force_n: f64,
+    /// Rolling radius, the strips' weighted with their normal forces (m).
+    pub rolling_radius_m: f64,
+    /// Strips carrying pressure.
+    pub strips: usize,
+    /// Wheel profile y of the reference contact point (its frame and kinematics) (m).
+    pub reference_wheel_profile_y_m: f64,
+    /// Contact angle of the reference point (rad).
+    pub contact_angle_rad: f64,
+    /// Creepages at the reference point.
+    pub creepage: CreepageReport,
+    /// Creep forces in the reference contact frame.
+    pub contact_plane: PlaneForces,
+    /// Forces in track axes.
+    pub track: TrackForces,
+}
+
+impl SemiHertzReport {
+    /// The report of `patch` evaluated as `evaluation`.
+    pub fn new(patch: &WheelPatch, evaluation: &NonEllipticEvaluation) -> Self {
+        let (from, to) = patch.wheel_y_extent();
+        let point = &patch.reference;
+        let creep = &evaluation.kinematics.creepage;
+        let forces = &evaluation.creep_forces;
+        let wrench = &evaluation.wrench;
+        SemiHertzReport {
+            side: match point.side {
+                Side::Left => "left",
+                Side::Right => "right",
+            },
+            kind: match point.kind {
+                PatchKind::Tread => "tread",
+                PatchKind::Flange => "flange",
+            },
+            wheel_profile_y_from_m: from,
+            wheel_profile_y_to_m: to,
+            width_m: patch.patch.extent.1 - patch.patch.extent.0,
+            max_half_length_m: patch.patch.max_half_length(),
+            area_m2: patch.patch.area(),
+            equivalent_semi_axis_a_m: evaluation.equivalent.0,
+            equivalent_semi_axis_b_m: evaluation.equivalent.1,
+            max_pressure_pa: patch.patch.max_pressure,
+            approach_m: patch.patch.approach,
+            normal_force_n: evaluation.normal_force,
+            rolling_radius_m: patch.rolling_radius(),
+            strips: patch.patch.strips.len(),
+            reference_wheel_profile_y_m: point.wheel_y,
+            contact_angle_rad: point.contact_angle,
+            creepage: CreepageReport {
+                longitudinal: creep.longitudinal,
+                lateral: creep.lateral,
+                spin_per_m: creep.spin,
+            },
+            contact_plane: PlaneForces {
+                fx_n: forces.fx,
+                fy_n: forces.fy,
+                mz_nm: forces.mz,
+            },
+            track: TrackForces {
+                creep_force_n: wrench.creep_force.into(),
+                force_n: wrench.force.into(),
+                moment_nm: wrench.moment.into(),
+            },
+        }
     }
 }

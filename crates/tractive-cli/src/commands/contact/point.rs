@@ -2,15 +2,25 @@
 
 use clap::Args;
 use serde::Serialize;
-use tractive::contact::geometry::{ContactPoint, GeometryError, WheelLoads, WheelsetPose};
+use clap::ValueEnum;
+use tractive::contact::geometry::{
+    ContactPoint, GeometryError, WheelContacts, WheelLoads, WheelsetPose, LOAD_TOLERANCE,
+};
 use tractive::contact::kinematics::WheelsetVelocity;
 use tractive::contact::limits;
-use tractive::contact::patch::WheelsetContactModel;
+use tractive::contact::non_elliptic::{
+    normal_vertical, wheelset_patches, NonEllipticError, WheelPatch,
+    LOAD_TOLERANCE as SEMI_HERTZ_LOAD_TOLERANCE,
+};
+use tractive::contact::normal::choice::{
+    NormalContact, NormalContactChoice, DEFAULT_SEMI_HERTZ_STRIPS,
+};
+use tractive::contact::patch::{PatchLoad, WheelsetContactModel};
 
 use super::options::{
     finite, non_negative, positive, within, CreepModel, LawArgs, MaterialArgs, ProfileArgs,
 };
-use super::patch::{PatchReport, Status, Vec3};
+use super::patch::{PatchReport, SemiHertzReport, Status, Vec3};
 use crate::error::CliError;
 use crate::stdout::{out, outln};
 
@@ -28,6 +38,33 @@ fn wheel_loads(text: &str) -> Result<(f64, f64), String> {
         [q] => Ok((q, q)),
         [l, r] => Ok((l, r)),
         _ => Err(format!("`{text}` is not one load or two loads LEFT,RIGHT")),
+    }
+}
+
+/// The normal-contact model by name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum NormalModel {
+    /// Hertz's ellipse at each contact point (fast; exact for Hertzian profiles).
+    Hertz,
+    /// Semi-Hertzian patches by virtual penetration (Kik–Piotrowski, fitted to Hertz): close
+    /// contact regions combined into one non-elliptic patch, for conformal and two-point contact.
+    SemiHertzian,
+}
+
+impl NormalModel {
+    /// Name as written on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            NormalModel::Hertz => "hertz",
+            NormalModel::SemiHertzian => "semi-hertzian",
+        }
+    }
+
+    fn choice(self) -> NormalContactChoice {
+        match self {
+            NormalModel::Hertz => NormalContactChoice::Hertz,
+            NormalModel::SemiHertzian => NormalContactChoice::SemiHertzian,
+        }
     }
 }
 
@@ -77,12 +114,19 @@ pub struct PointArgs {
     /// Yaw angle, mrad, positive turning the wheelset's front to the left (at most ±100).
     #[arg(long, value_name = "MRAD", default_value_t = 0.0, value_parser = yaw)]
     pub yaw_mrad: f64,
-    /// Vertical load on each wheel `Q`, or `QL,QR` for left and right, kN (at most 500); the
-    /// height and roll of the wheelset follow from the vertical equilibrium with Hertz contact
-    /// stiffness.
+    /// Vertical force of each wheel on its rail `Q`, or `QL,QR` for left and right, kN (at most
+    /// 500): the vertical parts of the normal and the creep forces together, as exact solvers
+    /// prescribe it; the height and roll of the wheelset follow from the vertical equilibrium
+    /// with the chosen normal contact. (Up to issue 8 this was the normal forces' vertical part
+    /// alone, now --normal-load-kn.)
     #[arg(long, value_name = "Q|QL,QR", default_value = "98", value_parser = wheel_loads,
-          conflicts_with_all = ["penetration_mm", "vertical_mm"])]
+          conflicts_with_all = ["penetration_mm", "vertical_mm", "normal_load_kn"])]
     pub load_kn: (f64, f64),
+    /// Instead of --load-kn: the vertical part of the normal forces alone, Σ N·cos δ, on each
+    /// wheel `Q` or `QL,QR`, kN (at most 500).
+    #[arg(long, value_name = "Q|QL,QR", value_parser = wheel_loads,
+          conflicts_with_all = ["penetration_mm", "vertical_mm"])]
+    pub normal_load_kn: Option<(f64, f64)>,
     /// Instead of loads: lower the wheelset by this much below the position where both wheels
     /// just touch (rigid contact), mm (at most 1); each patch's normal force is then Hertz's
     /// K_H·δ^1.5.
@@ -111,6 +155,13 @@ pub struct PointArgs {
     /// Creep-force law.
     #[arg(long, value_enum, default_value = "polach-dry")]
     pub creep: CreepModel,
+    /// Normal contact. FASTSIM then works strip by strip on a semi-Hertzian patch; Polach and
+    /// kalker see its equivalent ellipse (same area and width) at the load-weighted creepage.
+    #[arg(long, value_enum, default_value = "hertz")]
+    pub normal: NormalModel,
+    /// Strips across one rigid-overlap span of a semi-Hertzian patch (20 to 1000).
+    #[arg(long, value_name = "N", default_value_t = DEFAULT_SEMI_HERTZ_STRIPS)]
+    pub strips: usize,
     #[command(flatten)]
     pub law: LawArgs,
     #[command(flatten)]
@@ -126,8 +177,10 @@ pub struct PointArgs {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 #[serde(tag = "mode", rename_all = "kebab-case")]
 pub enum Support {
-    /// Vertical equilibrium under the wheel loads (N).
+    /// Vertical equilibrium under the wheel loads, normal and creep forces together (N).
     WheelLoads { left_n: f64, right_n: f64 },
+    /// Vertical equilibrium under the normal forces' vertical parts alone (N).
+    NormalLoads { left_n: f64, right_n: f64 },
     /// Rigid contact lowered by the penetration (m).
     Penetration { penetration_m: f64 },
     /// Height and roll given.
@@ -158,6 +211,8 @@ pub struct WheelsetReport {
 /// Creep law and material.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ModelReport {
+    /// Normal-contact model name.
+    pub normal_contact: &'static str,
     /// Creep-force law name.
     pub creep_law: &'static str,
     /// Friction coefficient μ0 (null for kalker).
@@ -181,8 +236,20 @@ pub struct PointReport {
     pub left: Vec<PatchReport>,
     /// Patches of the right wheel, increasing wheel profile y.
     pub right: Vec<PatchReport>,
+    /// Semi-Hertzian patches (with `--normal semi-hertzian`): they carry the forces then.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub semi_hertzian: Option<SemiHertzPatches>,
     /// Sum of all contact forces on the wheelset in track axes (N).
     pub total_force_n: Vec3,
+}
+
+/// The semi-Hertzian patches of both wheels.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SemiHertzPatches {
+    /// Left wheel, increasing wheel profile y.
+    pub left: Vec<SemiHertzReport>,
+    /// Right wheel.
+    pub right: Vec<SemiHertzReport>,
 }
 
 /// Converts a geometry failure for the state asked for into a command error naming the options
@@ -207,11 +274,16 @@ fn geometry_failure(e: GeometryError, args: &PointArgs) -> CliError {
             roll * 1e3,
             args.profiles.placement()
         )),
-        GeometryError::LoadsNotCarried { .. } => CliError::Input(format!(
-            "--load-kn {},{} at {state}: the vertical equilibrium solver found no height and roll \
-             carrying these loads",
-            args.load_kn.0, args.load_kn.1
-        )),
+        GeometryError::LoadsNotCarried { .. } => {
+            let (option, (l, r)) = match args.normal_load_kn {
+                Some(loads) => ("--normal-load-kn", loads),
+                None => ("--load-kn", args.load_kn),
+            };
+            CliError::Input(format!(
+                "{option} {l},{r} at {state}: the vertical equilibrium solver found no height and \
+                 roll carrying these loads"
+            ))
+        }
         other => CliError::Input(other.to_string()),
     }
 }
@@ -226,6 +298,68 @@ pub fn run(args: &PointArgs) -> Result<(), CliError> {
     let lateral = args.y_mm * 1e-3;
     let yaw = args.yaw_mrad * 1e-3;
     let fail = |e| geometry_failure(e, args);
+
+    let normal = args
+        .normal
+        .choice()
+        .validate(args.strips)
+        .map_err(|e| CliError::Input(format!("--strips {}: {}", e.value, e.rule)))?;
+    let speed = args.speed_kmh / 3.6;
+    let velocity = WheelsetVelocity {
+        forward: speed,
+        lateral: args.lateral_velocity_m_s,
+        rolling: args.omega_rad_s.unwrap_or(speed / r0),
+        yaw_rate: 0.0,
+    };
+    let model_at = |pose: WheelsetPose| WheelsetContactModel {
+        pose,
+        nominal_radius: r0,
+        velocity,
+        regularisation_speed: args.regularisation_speed_m_s,
+        material,
+        law: law.law.as_ref(),
+    };
+    let semi_patches = |pose: &WheelsetPose, strips: usize| {
+        wheelset_patches(&geometry, pose, strips, &material).map_err(NonEllipticError::from)
+    };
+    // Vertical force of each wheel (N): normal forces alone or with the creep forces.
+    let vertical = |pose: &WheelsetPose, with_creep: bool| -> Result<(f64, f64), NonEllipticError> {
+        let model = model_at(*pose);
+        match normal {
+            NormalContact::Hertz => {
+                let contacts = geometry.search(pose);
+                let wheel = |points: &WheelContacts| {
+                    points.iter().try_fold(0.0, |sum, p| match model.evaluate(p, None).load {
+                        PatchLoad::Unloaded => Ok(sum),
+                        PatchLoad::NonHertzian(h) => Err(NonEllipticError::from(GeometryError::Hertz(h))),
+                        PatchLoad::Loaded(l) if with_creep => Ok(sum + l.wrench.force.z),
+                        PatchLoad::Loaded(l) => Ok(sum + l.normal_force * p.contact_angle.cos()),
+                    })
+                };
+                Ok((wheel(&contacts.left)?, wheel(&contacts.right)?))
+            }
+            NormalContact::SemiHertzian { strips } => {
+                let [left, right] = semi_patches(pose, strips)?;
+                let wheel = |patches: &[WheelPatch]| -> f64 {
+                    patches
+                        .iter()
+                        .map(|p| {
+                            if with_creep {
+                                model.evaluate_non_elliptic(p).wrench.force.z
+                            } else {
+                                normal_vertical(p)
+                            }
+                        })
+                        .sum()
+                };
+                Ok((wheel(&left), wheel(&right)))
+            }
+        }
+    };
+    let balance_failure = |e: NonEllipticError| match e {
+        NonEllipticError::Geometry(g) => fail(g),
+        NonEllipticError::SemiHertz(h) => CliError::Failure(format!("semi-Hertzian patch: {h}")),
+    };
 
     let (pose, contacts, forces, support) =
         if let (Some(z), Some(roll)) = (args.vertical_mm, args.roll_mrad) {
@@ -244,35 +378,43 @@ pub fn run(args: &PointArgs) -> Result<(), CliError> {
             };
             (pose, geometry.search(&pose), None, support)
         } else {
+            let with_creep = args.normal_load_kn.is_none();
+            let (l, r) = args.normal_load_kn.unwrap_or(args.load_kn);
             let loads = WheelLoads {
-                left: args.load_kn.0 * 1e3,
-                right: args.load_kn.1 * 1e3,
+                left: l * 1e3,
+                right: r * 1e3,
             };
+            let support = if with_creep {
+                Support::WheelLoads {
+                    left_n: loads.left,
+                    right_n: loads.right,
+                }
+            } else {
+                Support::NormalLoads {
+                    left_n: loads.left,
+                    right_n: loads.right,
+                }
+            };
+            // Hertz's normal-force equilibrium: exact for Hertz without creep, and the start
+            // of every other balance.
             let eq = geometry
                 .vertical_equilibrium(lateral, yaw, loads, &material)
                 .map_err(fail)?;
-            let support = Support::WheelLoads {
-                left_n: loads.left,
-                right_n: loads.right,
-            };
-            (eq.pose, eq.contacts, Some(eq.normal_forces), support)
+            if normal == NormalContact::Hertz && !with_creep {
+                (eq.pose, eq.contacts, Some(eq.normal_forces), support)
+            } else {
+                let tolerance = match normal {
+                    NormalContact::Hertz => LOAD_TOLERANCE,
+                    NormalContact::SemiHertzian { .. } => SEMI_HERTZ_LOAD_TOLERANCE,
+                };
+                let pose = geometry
+                    .balance_vertical(eq.pose, loads, tolerance, |p| vertical(p, with_creep))
+                    .map_err(balance_failure)?;
+                (pose, geometry.search(&pose), None, support)
+            }
         };
 
-    let speed = args.speed_kmh / 3.6;
-    let velocity = WheelsetVelocity {
-        forward: speed,
-        lateral: args.lateral_velocity_m_s,
-        rolling: args.omega_rad_s.unwrap_or(speed / r0),
-        yaw_rate: 0.0,
-    };
-    let model = WheelsetContactModel {
-        pose,
-        nominal_radius: r0,
-        velocity,
-        regularisation_speed: args.regularisation_speed_m_s,
-        material,
-        law: law.law.as_ref(),
-    };
+    let model = model_at(pose);
     let side = |points: &mut dyn Iterator<Item = &ContactPoint>, index: usize| {
         points
             .enumerate()
@@ -281,12 +423,38 @@ pub fn run(args: &PointArgs) -> Result<(), CliError> {
     };
     let left = side(&mut contacts.left.iter(), 0);
     let right = side(&mut contacts.right.iter(), 1);
+    let semi_hertzian = match normal {
+        NormalContact::Hertz => None,
+        NormalContact::SemiHertzian { strips } => {
+            let [l, r] = semi_patches(&pose, strips).map_err(balance_failure)?;
+            let reports = |patches: &[WheelPatch]| {
+                patches
+                    .iter()
+                    .map(|p| SemiHertzReport::new(p, &model.evaluate_non_elliptic(p)))
+                    .collect::<Vec<_>>()
+            };
+            Some(SemiHertzPatches {
+                left: reports(&l),
+                right: reports(&r),
+            })
+        }
+    };
+    // With semi-Hertzian patches these carry the forces; the points then only show Hertz's.
+    let forces: Vec<Vec3> = match &semi_hertzian {
+        None => left
+            .iter()
+            .chain(&right)
+            .filter_map(|p| p.track.map(|t| t.force_n))
+            .collect(),
+        Some(s) => s.left.iter().chain(&s.right).map(|p| p.track.force_n).collect(),
+    };
     let mut total = [0.0; 3];
-    for track in left.iter().chain(&right).filter_map(|p| p.track) {
-        for (t, f) in total.iter_mut().zip(track.force_n) {
+    for force in forces {
+        for (t, f) in total.iter_mut().zip(force) {
             *t += f;
         }
     }
+
     let report = PointReport {
         wheelset: WheelsetReport {
             lateral_m: pose.lateral,
@@ -300,6 +468,7 @@ pub fn run(args: &PointArgs) -> Result<(), CliError> {
         },
         support,
         model: ModelReport {
+            normal_contact: args.normal.name(),
             creep_law: law.model.name(),
             friction_coefficient: law.mu,
             shear_modulus_pa: material.shear_modulus,
@@ -307,6 +476,7 @@ pub fn run(args: &PointArgs) -> Result<(), CliError> {
         },
         left,
         right,
+        semi_hertzian,
         total_force_n: total,
     };
     if args.json {
@@ -411,7 +581,13 @@ fn table(r: &PointReport) -> String {
     ));
     out.push_str(&match r.support {
         Support::WheelLoads { left_n, right_n } => format!(
-            "support: wheel loads {:.3} kN left, {:.3} kN right (vertical equilibrium)\n",
+            "support: wheel loads {:.3} kN left, {:.3} kN right, normal and creep forces \
+             (vertical equilibrium)\n",
+            left_n * 1e-3,
+            right_n * 1e-3
+        ),
+        Support::NormalLoads { left_n, right_n } => format!(
+            "support: normal loads {:.3} kN left, {:.3} kN right (vertical equilibrium)\n",
             left_n * 1e-3,
             right_n * 1e-3
         ),
@@ -422,7 +598,8 @@ fn table(r: &PointReport) -> String {
         Support::Pose => "support: height and roll as given\n".to_string(),
     });
     out.push_str(&format!(
-        "creep law: {}{}; G {:.1} GPa, ν {}\n",
+        "normal contact: {}; creep law: {}{}; G {:.1} GPa, ν {}\n",
+        r.model.normal_contact,
         r.model.creep_law,
         r.model
             .friction_coefficient
@@ -480,6 +657,9 @@ fn table(r: &PointReport) -> String {
             out.push_str(&format!("{name}: {m}\n"));
         }
     }
+    if let Some(semi) = &r.semi_hertzian {
+        out.push_str(&semi_table(semi));
+    }
     let t = r.total_force_n;
     out.push_str(&format!(
         "wheelset total force (track axes): Fx {:.3} kN, Fy {:.3} kN, Fz {:.3} kN\n",
@@ -487,5 +667,78 @@ fn table(r: &PointReport) -> String {
         t[1] * 1e-3,
         t[2] * 1e-3
     ));
+    out
+}
+
+/// One row of the semi-Hertzian table.
+type SemiRow = (&'static str, fn(&SemiHertzReport) -> String);
+
+const SEMI_ROWS: &[SemiRow] = &[
+    ("kind", |p| p.kind.to_string()),
+    ("wheel profile y from [mm]", |p| fixed(p.wheel_profile_y_from_m * 1e3, 3)),
+    ("wheel profile y to [mm]", |p| fixed(p.wheel_profile_y_to_m * 1e3, 3)),
+    ("width [mm]", |p| fixed(p.width_m * 1e3, 3)),
+    ("max half-length [mm]", |p| fixed(p.max_half_length_m * 1e3, 3)),
+    ("equivalent a [mm]", |p| fixed(p.equivalent_semi_axis_a_m * 1e3, 3)),
+    ("equivalent b [mm]", |p| fixed(p.equivalent_semi_axis_b_m * 1e3, 3)),
+    ("p_max [MPa]", |p| fixed(p.max_pressure_pa * 1e-6, 1)),
+    ("approach [mm]", |p| fixed(p.approach_m * 1e3, 5)),
+    ("normal force N [kN]", |p| fixed(p.normal_force_n * 1e-3, 3)),
+    ("rolling radius [mm]", |p| fixed(p.rolling_radius_m * 1e3, 4)),
+    ("strips", |p| p.strips.to_string()),
+    ("plane Fx [kN]", |p| fixed(p.contact_plane.fx_n * 1e-3, 3)),
+    ("plane Fy [kN]", |p| fixed(p.contact_plane.fy_n * 1e-3, 3)),
+    ("plane Mz [N·m]", |p| fixed(p.contact_plane.mz_nm, 2)),
+    ("track Fx [kN]", |p| fixed(p.track.force_n[0] * 1e-3, 3)),
+    ("track Fy [kN]", |p| fixed(p.track.force_n[1] * 1e-3, 3)),
+    ("track Fz [kN]", |p| fixed(p.track.force_n[2] * 1e-3, 3)),
+];
+
+/// The semi-Hertzian patches as a table: one column per patch (SL1, …, SR1, …).
+fn semi_table(semi: &SemiHertzPatches) -> String {
+    let patches: Vec<(String, &SemiHertzReport)> = semi
+        .left
+        .iter()
+        .enumerate()
+        .map(|(i, p)| (format!("SL{}", i + 1), p))
+        .chain(
+            semi.right
+                .iter()
+                .enumerate()
+                .map(|(i, p)| (format!("SR{}", i + 1), p)),
+        )
+        .collect();
+    let mut out = String::from("semi-Hertzian patches (they carry the forces):\n");
+    if patches.is_empty() {
+        out.push_str("no penetrating patch\n");
+        return out;
+    }
+    let label_width = SEMI_ROWS.iter().map(|r| r.0.chars().count()).max().unwrap_or(0);
+    let cells: Vec<Vec<String>> = SEMI_ROWS
+        .iter()
+        .map(|row| patches.iter().map(|(_, p)| (row.1)(p)).collect())
+        .collect();
+    let width = cells
+        .iter()
+        .flatten()
+        .map(|c| c.chars().count())
+        .max()
+        .unwrap_or(0)
+        .max(4);
+    out.push_str(&" ".repeat(label_width));
+    for (name, _) in &patches {
+        out.push_str(&format!("  {name:>width$}"));
+    }
+    out.push('\n');
+    for (row, values) in SEMI_ROWS.iter().zip(&cells) {
+        out.push_str(row.0);
+        out.push_str(&" ".repeat(label_width - row.0.chars().count()));
+        for v in values {
+            out.push_str("  ");
+            out.push_str(&" ".repeat(width.saturating_sub(v.chars().count())));
+            out.push_str(v);
+        }
+        out.push('\n');
+    }
     out
 }
