@@ -81,15 +81,112 @@ fn centred_wheelset_patches_mirror_and_carry_the_loads() {
         assert!(close(num(fl, "fx_n"), num(fr, "fx_n"), 1e-9));
         assert!(close(num(fl, "fy_n"), -num(fr, "fy_n"), 1e-9));
     }
-    // Vertical equilibrium: Σ N cos δ equals the wheel load on each wheel.
+    // Vertical equilibrium: the vertical force of normal and creep forces together equals the
+    // wheel load on each wheel.
     for side in ["left", "right"] {
         let carried: f64 = patches(&r, side)
+            .iter()
+            .map(|p| p["track"]["force_n"][2].as_f64().unwrap())
+            .sum();
+        assert!(close(carried, 98e3, 1e-6), "{side}: {carried} N");
+    }
+    assert!(r["total_force_n"][1].as_f64().unwrap().abs() < 1e-6);
+    // With --normal-load-kn Σ N cos δ equals it instead.
+    let n = point(&["--normal-load-kn", "98"]);
+    assert_eq!(n["support"]["mode"], "normal-loads");
+    for side in ["left", "right"] {
+        let carried: f64 = patches(&n, side)
             .iter()
             .map(|p| num(p, "normal_force_n") * num(p, "contact_angle_rad").cos())
             .sum();
         assert!(close(carried, 98e3, 1e-6), "{side}: {carried} N");
     }
-    assert!(r["total_force_n"][1].as_f64().unwrap().abs() < 1e-6);
+}
+
+#[test]
+fn load_includes_the_vertical_part_of_the_creep_forces() {
+    // Flange contact with lateral creep: the creep forces' vertical parts are large, so the
+    // normal forces alone carry a clearly different share than --normal-load-kn gives.
+    let args = [
+        "--y-mm",
+        "8",
+        "--lateral-velocity-m-s",
+        "0.3",
+        "--creep",
+        "fastsim",
+    ];
+    let with = |load: &str| {
+        let mut all = args.to_vec();
+        all.extend_from_slice(&[load, "98"]);
+        point(&all)
+    };
+    let (total, normal) = (with("--load-kn"), with("--normal-load-kn"));
+    let vertical = |r: &Value, key: &str| -> f64 {
+        patches(r, "left")
+            .iter()
+            .map(|p| match key {
+                "all" => p["track"]["force_n"][2].as_f64().unwrap(),
+                _ => num(p, "normal_force_n") * num(p, "contact_angle_rad").cos(),
+            })
+            .sum()
+    };
+    assert!(close(vertical(&total, "all"), 98e3, 1e-6));
+    assert!(close(vertical(&normal, "normal"), 98e3, 1e-6));
+    let share = vertical(&total, "normal") / 98e3 - 1.0;
+    assert!(
+        share.abs() > 0.01,
+        "normal forces' share differs by {share}"
+    );
+}
+
+#[test]
+fn semi_hertzian_two_point_contact_is_one_patch_carrying_the_load() {
+    let r = point(&[
+        "--load-kn",
+        "10",
+        "--speed-kmh",
+        "7.2",
+        "--creep",
+        "fastsim",
+        "--normal",
+        "semi-hertzian",
+    ]);
+    assert_eq!(r["model"]["normal_contact"], "semi-hertzian");
+    // The search finds two tread points per wheel, the semi-Hertzian method one patch.
+    assert_eq!(patches(&r, "left").len(), 2);
+    let semi = &r["semi_hertzian"];
+    for side in ["left", "right"] {
+        let list = semi[side].as_array().expect("patch list");
+        assert_eq!(list.len(), 1, "{side}: {list:?}");
+        let p = &list[0];
+        let (from, to) = (
+            num(p, "wheel_profile_y_from_m"),
+            num(p, "wheel_profile_y_to_m"),
+        );
+        for q in patches(&r, side) {
+            let y = num(q, "wheel_profile_y_m");
+            assert!(from < y && y < to, "{y} outside {from}..{to}");
+        }
+        assert!(num(p, "width_m") > 0.012, "{p}");
+        assert!(close(
+            p["track"]["force_n"][2].as_f64().unwrap(),
+            10e3,
+            1e-5
+        ));
+        // The combined patch spreads the load: its peak is below both Hertz ellipses'.
+        for q in patches(&r, side) {
+            assert!(
+                num(p, "max_pressure_pa") < num(q, "max_pressure_pa"),
+                "{p} {q}"
+            );
+        }
+    }
+    assert!(close(
+        num(&semi["left"][0], "normal_force_n"),
+        num(&semi["right"][0], "normal_force_n"),
+        1e-9
+    ));
+    assert!(close(r["total_force_n"][2].as_f64().unwrap(), 20e3, 1e-5));
 }
 
 #[test]
@@ -489,6 +586,10 @@ fn every_json_field_is_documented_in_the_help() {
         &point(&["--penetration-mm", "0.05", "--creep", "kalker"]),
         &mut all,
     );
+    keys(
+        &point(&["--normal", "semi-hertzian", "--normal-load-kn", "50"]),
+        &mut all,
+    );
     all.sort();
     all.dedup();
     assert!(all.len() > 30, "{all:?}");
@@ -685,6 +786,36 @@ fn implausible_values_name_the_option_the_value_and_the_rule() {
     fails_with(
         &["contact", "point", "--load-kn", "98,600"],
         &["--load-kn", "600"],
+    );
+    fails_with(
+        &["contact", "point", "--normal-load-kn", "0"],
+        &["--normal-load-kn", "0"],
+    );
+    fails_with(
+        &[
+            "contact",
+            "point",
+            "--normal",
+            "semi-hertzian",
+            "--strips",
+            "5",
+        ],
+        &["--strips 5", "from 20 to 1000"],
+    );
+    fails_with(
+        &["contact", "point", "--normal", "kik"],
+        &["--normal", "kik"],
+    );
+    fails_with(
+        &[
+            "contact",
+            "point",
+            "--load-kn",
+            "50",
+            "--normal-load-kn",
+            "50",
+        ],
+        &["--load-kn", "--normal-load-kn"],
     );
     fails_with(
         &["contact", "point", "--gauge-mm", "1000"],

@@ -1,8 +1,8 @@
 //! `tractive contact point`: every contact patch of one wheelset state, as JSON or a table.
 
 use clap::Args;
-use serde::Serialize;
 use clap::ValueEnum;
+use serde::Serialize;
 use tractive::contact::geometry::{
     ContactPoint, GeometryError, WheelContacts, WheelLoads, WheelsetPose, LOAD_TOLERANCE,
 };
@@ -81,8 +81,11 @@ origin on the track centre line in the top-of-rail plane):
   wheelset: lateral_m, vertical_m (axle height above r0 over the top-of-rail plane), roll_rad
     (+ lifts the left wheel), yaw_rad (+ front to the left), speed_m_s, angular_velocity_rad_s
     (+ rolling forward), lateral_velocity_m_s, nominal_radius_m
-  support: mode = wheel-loads (left_n, right_n) | penetration (penetration_m) | pose
-  model: creep_law, friction_coefficient (null for kalker), shear_modulus_pa, poisson_ratio
+  support: mode = wheel-loads (left_n, right_n: vertical force, normal and creep forces
+    together, --load-kn) | normal-loads (left_n, right_n: normal forces' vertical part,
+    --normal-load-kn) | penetration (penetration_m) | pose
+  model: normal_contact (hertz | semi-hertzian), creep_law, friction_coefficient (null for
+    kalker), shear_modulus_pa, poisson_ratio
   left, right: the wheel's contact patches, increasing wheel profile y, each with
     side, kind (tread | flange: contact angle >= 30 deg), status (contact | gap | non-hertzian)
     wheel_profile_y_m   wheel profile y, from the tape circle, + towards the field side
@@ -101,6 +104,17 @@ origin on the track centre line in the top-of-rail plane):
     track: creep_force_n, force_n (creep + normal force), moment_nm (spin moment), track axes
     contact_frame: x, y, n   the contact frame's unit vectors in track axes
     message             why a patch has no forces (non-Hertzian)
+  semi_hertzian (with --normal semi-hertzian; then these patches carry the forces and the
+    points above show Hertz's at the same pose): left, right, each patch with
+    side, kind (of its reference point, the contact point nearest its deepest strip)
+    wheel_profile_y_from_m, wheel_profile_y_to_m   the patch's edges on the wheel profile
+    width_m, max_half_length_m, area_m2   lateral width, longest half-length along x, area
+    equivalent_semi_axis_a_m, equivalent_semi_axis_b_m   ellipse of the same area and width
+    max_pressure_pa, approach_m (largest undeformed interpenetration), normal_force_n
+    rolling_radius_m    the strips' radii weighted with their normal forces
+    strips              strips carrying pressure
+    reference_wheel_profile_y_m, contact_angle_rad, creepage   at the reference point
+    contact_plane, track   creep forces and the whole force, as for a point
   total_force_n: sum of the contact forces on the wheelset, track axes.
 A non-Hertzian patch (a relative curvature <= 0) gets no ellipse and no forces, never an
 approximation; with --load-kn the vertical equilibrium then fails with a message.";
@@ -323,39 +337,46 @@ pub fn run(args: &PointArgs) -> Result<(), CliError> {
         wheelset_patches(&geometry, pose, strips, &material).map_err(NonEllipticError::from)
     };
     // Vertical force of each wheel (N): normal forces alone or with the creep forces.
-    let vertical = |pose: &WheelsetPose, with_creep: bool| -> Result<(f64, f64), NonEllipticError> {
-        let model = model_at(*pose);
-        match normal {
-            NormalContact::Hertz => {
-                let contacts = geometry.search(pose);
-                let wheel = |points: &WheelContacts| {
-                    points.iter().try_fold(0.0, |sum, p| match model.evaluate(p, None).load {
-                        PatchLoad::Unloaded => Ok(sum),
-                        PatchLoad::NonHertzian(h) => Err(NonEllipticError::from(GeometryError::Hertz(h))),
-                        PatchLoad::Loaded(l) if with_creep => Ok(sum + l.wrench.force.z),
-                        PatchLoad::Loaded(l) => Ok(sum + l.normal_force * p.contact_angle.cos()),
-                    })
-                };
-                Ok((wheel(&contacts.left)?, wheel(&contacts.right)?))
+    let vertical =
+        |pose: &WheelsetPose, with_creep: bool| -> Result<(f64, f64), NonEllipticError> {
+            let model = model_at(*pose);
+            match normal {
+                NormalContact::Hertz => {
+                    let contacts = geometry.search(pose);
+                    let wheel = |points: &WheelContacts| {
+                        points
+                            .iter()
+                            .try_fold(0.0, |sum, p| match model.evaluate(p, None).load {
+                                PatchLoad::Unloaded => Ok(sum),
+                                PatchLoad::NonHertzian(h) => {
+                                    Err(NonEllipticError::from(GeometryError::Hertz(h)))
+                                }
+                                PatchLoad::Loaded(l) if with_creep => Ok(sum + l.wrench.force.z),
+                                PatchLoad::Loaded(l) => {
+                                    Ok(sum + l.normal_force * p.contact_angle.cos())
+                                }
+                            })
+                    };
+                    Ok((wheel(&contacts.left)?, wheel(&contacts.right)?))
+                }
+                NormalContact::SemiHertzian { strips } => {
+                    let [left, right] = semi_patches(pose, strips)?;
+                    let wheel = |patches: &[WheelPatch]| -> f64 {
+                        patches
+                            .iter()
+                            .map(|p| {
+                                if with_creep {
+                                    model.evaluate_non_elliptic(p).wrench.force.z
+                                } else {
+                                    normal_vertical(p)
+                                }
+                            })
+                            .sum()
+                    };
+                    Ok((wheel(&left), wheel(&right)))
+                }
             }
-            NormalContact::SemiHertzian { strips } => {
-                let [left, right] = semi_patches(pose, strips)?;
-                let wheel = |patches: &[WheelPatch]| -> f64 {
-                    patches
-                        .iter()
-                        .map(|p| {
-                            if with_creep {
-                                model.evaluate_non_elliptic(p).wrench.force.z
-                            } else {
-                                normal_vertical(p)
-                            }
-                        })
-                        .sum()
-                };
-                Ok((wheel(&left), wheel(&right)))
-            }
-        }
-    };
+        };
     let balance_failure = |e: NonEllipticError| match e {
         NonEllipticError::Geometry(g) => fail(g),
         NonEllipticError::SemiHertz(h) => CliError::Failure(format!("semi-Hertzian patch: {h}")),
@@ -446,7 +467,12 @@ pub fn run(args: &PointArgs) -> Result<(), CliError> {
             .chain(&right)
             .filter_map(|p| p.track.map(|t| t.force_n))
             .collect(),
-        Some(s) => s.left.iter().chain(&s.right).map(|p| p.track.force_n).collect(),
+        Some(s) => s
+            .left
+            .iter()
+            .chain(&s.right)
+            .map(|p| p.track.force_n)
+            .collect(),
     };
     let mut total = [0.0; 3];
     for force in forces {
@@ -675,16 +701,28 @@ type SemiRow = (&'static str, fn(&SemiHertzReport) -> String);
 
 const SEMI_ROWS: &[SemiRow] = &[
     ("kind", |p| p.kind.to_string()),
-    ("wheel profile y from [mm]", |p| fixed(p.wheel_profile_y_from_m * 1e3, 3)),
-    ("wheel profile y to [mm]", |p| fixed(p.wheel_profile_y_to_m * 1e3, 3)),
+    ("wheel profile y from [mm]", |p| {
+        fixed(p.wheel_profile_y_from_m * 1e3, 3)
+    }),
+    ("wheel profile y to [mm]", |p| {
+        fixed(p.wheel_profile_y_to_m * 1e3, 3)
+    }),
     ("width [mm]", |p| fixed(p.width_m * 1e3, 3)),
-    ("max half-length [mm]", |p| fixed(p.max_half_length_m * 1e3, 3)),
-    ("equivalent a [mm]", |p| fixed(p.equivalent_semi_axis_a_m * 1e3, 3)),
-    ("equivalent b [mm]", |p| fixed(p.equivalent_semi_axis_b_m * 1e3, 3)),
+    ("max half-length [mm]", |p| {
+        fixed(p.max_half_length_m * 1e3, 3)
+    }),
+    ("equivalent a [mm]", |p| {
+        fixed(p.equivalent_semi_axis_a_m * 1e3, 3)
+    }),
+    ("equivalent b [mm]", |p| {
+        fixed(p.equivalent_semi_axis_b_m * 1e3, 3)
+    }),
     ("p_max [MPa]", |p| fixed(p.max_pressure_pa * 1e-6, 1)),
     ("approach [mm]", |p| fixed(p.approach_m * 1e3, 5)),
     ("normal force N [kN]", |p| fixed(p.normal_force_n * 1e-3, 3)),
-    ("rolling radius [mm]", |p| fixed(p.rolling_radius_m * 1e3, 4)),
+    ("rolling radius [mm]", |p| {
+        fixed(p.rolling_radius_m * 1e3, 4)
+    }),
     ("strips", |p| p.strips.to_string()),
     ("plane Fx [kN]", |p| fixed(p.contact_plane.fx_n * 1e-3, 3)),
     ("plane Fy [kN]", |p| fixed(p.contact_plane.fy_n * 1e-3, 3)),
@@ -713,7 +751,11 @@ fn semi_table(semi: &SemiHertzPatches) -> String {
         out.push_str("no penetrating patch\n");
         return out;
     }
-    let label_width = SEMI_ROWS.iter().map(|r| r.0.chars().count()).max().unwrap_or(0);
+    let label_width = SEMI_ROWS
+        .iter()
+        .map(|r| r.0.chars().count())
+        .max()
+        .unwrap_or(0);
     let cells: Vec<Vec<String>> = SEMI_ROWS
         .iter()
         .map(|row| patches.iter().map(|(_, p)| (row.1)(p)).collect())
