@@ -2,18 +2,21 @@
 //! separation sampled across the wheel's contact points, cut into patches by
 //! [`crate::contact::normal::semi_hertz`], each evaluated with the creepages of its own strips.
 //!
-//! Sampling. A coarse scan every [`COARSE_SPACING`] over the wheel profile from
-//! [`WINDOW`] before the first contact point to [`WINDOW`] after the last finds the rigid-overlap
-//! spans; each span is resampled with the chosen number of strips (from the last coarse
-//! station outside it on either side). The strip coordinate η is the arc length along the wheel profile,
+//! Sampling. From each penetrating contact point of the search (every rigid-overlap span holds
+//! a local minimum of the separation, which the search reports) the separation is stepped
+//! outwards along the wheel profile every [`COARSE_SPACING`] until it opens, at most
+//! [`WINDOW`] far; points whose steps meet share one span. Each span is then resampled with the
+//! chosen number of strips, from the first open station on one side to that on the other. The strip coordinate η is the arc length along the wheel profile,
 //! the strip's longitudinal radius R = r√(1 + z′²) (Meusnier), its interpenetration the negative
 //! separation along the wheel normal ([`ContactGeometry::separation`]).
 //!
 //! Forces. Each patch takes its frame, reference speed and normal direction from the search's
-//! contact point nearest to its deepest strip. Every strip gets the creepages of its own wheel
-//! point (its rolling radius and contact angle), so the longitudinal creepage follows the rolling
-//! radius across a wide patch; the strips' forces are summed in the reference frame (the frames
-//! of the strips differ by their contact-angle difference, neglected). The creep law sees the
+//! contact point nearest to its deepest strip. Every strip gets the slip of its own wheel point
+//! P_j, w_j = w_ref + Ω × (P_j − P_ref), so the longitudinal creepage follows the rolling radius
+//! across a wide patch: ξ_j, η_j are w_j along the reference frame's x, y over the strip's own
+//! V_ref (of its rolling radius), φ_j = Ω·n_j/V_ref with the strip's own normal n_j; the strips'
+//! forces are summed in the reference frame (the frames of the strips differ by their
+//! contact-angle difference, neglected). The creep law sees the
 //! strips through [`StripPatch`]: FASTSIM strip by strip, Polach and Kalker's linear law on the
 //! equivalent ellipse. The spin moment is taken about the deepest strip.
 
@@ -23,18 +26,19 @@ use crate::contact::geometry::{
     ContactGeometry, ContactPoint, GeometryError, SeparationSample, Side, WheelContacts,
     WheelsetPose,
 };
-use crate::contact::kinematics::ContactKinematics;
+use crate::contact::kinematics::{angular_velocity, ContactKinematics};
 use crate::contact::normal::semi_hertz::{
-    overlap_spans, patches, PatchStrip, SemiHertzError, SemiHertzPatch, SeparationStrip,
+    patches, PatchStrip, SemiHertzError, SemiHertzPatch, SeparationStrip,
 };
 use crate::contact::normal::Material;
 use crate::contact::patch::{TrackWrench, WheelsetContactModel};
+use crate::contact::tangential::creepage::reference_speed;
 use crate::contact::tangential::{ContactPatch, CreepForces, Creepage, StripPatch};
 
-/// Station spacing of the coarse scan for rigid-overlap spans (m).
-pub const COARSE_SPACING: f64 = 2.5e-4;
-/// Distance scanned beyond the outermost contact points on the wheel profile (m).
-pub const WINDOW: f64 = 0.02;
+/// Step along the wheel profile from a contact point to the edge of its rigid overlap (m).
+pub const COARSE_SPACING: f64 = 1e-3;
+/// Farthest a rigid overlap is followed from its contact point on the wheel profile (m).
+pub const WINDOW: f64 = 0.04;
 
 /// Relative tolerance of a vertical balance with semi-Hertzian forces: the strips move with the
 /// pose, so N is smooth only to about 1e−7 of itself.
@@ -134,24 +138,27 @@ pub fn wheel_patches(
     material: &Material,
 ) -> Result<Vec<WheelPatch>, SemiHertzError> {
     let mut out = Vec::new();
-    if !contacts.iter().any(|p| p.penetration > 0.0) {
-        return Ok(out);
+    let open = |y: f64| !(geometry.separation_at(pose, side, y).separation < 0.0);
+    let steps = (WINDOW / COARSE_SPACING) as usize;
+    // Wheel profile y of the open stations bounding each span, in order.
+    let mut spans: Vec<(f64, f64)> = Vec::new();
+    for point in contacts.iter().filter(|p| p.penetration > 0.0) {
+        let y = point.wheel_y;
+        if spans.iter().any(|&(lo, hi)| lo < y && y < hi) {
+            continue;
+        }
+        let edge = |direction: f64| {
+            (1..=steps)
+                .map(|k| y + direction * k as f64 * COARSE_SPACING)
+                .find(|&s| open(s))
+                .unwrap_or(y + direction * WINDOW)
+        };
+        let (lo, hi) = (edge(-1.0), edge(1.0));
+        spans.retain(|&(a, b)| b <= lo || a >= hi);
+        spans.push((lo, hi));
     }
-    let lo = contacts
-        .iter()
-        .map(|p| p.wheel_y)
-        .fold(f64::INFINITY, f64::min)
-        - WINDOW;
-    let hi = contacts
-        .iter()
-        .map(|p| p.wheel_y)
-        .fold(f64::NEG_INFINITY, f64::max)
-        + WINDOW;
-    let count = ((hi - lo) / COARSE_SPACING).ceil() as usize + 1;
-    let coarse = geometry.separation(pose, side, lo, hi, count);
-    for (range, _) in overlap_spans(&strips_of(&coarse)) {
-        let from = coarse[range.start.saturating_sub(1)].wheel_y;
-        let to = coarse[range.end.min(coarse.len() - 1)].wheel_y;
+    spans.sort_by(|a, b| a.0.total_cmp(&b.0));
+    for (from, to) in spans {
         let samples = geometry.separation(pose, side, from, to, strips);
         for patch in patches(&strips_of(&samples), material)? {
             let Some(deep) = patch.strips.get(patch.deepest) else {
@@ -244,27 +251,30 @@ impl WheelsetContactModel<'_> {
             .strips
             .get(patch.patch.deepest)
             .map_or(0.0, |s| s.lateral);
+        let omega = angular_velocity(&self.pose, &self.velocity);
+        let reference = Vector3::from(patch.reference.position);
+        let frame = &kinematics.frame;
         let (strips, creepages): (Vec<PatchStrip>, Vec<Creepage>) = patch
             .patch
             .strips
             .iter()
             .map(|s| {
                 let sample = &patch.samples[s.source];
-                let point = ContactPoint {
-                    wheel_y: sample.wheel_y,
-                    position: sample.position,
-                    contact_angle: sample.contact_angle,
-                    rolling_radius: sample.rolling_radius,
-                    ..patch.reference
-                };
-                let creepage = ContactKinematics::at(
-                    &point,
-                    &self.pose,
-                    self.nominal_radius,
-                    &self.velocity,
+                let slip = kinematics.slip_velocity
+                    + omega.cross(&(Vector3::from(sample.position) - reference));
+                let (sin, cos) = sample.contact_angle.sin_cos();
+                let normal = Vector3::new(0.0, -sign * sin, cos);
+                let v_ref = reference_speed(
+                    self.velocity.forward,
+                    self.velocity.rolling * sample.rolling_radius,
                     self.regularisation_speed,
-                )
-                .creepage;
+                );
+                let creepage = Creepage::from_contact_velocities(
+                    slip.dot(&frame.x),
+                    slip.dot(&frame.y),
+                    omega.dot(&normal),
+                    v_ref,
+                );
                 let strip = PatchStrip {
                     lateral: sign * (s.lateral - centre),
                     ..*s
@@ -282,7 +292,6 @@ impl WheelsetContactModel<'_> {
         let creep_forces = self
             .law
             .strip_forces(&strip_patch, kinematics.reference_speed);
-        let frame = &kinematics.frame;
         let (fx, fy, mz) = (creep_forces.fx, creep_forces.fy, creep_forces.mz);
         NonEllipticEvaluation {
             kinematics,

@@ -164,6 +164,33 @@ impl<'a> ContactGeometry<'a> {
         WheelsetContacts { left, right }
     }
 
+    /// The undeformed separation of `side`'s wheel from its rail at wheel profile y `s`
+    /// (clamped to the profile), as [`ContactGeometry::separation`] gives it.
+    pub fn separation_at(&self, pose: &WheelsetPose, side: Side, s: f64) -> SeparationSample {
+        let frame = match side {
+            Side::Left => Frame::new(pose, self.nominal_radius),
+            Side::Right => Frame::new(&pose.mirrored(), self.nominal_radius),
+        };
+        self.sample(&frame, side, s)
+    }
+
+    fn sample(&self, frame: &Frame, side: Side, s: f64) -> SeparationSample {
+        let (w_lo, w_hi) = self.wheel.y_range();
+        let (r_lo, r_hi) = self.rail_range;
+        let s = s.clamp(w_lo, w_hi);
+        let st = self.station(frame, s);
+        let (d, u) = self.normal_distance(&st);
+        let above = u >= r_lo && u <= r_hi && d.is_finite();
+        SeparationSample {
+            wheel_y: s,
+            separation: if above { d } else { f64::INFINITY },
+            rolling_radius: st.radius,
+            slope: st.slope,
+            position: [st.track[0], side.sign() * st.track[1], st.track[2]],
+            contact_angle: st.normal.0.atan2(-st.normal.1),
+        }
+    }
+
     /// The undeformed separation of `side`'s wheel from its rail at `count` (≥ 2) stations evenly
     /// spaced over the wheel profile y from `from` to `to`: the distance along each station's
     /// wheel normal to the rail (the same d(s) the search minimises; < 0 interpenetration) (m).
@@ -180,26 +207,10 @@ impl<'a> ContactGeometry<'a> {
             Side::Left => Frame::new(pose, self.nominal_radius),
             Side::Right => Frame::new(&pose.mirrored(), self.nominal_radius),
         };
-        let (w_lo, w_hi) = self.wheel.y_range();
-        let (r_lo, r_hi) = self.rail_range;
         let count = count.max(2);
         let step = (to - from) / (count - 1) as f64;
         (0..count)
-            .map(|i| {
-                let s = (from + i as f64 * step).clamp(w_lo, w_hi);
-                let st = self.station(&frame, s);
-                let (d, u) = self.normal_distance(&st);
-                let above = u >= r_lo && u <= r_hi && d.is_finite();
-                let y = side.sign() * st.track[1];
-                SeparationSample {
-                    wheel_y: s,
-                    separation: if above { d } else { f64::INFINITY },
-                    rolling_radius: st.radius,
-                    slope: st.slope,
-                    position: [st.track[0], y, st.track[2]],
-                    contact_angle: st.normal.0.atan2(-st.normal.1),
-                }
-            })
+            .map(|i| self.sample(&frame, side, from + i as f64 * step))
             .collect()
     }
 

@@ -123,8 +123,11 @@ impl CreepForceLaw for Fastsim {
         let nx = self.grid_x.max(1);
         let du = 2.0 / nx as f64;
         let u_at = |i: usize| 1.0 - (i as f64 + 0.5) * du;
-        let bound = self.bound;
-        let sum_x: f64 = (0..nx).map(|i| bound.along_strip(u_at(i)) * du).sum();
+        // The same normalised positions and bound shape on every strip.
+        let shape: Vec<(f64, f64)> = (0..nx)
+            .map(|i| (u_at(i), self.bound.along_strip(u_at(i))))
+            .collect();
+        let sum_x: f64 = shape.iter().map(|&(_, b)| b * du).sum();
         let weight: f64 = patch
             .strips
             .iter()
@@ -142,13 +145,14 @@ impl CreepForceLaw for Fastsim {
             let (mut px, mut py) = (0.0_f64, 0.0_f64);
             let mut x_prev = a;
             let (mut sum_px, mut sum_py, mut sum_moment) = (0.0, 0.0, 0.0);
-            for i in 0..nx {
-                let u = u_at(i);
+            let (slope_x, slope_y) = (xi * inv_l, eta * inv_l);
+            let spin = phi * inv_l;
+            for &(u, shape_u) in &shape {
                 let x = a * u;
                 let dx = x - x_prev;
-                px += xi * inv_l * dx;
-                py += (eta + phi * 0.5 * (x + x_prev)) * inv_l * dx;
-                let limit = strip_bound * bound.along_strip(u);
+                px += slope_x * dx;
+                py += (slope_y + spin * 0.5 * (x + x_prev)) * dx;
+                let limit = strip_bound * shape_u;
                 let magnitude_sq = px * px + py * py;
                 if magnitude_sq > limit * limit {
                     let shrink = limit / magnitude_sq.sqrt();
