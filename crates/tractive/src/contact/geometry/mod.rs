@@ -18,7 +18,10 @@
 //!   difference, roll, [`ContactTable::equivalent_conicity`] (EN 15302 harmonic linearisation)
 //!   and [`ContactTable::kinematic_wavelength`] (Klingel).
 //! - [`ContactGeometry::vertical_equilibrium`]: height and roll carrying given wheel loads with
-//!   Hertz contact forces (`contact::normal`).
+//!   Hertz contact forces (`contact::normal`); [`ContactGeometry::balance_vertical`] the same for
+//!   any vertical force model (semi-Hertzian patches, normal and creep forces together).
+//! - [`ContactGeometry::separation`]: the undeformed wheel–rail separation across the profile,
+//!   for the semi-Hertzian patches of `contact::non_elliptic`.
 
 mod conicity;
 mod contact_point;
