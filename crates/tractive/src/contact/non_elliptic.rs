@@ -138,7 +138,10 @@ pub fn wheel_patches(
     material: &Material,
 ) -> Result<Vec<WheelPatch>, SemiHertzError> {
     let mut out = Vec::new();
-    let open = |y: f64| !(geometry.separation_at(pose, side, y).separation < 0.0);
+    let open = |y: f64| {
+        let gap = geometry.separation_at(pose, side, y).separation;
+        gap.is_nan() || gap >= 0.0
+    };
     let steps = (WINDOW / COARSE_SPACING) as usize;
     // Wheel profile y of the open stations bounding each span, in order.
     let mut spans: Vec<(f64, f64)> = Vec::new();
