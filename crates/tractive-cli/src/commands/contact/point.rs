@@ -428,9 +428,27 @@ pub fn run(args: &PointArgs) -> Result<(), CliError> {
                     NormalContact::Hertz => LOAD_TOLERANCE,
                     NormalContact::SemiHertzian { .. } => SEMI_HERTZ_LOAD_TOLERANCE,
                 };
-                let pose = geometry
-                    .balance_vertical(eq.pose, loads, tolerance, |p| vertical(p, with_creep))
-                    .map_err(balance_failure)?;
+                let pose =
+                    geometry
+                        .balance_vertical(eq.pose, loads, tolerance, |p| vertical(p, with_creep))
+                        .map_err(|e| match e {
+                            NonEllipticError::Geometry(GeometryError::LoadsNotCarried {
+                                ..
+                            }) if with_creep => CliError::Input(format!(
+                                "--load-kn {l},{r} at --y-mm {} --yaw-mrad {}: no height and roll \
+                                 carry these loads with the vertical parts of the creep forces of \
+                                 --creep {} at --speed-kmh {} --omega-rad-s {} \
+                                 --lateral-velocity-m-s {}; --normal-load-kn balances the normal \
+                                 forces alone",
+                                args.y_mm,
+                                args.yaw_mrad,
+                                args.creep.name(),
+                                args.speed_kmh,
+                                velocity.rolling,
+                                args.lateral_velocity_m_s
+                            )),
+                            other => balance_failure(other),
+                        })?;
                 (pose, geometry.search(&pose), None, support)
             }
         };
