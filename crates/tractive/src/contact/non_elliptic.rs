@@ -385,7 +385,7 @@ mod tests {
     }
 
     #[test]
-    fn two_tread_points_of_the_centred_wheelset_are_one_patch_netting_no_longitudinal_force() {
+    fn two_tread_points_of_the_centred_wheelset_are_one_patch_whose_strips_cancel_when_linear() {
         // Pure rolling of the patch: ω = V/r with r its load-weighted rolling radius. In the
         // linear limit (no saturation, μ = 10) the strips' opposite longitudinal forces cancel
         // to 1e-4 of μN; at μ = 0.3 the lightly loaded strips of the shallow lobe and the neck
@@ -454,6 +454,48 @@ mod tests {
             hertz_net.abs() > 0.01 * MU * 10e3,
             "the Hertz pair nets {hertz_net} N"
         );
+    }
+
+    #[test]
+    fn flange_root_and_tread_contacts_stay_separate_patches() {
+        // S1002 on UIC60 inclined 1:20, y = 6 mm, 50 kN: the left wheel touches at its flange
+        // root (23°), the inner tread and the tread, 14 and 22 mm apart, each with its own
+        // rigid overlap: three patches, each around one contact point.
+        let (w, r) = profiles();
+        let track = TrackGauge {
+            inclination: crate::contact::profile::Inclination::OneIn20,
+            ..TrackGauge::default()
+        };
+        let g = ContactGeometry::new(&w, &r, &track, &WheelsetDims::default()).unwrap();
+        let loads = WheelLoads {
+            left: 50e3,
+            right: 50e3,
+        };
+        let eq = g
+            .vertical_equilibrium(0.006, 0.0, loads, &Material::steel())
+            .unwrap();
+        let contacts = eq.contacts.left;
+        assert_eq!(contacts.len(), 3);
+        let found = wheel_patches(
+            &g,
+            &eq.pose,
+            Side::Left,
+            &contacts,
+            STRIPS,
+            &Material::steel(),
+        )
+        .unwrap();
+        assert_eq!(found.len(), 3);
+        for (p, c) in found.iter().zip(contacts.iter()) {
+            let (lo, hi) = p.wheel_y_extent();
+            assert!(
+                lo < c.wheel_y && c.wheel_y < hi,
+                "{} outside {lo}..{hi}",
+                c.wheel_y
+            );
+            assert_eq!(p.reference.wheel_y, c.wheel_y);
+        }
+        assert!(contacts.iter().next().unwrap().contact_angle > 0.35);
     }
 
     #[test]
