@@ -18,7 +18,10 @@
 //!   difference, roll, [`ContactTable::equivalent_conicity`] (EN 15302 harmonic linearisation)
 //!   and [`ContactTable::kinematic_wavelength`] (Klingel).
 //! - [`ContactGeometry::vertical_equilibrium`]: height and roll carrying given wheel loads with
-//!   Hertz contact forces (`contact::normal`).
+//!   Hertz contact forces (`contact::normal`); [`ContactGeometry::balance_vertical`] the same for
+//!   any vertical force model (semi-Hertzian patches, normal and creep forces together).
+//! - [`ContactGeometry::separation`]: the undeformed wheel–rail separation across the profile,
+//!   for the semi-Hertzian patches of `contact::non_elliptic`.
 
 mod conicity;
 mod contact_point;
@@ -33,10 +36,10 @@ pub use contact_point::{
     ContactPoint, PatchKind, PrincipalCurvatures, Side, WheelContacts, WheelsetContacts,
     WheelsetPose, FLANGE_CONTACT_ANGLE, MAX_CONTACTS_PER_WHEEL,
 };
-pub use equilibrium::{Equilibrium, WheelLoads, LOAD_TOLERANCE};
+pub use equilibrium::{Equilibrium, WheelLoads, BALANCE_STEP, LOAD_TOLERANCE};
 pub use layout::{GeometryError, RailPlacement};
 pub use rigid::RIGID_TOLERANCE;
-pub use search::{search, ContactGeometry, COARSE_STEP, REPORT_GAP};
+pub use search::{search, ContactGeometry, SeparationSample, COARSE_STEP, REPORT_GAP};
 pub use table::{ContactTable, TableSample};
 pub use yaw_table::YawContactTable;
 

@@ -35,6 +35,25 @@ const MAX_WALK: f64 = 20.0;
 /// Coarse candidates examined per wheel.
 const MAX_CANDIDATES: usize = 4;
 
+/// The undeformed wheel–rail separation at one wheel profile station.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SeparationSample {
+    /// Wheel profile y of the station (m).
+    pub wheel_y: f64,
+    /// Distance along the wheel normal to the rail, < 0 interpenetration, infinite where the
+    /// rail has no point below the station (m).
+    pub separation: f64,
+    /// Rolling radius of the station (m).
+    pub rolling_radius: f64,
+    /// Wheel profile slope dz/dy at the station (-).
+    pub slope: f64,
+    /// The wheel point, track axes (m).
+    pub position: [f64; 3],
+    /// Angle of the wheel's normal there from the vertical, signed like
+    /// [`ContactPoint::contact_angle`] (rad).
+    pub contact_angle: f64,
+}
+
 /// Wheel and rail profiles placed in the track, ready for repeated searches.
 #[derive(Debug, Clone)]
 pub struct ContactGeometry<'a> {
@@ -64,6 +83,9 @@ struct Station {
     /// Wheel point (u, v) and unit normal (towards the rail) in the rail profile frame.
     q: (f64, f64),
     m: (f64, f64),
+    /// Wheel point in track axes and its outward normal's (y, z) there.
+    track: [f64; 3],
+    normal: (f64, f64),
     /// Wheel point x in track axes, rolling radius, profile slope and second derivative.
     x: f64,
     radius: f64,
@@ -142,6 +164,56 @@ impl<'a> ContactGeometry<'a> {
         WheelsetContacts { left, right }
     }
 
+    /// The undeformed separation of `side`'s wheel from its rail at wheel profile y `s`
+    /// (clamped to the profile), as [`ContactGeometry::separation`] gives it.
+    pub fn separation_at(&self, pose: &WheelsetPose, side: Side, s: f64) -> SeparationSample {
+        let frame = match side {
+            Side::Left => Frame::new(pose, self.nominal_radius),
+            Side::Right => Frame::new(&pose.mirrored(), self.nominal_radius),
+        };
+        self.sample(&frame, side, s)
+    }
+
+    fn sample(&self, frame: &Frame, side: Side, s: f64) -> SeparationSample {
+        let (w_lo, w_hi) = self.wheel.y_range();
+        let (r_lo, r_hi) = self.rail_range;
+        let s = s.clamp(w_lo, w_hi);
+        let st = self.station(frame, s);
+        let (d, u) = self.normal_distance(&st);
+        let above = u >= r_lo && u <= r_hi && d.is_finite();
+        SeparationSample {
+            wheel_y: s,
+            separation: if above { d } else { f64::INFINITY },
+            rolling_radius: st.radius,
+            slope: st.slope,
+            position: [st.track[0], side.sign() * st.track[1], st.track[2]],
+            contact_angle: st.normal.0.atan2(-st.normal.1),
+        }
+    }
+
+    /// The undeformed separation of `side`'s wheel from its rail at `count` (≥ 2) stations evenly
+    /// spaced over the wheel profile y from `from` to `to`: the distance along each station's
+    /// wheel normal to the rail (the same d(s) the search minimises; < 0 interpenetration) (m).
+    /// A station with no rail below it (or a failed ray) gets an infinite separation.
+    pub fn separation(
+        &self,
+        pose: &WheelsetPose,
+        side: Side,
+        from: f64,
+        to: f64,
+        count: usize,
+    ) -> Vec<SeparationSample> {
+        let frame = match side {
+            Side::Left => Frame::new(pose, self.nominal_radius),
+            Side::Right => Frame::new(&pose.mirrored(), self.nominal_radius),
+        };
+        let count = count.max(2);
+        let step = (to - from) / (count - 1) as f64;
+        (0..count)
+            .map(|i| self.sample(&frame, side, from + i as f64 * step))
+            .collect()
+    }
+
     /// Potential contact point of wheel station `s` (left wheel in `frame`).
     #[inline]
     fn station(&self, frame: &Frame, s: f64) -> Station {
@@ -167,6 +239,8 @@ impl<'a> ContactGeometry<'a> {
         let (ny, nz) = (rho[1] - k * frame.axle[1], rho[2] - k * frame.axle[2]);
         let inv = 1.0 / ny.hypot(nz);
         Station {
+            track: p,
+            normal: (ny * inv, nz * inv),
             q: self.placement.to_profile(p[1], p[2]),
             m: self.placement.dir_to_profile(ny * inv, nz * inv),
             x: p[0],
