@@ -94,6 +94,78 @@ fn the_leading_axle_of_each_bogie_unloads_under_traction() {
 }
 
 #[test]
+fn in_a_steady_pull_the_axle_loads_balance_the_pitch_moments() {
+    let (multibody, _) = runs();
+    let s = scenario();
+    let m = s.vehicle.multibody.as_ref().unwrap();
+    let (half_pivot, half_base) = (0.5 * m.pivot_distance_m, 0.5 * m.bogie_wheelbase_m);
+    let axles = [
+        half_pivot + half_base,
+        half_pivot - half_base,
+        half_base - half_pivot,
+        -half_pivot - half_base,
+    ];
+    let radius = s.locomotive.wheel_diameter_m / 2.0;
+    let motor = 1000.0 * m.motor_mass_t;
+    let (frame_mass, wheelset_mass) = (
+        1000.0 * m.bogie_frame.mass_t + motor,
+        1000.0 * m.wheelset.mass_t + 0.5 * motor,
+    );
+    // Σ m h of the bodies: carbody, two frames with half of each motor, four wheelsets with the other half.
+    let heights = 1000.0 * m.carbody.mass_t * m.carbody.cog_height_m
+        + 2.0 * frame_mass * m.bogie_frame.cog_height_m
+        + 4.0 * wheelset_mass * radius;
+    let r = &s.train.resistance;
+    let resistance = |kmh: f64| {
+        (r.a_n_per_t + r.b_n_per_t_per_kmh * kmh + r.c_n_per_t_per_kmh2 * kmh * kmh)
+            * s.locomotive.mass_t
+    };
+    let t = column(multibody, "t");
+    let (a, pull, speed) = (
+        column(multibody, "a"),
+        column(multibody, "F_drawbar"),
+        column(multibody, "speed"),
+    );
+    let shift =
+        |name: &str| -> Vec<f64> { column(multibody, name).iter().map(|x| x * 1e-3).collect() };
+    let frames = [shift("bogie1_x"), shift("bogie2_x")];
+    let wheelsets: Vec<Vec<f64>> = (1..=4).map(|j| shift(&format!("dx_w{j}"))).collect();
+    let q: Vec<Vec<f64>> = (1..=4)
+        .map(|j| {
+            let (l, r) = (
+                column(multibody, &format!("Q_{j}L")),
+                column(multibody, &format!("Q_{j}R")),
+            );
+            l.iter().zip(&r).map(|(l, r)| l + r).collect()
+        })
+        .collect();
+    // After the last notch the pull changes slowly: the bodies do not pitch.
+    let steady: Vec<usize> = (0..t.len())
+        .filter(|&i| t[i] > 75.0 && i % 20 == 0)
+        .collect();
+    assert!(steady.len() > 20);
+    for i in steady {
+        // Whole vehicle about the rail plane: Σ x·Q = Σ m g x − P h_c − R h_cb − Σ m a h − Σ I_y ω̇,
+        // the rail's longitudinal forces acting in the rail plane, the weights and the axle
+        // loads where the bodies and axles now are.
+        let moved: f64 = frames.iter().map(|f| frame_mass * f[i]).sum::<f64>()
+            + wheelsets.iter().map(|w| wheelset_mass * w[i]).sum::<f64>();
+        let spin = 4.0 * m.wheelset.inertia_kgm2[1] * a[i] / radius;
+        let expected = GRAVITY * moved
+            - pull[i] * m.coupler_height_m
+            - resistance(speed[i]) * m.carbody.cog_height_m
+            - a[i] * heights
+            - spin;
+        let moment: f64 = (0..4).map(|k| (axles[k] + wheelsets[k][i]) * q[k][i]).sum();
+        assert!(
+            (moment / expected - 1.0).abs() < 0.02,
+            "t {:.1} s: Σ x·Q = {moment:.0} N·m, balance {expected:.0} N·m",
+            t[i]
+        );
+    }
+}
+
+#[test]
 fn the_3d_start_up_closes_its_energy_balance() {
     let (multibody, _) = runs();
     let residual = multibody.energy.relative_residual();

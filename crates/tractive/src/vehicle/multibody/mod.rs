@@ -41,9 +41,11 @@
 //! added anywhere: it follows from these forces and the heights at which they act.
 //!
 //! # Approximations, stated once
-//! Rotations are small: attachment points move by θ × p, and forces act at the nominal arms,
-//! so that the elements' work is exact on straight track; the geometric stiffness of preloaded
-//! springs under rotation is left out. The contact geometry comes from a rigid-contact table
+//! Rotations are small: attachment points move by θ × p. Each element's force acts on both
+//! bodies at B's attachment point as it lies, so a deflected, preloaded spring shifts the
+//! load it carries (the P-δ effect of a secondary spring sheared by the tractive effort); its
+//! work then differs from the spring's energy change by terms of second order in the
+//! rotations. The contact geometry comes from a rigid-contact table
 //! over the wheelset's lateral position at zero yaw (yaw enters the creepages, not the contact
 //! points). Frames relative to each other are taken to first order in their relative angle
 //! (at most the angle a curve turns over the vehicle's length).

@@ -7,7 +7,10 @@
 //! equilibrium q* found with unloaded springs is then moved back to the nominal position: each
 //! element gets the preload f₀ = f(q*) − f(q₀) (and m₀ likewise), q₀ being q* with every body
 //! but the wheelsets at zero. Element forces and moments are linear in the coordinates, so q₀
-//! is an exact equilibrium with the same element forces and wheel loads as q*.
+//! holds the same element forces and wheel loads as q*; the forces act at the attachment
+//! points as they lie, which differ between q* and q₀ by the sag, so a Newton solve from q₀
+//! settles the bodies a little away from it, and the correction is repeated from there until
+//! the sag is negligible.
 
 use nalgebra::{DMatrix, DVector, Vector3};
 
@@ -21,6 +24,8 @@ const MAX_ITERATIONS: usize = 60;
 const FORCE_TOLERANCE: f64 = 1e-10;
 /// Finite-difference step of the static Jacobian (m or rad).
 const STEP: f64 = 1e-8;
+/// Passes of the preload correction: each leaves a sag about 10⁻³ of the one before.
+const PRELOAD_PASSES: usize = 3;
 
 /// Why no static equilibrium was found.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -91,7 +96,6 @@ fn equilibrium(
     track: &dyn TrackLine,
     free: &[(usize, usize)],
 ) -> Result<DVector<f64>, StaticsError> {
-    let mut scratch = VehicleEvaluation::default();
     let weight = vehicle.total_mass() * crate::track::GRAVITY;
     let mut x = DVector::zeros(free.len());
     let per_wheel = weight / (2.0 * vehicle.wheelsets().len().max(1) as f64);
@@ -109,6 +113,18 @@ fn equilibrium(
             }
         }
     }
+    newton(vehicle, track, free, x)
+}
+
+/// Damped Newton iterations from `x` to a vanishing resultant on every free coordinate.
+fn newton(
+    vehicle: &MultibodyVehicle,
+    track: &dyn TrackLine,
+    free: &[(usize, usize)],
+    mut x: DVector<f64>,
+) -> Result<DVector<f64>, StaticsError> {
+    let mut scratch = VehicleEvaluation::default();
+    let weight = vehicle.total_mass() * crate::track::GRAVITY;
     let mut r = residual(vehicle, track, free, &x, &mut scratch);
     for _ in 0..MAX_ITERATIONS {
         if r.amax() < FORCE_TOLERANCE * weight {
@@ -155,31 +171,31 @@ pub fn settle(
         e.preload = Vector3::zeros();
         e.moment_preload = Vector3::zeros();
     }
-    let deflected = equilibrium(vehicle, track, &free)?;
-    let mut nominal = deflected.clone();
-    for (row, &(i, _)) in free.iter().enumerate() {
-        if vehicle.bodies()[i].kind != BodyKind::Wheelset {
-            nominal[row] = 0.0;
-        }
-    }
+    let mut deflected = equilibrium(vehicle, track, &free)?;
     let mut scratch = VehicleEvaluation::default();
-    let loads_at =
-        |vehicle: &MultibodyVehicle, x: &DVector<f64>, scratch: &mut VehicleEvaluation| {
-            residual(vehicle, track, &free, x, scratch);
-            scratch.elements.clone()
-        };
-    let at_deflected = loads_at(vehicle, &deflected, &mut scratch);
-    let at_nominal = loads_at(vehicle, &nominal, &mut scratch);
-    for ((e, d), n) in vehicle
-        .suspensions_mut()
-        .iter_mut()
-        .zip(&at_deflected)
-        .zip(&at_nominal)
-    {
-        e.preload = d.force - n.force;
-        e.moment_preload = d.moment - n.moment;
+    for _ in 0..PRELOAD_PASSES {
+        let mut nominal = deflected.clone();
+        for (row, &(i, _)) in free.iter().enumerate() {
+            if vehicle.bodies()[i].kind != BodyKind::Wheelset {
+                nominal[row] = 0.0;
+            }
+        }
+        residual(vehicle, track, &free, &deflected, &mut scratch);
+        let at_deflected = scratch.elements.clone();
+        residual(vehicle, track, &free, &nominal, &mut scratch);
+        for ((e, d), n) in vehicle
+            .suspensions_mut()
+            .iter_mut()
+            .zip(&at_deflected)
+            .zip(&scratch.elements)
+        {
+            e.preload += d.force - n.force;
+            e.moment_preload += d.moment - n.moment;
+        }
+        deflected = newton(vehicle, track, &free, nominal)?;
     }
-    let mut state = place(vehicle, &free, &nominal);
+    let settled = deflected;
+    let mut state = place(vehicle, &free, &settled);
     state.s = s;
     state
         .bodies

@@ -14,10 +14,9 @@
 //! ```
 //! ρ_B = c_B + r_B + p_B + θ_B × p_B the attachment in B's frame.
 //! The force on B is f = f₀ − K d − C ḋ − F_stop(d_y) (f₀ the static preload), the moment
-//! m = m₀ − K_θ (θ_B + Δ − θ_A) − C_θ (θ̇_B + vΔ′ − θ̇_A); A receives −f and −m. Forces act at
-//! the nominal arms (moments p × f), B taking f and m turned into its own axes, (I − \[Δ\]×)f;
-//! so on straight track the power the bodies receive is exactly −(f·ḋ + m·θ̇_rel) of the
-//! element; in curves the frames' own motion (the v T′ and v Δ′ terms) also does work.
+//! m = m₀ − K_θ (θ_B + Δ − θ_A) − C_θ (θ̇_B + vΔ′ − θ̇_A); A receives −f and −m, B takes f
+//! and m turned into its own axes, (I − \[Δ\]×)f. Both take the force at B's attachment
+//! point (see [`super::vehicle`]), so the pair exerts no net couple.
 
 use nalgebra::Vector3;
 

@@ -363,12 +363,18 @@ impl MultibodyVehicle {
             );
             let on_b = load.force - frames.rotation.cross(&load.force);
             let turn_b = load.moment - frames.rotation.cross(&load.moment);
+            // Both bodies take the force at B's attachment point as it now lies, so that the
+            // pair exerts no net couple however far the element is deflected.
+            let theta_a = state.bodies[a].rotation(kinds.0);
+            let theta_b = state.bodies[b].rotation(kinds.1);
+            let arm_a = at.arm_a + theta_a.cross(&at.arm_a) + load.deflection;
+            let arm_b = at.arm_b + theta_b.cross(&at.arm_b);
             let (fa, ma) = &mut out.wrenches[a];
             *fa -= load.force;
-            *ma -= at.arm_a.cross(&load.force) + load.moment;
+            *ma -= arm_a.cross(&load.force) + load.moment;
             let (fb, mb) = &mut out.wrenches[b];
             *fb += on_b;
-            *mb += at.arm_b.cross(&on_b) + turn_b;
+            *mb += arm_b.cross(&on_b) + turn_b;
             out.elements.push(load);
         }
     }
