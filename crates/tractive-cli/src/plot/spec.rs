@@ -252,6 +252,14 @@ pub const FIGURES: &[FigureSpec] = &[
         )],
     ),
     over_time(
+        "fig13_lateral_contact_force",
+        "Lateral contact force, left wheel, wheelset 1 (multibody vehicle)",
+        &[panel(
+            Axis::kilo("Lateral force F_y1L", "N", "kN"),
+            &[solid("F_y1L")],
+        )],
+    ),
+    over_time(
         "fig14_traction_torque",
         "Traction torque at the contact, left wheel, wheelset 1",
         &[panel(
@@ -271,6 +279,33 @@ pub const FIGURES: &[FigureSpec] = &[
             Axis::plain("Creepage (v − ωr)/V_ref", "-"),
             &[solid("s_1"), solid("s_2"), solid("s_3"), solid("s_4")],
         )],
+    ),
+    over_time(
+        "axle_loads",
+        "Wheel loads on the left rail: the load transfer between the axles",
+        &[panel(
+            Axis::kilo("Wheel load Q", "N", "kN"),
+            &[solid("Q_1L"), dashed("Q_2L"), solid("Q_3L"), dashed("Q_4L")],
+        )],
+    ),
+    over_time(
+        "wheelset_lateral",
+        "Lateral displacement and yaw of the wheelsets",
+        &[
+            panel(
+                Axis::plain("Lateral displacement", "mm"),
+                &[solid("y_w1"), dashed("y_w2"), solid("y_w3"), dashed("y_w4")],
+            ),
+            panel(
+                Axis::plain("Yaw", "mrad"),
+                &[
+                    solid("yaw_w1"),
+                    dashed("yaw_w2"),
+                    solid("yaw_w3"),
+                    dashed("yaw_w4"),
+                ],
+            ),
+        ],
     ),
     FigureSpec {
         stem: "tractive_effort_speed",
