@@ -81,7 +81,14 @@ enum Command {
         action: ScenarioAction,
     },
     /// List every recorded signal with its unit and meaning.
-    Signals,
+    Signals {
+        /// Scenario file (TOML); without it, the default scenario. The signals depend on the
+        /// vehicle: `--set vehicle.model=multibody` lists the multibody vehicle's.
+        scenario: Option<PathBuf>,
+        /// Override a scenario value, as for `tractive run` (repeatable).
+        #[arg(long = "set", value_name = "PATH=VALUE")]
+        overrides: Vec<String>,
+    },
     /// Overlay two (or more) runs on the same plots.
     Compare {
         /// Result directories of earlier runs (each with a timeseries.csv).
@@ -152,7 +159,10 @@ fn main() -> ExitCode {
         } => {
             stdout::out!("{}", tractive::scenario::DEFAULT_SCENARIO_TOML)
         }
-        Command::Signals => commands::signals::print(),
+        Command::Signals {
+            scenario,
+            overrides,
+        } => commands::signals::print(scenario.as_deref(), &overrides),
         Command::Compare { runs, out } => commands::compare::compare(&runs, &out),
         Command::Motor {
             action:

@@ -1,13 +1,16 @@
-//! `tractive signals`: the recorded signals of the default scenario with units and meanings.
+//! `tractive signals`: the recorded signals of a scenario with units and meanings.
+
+use std::path::Path;
 
 use crate::error::CliError;
 use crate::stdout::outln;
 use tractive::scenario::Scenario;
 use tractive::sim::{recorded_signals, SignalSet, System};
 
-/// Print the signal list of the default scenario as an aligned table.
-pub fn print() -> Result<(), CliError> {
-    let scenario = Scenario::eu07_default().map_err(|e| CliError::Failure(e.to_string()))?;
+/// Print the signal list of the scenario (the default one without a path) as an aligned table.
+pub fn print(scenario_path: Option<&Path>, overrides: &[String]) -> Result<(), CliError> {
+    let scenario =
+        Scenario::load(scenario_path, overrides).map_err(|e| CliError::Input(e.to_string()))?;
     let mut system =
         System::from_scenario(&scenario).map_err(|e| CliError::Failure(e.to_string()))?;
     let signals = recorded_signals(&mut system, SignalSet::All);
@@ -17,7 +20,10 @@ pub fn print() -> Result<(), CliError> {
         .map(|s| s.unit.chars().count() + 2)
         .max()
         .unwrap_or(0);
-    outln!("Columns of timeseries.csv for the default scenario (header: name [unit]):")?;
+    outln!(
+        "Columns of timeseries.csv for {} (header: name [unit]):",
+        scenario.name
+    )?;
     for s in &signals {
         let unit = format!("[{}]", s.unit);
         let pad = unit_width.saturating_sub(unit.chars().count());

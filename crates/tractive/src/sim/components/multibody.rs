@@ -214,7 +214,10 @@ impl Multibody {
 impl Component for Multibody {
     fn dependencies(&self, graph: &mut DependencyGraph, _ctx: &Context) {
         let mut reads = self.own_states();
-        reads.push(Source::Port(PortKey::BodyLoad));
+        if self.lumped.is_none() {
+            // The pull of the drawbar train.
+            reads.push(Source::Port(PortKey::BodyLoad));
+        }
         for j in 0..self.wheelset_speeds.len() {
             reads.push(Source::Port(PortKey::WheelsetDrive(j)));
         }
