@@ -10,10 +10,12 @@ mod build;
 mod error;
 mod merge;
 mod model;
+mod track_layout;
 mod validate;
 
 pub use error::{ScenarioError, ScenarioIssue};
 pub use model::*;
+pub use track_layout::*;
 
 use std::path::Path;
 

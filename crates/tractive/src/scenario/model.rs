@@ -5,6 +5,12 @@ use serde::{Deserialize, Serialize};
 use crate::contact::tangential::choice::{CreepLawError, PolachChoice, PolachSet};
 use crate::contact::tangential::polach::PolachParams;
 
+use super::track_layout::{
+    is_standard_gauge, is_standard_rail_centre_distance, is_zero, standard_gauge_mm,
+    standard_rail_centre_distance_mm, CurveHand, IrregularitySource, RailInclination,
+    TransitionKind,
+};
+
 /// Every input of a run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -255,6 +261,24 @@ pub struct Track {
     /// What the run does when the vehicle passes the end of the last segment.
     pub beyond_end: BeyondEnd,
     pub segments: Vec<TrackSegment>,
+    /// Track gauge, mm.
+    #[serde(
+        default = "standard_gauge_mm",
+        skip_serializing_if = "is_standard_gauge"
+    )]
+    pub gauge_mm: f64,
+    /// Distance between the rail centres, over which cant is measured, mm.
+    #[serde(
+        default = "standard_rail_centre_distance_mm",
+        skip_serializing_if = "is_standard_rail_centre_distance"
+    )]
+    pub rail_centre_distance_mm: f64,
+    /// Inclination of the rails towards the track centre.
+    #[serde(default, skip_serializing_if = "RailInclination::is_default")]
+    pub rail_inclination: RailInclination,
+    /// Irregularities of the rails, measured or drawn from a spectrum; none when absent.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub irregularities: Option<IrregularitySource>,
 }
 
 /// What happens when the vehicle passes the end of the track data (`track.beyond_end`).
@@ -267,7 +291,8 @@ pub enum BeyondEnd {
     Stop,
 }
 
-/// A stretch of constant gradient and curvature.
+/// A stretch of constant gradient: straight, a circular curve, or a transition whose
+/// curvature and cant run linearly from the previous segment's to the next one's.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TrackSegment {
@@ -275,6 +300,15 @@ pub struct TrackSegment {
     pub gradient_permille: f64,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub curve_radius_m: Option<f64>,
+    /// Which way the curve turns (a curve only).
+    #[serde(default, skip_serializing_if = "CurveHand::is_default")]
+    pub curve_hand: CurveHand,
+    /// Superelevation of the outer rail over the inner one, mm (a curve only).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub cant_mm: f64,
+    /// A transition between its neighbours instead of a segment of its own curvature.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub transition: Option<TransitionKind>,
 }
 
 /// Which signals a run records (`simulation.signals`).

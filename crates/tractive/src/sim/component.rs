@@ -7,24 +7,25 @@ use super::ports::Ports;
 use super::signals::OutputSink;
 use super::states::{Derivatives, StateView, StatesMut};
 use crate::electric::circuit::CircuitSetting;
-use crate::track::Segment;
+use crate::track::Stretch;
 
 /// What every component may read besides the states: the inputs held for one integration.
 ///
-/// Gradient and curvature are piecewise constant along the track; each integration runs on the
-/// stretch where it began and stops where a value jumps (an event), so the right-hand side is
-/// smooth inside every integration and no derivative reads the chainage for them.
+/// Gradient is piecewise constant along the track and the curve resistance continuous between
+/// the chainages where it jumps; each integration runs on the stretch where it began and stops
+/// where a value jumps (an event), so the right-hand side is smooth inside every integration.
+/// Only along a transition does the curve resistance read the chainage.
 #[derive(Debug, Clone, Copy)]
 pub struct Context<'a> {
     /// The circuit as the controller has set it; `None` when off.
     pub setting: Option<&'a CircuitSetting>,
     /// The stretch of track under the vehicle.
-    pub stretch: &'a Segment,
+    pub stretch: &'a Stretch,
 }
 
 impl<'a> Context<'a> {
     /// The inputs of one integration: the circuit setting and the stretch of track.
-    pub fn new(setting: &'a Option<CircuitSetting>, stretch: &'a Segment) -> Context<'a> {
+    pub fn new(setting: &'a Option<CircuitSetting>, stretch: &'a Stretch) -> Context<'a> {
         Context {
             setting: setting.as_ref(),
             stretch,

@@ -15,7 +15,7 @@ use crate::drive::{Gear, Torsion};
 use crate::electric::circuit::CircuitSetting;
 use crate::electric::magnetisation::MagnetisationError;
 use crate::scenario::{Coupling, JacobianMethod, Scenario};
-use crate::track::{Segment, Track, GRAVITY};
+use crate::track::{Stretch, Track, GRAVITY};
 use crate::train::RunningResistance;
 use crate::vehicle::adhesion::WheelOnRail;
 
@@ -73,7 +73,7 @@ pub struct System {
     probe: Probe,
     track: Track,
     /// The stretch of track the current integration runs on.
-    stretch: Segment,
+    stretch: Stretch,
     /// The circuit as the controller has set it; `None` when off.
     setting: Option<CircuitSetting>,
     /// Whether the solver gets the declared sparsity (coloured Jacobian) or none (dense).
@@ -161,7 +161,15 @@ impl System {
             ),
             Coupling::Drawbar => (loco_mass, loco_mass),
         };
-        let body = Body::new(inertial_mass, resisted_mass, running, &mut states);
+        let track = Track::from_scenario(&s.track);
+        let reads_chainage = track.reads_chainage();
+        let body = Body::new(
+            inertial_mass,
+            resisted_mass,
+            running,
+            reads_chainage,
+            &mut states,
+        );
         let mut initial = vec![(body.position(), start)];
         let (speed, position) = (body.speed(), body.position());
         components.push(Box::new(body));
@@ -175,6 +183,7 @@ impl System {
                 t.drawbar_stiffness_n_per_m,
                 t.drawbar_damping_n_s_per_m,
                 running,
+                reads_chainage,
                 &mut states,
             );
             initial.extend(train.positions().map(|id| (id, start)));
@@ -182,7 +191,6 @@ impl System {
         }
         let energy = EnergyTerm::ALL.map(|term| states.add(term.state_name(), "J", 1.0));
 
-        let track = Track::from_scenario(&s.track);
         let stretch = track.at(start);
         let mut graph = DependencyGraph::default();
         let ctx = Context {

@@ -19,16 +19,20 @@ pub struct Body {
     /// Mass the resistances act on, kg.
     resisted_mass: f64,
     running: RunningResistance,
+    /// Whether the curve resistance varies with the chainage (a track with transitions).
+    reads_chainage: bool,
     position: StateId,
     speed: StateId,
 }
 
 impl Body {
-    /// The body, declaring its chainage x and speed v.
+    /// The body, declaring its chainage x and speed v; `reads_chainage` when its curve
+    /// resistance varies with x (a track with transitions).
     pub fn new(
         inertial_mass: f64,
         resisted_mass: f64,
         running: RunningResistance,
+        reads_chainage: bool,
         states: &mut StateDeclarations,
     ) -> Body {
         let speed = states.add("v", "m/s", 1.0);
@@ -37,6 +41,7 @@ impl Body {
             inertial_mass,
             resisted_mass,
             running,
+            reads_chainage,
             position,
             speed,
         }
@@ -58,11 +63,12 @@ impl Component for Body {
         let (x, v) = (Source::State(self.position), Source::State(self.speed));
         graph.port(PortKey::BodyPosition, &[x]);
         graph.port(PortKey::BodySpeed, &[v]);
-        let reads = [v, Source::Port(PortKey::BodyLoad)];
+        let resisted = if self.reads_chainage { vec![v, x] } else { vec![v] };
+        let reads = [resisted.as_slice(), &[Source::Port(PortKey::BodyLoad)]].concat();
         graph.port(PortKey::BodyAcceleration, &reads);
         graph.row(self.speed, &reads);
         for term in RESISTANCE_TERMS {
-            graph.books(term, &[v]);
+            graph.books(term, &resisted);
         }
         graph.row(self.position, &[v]);
     }
@@ -85,6 +91,7 @@ impl Component for Body {
             &self.running,
             self.resisted_mass,
             body.speed,
+            body.position,
             ctx.stretch,
             ledger,
         );

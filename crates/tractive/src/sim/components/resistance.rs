@@ -1,7 +1,7 @@
 //! Resistance to motion of one mass on the track, booked into the ledger by kind.
 
 use crate::sim::ledger::{EnergyTerm, PowerLedger};
-use crate::track::{self, Segment, GRAVITY};
+use crate::track::{Stretch, GRAVITY};
 use crate::train::{RunningResistance, RESISTANCE_FADE_SPEED};
 
 /// The accounts a resistance books on.
@@ -11,16 +11,18 @@ pub const RESISTANCE_TERMS: [EnergyTerm; 3] = [
     EnergyTerm::CurveWork,
 ];
 
-/// Running + gradient + Röckl curve resistance of mass m (kg) at speed v (m/s) on `segment`,
-/// F = r(v)·m + m·g·(i + w_c·tanh(v/v_fade)), N; books F_k·v of each kind.
+/// Running + gradient + Röckl curve resistance of mass m (kg) at speed v (m/s) on `stretch`
+/// with the locomotive at chainage x (m), F = r(v)·m + m·g·(i + w_c(x)·tanh(v/v_fade)), N;
+/// books F_k·v of each kind.
 pub fn resist(
     running: &RunningResistance,
     mass: f64,
     v: f64,
-    segment: &Segment,
+    x: f64,
+    stretch: &Stretch,
     ledger: &mut PowerLedger,
 ) -> f64 {
-    let (gradient, curve) = track::gradient_and_curve_per_weight(segment);
+    let (gradient, curve) = (stretch.gradient(), stretch.curve_per_weight(x));
     let rolling = running.force(mass, v);
     let grade = mass * GRAVITY * gradient;
     let curving = mass * GRAVITY * curve * (v / RESISTANCE_FADE_SPEED).tanh();

@@ -2,7 +2,7 @@
 //! one ahead: m_k·a_k = P_k − P_(k+1) − R_k, P_k = k_d·(x_(k−1) − x_k) + c_d·(v_(k−1) − v_k).
 //!
 //! The coaches are points: the train's length is not modelled, so every coach meets the
-//! gradient and curvature of the stretch under the locomotive.
+//! gradient and curvature of the stretch under the locomotive, at the locomotive's chainage.
 
 use super::resistance::{resist, RESISTANCE_TERMS};
 use crate::sim::component::{Component, Context};
@@ -31,6 +31,8 @@ pub struct CoupledTrain {
     stiffness: f64,
     damping: f64,
     running: RunningResistance,
+    /// Whether the curve resistance varies with the locomotive's chainage (transitions).
+    reads_chainage: bool,
 }
 
 /// Extension and extension rate of drawbar k (the one ahead of coach k), m and m/s.
@@ -39,7 +41,8 @@ fn extension(ahead: (f64, f64), coach: (f64, f64)) -> (f64, f64) {
 }
 
 impl CoupledTrain {
-    /// `count` coaches of equal mass, declaring each one's chainage and speed.
+    /// `count` coaches of equal mass, declaring each one's chainage and speed;
+    /// `reads_chainage` when their curve resistance varies with the locomotive's chainage.
     #[allow(clippy::too_many_arguments)]
     pub fn new(
         count: usize,
@@ -48,6 +51,7 @@ impl CoupledTrain {
         stiffness: f64,
         damping: f64,
         running: RunningResistance,
+        reads_chainage: bool,
         states: &mut StateDeclarations,
     ) -> CoupledTrain {
         let coaches = (1..=count)
@@ -70,6 +74,7 @@ impl CoupledTrain {
             stiffness,
             damping,
             running,
+            reads_chainage,
         }
     }
 
@@ -117,15 +122,21 @@ impl Component for CoupledTrain {
         let own = |c: &Coach| [Source::State(c.position), Source::State(c.speed)];
         let first = &self.coaches[0];
         graph.port(PortKey::BodyLoad, &[ahead(0), own(first)].concat());
+        let chainage: &[Source] = match self.reads_chainage {
+            true => &[Source::Port(PortKey::BodyPosition)],
+            false => &[],
+        };
         for (k, c) in self.coaches.iter().enumerate() {
             let mut reads = [ahead(k), own(c)].concat();
             if let Some(behind) = self.coaches.get(k + 1) {
                 reads.extend(own(behind));
             }
+            reads.extend(chainage);
             graph.row(c.speed, &reads);
             graph.books(EnergyTerm::DampingLoss, &[ahead(k)[1], own(c)[1]]);
+            let resisted = [&own(c)[1..], chainage].concat();
             for term in RESISTANCE_TERMS {
-                graph.books(term, &own(c)[1..]);
+                graph.books(term, &resisted);
             }
             graph.row(c.position, &[Source::State(c.speed)]);
         }
@@ -148,7 +159,8 @@ impl Component for CoupledTrain {
                 true => self.pull(k + 1, y, ports),
                 false => 0.0,
             };
-            let behind = resist(&self.running, self.mass, v, ctx.stretch, ledger);
+            let x_loco = ports.body.position;
+            let behind = resist(&self.running, self.mass, v, x_loco, ctx.stretch, ledger);
             let a = (pull_ahead - pull_behind - behind) / self.inertial_mass;
             dy.set(c.position, v);
             dy.set(c.speed, a);
