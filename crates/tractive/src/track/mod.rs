@@ -3,10 +3,10 @@
 //! transition the curvature, and with it the Röckl curve resistance, varies with chainage.
 //!
 //! The full three-dimensional layout (hand, cant, heading, position) is [`layout`]; with the
-//! irregularities of the rails it makes the track geometry of a run.
+//! irregularities of the rails it makes the [`geometry::TrackGeometry`] of a run.
 
-
-
+pub mod geometry;
+pub mod irregularity;
 pub mod layout;
 
 use crate::scenario;
