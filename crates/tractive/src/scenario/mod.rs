@@ -38,14 +38,26 @@ impl Scenario {
             None => None,
         };
         let origin = path.map(|p| p.display().to_string());
-        Scenario::from_sources(
+        Scenario::from_sources_in(
+            path.and_then(Path::parent),
             text.as_deref().map(|t| (origin.unwrap_or_default(), t)),
             overrides,
         )
     }
 
-    /// Parse scenario text (with a name for messages) merged over the default, then overrides.
+    /// Parse scenario text (with a name for messages) merged over the default, then overrides;
+    /// relative file paths in it stay relative to the working directory.
     pub fn from_sources(
+        user: Option<(String, &str)>,
+        overrides: &[String],
+    ) -> Result<Scenario, ScenarioError> {
+        Scenario::from_sources_in(None, user, overrides)
+    }
+
+    /// As [`Scenario::from_sources`], with relative file paths (the irregularity file) taken
+    /// relative to `dir`, the directory of the scenario file, and stored joined to it.
+    pub fn from_sources_in(
+        dir: Option<&Path>,
         user: Option<(String, &str)>,
         overrides: &[String],
     ) -> Result<Scenario, ScenarioError> {
@@ -57,7 +69,7 @@ impl Scenario {
         for assignment in overrides {
             merge::apply_override(&mut tree, assignment)?;
         }
-        let scenario: Scenario = serde_path_to_error::deserialize(tree).map_err(|e| {
+        let mut scenario: Scenario = serde_path_to_error::deserialize(tree).map_err(|e| {
             let path = toml_path(e.path());
             ScenarioError::Invalid(vec![ScenarioIssue {
                 path,
@@ -65,6 +77,10 @@ impl Scenario {
                 value: String::new(),
             }])
         })?;
+        let file = scenario.track.irregularities.as_mut().and_then(|i| i.file.as_mut());
+        if let Some((dir, file)) = dir.zip(file) {
+            *file = dir.join(&*file).display().to_string();
+        }
         scenario.validate()?;
         Ok(scenario)
     }

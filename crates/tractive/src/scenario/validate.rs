@@ -239,6 +239,51 @@ const RAIL_CROWN_RADIUS: Limit = Limit {
     display_unit: ("m", 1.0),
     reason: "rail heads are crowned with radii of 0.08 to 0.6 m (UIC60: 0.3 m)",
 };
+/// Cant (superelevation of the outer rail): [0, 200] mm.
+const CANT: Limit = Limit {
+    quantity: "cant",
+    min: 0.0,
+    min_allowed: true,
+    max: 0.2,
+    display_unit: ("mm", 1.0e3),
+    reason: "main lines are canted by at most about 160 to 180 mm [est]; more tips a train \
+             standing in the curve towards the inner rail",
+};
+
+/// Steepest cant ramp along a transition: 2.5 mm/m (1:400).
+const CANT_GRADIENT: Limit = Limit {
+    quantity: "cant gradient",
+    min: 0.0,
+    min_allowed: true,
+    max: 2.5e-3,
+    display_unit: ("mm/m", 1.0e3),
+    reason: "steeper ramps twist the track under a bogie until a wheel unloads [est]",
+};
+
+/// Track gauge: [600, 1700] mm.
+const GAUGE: Limit = Limit {
+    quantity: "track gauge",
+    min: 0.6,
+    min_allowed: true,
+    max: 1.7,
+    display_unit: ("mm", 1.0e3),
+    reason: "railways run on gauges from 600 mm (narrow) to 1676 mm (Iberian and Indian broad)",
+};
+
+/// Largest distance of the rail centres beyond the gauge, mm (the rail centres lie about 65 to
+/// 80 mm outside the gauge faces [est]).
+const MAX_RAIL_CENTRES_BEYOND_GAUGE_MM: f64 = 150.0;
+
+/// Wavelength of track irregularities: [0.1, 1000] m.
+const IRREGULARITY_WAVELENGTH: Limit = Limit {
+    quantity: "irregularity wavelength",
+    min: 0.1,
+    min_allowed: true,
+    max: 1000.0,
+    display_unit: ("m", 1.0),
+    reason: "shorter waves are rail roughness, longer ones the layout itself [est]",
+};
+
 /// Largest absolute tolerance of the solver. Beyond it the error control stops resolving the
 /// small states; at 1e18 a two-second run booked 1e20 J of damping losses.
 const MAX_ABSOLUTE_TOLERANCE: f64 = 1e-3;
@@ -599,7 +644,186 @@ pub(super) fn check(s: &Scenario) -> Vec<ScenarioIssue> {
             }
         }
     }
+    check_layout(&mut c, &s.track);
+    check_irregularities(&mut c, &s.track);
     c.issues
+}
+
+/// Signed superelevation of a segment that is not a transition, mm (+ lifts the left rail).
+fn superelevation_mm(seg: &super::TrackSegment) -> f64 {
+    match seg.curve_radius_m {
+        Some(_) => -seg.curve_hand.sign() * seg.cant_mm,
+        None => 0.0,
+    }
+}
+
+/// Cant, hand and transitions of the segments; gauge and rail-centre distance.
+fn check_layout(c: &mut Checker, track: &super::Track) {
+    let segments = &track.segments;
+    for (i, seg) in segments.iter().enumerate() {
+        let path = |key: &str| format!("track.segments[{i}].{key}");
+        let right = seg.curve_hand == super::CurveHand::Right;
+        if seg.transition.is_some() {
+            let before = i.checked_sub(1).map(|k| &segments[k]);
+            let after = segments.get(i + 1);
+            if before.is_none() || after.is_none() {
+                c.fail(
+                    &path("transition"),
+                    "a transition needs a segment on both sides to run between",
+                    "clothoid",
+                );
+            }
+            if before.is_some_and(|b| b.transition.is_some()) {
+                c.fail(
+                    &path("transition"),
+                    "a transition must not follow another transition (make them one)",
+                    "clothoid",
+                );
+            }
+            let from_neighbours = "a transition runs between its neighbours' values; leave it out";
+            if let Some(r) = seg.curve_radius_m {
+                c.fail(&path("curve_radius_m"), from_neighbours, r);
+            }
+            if seg.cant_mm != 0.0 {
+                c.fail(&path("cant_mm"), from_neighbours, seg.cant_mm);
+            }
+            if right {
+                c.fail(&path("curve_hand"), from_neighbours, "right");
+            }
+            let ends = before.zip(after).filter(|(b, a)| {
+                b.transition.is_none() && a.transition.is_none() && seg.length_m > 0.0
+            });
+            if let Some((b, a)) = ends {
+                let change = (superelevation_mm(a) - superelevation_mm(b)).abs();
+                let shortest = change * 1.0e-3 / CANT_GRADIENT.max;
+                if change.is_finite() && seg.length_m < shortest {
+                    c.fail(
+                        &path("length_m"),
+                        &format!(
+                            "the cant changes by {change} mm along the transition: it needs at \
+                             least {shortest} m ({})",
+                            CANT_GRADIENT.rule()
+                        ),
+                        seg.length_m,
+                    );
+                }
+            }
+            continue;
+        }
+        if c.finite(&path("cant_mm"), seg.cant_mm) {
+            if seg.cant_mm < 0.0 {
+                c.fail(
+                    &path("cant_mm"),
+                    "must be >= 0 (the outer rail is raised; curve_hand says which)",
+                    seg.cant_mm,
+                );
+            } else {
+                c.within(&path("cant_mm"), seg.cant_mm, 1.0e-3, &CANT);
+            }
+        }
+        if seg.curve_radius_m.is_none() && seg.cant_mm != 0.0 {
+            c.fail(&path("cant_mm"), "cant needs a curve (curve_radius_m)", seg.cant_mm);
+        }
+        if seg.curve_radius_m.is_none() && right {
+            c.fail(&path("curve_hand"), "a hand needs a curve (curve_radius_m)", "right");
+        }
+        let previous = i.checked_sub(1).map(|k| &segments[k]);
+        let canted = |s: &super::TrackSegment| s.cant_mm >= 0.0;
+        if let Some(b) = previous.filter(|b| b.transition.is_none() && canted(b) && canted(seg)) {
+            let change = superelevation_mm(seg) - superelevation_mm(b);
+            if change.is_finite() && change != 0.0 {
+                c.fail(
+                    &path("cant_mm"),
+                    &format!(
+                        "the cant changes by {} mm from the segment before without a transition \
+                         (put a transition between them)",
+                        change.abs()
+                    ),
+                    seg.cant_mm,
+                );
+            }
+        }
+    }
+    c.positive_within("track.gauge_mm", track.gauge_mm, 1.0e-3, &GAUGE);
+    let (e, g) = (track.rail_centre_distance_mm, track.gauge_mm);
+    if c.finite("track.rail_centre_distance_mm", e)
+        && g.is_finite()
+        && !(e > g && e <= g + MAX_RAIL_CENTRES_BEYOND_GAUGE_MM)
+    {
+        c.fail(
+            "track.rail_centre_distance_mm",
+            &format!(
+                "must be in ({g}, {}] mm: beyond the gauge by at most \
+                 {MAX_RAIL_CENTRES_BEYOND_GAUGE_MM} mm (the rail centres lie 65 to 80 mm outside \
+                 the gauge faces [est])",
+                g + MAX_RAIL_CENTRES_BEYOND_GAUGE_MM
+            ),
+            e,
+        );
+    }
+}
+
+/// The irregularity file (read and checked) or the spectrum's band, step and size.
+fn check_irregularities(c: &mut Checker, track: &super::Track) {
+    use crate::track::irregularity::{csv, Synthesis, SynthesisError};
+    let Some(source) = &track.irregularities else {
+        return;
+    };
+    let root = "track.irregularities";
+    match (&source.file, source.spectrum) {
+        (None, None) => c.fail(root, "needs `file` or `spectrum`", ""),
+        (Some(_), Some(_)) => c.fail(
+            &format!("{root}.spectrum"),
+            "give either `file` or `spectrum`, not both",
+            "",
+        ),
+        (Some(file), None) => {
+            let given = [
+                ("seed", source.seed.map(|v| v.to_string())),
+                ("wavelength_min_m", source.wavelength_min_m.map(|v| v.to_string())),
+                ("wavelength_max_m", source.wavelength_max_m.map(|v| v.to_string())),
+                ("step_m", source.step_m.map(|v| v.to_string())),
+            ];
+            for (key, value) in given {
+                if let Some(v) = value {
+                    c.fail(
+                        &format!("{root}.{key}"),
+                        "applies to a spectrum only (the file gives the irregularities)",
+                        v,
+                    );
+                }
+            }
+            let e = track.rail_centre_distance_mm / 1000.0;
+            if let Err(err) = csv::read(std::path::Path::new(file), e) {
+                c.fail(&format!("{root}.file"), &err.to_string(), "");
+            }
+        }
+        (None, Some(_)) => {
+            let Some(synthesis) = Synthesis::from_source(source) else {
+                return;
+            };
+            let min_path = format!("{root}.wavelength_min_m");
+            let max_path = format!("{root}.wavelength_max_m");
+            let (min, max) = (synthesis.wavelength_min, synthesis.wavelength_max);
+            c.positive_within(&min_path, min, 1.0, &IRREGULARITY_WAVELENGTH);
+            c.positive_within(&max_path, max, 1.0, &IRREGULARITY_WAVELENGTH);
+            c.finite(&format!("{root}.step_m"), synthesis.step);
+            let lengths: f64 = track.segments.iter().map(|s| s.length_m).sum();
+            let end = track.start_m + lengths;
+            if !(end.is_finite() && synthesis.step.is_finite() && min > 0.0 && max > 0.0) {
+                return;
+            }
+            match synthesis.intervals(track.start_m, end) {
+                Err(SynthesisError::Band { .. }) if min.is_finite() && max.is_finite() => {
+                    c.fail(&min_path, &format!("must be below wavelength_max_m ({max} m)"), min)
+                }
+                Err(e @ (SynthesisError::Step { .. } | SynthesisError::TooLong { .. })) => {
+                    c.fail(&format!("{root}.step_m"), &e.to_string(), "")
+                }
+                _ => {}
+            }
+        }
+    }
 }
 
 /// The step budget: within its limit, and enough for the run at its largest step.

@@ -116,7 +116,8 @@ impl Study {
         if issues.is_empty() {
             let source = base.as_ref().zip(base_text.as_deref());
             let source = source.map(|(path, text)| (path.display().to_string(), text));
-            if let Err(e) = Scenario::from_sources(source, &file.set) {
+            let base_dir = base.as_deref().and_then(Path::parent);
+            if let Err(e) = Scenario::from_sources_in(base_dir, source, &file.set) {
                 let place = if file.set.is_empty() { "base" } else { "set" };
                 for line in e.to_string().lines() {
                     issues.push(StudyIssue {
@@ -142,7 +143,8 @@ impl Study {
                 scenario: Err(String::new()),
             };
             let overrides: Vec<String> = file.set.iter().cloned().chain(case.overrides()).collect();
-            case.scenario = match Scenario::from_sources(source.clone(), &overrides) {
+            let base_dir = base.as_deref().and_then(Path::parent);
+            case.scenario = match Scenario::from_sources_in(base_dir, source.clone(), &overrides) {
                 Ok(mut scenario) => {
                     scenario.name = name_with_overrides(&scenario.name, &overrides);
                     if !overrides.iter().any(|o| sets_signals(o)) {

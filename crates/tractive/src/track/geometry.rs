@@ -125,3 +125,67 @@ impl TrackGeometry {
         self.layout.rail_centre_distance()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scenario::Scenario;
+
+    fn geometry(text: &str) -> TrackGeometry {
+        let s = Scenario::from_sources(Some(("t".into(), text)), &[]).unwrap();
+        TrackGeometry::from_scenario(&s.track).unwrap()
+    }
+
+    #[test]
+    fn the_geometry_joins_layout_irregularities_and_rail_data() {
+        let g = geometry(
+            r#"
+[track]
+start_m = 20.0
+rail_inclination = "1:20"
+segments = [
+  { length_m = 100.0, gradient_permille = 4.0 },
+  { length_m = 60.0, gradient_permille = 4.0, transition = "clothoid" },
+  { length_m = 200.0, gradient_permille = 4.0, curve_radius_m = 600.0, cant_mm = 100.0 },
+]
+[track.irregularities]
+spectrum = "erri_low"
+seed = 5
+"#,
+        );
+        let p = g.at(250.0);
+        assert!((p.curvature - 1.0 / 600.0).abs() < 1e-15);
+        assert!((p.cant_angle + (0.1_f64 / 1.5).asin()).abs() < 1e-15, "left curve: negative");
+        assert!((p.superelevation + 0.1).abs() < 1e-15);
+        assert_eq!(p.gradient, 0.004);
+        assert_ne!(p.irregularity, Irregularity::default());
+        assert_eq!(g.gauge().inclination, Inclination::OneIn20);
+        assert_eq!(g.gauge().gauge, 1.435);
+        assert_eq!(g.rail_centre_distance(), 1.5);
+        // The drawn samples cover the whole track.
+        let irr = g.irregularities().unwrap();
+        assert_eq!(irr.chainage()[0], 20.0);
+        assert!(*irr.chainage().last().unwrap() >= 380.0);
+        // Without irregularities they are zero.
+        let flat = geometry("[track]\nstart_m = 0.0");
+        assert_eq!(flat.at(5.0).irregularity, Irregularity::default());
+        assert!(flat.irregularities().is_none());
+    }
+
+    #[test]
+    fn a_geometry_is_shared_between_threads() {
+        fn shareable<T: Send + Sync + Clone + std::fmt::Debug>() {}
+        shareable::<TrackGeometry>();
+        let mut track = Scenario::eu07_default().unwrap().track;
+        track.irregularities = Some(scenario::IrregularitySource {
+            file: Some("/nonexistent/irr.csv".into()),
+            spectrum: None,
+            seed: None,
+            wavelength_min_m: None,
+            wavelength_max_m: None,
+            step_m: None,
+        });
+        let e = TrackGeometry::from_scenario(&track).unwrap_err().to_string();
+        assert!(e.starts_with("track.irregularities: irregularity file /nonexistent/irr.csv"), "{e}");
+    }
+}
