@@ -18,12 +18,13 @@ use std::time::{Duration, Instant};
 use fuzzing::{fuzz, mutated_profile, mutated_scenario, set_assignment, Case, Rng, HANG};
 
 /// The default and every ready scenario, as starting points of the mutations.
-const SCENARIOS: [&str; 5] = [
+const SCENARIOS: [&str; 6] = [
     tractive::scenario::DEFAULT_SCENARIO_TOML,
     include_str!("../../../scenarios/paper_slow_control.toml"),
     include_str!("../../../scenarios/paper_fast_control.toml"),
     include_str!("../../../scenarios/wet_rail_wheel_slip.toml"),
     include_str!("../../../scenarios/drawbar_gradient_curve.toml"),
+    include_str!("../../../scenarios/curve_transition.toml"),
 ];
 
 /// Profile fixtures as starting points: wheel or rail, and the text.

@@ -517,3 +517,83 @@ fn the_defaults_in_the_readme_command_tables_are_those_of_help() {
     }
     assert!(checked >= 15, "only {checked} defaults found in the README");
 }
+
+#[test]
+fn the_curve_transition_scenario_runs_without_track_events() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = ready_scenario("curve_transition.toml");
+    let out = dir.path().to_str().unwrap();
+    let o = tractive(&["run", &scenario, "--quiet", "--out", out]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let events = std::fs::read_to_string(dir.path().join("events.csv")).unwrap();
+    assert!(!events.contains("track_segment"), "{events}");
+    let resolved = std::fs::read_to_string(dir.path().join("scenario.toml")).unwrap();
+    assert!(resolved.contains("transition = \"clothoid\""), "{resolved}");
+}
+
+#[test]
+fn drawn_irregularities_are_written_and_read_back_as_a_file_beside_the_scenario() {
+    let dir = tempfile::tempdir().unwrap();
+    let drawn = dir.path().join("drawn.toml");
+    std::fs::write(
+        &drawn,
+        "[simulation]\nduration_s = 2.0\n[track.irregularities]\nspectrum = \"fra_4\"\nseed = 11\n",
+    )
+    .unwrap();
+    let first = dir.path().join("first");
+    let o = tractive(&[
+        "run",
+        drawn.to_str().unwrap(),
+        "--quiet",
+        "--out",
+        first.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let written = std::fs::read_to_string(first.join("irregularities.csv")).unwrap();
+    assert!(written.starts_with("chainage_m,alignment_mm,level_mm,cross_level_mm,gauge_mm\n"));
+    // A scenario reading that file by a path relative to its own directory writes it again.
+    let read = dir.path().join("read.toml");
+    std::fs::write(
+        &read,
+        "[simulation]\nduration_s = 2.0\n[track.irregularities]\nfile = \"first/irregularities.csv\"\n",
+    )
+    .unwrap();
+    let second = dir.path().join("second");
+    let o = tractive(&[
+        "run",
+        read.to_str().unwrap(),
+        "--quiet",
+        "--out",
+        second.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let again = std::fs::read_to_string(second.join("irregularities.csv")).unwrap();
+    assert!(again == written, "the file reads back to the same text");
+}
+
+#[test]
+fn a_bad_irregularity_file_is_refused_naming_its_line_and_column() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("irr.csv");
+    std::fs::write(
+        &csv,
+        "chainage_m,alignment_mm,level_mm,cross_level_mm,gauge_mm\n0,0,0,0,0\n1,0,0,nan,0\n",
+    )
+    .unwrap();
+    let scenario = dir.path().join("s.toml");
+    std::fs::write(&scenario, "[track.irregularities]\nfile = \"irr.csv\"\n").unwrap();
+    let out = dir.path().join("out");
+    let o = tractive(&[
+        "run",
+        scenario.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    let expected = format!(
+        "track.irregularities.file: irregularity file {}, line 3, column 4 (cross_level_mm): nan is not finite",
+        csv.display()
+    );
+    assert!(stderr(&o).contains(&expected), "{}", stderr(&o));
+    assert!(!out.exists(), "nothing written");
+}

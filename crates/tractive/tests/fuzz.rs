@@ -15,12 +15,13 @@ use tractive::scenario::{Scenario, ScenarioError, DEFAULT_SCENARIO_TOML};
 use tractive::sim::{simulate, SimError};
 
 /// The default and every ready scenario, as starting points of the mutations.
-const SCENARIOS: [&str; 5] = [
+const SCENARIOS: [&str; 6] = [
     DEFAULT_SCENARIO_TOML,
     include_str!("../../../scenarios/paper_slow_control.toml"),
     include_str!("../../../scenarios/paper_fast_control.toml"),
     include_str!("../../../scenarios/wet_rail_wheel_slip.toml"),
     include_str!("../../../scenarios/drawbar_gradient_curve.toml"),
+    include_str!("../../../scenarios/curve_transition.toml"),
 ];
 
 /// Longest simulated time of a case that runs, s.

@@ -195,6 +195,38 @@ fn drawbar_gradient_and_curve_example_closes_its_energy_balance() {
 }
 
 #[test]
+fn along_clothoid_transitions_the_curve_work_is_the_integral_of_roeckl_over_chainage() {
+    let (scenario, sim) = run_file(include_str!("../../../scenarios/curve_transition.toml"));
+    // Curvature linear from 0 to 1/R over L: R(t) = A/t with A = R·L, and Röckl's wide branch
+    // 0.65/(R − 55) integrates to 0.65·(−L/55 − A/55²·ln(1 − 55·L/A)) along each transition.
+    let (r, l, curve): (f64, f64, f64) = (600.0, 100.0, 300.0);
+    let a = r * l;
+    let transition = 0.65 * (-l / 55.0 - a / 3025.0 * (1.0 - 55.0 * l / a).ln());
+    let per_weight = 2.0 * transition + curve * 0.65 / (r - 55.0);
+    let mass = (scenario.locomotive.mass_t + scenario.train.mass_t) * 1000.0;
+    let expected = mass * tractive::track::GRAVITY * per_weight;
+    let travelled = sim.end.position - sim.start_position;
+    assert!(
+        travelled > 700.0,
+        "the train passes the whole curve: {travelled} m"
+    );
+    let got = sim.energy.curve_resistance_work;
+    // The resistance fades in below 0.01 m/s only (tanh), long before the curve.
+    assert!(
+        (got / expected - 1.0).abs() < 1e-3,
+        "{got} J against {expected} J"
+    );
+    assert!(
+        !sim.events
+            .iter()
+            .any(|ev| ev.kind == EventKind::TrackSegment),
+        "nothing jumps along the transitions"
+    );
+    let e = sim.energy;
+    assert!(e.relative_residual().abs() < ENERGY_BALANCE_BAR, "{e:?}");
+}
+
+#[test]
 fn tractive_effort_stays_below_the_published_maximum() {
     let sim = run(&[]);
     let peak = column(&sim, "F_t").iter().fold(0.0_f64, |m, &f| m.max(f));

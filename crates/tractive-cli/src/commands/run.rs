@@ -12,6 +12,8 @@ use std::time::Instant;
 use tractive::scenario::{name_with_overrides, Scenario};
 use tractive::sim::summary::Summary;
 use tractive::sim::{simulate_into, EventKind, RowSink, Signal, Simulation};
+use tractive::track::geometry::TrackGeometry;
+use tractive::track::irregularity::csv as irregularity_csv;
 
 /// Where a run's rows go: streamed to `timeseries.csv`, and thinned for the plots.
 struct RunRows {
@@ -41,6 +43,14 @@ pub fn run(
     let mut scenario =
         Scenario::load(scenario_path, overrides).map_err(|e| CliError::Input(e.to_string()))?;
     scenario.name = name_with_overrides(&scenario.name, overrides);
+    // The irregularities are read or drawn before the run, so that a bad file stops it.
+    let geometry = match scenario.track.irregularities {
+        Some(_) => Some(
+            TrackGeometry::from_scenario(&scenario.track)
+                .map_err(|e| CliError::Input(e.to_string()))?,
+        ),
+        None => None,
+    };
     let result_dir = ResultDir::create(out)?;
     let dir = result_dir.path();
     let fail = |what: &str, e: &dyn std::fmt::Display| CliError::Failure(format!("{what}: {e}"));
@@ -75,6 +85,15 @@ pub fn run(
     write_text(&dir.join("summary.json"), &(json + "\n"))?;
     write_text(&dir.join("scenario.toml"), &scenario.to_toml())?;
     write_text(&dir.join("events.csv"), &events)?;
+    let irregularities = geometry
+        .as_ref()
+        .and_then(|g| Some((g.irregularities()?, g.rail_centre_distance())));
+    if let Some((samples, e)) = irregularities {
+        write_file(&dir.join("irregularities.csv"), |w| {
+            irregularity_csv::write(samples, e, w)
+        })
+        .map_err(|e| fail("irregularities.csv", &e))?;
+    }
     progress.phase("drawing the plots");
     let label = scenario_label(scenario_path);
     let table = plots.into_table();
@@ -92,6 +111,12 @@ pub fn run(
             out,
             figures.len(),
         )?;
+        if irregularities.is_some() {
+            outln!(
+                "Track irregularities in {}",
+                out.join("irregularities.csv").display()
+            )?;
+        }
     }
     for warning in &summary.warnings {
         writeln!(io::stderr(), "warning: {warning}").ok();

@@ -77,7 +77,11 @@ impl Scenario {
                 value: String::new(),
             }])
         })?;
-        let file = scenario.track.irregularities.as_mut().and_then(|i| i.file.as_mut());
+        let file = scenario
+            .track
+            .irregularities
+            .as_mut()
+            .and_then(|i| i.file.as_mut());
         if let Some((dir, file)) = dir.zip(file) {
             *file = dir.join(&*file).display().to_string();
         }

@@ -183,7 +183,13 @@ segments = [
         assert_eq!(again, s);
         // Defaults are left out of the resolved scenario.
         let default = Scenario::eu07_default().unwrap().to_toml();
-        for key in ["gauge_mm", "rail_centre_distance_mm", "curve_hand", "cant_mm", "irregularities"] {
+        for key in [
+            "gauge_mm",
+            "rail_centre_distance_mm",
+            "curve_hand",
+            "cant_mm",
+            "irregularities",
+        ] {
             assert!(!default.contains(key), "{key} in\n{default}");
         }
     }
@@ -229,31 +235,63 @@ segments = [
             msg.starts_with("track.segments[1].length_m: the cant changes by 100 mm along the transition: it needs at least 40 m"),
             "{msg}"
         );
-        assert_eq!(issues_of(&CURVE_WITH_TRANSITIONS.replacen("length_m = 80.0", "length_m = 40.0", 1)), "");
+        assert_eq!(
+            issues_of(&CURVE_WITH_TRANSITIONS.replacen("length_m = 80.0", "length_m = 40.0", 1)),
+            ""
+        );
     }
 
     #[test]
     fn gauge_and_rail_centres_must_be_plausible() {
         let msg = issues_of("[track]\ngauge_mm = 3000\nrail_centre_distance_mm = 1400");
-        assert!(msg.contains("track.gauge_mm: track gauge must be in [600, 1700] mm"), "{msg}");
-        assert!(msg.contains("track.rail_centre_distance_mm: must be in (3000, 3150] mm"), "{msg}");
-        assert_eq!(issues_of("[track]\ngauge_mm = 1520\nrail_centre_distance_mm = 1600"), "");
+        assert!(
+            msg.contains("track.gauge_mm: track gauge must be in [600, 1700] mm"),
+            "{msg}"
+        );
+        assert!(
+            msg.contains("track.rail_centre_distance_mm: must be in (3000, 3150] mm"),
+            "{msg}"
+        );
+        assert_eq!(
+            issues_of("[track]\ngauge_mm = 1520\nrail_centre_distance_mm = 1600"),
+            ""
+        );
     }
 
     #[test]
     fn irregularity_settings_are_checked() {
         let msg = issues_of("[track.irregularities]\nspectrum = \"erri_medium\"");
-        assert!(msg.starts_with("track.irregularities.spectrum: unknown variant `erri_medium`"), "{msg}");
+        assert!(
+            msg.starts_with("track.irregularities.spectrum: unknown variant `erri_medium`"),
+            "{msg}"
+        );
         let msg = issues_of("[track.irregularities]\nspectrum = \"fra_4\"\nwavelength_min_m = 90");
         assert!(msg.contains("track.irregularities.wavelength_min_m: must be below wavelength_max_m (80 m), got 90"), "{msg}");
         let msg = issues_of("[track.irregularities]\nspectrum = \"erri_low\"\nstep_m = 0.2");
-        assert!(msg.contains("track.irregularities.step_m: the step 0.2 m must be > 0 and at most 1/4"), "{msg}");
+        assert!(
+            msg.contains("track.irregularities.step_m: the step 0.2 m must be > 0 and at most 1/4"),
+            "{msg}"
+        );
         let msg = issues_of("[track.irregularities]\nseed = 3");
-        assert!(msg.contains("track.irregularities: needs `file` or `spectrum`"), "{msg}");
+        assert!(
+            msg.contains("track.irregularities: needs `file` or `spectrum`"),
+            "{msg}"
+        );
         let msg = issues_of("[track.irregularities]\nfile = \"/nonexistent/irr.csv\"\nseed = 3");
-        assert!(msg.contains("track.irregularities.seed: applies to a spectrum only"), "{msg}");
-        assert!(msg.contains("track.irregularities.file: irregularity file /nonexistent/irr.csv: cannot read it"), "{msg}");
-        assert_eq!(issues_of("[track.irregularities]\nspectrum = \"erri_high\"\nseed = 7"), "");
+        assert!(
+            msg.contains("track.irregularities.seed: applies to a spectrum only"),
+            "{msg}"
+        );
+        assert!(
+            msg.contains(
+                "track.irregularities.file: irregularity file /nonexistent/irr.csv: cannot read it"
+            ),
+            "{msg}"
+        );
+        assert_eq!(
+            issues_of("[track.irregularities]\nspectrum = \"erri_high\"\nseed = 7"),
+            ""
+        );
     }
 
     #[test]
@@ -266,11 +304,30 @@ segments = [
         let head = "chainage_m,alignment_mm,level_mm,cross_level_mm,gauge_mm\n";
         std::fs::write(&csv, format!("{head}0,0,0,0,0\n10,1,1,1,1\n")).unwrap();
         let s = Scenario::load(Some(&scenario), &[]).expect("the file beside the scenario");
-        let file = s.track.irregularities.as_ref().unwrap().file.clone().unwrap();
-        assert_eq!(std::path::Path::new(&file), csv, "stored joined to the scenario's directory");
+        let file = s
+            .track
+            .irregularities
+            .as_ref()
+            .unwrap()
+            .file
+            .clone()
+            .unwrap();
+        assert_eq!(
+            std::path::Path::new(&file),
+            csv,
+            "stored joined to the scenario's directory"
+        );
         std::fs::write(&csv, format!("{head}0,0,0,0,0\n10,1,1,1,1\n5,1,1,1,1\n")).unwrap();
-        let e = Scenario::load(Some(&scenario), &[]).unwrap_err().to_string();
-        assert!(e.contains(&format!("{}, line 4, column 1 (chainage_m): 5 m does not increase", csv.display())), "{e}");
+        let e = Scenario::load(Some(&scenario), &[])
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains(&format!(
+                "{}, line 4, column 1 (chainage_m): 5 m does not increase",
+                csv.display()
+            )),
+            "{e}"
+        );
         std::fs::remove_dir_all(&dir).unwrap();
     }
 }

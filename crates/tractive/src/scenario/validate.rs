@@ -722,10 +722,18 @@ fn check_layout(c: &mut Checker, track: &super::Track) {
             }
         }
         if seg.curve_radius_m.is_none() && seg.cant_mm != 0.0 {
-            c.fail(&path("cant_mm"), "cant needs a curve (curve_radius_m)", seg.cant_mm);
+            c.fail(
+                &path("cant_mm"),
+                "cant needs a curve (curve_radius_m)",
+                seg.cant_mm,
+            );
         }
         if seg.curve_radius_m.is_none() && right {
-            c.fail(&path("curve_hand"), "a hand needs a curve (curve_radius_m)", "right");
+            c.fail(
+                &path("curve_hand"),
+                "a hand needs a curve (curve_radius_m)",
+                "right",
+            );
         }
         let previous = i.checked_sub(1).map(|k| &segments[k]);
         let canted = |s: &super::TrackSegment| s.cant_mm >= 0.0;
@@ -780,8 +788,14 @@ fn check_irregularities(c: &mut Checker, track: &super::Track) {
         (Some(file), None) => {
             let given = [
                 ("seed", source.seed.map(|v| v.to_string())),
-                ("wavelength_min_m", source.wavelength_min_m.map(|v| v.to_string())),
-                ("wavelength_max_m", source.wavelength_max_m.map(|v| v.to_string())),
+                (
+                    "wavelength_min_m",
+                    source.wavelength_min_m.map(|v| v.to_string()),
+                ),
+                (
+                    "wavelength_max_m",
+                    source.wavelength_max_m.map(|v| v.to_string()),
+                ),
                 ("step_m", source.step_m.map(|v| v.to_string())),
             ];
             for (key, value) in given {
@@ -814,9 +828,11 @@ fn check_irregularities(c: &mut Checker, track: &super::Track) {
                 return;
             }
             match synthesis.intervals(track.start_m, end) {
-                Err(SynthesisError::Band { .. }) if min.is_finite() && max.is_finite() => {
-                    c.fail(&min_path, &format!("must be below wavelength_max_m ({max} m)"), min)
-                }
+                Err(SynthesisError::Band { .. }) if min.is_finite() && max.is_finite() => c.fail(
+                    &min_path,
+                    &format!("must be below wavelength_max_m ({max} m)"),
+                    min,
+                ),
                 Err(e @ (SynthesisError::Step { .. } | SynthesisError::TooLong { .. })) => {
                     c.fail(&format!("{root}.step_m"), &e.to_string(), "")
                 }

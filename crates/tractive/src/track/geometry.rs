@@ -155,7 +155,10 @@ seed = 5
         );
         let p = g.at(250.0);
         assert!((p.curvature - 1.0 / 600.0).abs() < 1e-15);
-        assert!((p.cant_angle + (0.1_f64 / 1.5).asin()).abs() < 1e-15, "left curve: negative");
+        assert!(
+            (p.cant_angle + (0.1_f64 / 1.5).asin()).abs() < 1e-15,
+            "left curve: negative"
+        );
         assert!((p.superelevation + 0.1).abs() < 1e-15);
         assert_eq!(p.gradient, 0.004);
         assert_ne!(p.irregularity, Irregularity::default());
@@ -185,7 +188,12 @@ seed = 5
             wavelength_max_m: None,
             step_m: None,
         });
-        let e = TrackGeometry::from_scenario(&track).unwrap_err().to_string();
-        assert!(e.starts_with("track.irregularities: irregularity file /nonexistent/irr.csv"), "{e}");
+        let e = TrackGeometry::from_scenario(&track)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("track.irregularities: irregularity file /nonexistent/irr.csv"),
+            "{e}"
+        );
     }
 }

@@ -230,9 +230,7 @@ impl Layout {
 
     /// Chainage where the layout ends, m.
     pub fn end_m(&self) -> f64 {
-        self.elements
-            .last()
-            .map_or(0.0, |e| e.start + e.length)
+        self.elements.last().map_or(0.0, |e| e.start + e.length)
     }
 
     /// Start (m), length (m) and the curvature at both ends (1/m) of each element, in order.
@@ -255,7 +253,15 @@ impl Layout {
             let t = s - first.start;
             let k = first.kappa[0];
             let p = arc(first.position, first.heading, k, t);
-            return self.point(k, 0.0, first.cant[0], 0.0, first.gradient, first.heading + k * t, p);
+            return self.point(
+                k,
+                0.0,
+                first.cant[0],
+                0.0,
+                first.gradient,
+                first.heading + k * t,
+                p,
+            );
         }
         let k = self.elements.partition_point(|e| e.start <= s) - 1;
         let e = &self.elements[k];
@@ -265,7 +271,15 @@ impl Layout {
             let end = e.position_at(e.length);
             let over = t - e.length;
             let p = arc(end, heading, kappa, over);
-            return self.point(kappa, 0.0, e.cant[1], 0.0, e.gradient, heading + kappa * over, p);
+            return self.point(
+                kappa,
+                0.0,
+                e.cant[1],
+                0.0,
+                e.gradient,
+                heading + kappa * over,
+                p,
+            );
         }
         let (kr, ur) = (e.kappa_rate(), e.cant_rate());
         self.point(
@@ -380,7 +394,11 @@ mod tests {
 
     #[test]
     fn a_clothoid_traces_the_fresnel_series() {
-        let l = layout(vec![straight(100.0), clothoid(120.0), curve(300.0, 600.0, CurveHand::Left, 0.0)]);
+        let l = layout(vec![
+            straight(100.0),
+            clothoid(120.0),
+            curve(300.0, 600.0, CurveHand::Left, 0.0),
+        ]);
         let a2 = 600.0 * 120.0;
         let mut worst = 0.0_f64;
         for k in 0..=24 {
@@ -398,7 +416,11 @@ mod tests {
     #[test]
     fn a_long_sharp_clothoid_matches_a_fine_numerical_reference() {
         // From straight into R = 100 m over 400 m: the heading turns by 2 rad.
-        let l = layout(vec![straight(10.0), clothoid(400.0), curve(50.0, 100.0, CurveHand::Right, 0.0)]);
+        let l = layout(vec![
+            straight(10.0),
+            clothoid(400.0),
+            curve(50.0, 100.0, CurveHand::Right, 0.0),
+        ]);
         let n = 400_000;
         let h = 400.0 / n as f64;
         let (mut x, mut y) = (0.0, 0.0);
@@ -426,7 +448,10 @@ mod tests {
             integral += 0.5 * h * (l.at(s).curvature + l.at(s + h).curvature);
             s += h;
             let theta = l.at(s).heading;
-            assert!((theta - integral).abs() < 1e-12, "at {s}: {theta} against {integral}");
+            assert!(
+                (theta - integral).abs() < 1e-12,
+                "at {s}: {theta} against {integral}"
+            );
         }
     }
 
@@ -437,14 +462,22 @@ mod tests {
         for (hand, sign) in [(CurveHand::Left, 1.0), (CurveHand::Right, -1.0)] {
             let l = curve_with_transitions(hand);
             let turned = l.at(800.0).heading - l.at(0.0).heading;
-            assert!((turned - sign * expected).abs() < 1e-14, "{hand:?}: {turned}");
+            assert!(
+                (turned - sign * expected).abs() < 1e-14,
+                "{hand:?}: {turned}"
+            );
             // The last straight runs along the final heading.
             let (a, b) = (l.at(720.0), l.at(790.0));
             let dir = (b.position[1] - a.position[1]).atan2(b.position[0] - a.position[0]);
             assert!((dir - sign * expected).abs() < 1e-12, "{dir}");
         }
         // A circle of R = 100 m closes on itself.
-        let l = layout(vec![curve(std::f64::consts::TAU * 100.0, 100.0, CurveHand::Left, 0.0)]);
+        let l = layout(vec![curve(
+            std::f64::consts::TAU * 100.0,
+            100.0,
+            CurveHand::Left,
+            0.0,
+        )]);
         let end = l.at(50.0 + std::f64::consts::TAU * 100.0).position;
         assert!(end[0].abs() < 1e-10 && end[1].abs() < 1e-10, "{end:?}");
     }
@@ -460,14 +493,25 @@ mod tests {
         }
         let p = l.at(400.0);
         assert!((p.cant_angle + (0.1_f64 / 1.5).asin()).abs() < 1e-15);
-        assert!(p.cant_angle < 0.0, "a left curve's cant lifts the right rail");
-        assert_eq!(curve_with_transitions(CurveHand::Right).at(400.0).cant_angle, -p.cant_angle);
+        assert!(
+            p.cant_angle < 0.0,
+            "a left curve's cant lifts the right rail"
+        );
+        assert_eq!(
+            curve_with_transitions(CurveHand::Right)
+                .at(400.0)
+                .cant_angle,
+            -p.cant_angle
+        );
         // Continuous at every element boundary: a micrometre apart, the values differ by no
         // more than their rates allow (κ' ≤ 1.4e-5 1/m², φ' ≤ 5.6e-4 rad/m, θ' ≤ 1.7e-3 rad/m).
         for s in [150.0, 270.0, 570.0, 690.0] {
             let (a, b) = (l.at(s - 1e-6), l.at(s));
             assert!((a.cant_angle - b.cant_angle).abs() < 1e-9, "cant at {s}");
-            assert!((a.curvature - b.curvature).abs() < 1e-10, "curvature at {s}");
+            assert!(
+                (a.curvature - b.curvature).abs() < 1e-10,
+                "curvature at {s}"
+            );
             assert!((a.position[0] - b.position[0]).abs() < 2e-6, "X at {s}");
             assert!((a.position[1] - b.position[1]).abs() < 2e-6, "Y at {s}");
             assert!((a.heading - b.heading).abs() < 1e-8, "heading at {s}");
@@ -477,7 +521,11 @@ mod tests {
         assert!((q.superelevation_rate + 0.1 / 120.0).abs() < 1e-17);
         assert!((q.curvature_rate - 1.0 / 600.0 / 120.0).abs() < 1e-18);
         let fd = (l.at(200.001).cant_angle - l.at(199.999).cant_angle) / 0.002;
-        assert!((q.cant_rate - fd).abs() < 1e-9 * q.cant_rate.abs(), "{} {fd}", q.cant_rate);
+        assert!(
+            (q.cant_rate - fd).abs() < 1e-9 * q.cant_rate.abs(),
+            "{} {fd}",
+            q.cant_rate
+        );
     }
 
     #[test]

@@ -331,10 +331,16 @@ mod tests {
         let w = stretch.curve_per_weight(150.0);
         assert!((w - 0.65 / (1200.0 - 55.0)).abs() < 1e-15, "{w}");
         assert_eq!(stretch.curve_per_weight(50.0), 0.0);
-        assert_eq!(stretch.curve_per_weight(300.0), curve_resistance_per_weight(600.0));
+        assert_eq!(
+            stretch.curve_per_weight(300.0),
+            curve_resistance_per_weight(600.0)
+        );
         // Continuous where the clothoid meets the curve: 1 nm before it, the resistance is
         // lower by its slope (1.1e-5 per mm, relative) times 1 nm.
-        let (a, b) = (stretch.curve_per_weight(200.0 - 1e-9), stretch.curve_per_weight(200.0));
+        let (a, b) = (
+            stretch.curve_per_weight(200.0 - 1e-9),
+            stretch.curve_per_weight(200.0),
+        );
         assert!((a - b).abs() < 1e-10 * b, "{a} {b}");
     }
 
@@ -355,7 +361,10 @@ mod tests {
         let (before, after) = (t.at(jump - 1e-6), t.at(jump));
         assert!((before.curve_per_weight(jump) - 0.65 / 245.0).abs() < 1e-9);
         assert!((after.curve_per_weight(jump) - 0.5 / 270.0).abs() < 1e-9);
-        assert_eq!(after.curve_per_weight(200.0), curve_resistance_per_weight(200.0));
+        assert_eq!(
+            after.curve_per_weight(200.0),
+            curve_resistance_per_weight(200.0)
+        );
     }
 
     #[test]

@@ -63,7 +63,11 @@ impl Component for Body {
         let (x, v) = (Source::State(self.position), Source::State(self.speed));
         graph.port(PortKey::BodyPosition, &[x]);
         graph.port(PortKey::BodySpeed, &[v]);
-        let resisted = if self.reads_chainage { vec![v, x] } else { vec![v] };
+        let resisted = if self.reads_chainage {
+            vec![v, x]
+        } else {
+            vec![v]
+        };
         let reads = [resisted.as_slice(), &[Source::Port(PortKey::BodyLoad)]].concat();
         graph.port(PortKey::BodyAcceleration, &reads);
         graph.row(self.speed, &reads);

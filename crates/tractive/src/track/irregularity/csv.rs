@@ -47,7 +47,9 @@ pub enum IrregularityFileError {
         name: String,
     },
     /// A column named twice.
-    #[error("irregularity file {file}, line {line}, column {column}: column `{name}` appears twice")]
+    #[error(
+        "irregularity file {file}, line {line}, column {column}: column `{name}` appears twice"
+    )]
     DuplicateColumn {
         file: String,
         line: usize,
@@ -70,7 +72,9 @@ pub enum IrregularityFileError {
         got: usize,
     },
     /// A field that is not a number.
-    #[error("irregularity file {file}, line {line}, column {column} ({name}): `{text}` is not a number")]
+    #[error(
+        "irregularity file {file}, line {line}, column {column} ({name}): `{text}` is not a number"
+    )]
     NotANumber {
         file: String,
         line: usize,
@@ -79,7 +83,9 @@ pub enum IrregularityFileError {
         text: String,
     },
     /// A field that is NaN or infinite.
-    #[error("irregularity file {file}, line {line}, column {column} ({name}): {text} is not finite")]
+    #[error(
+        "irregularity file {file}, line {line}, column {column} ({name}): {text} is not finite"
+    )]
     NotFinite {
         file: String,
         line: usize,
@@ -118,9 +124,15 @@ impl Layout {
 }
 
 /// Field positions (from 0) of the chainage and the layout's four columns.
-fn read_header(file: &str, line: usize, text: &str) -> Result<(Layout, [usize; 5], usize), IrregularityFileError> {
+fn read_header(
+    file: &str,
+    line: usize,
+    text: &str,
+) -> Result<(Layout, [usize; 5], usize), IrregularityFileError> {
     let names: Vec<&str> = text.split(',').map(str::trim).collect();
-    let layout = if names.iter().any(|n| RAIL_COLUMNS.contains(n)) && !names.iter().any(|n| CENTRE_COLUMNS.contains(n)) {
+    let layout = if names.iter().any(|n| RAIL_COLUMNS.contains(n))
+        && !names.iter().any(|n| CENTRE_COLUMNS.contains(n))
+    {
         Layout::PerRail
     } else {
         Layout::CentreLine
@@ -131,11 +143,24 @@ fn read_header(file: &str, line: usize, text: &str) -> Result<(Layout, [usize; 5
         let fail = |duplicate: bool| {
             let (file, name, column) = (file.to_string(), name.to_string(), k + 1);
             match duplicate {
-                true => IrregularityFileError::DuplicateColumn { file, line, column, name },
-                false => IrregularityFileError::UnknownColumn { file, line, column, name },
+                true => IrregularityFileError::DuplicateColumn {
+                    file,
+                    line,
+                    column,
+                    name,
+                },
+                false => IrregularityFileError::UnknownColumn {
+                    file,
+                    line,
+                    column,
+                    name,
+                },
             }
         };
-        let slot = wanted.iter().position(|w| w == name).ok_or_else(|| fail(false))?;
+        let slot = wanted
+            .iter()
+            .position(|w| w == name)
+            .ok_or_else(|| fail(false))?;
         if at[slot] != usize::MAX {
             return Err(fail(true));
         }
@@ -175,9 +200,21 @@ fn read_row(
         let file = file.to_string();
         let v: f64 = fields[k]
             .parse()
-            .map_err(|_| IrregularityFileError::NotANumber { file: file.clone(), line, column, name: name.clone(), text: text.clone() })?;
+            .map_err(|_| IrregularityFileError::NotANumber {
+                file: file.clone(),
+                line,
+                column,
+                name: name.clone(),
+                text: text.clone(),
+            })?;
         if !v.is_finite() {
-            return Err(IrregularityFileError::NotFinite { file, line, column, name, text });
+            return Err(IrregularityFileError::NotFinite {
+                file,
+                line,
+                column,
+                name,
+                text,
+            });
         }
         row[slot] = v;
     }
@@ -192,7 +229,11 @@ pub fn parse(file: &str, text: &str, e: f64) -> Result<Irregularities, Irregular
         .enumerate()
         .map(|(k, l)| (k + 1, l.trim()))
         .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
-    let (header_line, header) = lines.next().ok_or_else(|| IrregularityFileError::NoHeader { file: file.to_string() })?;
+    let (header_line, header) = lines
+        .next()
+        .ok_or_else(|| IrregularityFileError::NoHeader {
+            file: file.to_string(),
+        })?;
     let (layout, at, width) = read_header(file, header_line, header)?;
     let names: Vec<&str> = std::iter::once(CHAINAGE).chain(layout.columns()).collect();
     let mut chainage = Vec::new();
@@ -213,15 +254,26 @@ pub fn parse(file: &str, text: &str, e: f64) -> Result<Irregularities, Irregular
         let mm = 1.0e-3;
         let (lateral, vertical, cross, gauge) = match layout {
             Layout::CentreLine => (a * mm, b * mm, c * mm, d * mm),
-            Layout::PerRail => (0.5 * (a + c) * mm, 0.5 * (b + d) * mm, (b - d) * mm, (a - c) * mm),
+            Layout::PerRail => (
+                0.5 * (a + c) * mm,
+                0.5 * (b + d) * mm,
+                (b - d) * mm,
+                (a - c) * mm,
+            ),
         };
         chainage.push(s);
-        for (ch, v) in channels.iter_mut().zip([lateral, vertical, cross / e, gauge]) {
+        for (ch, v) in channels
+            .iter_mut()
+            .zip([lateral, vertical, cross / e, gauge])
+        {
             ch.push(v);
         }
     }
     if chainage.len() < 2 {
-        return Err(IrregularityFileError::TooFewRows { file: file.to_string(), rows: chainage.len() });
+        return Err(IrregularityFileError::TooFewRows {
+            file: file.to_string(),
+            rows: chainage.len(),
+        });
     }
     Ok(Irregularities::from_samples(chainage, channels))
 }
@@ -229,7 +281,10 @@ pub fn parse(file: &str, text: &str, e: f64) -> Result<Irregularities, Irregular
 /// Read an irregularity file (see the module's formats), the roll over rail-centre distance `e` (m).
 pub fn read(path: &std::path::Path, e: f64) -> Result<Irregularities, IrregularityFileError> {
     let file = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|err| IrregularityFileError::Read { file: file.clone(), reason: err.to_string() })?;
+    let text = std::fs::read_to_string(path).map_err(|err| IrregularityFileError::Read {
+        file: file.clone(),
+        reason: err.to_string(),
+    })?;
     parse(&file, &text, e)
 }
 
@@ -243,7 +298,11 @@ pub fn write(irregularities: &Irregularities, e: f64, out: &mut dyn Write) -> st
     for (j, s) in irregularities.chainage().iter().enumerate() {
         write!(out, "{s:.6}")?;
         for channel in Channel::ALL {
-            write!(out, ",{:.6}", to_mm(channel, irregularities.samples(channel)[j]))?;
+            write!(
+                out,
+                ",{:.6}",
+                to_mm(channel, irregularities.samples(channel)[j])
+            )?;
         }
         writeln!(out)?;
     }
@@ -260,10 +319,14 @@ mod tests {
 
     #[test]
     fn both_layouts_give_the_same_centre_line_channels() {
-        let centre = "chainage_m,alignment_mm,level_mm,cross_level_mm,gauge_mm\n0,1,2,3,4\n1,-1,0.5,0,2\n";
+        let centre =
+            "chainage_m,alignment_mm,level_mm,cross_level_mm,gauge_mm\n0,1,2,3,4\n1,-1,0.5,0,2\n";
         // Columns in another order, per rail: y_l = a + g/2, y_r = a − g/2, z_l = z + c/2, z_r = z − c/2.
         let rails = "# measured\nchainage_m,right_vertical_mm,left_lateral_mm,left_vertical_mm,right_lateral_mm\n0,0.5,3,3.5,-1\n\n1,0.5,0,0.5,-2\n";
-        let (a, b) = (parse("c", centre, 1.5).unwrap(), parse("r", rails, 1.5).unwrap());
+        let (a, b) = (
+            parse("c", centre, 1.5).unwrap(),
+            parse("r", rails, 1.5).unwrap(),
+        );
         assert_eq!(a.chainage(), b.chainage());
         for ch in Channel::ALL {
             for (x, y) in a.samples(ch).iter().zip(b.samples(ch)) {
@@ -297,7 +360,11 @@ mod tests {
             assert!((a - b).abs() <= 0.5e-6 * (1.0 + 1e-9), "{a} {b}");
         }
         for ch in Channel::ALL {
-            let bound = if ch == Channel::Roll { 0.5e-9 / e } else { 0.5e-9 };
+            let bound = if ch == Channel::Roll {
+                0.5e-9 / e
+            } else {
+                0.5e-9
+            };
             for (a, b) in irr.samples(ch).iter().zip(back.samples(ch)) {
                 assert!((a - b).abs() <= bound * (1.0 + 1e-6), "{ch:?}: {a} {b}");
             }
@@ -312,23 +379,43 @@ mod tests {
     fn bad_files_are_named_with_line_and_column() {
         let head = "chainage_m,alignment_mm,level_mm,cross_level_mm,gauge_mm\n";
         let e = error_of(&format!("{head}0,0,0,0,0\n1,0,x,0,0\n"));
-        assert!(e.contains("irr.csv, line 3, column 3 (level_mm): `x` is not a number"), "{e}");
+        assert!(
+            e.contains("irr.csv, line 3, column 3 (level_mm): `x` is not a number"),
+            "{e}"
+        );
         let e = error_of(&format!("{head}0,0,0,0,0\n1,0,NaN,0,0\n"));
-        assert!(e.contains("line 3, column 3 (level_mm): NaN is not finite"), "{e}");
+        assert!(
+            e.contains("line 3, column 3 (level_mm): NaN is not finite"),
+            "{e}"
+        );
         let e = error_of(&format!("{head}0,0,0,0,0\n1,0,inf,0,0\n"));
         assert!(e.contains("inf is not finite"), "{e}");
         let e = error_of(&format!("{head}0,0,0,0,0\n0,0,0,0,0\n"));
-        assert!(e.contains("line 3, column 1 (chainage_m): 0 m does not increase"), "{e}");
+        assert!(
+            e.contains("line 3, column 1 (chainage_m): 0 m does not increase"),
+            "{e}"
+        );
         let e = error_of("chainage_m,alignment_mm,level_mm,gauge_mm\n0,0,0,0\n1,0,0,0\n");
-        assert!(e.contains("irr.csv, line 1: missing column `cross_level_mm`"), "{e}");
+        assert!(
+            e.contains("irr.csv, line 1: missing column `cross_level_mm`"),
+            "{e}"
+        );
         let e = error_of("chainage_m,alignment_mm,level_mm,cross_level_mm,gauge,x\n");
-        assert!(e.contains("line 1, column 5: unknown column `gauge`"), "{e}");
+        assert!(
+            e.contains("line 1, column 5: unknown column `gauge`"),
+            "{e}"
+        );
         let e = error_of(&format!("{head}0,0,0,0\n"));
         assert!(e.contains("line 2: 4 fields, the header has 5"), "{e}");
         let e = error_of(&format!("{head}0,0,0,0,0\n"));
         assert!(e.contains("1 rows of data, at least 2"), "{e}");
         assert!(error_of("# nothing\n").contains("no header line"));
-        let e = read(std::path::Path::new("/nonexistent/irr.csv"), 1.5).unwrap_err().to_string();
-        assert!(e.starts_with("irregularity file /nonexistent/irr.csv: cannot read it"), "{e}");
+        let e = read(std::path::Path::new("/nonexistent/irr.csv"), 1.5)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("irregularity file /nonexistent/irr.csv: cannot read it"),
+            "{e}"
+        );
     }
 }

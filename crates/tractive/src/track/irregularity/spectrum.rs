@@ -20,7 +20,9 @@ const ERRI_HALF_GAUGE: f64 = 0.75;
 /// FRA corner frequency Ωc, rad/m \[pub\].
 const FRA_OMEGA_C: f64 = 0.8245;
 /// FRA vertical roughness A_v of classes 1 to 6, m²·rad/m \[pub\].
-const FRA_A_V: [f64; 6] = [1.2107e-4, 1.0181e-4, 0.6816e-4, 0.5376e-4, 0.2095e-4, 0.0339e-4];
+const FRA_A_V: [f64; 6] = [
+    1.2107e-4, 1.0181e-4, 0.6816e-4, 0.5376e-4, 0.2095e-4, 0.0339e-4,
+];
 
 /// ERRI B176 roughness constants of one level: vertical, alignment, gauge (m²·rad/m).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -166,7 +168,8 @@ mod tests {
         // FRA class 6 is the best track, class 1 the worst; FRA has the level only.
         let fra = |k| Spectrum::Fra(k).density(Channel::Vertical, w);
         assert!(fra(1) > fra(6));
-        let expected = 0.25 * 0.0339e-4 * 0.8245_f64.powi(2) / (w * w * (w * w + 0.8245_f64.powi(2)));
+        let expected =
+            0.25 * 0.0339e-4 * 0.8245_f64.powi(2) / (w * w * (w * w + 0.8245_f64.powi(2)));
         assert!((fra(6) - expected).abs() < 1e-15 * expected);
         assert_eq!(Spectrum::Fra(4).density(Channel::Lateral, w), 0.0);
     }

@@ -36,8 +36,10 @@ pub(super) fn piece(x: [f64; 2], y: [f64; 2], m: [f64; 2], t: f64) -> (f64, f64)
     let h = x[1] - x[0];
     let a = (x[1] - t) / h;
     let b = (t - x[0]) / h;
-    let value = a * y[0] + b * y[1] + ((a * a * a - a) * m[0] + (b * b * b - b) * m[1]) * h * h / 6.0;
-    let rate = (y[1] - y[0]) / h + ((1.0 - 3.0 * a * a) * m[0] + (3.0 * b * b - 1.0) * m[1]) * h / 6.0;
+    let value =
+        a * y[0] + b * y[1] + ((a * a * a - a) * m[0] + (b * b * b - b) * m[1]) * h * h / 6.0;
+    let rate =
+        (y[1] - y[0]) / h + ((1.0 - 3.0 * a * a) * m[0] + (3.0 * b * b - 1.0) * m[1]) * h / 6.0;
     (value, rate)
 }
 

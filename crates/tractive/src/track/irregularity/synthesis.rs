@@ -35,7 +35,9 @@ pub enum SynthesisError {
     #[error("the step {step} m must be > 0 and at most 1/{SAMPLES_PER_WAVELENGTH} of the shortest wavelength {min} m")]
     Step { step: f64, min: f64 },
     /// The track and step need too many samples.
-    #[error("{length} m of track at {step} m needs more than {MAX_SAMPLES} samples; use a longer step")]
+    #[error(
+        "{length} m of track at {step} m needs more than {MAX_SAMPLES} samples; use a longer step"
+    )]
     TooLong { length: f64, step: f64 },
 }
 
@@ -161,7 +163,10 @@ mod tests {
                     continue;
                 }
                 let ratio = (got / expected).sqrt();
-                assert!((ratio - 1.0).abs() < 0.01, "{spectrum:?} {channel:?}: RMS ratio {ratio}");
+                assert!(
+                    (ratio - 1.0).abs() < 0.01,
+                    "{spectrum:?} {channel:?}: RMS ratio {ratio}"
+                );
             }
         }
         // ERRI low level: 2.07 mm RMS of level over 0.5–80 m (the integral itself is checked
@@ -181,7 +186,9 @@ mod tests {
         let seeds = 8;
         let mean: f64 = (0..seeds)
             .map(|seed| {
-                let irr = synthesis(spectrum, seed, 0.1).generate(0.0, 5000.0).unwrap();
+                let irr = synthesis(spectrum, seed, 0.1)
+                    .generate(0.0, 5000.0)
+                    .unwrap();
                 // Between the samples, through the splines.
                 mean_square((0..50_000).map(|k| irr.at(0.05 + 0.1 * k as f64).vertical))
             })
@@ -194,9 +201,17 @@ mod tests {
     #[test]
     fn the_same_seed_gives_the_same_irregularities_and_another_seed_others() {
         let s = synthesis(Spectrum::Erri(ErriLevelName::Low), 42, 0.1);
-        let (a, b) = (s.generate(10.0, 500.0).unwrap(), s.generate(10.0, 500.0).unwrap());
+        let (a, b) = (
+            s.generate(10.0, 500.0).unwrap(),
+            s.generate(10.0, 500.0).unwrap(),
+        );
         for channel in Channel::ALL {
-            let bits = |i: &Irregularities| i.samples(channel).iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+            let bits = |i: &Irregularities| {
+                i.samples(channel)
+                    .iter()
+                    .map(|v| v.to_bits())
+                    .collect::<Vec<_>>()
+            };
             assert_eq!(bits(&a), bits(&b), "{channel:?}");
         }
         let c = Synthesis { seed: 43, ..s }.generate(10.0, 500.0).unwrap();
@@ -222,21 +237,40 @@ mod tests {
                 (p.gauge_rate, fd(|i| i.gauge), 1e-3),
             ] {
                 // Central differences of a cubic: error h²/6·|y'''|, below 1e-9 of the rates' scale.
-                assert!((rate - fd).abs() < 1e-9 * scale + 1e-7 * rate.abs(), "at {s}: {rate} {fd}");
+                assert!(
+                    (rate - fd).abs() < 1e-9 * scale + 1e-7 * rate.abs(),
+                    "at {s}: {rate} {fd}"
+                );
             }
         }
         // Held beyond the ends.
         let end = irr.at(1.0e4);
-        assert_eq!(end.vertical, *irr.samples(Channel::Vertical).last().unwrap());
+        assert_eq!(
+            end.vertical,
+            *irr.samples(Channel::Vertical).last().unwrap()
+        );
         assert_eq!(end.vertical_rate, 0.0);
     }
 
     #[test]
     fn unusable_settings_are_refused() {
         let s = synthesis(Spectrum::Fra(1), 1, 0.1);
-        let band = Synthesis { wavelength_min: 80.0, ..s }.generate(0.0, 10.0).unwrap_err();
-        assert_eq!(band, SynthesisError::Band { min: 80.0, max: 80.0 });
-        let step = Synthesis { step: 0.2, ..s }.generate(0.0, 10.0).unwrap_err();
+        let band = Synthesis {
+            wavelength_min: 80.0,
+            ..s
+        }
+        .generate(0.0, 10.0)
+        .unwrap_err();
+        assert_eq!(
+            band,
+            SynthesisError::Band {
+                min: 80.0,
+                max: 80.0
+            }
+        );
+        let step = Synthesis { step: 0.2, ..s }
+            .generate(0.0, 10.0)
+            .unwrap_err();
         assert!(matches!(step, SynthesisError::Step { .. }), "{step}");
         let long = s.generate(0.0, 1.0e6).unwrap_err();
         assert!(matches!(long, SynthesisError::TooLong { .. }), "{long}");
