@@ -83,7 +83,7 @@ impl Synthesis {
         }
         let length = (end - start).max(0.0);
         let intervals = (length / step).ceil().max(1.0);
-        if !(intervals < MAX_SAMPLES) {
+        if intervals >= MAX_SAMPLES {
             return Err(SynthesisError::TooLong { length, step });
         }
         Ok(intervals as usize)
@@ -226,7 +226,7 @@ mod tests {
             .generate(0.0, 300.0)
             .unwrap();
         let h = 1e-5;
-        for s in [3.14159, 77.7, 150.05, 299.0] {
+        for s in [3.3, 77.7, 150.05, 299.0] {
             let p = irr.at(s);
             let (a, b) = (irr.at(s + h), irr.at(s - h));
             let fd = |f: fn(&super::super::Irregularity) -> f64| (f(&a) - f(&b)) / (2.0 * h);
