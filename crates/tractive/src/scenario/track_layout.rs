@@ -239,6 +239,12 @@ segments = [
             issues_of(&CURVE_WITH_TRANSITIONS.replacen("length_m = 80.0", "length_m = 40.0", 1)),
             ""
         );
+        let text = CURVE_WITH_TRANSITIONS.replacen("length_m = 80.0", "length_m = 2500.0", 1);
+        let msg = issues_of(&text);
+        assert!(
+            msg.starts_with("track.segments[1].length_m: transition length must be in (0, 2000] m"),
+            "{msg}"
+        );
     }
 
     #[test]

@@ -260,6 +260,16 @@ const CANT_GRADIENT: Limit = Limit {
     reason: "steeper ramps twist the track under a bogie until a wheel unloads [est]",
 };
 
+/// Length of a transition: (0, 2000] m.
+const TRANSITION_LENGTH: Limit = Limit {
+    quantity: "transition length",
+    min: 0.0,
+    min_allowed: false,
+    max: 2000.0,
+    display_unit: ("m", 1.0),
+    reason: "transition curves are tens to a few hundred metres long [est]",
+};
+
 /// Track gauge: [600, 1700] mm.
 const GAUGE: Limit = Limit {
     quantity: "track gauge",
@@ -679,6 +689,9 @@ fn check_layout(c: &mut Checker, track: &super::Track) {
                     "a transition must not follow another transition (make them one)",
                     "clothoid",
                 );
+            }
+            if seg.length_m > 0.0 {
+                c.within(&path("length_m"), seg.length_m, 1.0, &TRANSITION_LENGTH);
             }
             let from_neighbours = "a transition runs between its neighbours' values; leave it out";
             if let Some(r) = seg.curve_radius_m {

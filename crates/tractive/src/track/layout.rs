@@ -32,6 +32,10 @@ fn gauss_legendre_5() -> ([f64; 5], [f64; 5]) {
 /// integrates cos θ and sin θ over it to round-off.
 const PANEL_HEADING_CHANGE: f64 = 0.25;
 
+/// Most integration panels of one clothoid (a transition turning by 2500 rad): beyond it, as
+/// on a transition longer than validation allows, the panels get longer.
+const MAX_PANELS: f64 = 1.0e4;
+
 /// sin(x)/x, 1 at x = 0 (series below 1e-4, where the quotient loses digits).
 fn sinc(x: f64) -> f64 {
     if x.abs() < 1.0e-4 {
@@ -124,7 +128,7 @@ impl Element {
             return self;
         }
         let turn = self.kappa[0].abs().max(self.kappa[1].abs()) * self.length;
-        let count = ((turn / PANEL_HEADING_CHANGE).ceil() as usize).max(1);
+        let count = (turn / PANEL_HEADING_CHANGE).ceil().clamp(1.0, MAX_PANELS) as usize;
         let width = self.length / count as f64;
         let mut p = self.position;
         self.panels.push(p);
@@ -249,7 +253,7 @@ impl Layout {
         let Some(first) = self.elements.first() else {
             return self.point(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, [0.0, 0.0]);
         };
-        if s < first.start {
+        if s.is_nan() || s < first.start {
             let t = s - first.start;
             let k = first.kappa[0];
             let p = arc(first.position, first.heading, k, t);
@@ -526,6 +530,12 @@ mod tests {
             "{} {fd}",
             q.cant_rate
         );
+    }
+
+    #[test]
+    fn a_nan_chainage_gives_nan_values_not_a_panic() {
+        let p = curve_with_transitions(CurveHand::Left).at(f64::NAN);
+        assert!(p.position[0].is_nan() && p.heading.is_nan());
     }
 
     #[test]

@@ -143,7 +143,7 @@ impl Irregularities {
         let x = &self.chainage;
         let last = x.len() - 1;
         let held = |k: usize| self.values.each_ref().map(|v| (v[k], 0.0));
-        let c = if s <= x[0] {
+        let c = if s.is_nan() || s <= x[0] {
             held(0)
         } else if s >= x[last] {
             held(last)

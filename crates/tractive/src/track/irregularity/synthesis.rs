@@ -34,9 +34,10 @@ pub enum SynthesisError {
     /// The step does not resolve the shortest wavelength.
     #[error("the step {step} m must be > 0 and at most 1/{SAMPLES_PER_WAVELENGTH} of the shortest wavelength {min} m")]
     Step { step: f64, min: f64 },
-    /// The track and step need too many samples.
+    /// The track (or 16 longest wavelengths, whichever is longer) needs too many samples.
     #[error(
-        "{length} m of track at {step} m needs more than {MAX_SAMPLES} samples; use a longer step"
+        "{length} m of track (or 16 longest wavelengths) at a step of {step} m needs more than \
+         {MAX_SAMPLES} samples; use a longer step"
     )]
     TooLong { length: f64, step: f64 },
 }
@@ -72,7 +73,8 @@ impl Synthesis {
         })
     }
 
-    /// Number of grid intervals over [start, end] (m), after checking band, step and size.
+    /// Number of grid intervals over [start, end] (m), after checking band, step and the size
+    /// of the synthesis (the track or 16 longest wavelengths).
     pub fn intervals(&self, start: f64, end: f64) -> Result<usize, SynthesisError> {
         let (min, max, step) = (self.wavelength_min, self.wavelength_max, self.step);
         if !(min.is_finite() && max.is_finite() && min > 0.0 && min < max) {
@@ -83,7 +85,7 @@ impl Synthesis {
         }
         let length = (end - start).max(0.0);
         let intervals = (length / step).ceil().max(1.0);
-        if intervals >= MAX_SAMPLES {
+        if intervals.max(PERIODS_OF_LONGEST * max / step) >= MAX_SAMPLES {
             return Err(SynthesisError::TooLong { length, step });
         }
         Ok(intervals as usize)
