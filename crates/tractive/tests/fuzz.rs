@@ -188,6 +188,12 @@ fn scenario_paths() -> Vec<String> {
             "control.schedule",
             "train.coaches",
             "simulation.signals",
+            "track.gauge_mm",
+            "track.rail_centre_distance_mm",
+            "track.rail_inclination",
+            "track.irregularities.spectrum",
+            "track.irregularities.step_m",
+            "track.irregularities.wavelength_max_m",
         ]
         .map(String::from),
     );
@@ -242,6 +248,9 @@ fn same_type(rng: &mut Rng, old: &toml::Value) -> toml::Value {
         &["polach", "ideal"],
         &["lumped", "drawbar"],
         &["all", "figures", "summary_only"],
+        &["left", "right"],
+        &["1:40", "1:20", "none"],
+        &["erri_low", "erri_high", "fra_1", "fra_6"],
     ];
     match old {
         Value::Float(v) if rng.chance(0.5) => Value::Float(rng.scaled(*v)),
