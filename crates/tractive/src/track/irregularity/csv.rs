@@ -334,6 +334,16 @@ mod tests {
             }
         }
         assert!((a.samples(Channel::Roll)[0] - 0.003 / 1.5).abs() < 1e-15);
+        // Back to each rail at the first row: left (3, 3.5) mm, right (−1, 0.5) mm.
+        let [left, right] = b.at(0.0).rails(1.5);
+        for (got, mm) in [
+            (left[0], 3.0),
+            (left[1], 3.5),
+            (right[0], -1.0),
+            (right[1], 0.5),
+        ] {
+            assert!((got - mm * 1e-3).abs() < 1e-15, "{got} against {mm} mm");
+        }
         assert!((a.samples(Channel::Gauge)[0] - 0.004).abs() < 1e-15);
     }
 

@@ -147,7 +147,7 @@ mod tests {
     fn the_rms_over_a_period_matches_the_spectrum_integral() {
         // 2^18 samples at 0.125 m: the track is one whole period, so the mean square of the
         // samples is Σ S(Ω_k)·ΔΩ exactly; it differs from ∫ S dΩ by the Riemann sum's error at
-        // ΔΩ = 1.9e-4 rad/m, about ΔΩ/Ω_min = 0.2 % (the spectra fall as 1/Ω² there).
+        // ΔΩ = 1.9e-4 rad/m, at most about ΔΩ/Ω_min = 0.2 % (measured: 1.4e-4 in the RMS).
         let n = 1usize << 18;
         let end = (n - 1) as f64 * 0.125;
         for spectrum in [
@@ -166,7 +166,7 @@ mod tests {
                 }
                 let ratio = (got / expected).sqrt();
                 assert!(
-                    (ratio - 1.0).abs() < 0.01,
+                    (ratio - 1.0).abs() < 0.002,
                     "{spectrum:?} {channel:?}: RMS ratio {ratio}"
                 );
             }
