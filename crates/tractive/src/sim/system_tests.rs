@@ -9,7 +9,7 @@ use crate::scenario::Scenario;
 use proptest::prelude::*;
 
 /// Scenario variants that assemble different components.
-const VARIANTS: [&[&str]; 6] = [
+const VARIANTS: [&[&str]; 8] = [
     &[],
     &["drive.flexible=false"],
     &["adhesion.model=ideal"],
@@ -21,7 +21,15 @@ const VARIANTS: [&[&str]; 6] = [
         "track.segments=[{length_m = 300.0, gradient_permille = 5.0}, {length_m = 5000.0, gradient_permille = -2.0, curve_radius_m = 400.0}]",
     ],
     &["locomotive.wheelsets=6", "locomotive.mass_t=120"],
+    // The states sit at x = 200 m, on the clothoid: the curve resistance reads the chainage.
+    &[TRANSITION_TRACK],
+    &["train.coupling=drawbar", "train.coaches=2", TRANSITION_TRACK],
 ];
+
+/// A straight, a clothoid from 100 m to 300 m and a curve of 400 m radius.
+const TRANSITION_TRACK: &str = "track.segments=[{length_m = 100.0, gradient_permille = 1.0}, \
+    {length_m = 200.0, gradient_permille = 1.0, transition = \"clothoid\"}, \
+    {length_m = 5000.0, gradient_permille = 1.0, curve_radius_m = 400.0, cant_mm = 80.0}]";
 
 fn system(variant: usize, position: u32, field_step: u32) -> (System, Scenario) {
     let overrides: Vec<String> = VARIANTS[variant].iter().map(|s| s.to_string()).collect();

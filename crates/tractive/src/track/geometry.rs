@@ -6,6 +6,31 @@
 //! y left, z up; curvature positive to the left; the cant angle is the roll of the track plane
 //! about x, positive lifting the left rail (a left curve with superelevation has it negative).
 //! A body moving at speed v along the track sees each rate times v.
+//!
+//! ```
+//! use tractive::scenario::Scenario;
+//! use tractive::track::geometry::TrackGeometry;
+//!
+//! let text = r#"
+//! [track]
+//! segments = [
+//!   { length_m = 100.0, gradient_permille = 0.0 },
+//!   { length_m = 60.0, gradient_permille = 0.0, transition = "clothoid" },
+//!   { length_m = 300.0, gradient_permille = 0.0, curve_radius_m = 600.0, cant_mm = 100.0 },
+//! ]
+//! [track.irregularities]
+//! spectrum = "erri_low"
+//! "#;
+//! let scenario = Scenario::from_sources(Some(("example".into(), text)), &[])?;
+//! let track = TrackGeometry::from_scenario(&scenario.track)?;
+//! let p = track.at(130.0); // halfway along the clothoid
+//! assert!((p.curvature - 0.5 / 600.0).abs() < 1e-15);
+//! assert!(p.cant_angle < 0.0); // a left curve lifts the right rail
+//! let v = 20.0; // m/s: the roll rate of the track frame is v·φ'
+//! let roll_rate = v * p.cant_rate;
+//! assert!(roll_rate < 0.0);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 
 use super::irregularity::{Irregularities, Irregularity, IrregularityError};
 use super::layout::Layout;
