@@ -176,7 +176,8 @@ fn read_header(
     Ok((layout, at, names.len()))
 }
 
-/// The five numbers of one row (chainage m, then the layout's columns in mm), in header order.
+/// The five numbers of one row: the chainage (m), then the layout's columns (mm) in the order
+/// of [`CENTRE_COLUMNS`] or [`RAIL_COLUMNS`], whatever their order in the file.
 fn read_row(
     file: &str,
     line: usize,
@@ -196,18 +197,28 @@ fn read_row(
     }
     let mut row = [0.0; 5];
     for (slot, &k) in at.iter().enumerate() {
-        let (text, name, column) = (fields[k].to_string(), names[slot].to_string(), k + 1);
-        let file = file.to_string();
-        let v: f64 = fields[k]
-            .parse()
-            .map_err(|_| IrregularityFileError::NotANumber {
-                file: file.clone(),
+        let field = fields[k];
+        // The strings of an error are made only when the field is refused.
+        let place = || {
+            (
+                file.to_string(),
+                k + 1,
+                names[slot].to_string(),
+                field.to_string(),
+            )
+        };
+        let v: f64 = field.parse().map_err(|_| {
+            let (file, column, name, text) = place();
+            IrregularityFileError::NotANumber {
+                file,
                 line,
                 column,
-                name: name.clone(),
-                text: text.clone(),
-            })?;
+                name,
+                text,
+            }
+        })?;
         if !v.is_finite() {
+            let (file, column, name, text) = place();
             return Err(IrregularityFileError::NotFinite {
                 file,
                 line,
