@@ -239,6 +239,7 @@ const RAIL_CROWN_RADIUS: Limit = Limit {
     display_unit: ("m", 1.0),
     reason: "rail heads are crowned with radii of 0.08 to 0.6 m (UIC60: 0.3 m)",
 };
+
 /// Cant (superelevation of the outer rail): [0, 200] mm.
 const CANT: Limit = Limit {
     quantity: "cant",
@@ -277,7 +278,8 @@ const GAUGE: Limit = Limit {
     min_allowed: true,
     max: 1.7,
     display_unit: ("mm", 1.0e3),
-    reason: "railways run on gauges from 600 mm (narrow) to 1676 mm (Iberian and Indian broad)",
+    reason: "railways run on gauges from 600 mm (narrow) to 1668 mm (Iberian) and 1676 mm \
+             (Indian broad gauge)",
 };
 
 /// Largest distance of the rail centres beyond the gauge, mm (the rail centres lie about 65 to
