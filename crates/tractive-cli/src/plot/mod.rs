@@ -128,7 +128,7 @@ mod tests {
 
     /// A start-up-like run: every signal the figures use, `n` samples over 40 s.
     fn synthetic_run(n: usize, gain: f64) -> SignalTable {
-        let signals: [Signal; 18] = [
+        let signals: [Signal; 31] = [
             ("t", "s", |t| t),
             ("I_t", "A", |t| {
                 600.0 + 150.0 * (t * 1.3).sin() * (-t / 20.0).exp()
@@ -149,6 +149,19 @@ mod tests {
             ("s_2", "-", |t| -0.002 - 0.001 * (t * 0.6).sin()),
             ("s_3", "-", |t| -0.002 - 0.001 * (t * 0.7).sin()),
             ("s_4", "-", |t| -0.002 - 0.001 * (t * 0.8).sin()),
+            ("F_y1L", "N", |t| -2400.0 + 300.0 * (t * 0.9).sin()),
+            ("Q_1L", "N", |t| 98e3 - 80.0 * t),
+            ("Q_2L", "N", |t| 98e3 + 30.0 * t),
+            ("Q_3L", "N", |t| 98e3 - 40.0 * t),
+            ("Q_4L", "N", |t| 98e3 + 90.0 * t),
+            ("y_w1", "mm", |t| 2.0 * (t * 0.5).sin()),
+            ("y_w2", "mm", |t| 1.5 * (t * 0.5).sin()),
+            ("y_w3", "mm", |t| 1.0 * (t * 0.5).sin()),
+            ("y_w4", "mm", |t| 0.5 * (t * 0.5).sin()),
+            ("yaw_w1", "mrad", |t| (t * 0.5).cos()),
+            ("yaw_w2", "mrad", |t| 0.8 * (t * 0.5).cos()),
+            ("yaw_w3", "mrad", |t| 0.6 * (t * 0.5).cos()),
+            ("yaw_w4", "mrad", |t| 0.4 * (t * 0.5).cos()),
         ];
         let time: Vec<f64> = (0..n).map(|i| 40.0 * i as f64 / (n - 1) as f64).collect();
         SignalTable {

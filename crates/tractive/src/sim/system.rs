@@ -2,7 +2,7 @@
 //! declarations give, and the solver's interface.
 
 use super::component::{Component, Context};
-use super::components::multibody::{LumpedTrain, StretchLine};
+use super::components::multibody::LumpedTrain;
 use super::components::{Body, CoupledTrain, Drive, Multibody, TractionCircuit, Wheelset};
 use super::dependencies::{DependencyError, DependencyGraph};
 use super::ledger::{EnergyTerm, PowerLedger};
@@ -16,7 +16,8 @@ use crate::drive::{Gear, Torsion};
 use crate::electric::circuit::CircuitSetting;
 use crate::electric::magnetisation::MagnetisationError;
 use crate::scenario::{Coupling, JacobianMethod, Scenario, VehicleModel};
-use crate::track::{Segment, Track, GRAVITY};
+use crate::track::geometry::TrackGeometry;
+use crate::track::{Stretch, Track, GRAVITY};
 use crate::train::RunningResistance;
 use crate::vehicle::adhesion::WheelOnRail;
 
@@ -35,6 +36,8 @@ pub enum BuildError {
     Multibody(#[from] crate::vehicle::multibody::build::MultibodyBuildError),
     #[error("vehicle.multibody: {0}")]
     Statics(#[from] crate::vehicle::multibody::StaticsError),
+    #[error("track: {0}")]
+    Track(#[from] crate::track::geometry::TrackError),
 }
 
 /// Wheels on each wheelset.
@@ -78,7 +81,7 @@ pub struct System {
     probe: Probe,
     track: Track,
     /// The stretch of track the current integration runs on.
-    stretch: Segment,
+    stretch: Stretch,
     /// The circuit as the controller has set it; `None` when off.
     setting: Option<CircuitSetting>,
     /// Whether the solver gets the declared sparsity (coloured Jacobian) or none (dense).
@@ -143,7 +146,14 @@ fn longitudinal_vehicle(
         ),
         Coupling::Drawbar => (loco_mass, loco_mass),
     };
-    let body = Body::new(inertial_mass, resisted_mass, running, states);
+    let reads_chainage = Track::from_scenario(&s.track).reads_chainage();
+    let body = Body::new(
+        inertial_mass,
+        resisted_mass,
+        running,
+        reads_chainage,
+        states,
+    );
     let mut initial = vec![(body.position(), s.track.start_m)];
     let (speed, position) = (body.speed(), body.position());
     components.push(Box::new(body));
@@ -171,6 +181,7 @@ fn drawbar_train(
         t.drawbar_stiffness_n_per_m,
         t.drawbar_damping_n_s_per_m,
         RunningResistance::from_scenario(&t.resistance),
+        Track::from_scenario(&s.track).reads_chainage(),
         states,
     );
     initial.extend(train.positions().map(|id| (id, s.track.start_m)));
@@ -180,20 +191,19 @@ fn drawbar_train(
 /// The multibody vehicle settled at the start of the track, its train on a drawbar behind it.
 fn multibody_vehicle(
     s: &Scenario,
-    stretch: &Segment,
     states: &mut StateDeclarations,
     components: &mut Vec<Box<dyn Component>>,
 ) -> Result<VehicleStates, BuildError> {
     let mut vehicle = crate::vehicle::multibody::build::from_scenario(s)?;
-    let rest =
-        crate::vehicle::multibody::settle(&mut vehicle, &StretchLine(stretch), s.track.start_m)?;
+    let track = TrackGeometry::from_scenario(&s.track)?;
+    let rest = crate::vehicle::multibody::settle(&mut vehicle, &track, s.track.start_m)?;
     let t = &s.train;
     let running = RunningResistance::from_scenario(&t.resistance);
     let lumped = (t.coupling == Coupling::Lumped).then_some(LumpedTrain {
         inertial_mass: t.mass_t * 1000.0 * t.rotating_mass_factor,
         mass: t.mass_t * 1000.0,
     });
-    let component = Multibody::new(vehicle, rest, running, lumped, states);
+    let component = Multibody::new(vehicle, track, rest, running, lumped, states);
     let (speed, position) = (component.speed(), component.position());
     let mut initial = component.initial();
     initial.push((position, s.track.start_m));
@@ -241,9 +251,7 @@ impl System {
         let track = Track::from_scenario(&s.track);
         let (speed, position, initial) = match s.vehicle.model {
             VehicleModel::Longitudinal => longitudinal_vehicle(s, &mut states, &mut components)?,
-            VehicleModel::Multibody => {
-                multibody_vehicle(s, &track.at(start), &mut states, &mut components)?
-            }
+            VehicleModel::Multibody => multibody_vehicle(s, &mut states, &mut components)?,
         };
         let energy = EnergyTerm::ALL.map(|term| states.add(term.state_name(), "J", 1.0));
 

@@ -13,10 +13,11 @@ use crate::sim::ledger::{EnergyTerm, PowerLedger};
 use crate::sim::ports::Ports;
 use crate::sim::signals::{OutputSink, Signal, SignalGroup};
 use crate::sim::states::{Derivatives, StateDeclarations, StateId, StateView};
-use crate::track::{Segment, GRAVITY};
+use crate::track::geometry::TrackGeometry;
+use crate::track::GRAVITY;
 use crate::train::RunningResistance;
 use crate::vehicle::multibody::body::{BodyKind, PITCH, X, Z};
-use crate::vehicle::multibody::track_frame::{FramePoint, TrackLine};
+use crate::vehicle::multibody::track_frame::TrackLine;
 use crate::vehicle::multibody::{MultibodyVehicle, VehicleEvaluation, VehicleLoads, VehicleState};
 
 /// Names of a body's six coordinates, for its states.
@@ -30,28 +31,6 @@ const UNITS: [(&str, &str); 6] = [
     ("rad", "rad/s"),
     ("rad", "rad/s"),
 ];
-
-/// The held stretch of track as frames see it: constant gradient and curvature (to the left).
-pub(crate) struct StretchLine<'a>(pub(crate) &'a Segment);
-
-impl TrackLine for StretchLine<'_> {
-    fn at(&self, s: f64) -> FramePoint {
-        let k = self.0.curve_radius_m.map_or(0.0, |r| 1.0 / r);
-        let heading = k * s;
-        let position = if k == 0.0 {
-            [s, 0.0]
-        } else {
-            [heading.sin() / k, (1.0 - heading.cos()) / k]
-        };
-        FramePoint {
-            curvature: k,
-            gradient: self.0.gradient,
-            heading,
-            position,
-            ..FramePoint::default()
-        }
-    }
-}
 
 /// One body's declared states: (coordinate index, position state, velocity state).
 type Slots = Vec<(usize, Option<StateId>, StateId)>;
@@ -69,6 +48,7 @@ pub struct LumpedTrain {
 #[derive(Clone)]
 pub struct Multibody {
     vehicle: MultibodyVehicle,
+    track: TrackGeometry,
     running: RunningResistance,
     lumped: Option<LumpedTrain>,
     position: StateId,
@@ -86,6 +66,7 @@ impl Multibody {
     /// body's free coordinates and velocities, and each wheelset's spin ω_wj.
     pub fn new(
         vehicle: MultibodyVehicle,
+        track: TrackGeometry,
         rest: VehicleState,
         running: RunningResistance,
         lumped: Option<LumpedTrain>,
@@ -123,6 +104,7 @@ impl Multibody {
             state: rest.clone(),
             rest,
             vehicle,
+            track,
             running,
             lumped,
             position,
@@ -268,7 +250,7 @@ impl Component for Multibody {
         let v = self.state.v;
         let mass = self.vehicle.total_mass();
         let resistance = self.running.force(mass, v);
-        let gradient = ctx.stretch.gradient;
+        let gradient = ctx.stretch.gradient();
         let (trailing_mass, train_pull) = match self.lumped {
             Some(t) => {
                 let running = self.running.force(t.mass, v);
@@ -288,12 +270,8 @@ impl Component for Multibody {
             trailing_mass,
         };
         let mut evaluation = std::mem::take(&mut self.evaluation);
-        self.vehicle.evaluate(
-            &StretchLine(ctx.stretch),
-            &self.state,
-            &loads,
-            &mut evaluation,
-        );
+        self.vehicle
+            .evaluate(&self.track, &self.state, &loads, &mut evaluation);
         self.evaluation = evaluation;
         let e = &self.evaluation;
         dy.set(self.position, v);
@@ -332,12 +310,16 @@ impl Component for Multibody {
             e.elements.iter().map(|l| l.dissipation).sum(),
         );
         ledger.book(EnergyTerm::RunningWork, resistance * v);
+        let s = self.state.s;
         let climbing: f64 = self
             .vehicle
             .bodies()
             .iter()
             .zip(&self.state.bodies)
-            .map(|(body, b)| body.mass * GRAVITY * gradient * (v + b.u[X]))
+            .map(|(body, b)| {
+                let grade = TrackLine::at(&self.track, s + body.centre.x).gradient;
+                body.mass * GRAVITY * grade * (v + b.u[X])
+            })
             .sum();
         ledger.book(EnergyTerm::GradientWork, climbing);
         let train_rate = trailing_mass * v * self.evaluation.acceleration;

@@ -9,6 +9,8 @@
 
 use nalgebra::Vector3;
 
+use crate::track::geometry::TrackGeometry;
+use crate::track::irregularity::Irregularity;
 use crate::track::GRAVITY;
 
 /// The track at one chainage, as the frames need it.
@@ -28,12 +30,30 @@ pub struct FramePoint {
     pub heading: f64,
     /// Plan position P of the centre line (m).
     pub position: [f64; 2],
+    /// Irregularities of the rails relative to this frame, and their σ-derivatives.
+    pub irregularity: Irregularity,
 }
 
 /// A track as the multibody vehicle reads it: the frame at any chainage.
 pub trait TrackLine {
     /// The track at chainage `s` (m); continuous in s.
     fn at(&self, s: f64) -> FramePoint;
+}
+
+impl TrackLine for TrackGeometry {
+    fn at(&self, s: f64) -> FramePoint {
+        let p = TrackGeometry::at(self, s);
+        FramePoint {
+            curvature: p.curvature,
+            curvature_rate: p.curvature_rate,
+            cant_angle: p.cant_angle,
+            cant_rate: p.cant_rate,
+            gradient: p.gradient,
+            heading: p.heading,
+            position: p.position,
+            irregularity: p.irregularity,
+        }
+    }
 }
 
 /// Straight level track.
@@ -233,6 +253,7 @@ mod tests {
                     gradient: 0.0,
                     heading: 0.5 * c * s * s,
                     position: [x, y],
+                    ..FramePoint::default()
                 }
             }
         }

@@ -390,19 +390,22 @@ impl MultibodyVehicle {
         out.contact_torque.clear();
         for (j, &w) in self.wheelsets.iter().enumerate() {
             let b = &state.bodies[w];
+            // Relative to the rails, which the irregularities displace from the frame.
+            let rails = &points[w].irregularity;
+            let v = state.v;
             let pose = WheelsetPose {
-                lateral: b.q[Y],
-                vertical: b.q[Z],
-                roll: b.q[ROLL],
+                lateral: b.q[Y] - rails.lateral,
+                vertical: b.q[Z] - rails.vertical,
+                roll: b.q[ROLL] - rails.roll,
                 yaw: b.q[YAW],
             };
             let velocity = WheelsetVelocity {
-                forward: state.v * (1.0 - points[w].curvature * b.q[Y]) + b.u[X],
-                lateral: b.u[Y],
+                forward: v * (1.0 - points[w].curvature * b.q[Y]) + b.u[X],
+                lateral: b.u[Y] - v * rails.lateral_rate,
                 rolling: b.u[PITCH],
                 yaw_rate: b.u[YAW] + motions[w].angular_velocity.z,
-                vertical: b.u[Z],
-                roll_rate: b.u[ROLL],
+                vertical: b.u[Z] - v * rails.vertical_rate,
+                roll_rate: b.u[ROLL] - v * rails.roll_rate,
             };
             let wrench = match self.contact.wrench(&pose, &velocity) {
                 Ok(wrench) => wrench,
