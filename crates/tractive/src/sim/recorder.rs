@@ -2,9 +2,9 @@
 //! they come, and the peaks between steps (the system itself tracks every accepted step).
 //!
 //! During an integration the solver holds the system, so the points are evaluated on a twin of
-//! it ([`Streaming`]), cloned after the controller and the track set it up for the integration:
-//! the same settings give the same evaluation, and nothing waits in memory for the solver to
-//! return.
+//! it ([`Streaming`]), a clone made once per run that takes the system's held inputs after the
+//! controller and the track set them up for each integration: the same settings give the same
+//! evaluation, and nothing waits in memory for the solver to return.
 
 use std::io;
 
@@ -86,15 +86,15 @@ impl<S: RowSink> Recorder<S> {
 /// twin of the system the solver integrates.
 pub(super) struct Streaming<'a, S> {
     pub recorder: &'a mut Recorder<S>,
-    pub twin: System,
+    pub twin: &'a mut System,
     pub controller: &'a dyn Controller,
     pub progress: &'a mut dyn FnMut(f64),
 }
 
 impl<S: RowSink> Observer for Streaming<'_, S> {
     fn sample(&mut self, t: f64, y: &[f64]) {
-        let evaluated = self.recorder.record(&mut self.twin, self.controller, t, y);
+        let evaluated = self.recorder.record(self.twin, self.controller, t, y);
         (self.progress)(t);
-        self.recorder.observe_peaks(&mut self.twin, y, evaluated);
+        self.recorder.observe_peaks(self.twin, y, evaluated);
     }
 }

@@ -401,6 +401,7 @@ fn run_with<S: RowSink, V: Solver>(
     let first = run.controller.start();
     run.apply(first);
     run.observe_now();
+    let mut twin = run.system.clone();
 
     loop {
         let t_stop = run
@@ -420,6 +421,7 @@ fn run_with<S: RowSink, V: Solver>(
             });
         }
         integrator.set_max_steps(budget);
+        twin.hold_inputs_of(&run.system);
         let stop = {
             let events = RunEvents {
                 controller: run.controller.as_ref(),
@@ -428,7 +430,7 @@ fn run_with<S: RowSink, V: Solver>(
             };
             let mut streaming = Streaming {
                 recorder: &mut run.recorder,
-                twin: run.system.clone(),
+                twin: &mut twin,
                 controller: run.controller.as_ref(),
                 progress: &mut *progress,
             };

@@ -65,8 +65,8 @@ pub struct System {
     /// In evaluation order: circuit, drives, wheelsets, body, coupled train.
     components: Vec<Box<dyn Component>>,
     layout: StateLayout,
-    /// (row, column) of every declared dependency, in state-vector indices.
-    pattern: Vec<(usize, usize)>,
+    /// Every declared dependency, in state-vector indices.
+    pattern: Sparsity,
     energy: [StateId; 9],
     /// Chainage states and their values at t = 0.
     initial: Vec<(StateId, f64)>,
@@ -195,10 +195,10 @@ impl System {
         graph.account_rows(&energy);
         let pairs = graph.resolve()?;
         let layout = states.into_layout(&pairs);
-        let pattern = pairs
-            .iter()
-            .map(|&(r, c)| (layout.index(r), layout.index(c)))
-            .collect();
+        let mut pattern = Sparsity::new(layout.len());
+        for &(row, column) in &pairs {
+            pattern.add(layout.index(row), layout.index(column));
+        }
         let probe = Probe {
             armature: armature.map(|id| layout.index(id)),
             speed: layout.index(speed),
@@ -250,6 +250,13 @@ impl System {
     /// Hold the stretch of track at chainage `x` for the next integration (see [`Context`]).
     pub fn enter_stretch_at(&mut self, x: f64) {
         self.stretch = self.track.at(x);
+    }
+
+    /// Hold the inputs `other` holds (the circuit setting and the stretch of track): `self` is
+    /// then a twin of `other` for evaluations, when both were assembled from one scenario.
+    pub fn hold_inputs_of(&mut self, other: &System) {
+        self.setting = other.setting;
+        self.stretch = other.stretch;
     }
 
     /// Switch the circuit to `to`, mapping the states (flux-conserving); returns the energy the
@@ -422,11 +429,7 @@ impl OdeSystem for System {
         if !self.coloured {
             return None;
         }
-        let mut pattern = Sparsity::new(self.layout.len());
-        for &(row, column) in &self.pattern {
-            pattern.add(row, column);
-        }
-        Some(pattern)
+        Some(self.pattern.clone())
     }
 
     fn absolute_tolerance_scales(&self) -> Option<Vec<f64>> {

@@ -62,6 +62,15 @@ impl TractionCircuit {
         }
     }
 
+    /// k(I_sz) of both groups at `currents`: the one of the last evaluation when the field
+    /// currents are the same.
+    fn field_k(&self, currents: &Currents) -> [f64; 2] {
+        match self.last_field_k {
+            Some((last, k)) if last == currents.field.map(f64::to_bits) => k,
+            _ => circuit::field_k(&self.params, currents),
+        }
+    }
+
     /// The currents as the setting defines them (`raw` when the circuit is open).
     fn effective(setting: Option<&CircuitSetting>, raw: Currents) -> Currents {
         setting.map_or(raw, |s| raw.effective(s))
@@ -109,15 +118,8 @@ impl Component for TractionCircuit {
         ledger: &mut PowerLedger,
     ) {
         let currents = Self::effective(ctx.setting, self.currents(y));
-        let key = currents.field.map(f64::to_bits);
-        let k = match self.last_field_k {
-            Some((last, k)) if last == key => k,
-            _ => {
-                let k = circuit::field_k(&self.params, &currents);
-                self.last_field_k = Some((key, k));
-                k
-            }
-        };
+        let k = self.field_k(&currents);
+        self.last_field_k = Some((currents.field.map(f64::to_bits), k));
         let mut torques = [0.0; MAX_MOTORS];
         let torques = &mut torques[..self.motors()];
         circuit::torques_with_field_k(&self.params, &currents, k, torques);
@@ -224,10 +226,9 @@ impl Component for TractionCircuit {
                 c.field[g],
             );
         }
-        let mut buffer = [0.0; MAX_MOTORS];
-        let mut emfs = [0.0; MAX_MOTORS];
-        let speeds = Self::motor_speeds(ports, &mut buffer);
-        circuit::emfs(&self.params, &c, speeds, &mut emfs[..speeds.len()]);
+        // e_r1 = k(I_sz of motor 1's group)·ω_1 (as `circuit::emfs` computes it), with the k
+        // of the evaluation just done.
+        let emf_1 = self.field_k(&c)[0] * ports.motors[0].speed;
         sink.put(
             Detail,
             &|| {
@@ -237,7 +238,7 @@ impl Component for TractionCircuit {
                     "voltage induced in the armature of motor 1 (paper eq. 2.3)",
                 )
             },
-            emfs[0],
+            emf_1,
         );
         for (j, port) in ports.motors.iter().enumerate() {
             let group = if j == 0 { Figures } else { Detail };

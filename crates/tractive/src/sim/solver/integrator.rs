@@ -89,6 +89,8 @@ pub struct Integrator {
     work: Vec<f64>,
     error: Vec<f64>,
     interpolated: Vec<f64>,
+    /// C·x_d of a stage solve, one entry per quadrature.
+    coupling: Vec<f64>,
     g0: Vec<f64>,
     g1: Vec<f64>,
     g_work: Vec<f64>,
@@ -117,6 +119,7 @@ impl Integrator {
             work: vec![0.0; n],
             error: vec![0.0; n],
             interpolated: vec![0.0; n],
+            coupling: vec![0.0; n],
             g0: Vec::new(),
             g1: Vec::new(),
             g_work: Vec::new(),
@@ -267,33 +270,44 @@ impl Integrator {
         let diagonal = 1.0 / self.factored_h_gamma;
         let jac = self.jac.as_slice();
         let matrix = self.lu.matrix_mut();
-        for j in 0..m {
-            for i in 0..m {
-                matrix[j * m + i] = -jac[j * n + i];
+        for (j, (column, source)) in matrix
+            .chunks_exact_mut(m)
+            .zip(jac.chunks_exact(n))
+            .enumerate()
+        {
+            for (entry, value) in column.iter_mut().zip(&source[..m]) {
+                *entry = -value;
             }
-            matrix[j * m + j] += diagonal;
+            column[j] += diagonal;
         }
         self.lu.factorize()
     }
 
     /// Solve (I/(hγ) − J)·x = u in place. With the quadratures last, J = [A 0; C 0], so the
     /// matrix is block lower triangular: x_d = LU⁻¹·u_d, then x_q = hγ·(u_q + C·x_d).
+    /// C·x_d is summed column by column (each column of C is contiguous in `jac`) into
+    /// `coupling`, in the same order for every entry as a row-wise sum.
     fn solve_stage(
         lu: &DenseLu,
         jac: &DMatrix<f64>,
         h_gamma: f64,
         quadratures: usize,
         u: &mut [f64],
+        coupling: &mut [f64],
     ) {
         let n = u.len();
         let m = n - quadratures;
         let (dynamic, quadrature) = u.split_at_mut(m);
         lu.solve(dynamic);
-        let jac = jac.as_slice();
-        for (k, x) in quadrature.iter_mut().enumerate() {
-            let i = m + k;
-            let coupling: f64 = (0..m).map(|j| jac[j * n + i] * dynamic[j]).sum();
-            *x = h_gamma * (*x + coupling);
+        let coupling = &mut coupling[..quadratures];
+        coupling.fill(-0.0);
+        for (column, xj) in jac.as_slice().chunks_exact(n).zip(dynamic.iter()) {
+            for (sum, c) in coupling.iter_mut().zip(&column[m..]) {
+                *sum += c * xj;
+            }
+        }
+        for (x, sum) in quadrature.iter_mut().zip(coupling.iter()) {
+            *x = h_gamma * (*x + sum);
         }
     }
 
@@ -347,6 +361,7 @@ impl Integrator {
                 self.factored_h_gamma,
                 self.structure.quadratures,
                 u,
+                &mut self.coupling,
             );
         }
         self.y1.copy_from_slice(y);
