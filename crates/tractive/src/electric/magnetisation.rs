@@ -142,39 +142,66 @@ impl Magnetisation {
 
     /// k(I) = e/ω per motor in V·s/rad at field current `i` in A (paper eq. 2.3/2.5; odd in I).
     pub fn k(&self, i: f64) -> f64 {
-        let (value, _) = self.evaluate(i.abs());
-        value.copysign(i)
+        self.value(i.abs()).copysign(i)
     }
 
     /// dk/dI in V·s/(rad·A) at field current `i` in A (derivative of eq. 2.3/2.5; even in I).
     pub fn dk_di(&self, i: f64) -> f64 {
-        self.evaluate(i.abs()).1
+        self.slope(i.abs())
     }
 
-    /// Value and slope of the interpolant at a non-negative current `x` (A).
-    fn evaluate(&self, x: f64) -> (f64, f64) {
-        if x.is_nan() {
-            return (f64::NAN, f64::NAN);
-        }
+    /// The cubic piece holding a non-negative current `x` (A), or `None` from the last node on
+    /// (where the curve goes on straight).
+    fn segment(&self, x: f64) -> Option<Segment> {
         let last = self.current.len() - 1;
         if x >= self.current[last] {
-            let slope = self.slope[last];
-            return (self.k[last] + slope * (x - self.current[last]), slope);
+            return None;
         }
         // current[0] = 0 <= x < current[last], so the segment index is in 0..last.
-        let segment = self.current.partition_point(|&c| c <= x) - 1;
-        let (x0, x1) = (self.current[segment], self.current[segment + 1]);
-        let (y0, y1) = (self.k[segment], self.k[segment + 1]);
-        let (d0, d1) = (self.slope[segment], self.slope[segment + 1]);
-        let h = x1 - x0;
-        let t = (x - x0) / h;
-        let u = 1.0 - t;
-        let value =
-            y0 * (1.0 + 2.0 * t) * u * u + h * d0 * t * u * u + y1 * t * t * (3.0 - 2.0 * t)
-                - h * d1 * t * t * u;
-        let slope =
-            6.0 * t * u * (y1 - y0) / h + d0 * u * (1.0 - 3.0 * t) + d1 * t * (3.0 * t - 2.0);
-        (value, slope)
+        let j = self.current.partition_point(|&c| c <= x) - 1;
+        let h = self.current[j + 1] - self.current[j];
+        Some(Segment {
+            h,
+            t: (x - self.current[j]) / h,
+            y: [self.k[j], self.k[j + 1]],
+            d: [self.slope[j], self.slope[j + 1]],
+        })
+    }
+
+    /// Value of the interpolant at a non-negative current `x` (A).
+    fn value(&self, x: f64) -> f64 {
+        if x.is_nan() {
+            return f64::NAN;
+        }
+        match self.segment(x) {
+            Some(Segment { h, t, y, d }) => {
+                let u = 1.0 - t;
+                y[0] * (1.0 + 2.0 * t) * u * u
+                    + h * d[0] * t * u * u
+                    + y[1] * t * t * (3.0 - 2.0 * t)
+                    - h * d[1] * t * t * u
+            }
+            None => {
+                let last = self.current.len() - 1;
+                self.k[last] + self.slope[last] * (x - self.current[last])
+            }
+        }
+    }
+
+    /// Slope of the interpolant at a non-negative current `x` (A).
+    fn slope(&self, x: f64) -> f64 {
+        if x.is_nan() {
+            return f64::NAN;
+        }
+        match self.segment(x) {
+            Some(Segment { h, t, y, d }) => {
+                let u = 1.0 - t;
+                6.0 * t * u * (y[1] - y[0]) / h
+                    + d[0] * u * (1.0 - 3.0 * t)
+                    + d[1] * t * (3.0 * t - 2.0)
+            }
+            None => self.slope[self.current.len() - 1],
+        }
     }
 
     /// Computes the node slopes of a table already known to satisfy the rules of `from_table`.
@@ -182,6 +209,18 @@ impl Magnetisation {
         let slope = pchip_slopes(&current, &k);
         Self { current, k, slope }
     }
+}
+
+/// One cubic piece of the interpolant around a current (see `Magnetisation::segment`).
+struct Segment {
+    /// Width x₁ − x₀, A.
+    h: f64,
+    /// Position (x − x₀)/h in [0, 1).
+    t: f64,
+    /// k at the nodes, V·s/rad.
+    y: [f64; 2],
+    /// Node slopes, V·s/(rad·A).
+    d: [f64; 2],
 }
 
 /// Node slopes of the monotone cubic interpolant (Fritsch & Carlson 1980; Fritsch & Butland 1984

@@ -173,11 +173,11 @@ impl Polach {
         let (a, b, q) = (patch.a, patch.b, patch.normal_force);
         let (xi, eta, phi) = (creepage.longitudinal, creepage.lateral, creepage.spin);
         let g = self.material.shear_modulus;
-        let s = xi.hypot(eta);
+        let s = magnitude(xi, eta);
         let mu = p.friction_at(s * reference_speed);
         let mu_q = mu * q;
 
-        let epsilon = PI * g * a * b / (4.0 * mu_q) * (c.c11 * xi).hypot(c.c22 * eta);
+        let epsilon = PI * g * a * b / (4.0 * mu_q) * magnitude(c.c11 * xi, c.c22 * eta);
         let (mut fx, mut fy) = if s > 0.0 {
             let f = mu_q * saturation(p.k_a, p.k_s, epsilon);
             (-f * xi / s, -f * eta / s)
@@ -191,23 +191,42 @@ impl Polach {
         } else {
             eta
         };
-        let s_c = xi.hypot(s_yc);
-        let k_spin = 1.0 + 6.3 * (1.0 - (-a / b).exp());
+        let s_c = magnitude(xi, s_yc);
         let root_ab = (a * b).sqrt();
-        let epsilon_m = 16.0 / 9.0 * g * b * root_ab * c.c23 * s_c / (mu_q * k_spin);
-        let reduction = spin_reduction(epsilon_m);
+        // Without spin and lateral creepage the reduction multiplies zeros: any finite positive
+        // value gives the same (signed) zeros, so the purely longitudinal contact of a wheelset
+        // on straight track skips it.
+        let reduction = if phi == 0.0 && eta == 0.0 && (s_c / mu_q).is_finite() {
+            1.0
+        } else {
+            let k_spin = 1.0 + 6.3 * (1.0 - (-a / b).exp());
+            spin_reduction(16.0 / 9.0 * g * b * root_ab * c.c23 * s_c / (mu_q * k_spin))
+        };
         let g_ab_32 = g * a * b * root_ab;
         fy -= g_ab_32 * c.c23 * phi * reduction;
         let mut mz = g_ab_32 * reduction * (c.c23 * eta - root_ab * c.c33 * phi);
 
-        let magnitude = fx.hypot(fy);
-        if magnitude > mu_q {
-            let scale = mu_q / magnitude;
+        let resultant = magnitude(fx, fy);
+        if resultant > mu_q {
+            let scale = mu_q / resultant;
             fx *= scale;
             fy *= scale;
             mz *= scale;
         }
         CreepForces { fx, fy, mz }
+    }
+}
+
+/// √(x² + y²) as `f64::hypot` gives it, with the value of a vector along an axis (a purely
+/// longitudinal creepage, a force without a lateral part) taken without the call: hypot(x, ±0)
+/// is |x| exactly.
+fn magnitude(x: f64, y: f64) -> f64 {
+    if y == 0.0 {
+        x.abs()
+    } else if x == 0.0 {
+        y.abs()
+    } else {
+        x.hypot(y)
     }
 }
 

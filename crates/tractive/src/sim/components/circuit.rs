@@ -62,13 +62,18 @@ impl TractionCircuit {
         }
     }
 
-    /// k(I_sz) of both groups at `currents`: the one of the last evaluation when the field
-    /// currents are the same.
+    /// k(I_sz) of both groups at `currents`, each computed only when its field current is new:
+    /// not the one of the last evaluation, and for the second group not the first one's (in
+    /// series grouping both carry the same current).
     fn field_k(&self, currents: &Currents) -> [f64; 2] {
-        match self.last_field_k {
-            Some((last, k)) if last == currents.field.map(f64::to_bits) => k,
-            _ => circuit::field_k(&self.params, currents),
-        }
+        let bits = currents.field.map(f64::to_bits);
+        let k = |g: usize| match self.last_field_k {
+            Some((last, k)) if last[g] == bits[g] => k[g],
+            _ => self.params.magnetisation.k(currents.field[g]),
+        };
+        let first = k(0);
+        let second = if bits[1] == bits[0] { first } else { k(1) };
+        [first, second]
     }
 
     /// The currents as the setting defines them (`raw` when the circuit is open).
