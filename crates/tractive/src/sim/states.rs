@@ -123,32 +123,45 @@ impl StateLayout {
 /// Read access to a state vector through declared ids.
 #[derive(Clone, Copy)]
 pub struct StateView<'a> {
-    pub(super) values: &'a [f64],
-    pub(super) layout: &'a StateLayout,
+    values: &'a [f64],
+    /// State-vector index of each declaration (the layout's).
+    index: &'a [usize],
 }
 
 impl<'a> StateView<'a> {
     /// A view of `values` laid out by `layout`.
     pub fn new(values: &'a [f64], layout: &'a StateLayout) -> StateView<'a> {
-        StateView { values, layout }
+        StateView {
+            values,
+            index: &layout.index,
+        }
     }
 
     /// Value of a declared state.
     pub fn get(&self, id: StateId) -> f64 {
-        self.values[self.layout.index(id)]
+        self.values[self.index[id.0]]
     }
 }
 
 /// Write access to the derivative vector through declared ids.
 pub struct Derivatives<'a> {
-    pub(super) values: &'a mut [f64],
-    pub(super) layout: &'a StateLayout,
+    values: &'a mut [f64],
+    /// State-vector index of each declaration (the layout's).
+    index: &'a [usize],
 }
 
-impl Derivatives<'_> {
+impl<'a> Derivatives<'a> {
+    /// Derivatives written into `values`, laid out by `layout`.
+    pub fn new(values: &'a mut [f64], layout: &'a StateLayout) -> Derivatives<'a> {
+        Derivatives {
+            values,
+            index: &layout.index,
+        }
+    }
+
     /// Set the time derivative of a declared state.
     pub fn set(&mut self, id: StateId, value: f64) {
-        self.values[self.layout.index(id)] = value;
+        self.values[self.index[id.0]] = value;
     }
 }
 

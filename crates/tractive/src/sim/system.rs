@@ -284,10 +284,7 @@ impl System {
         let ledger = &mut self.ledger;
         ports.clear_loads();
         *ledger = PowerLedger::default();
-        let mut derivatives = Derivatives {
-            values: dy,
-            layout: &self.layout,
-        };
+        let mut derivatives = Derivatives::new(dy, &self.layout);
         for c in self.components.iter().rev() {
             c.publish(&view, ports);
         }
@@ -300,8 +297,11 @@ impl System {
         for (term, id) in EnergyTerm::ALL.iter().zip(self.energy) {
             derivatives.set(id, ledger.rate(*term));
         }
-        self.last_evaluated.clear();
-        self.last_evaluated.extend_from_slice(y);
+        if self.last_evaluated.len() == y.len() {
+            self.last_evaluated.copy_from_slice(y);
+        } else {
+            self.last_evaluated = y.to_vec();
+        }
     }
 
     /// Track the summary figures at (t, y), in time order; evaluates unless the last
