@@ -3,9 +3,10 @@
 
 use super::dependencies::DependencyGraph;
 use super::ledger::PowerLedger;
+use super::partials::Partials;
 use super::ports::Ports;
 use super::signals::OutputSink;
-use super::states::{Derivatives, StateView, StatesMut};
+use super::states::{Derivatives, StateId, StateView, StatesMut};
 use crate::electric::circuit::CircuitSetting;
 use crate::track::Segment;
 
@@ -69,6 +70,19 @@ pub trait Component {
         ledger: &mut PowerLedger,
     ) {
         let _ = (y, ports, dy, ledger);
+    }
+
+    /// The partial derivatives of its own derivative rows that the component computes itself
+    /// in [`Component::partials`], as (row, column) pairs of declared states, each among its
+    /// declared dependencies. None by default: finite differences give every entry.
+    fn analytic_entries(&self, entries: &mut Vec<(StateId, StateId)>) {
+        let _ = entries;
+    }
+
+    /// Write ∂(d row/dt)/∂column at `y` for every entry of [`Component::analytic_entries`],
+    /// with the ports of an evaluation at `y`.
+    fn partials(&self, ctx: &Context, y: &StateView, ports: &Ports, partials: &mut Partials) {
+        let _ = (ctx, y, ports, partials);
     }
 
     /// Energy stored in the component (kinetic, spring, magnetic), J.

@@ -43,13 +43,18 @@ pub struct DependencyGraph {
     flows: [Vec<Source>; 9],
 }
 
-/// A port that is read but that no component writes, or ports that depend on each other.
+/// A port that is read but that no component writes, ports that depend on each other, or an
+/// analytic partial outside the declared dependencies.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum DependencyError {
     #[error("port {0:?} is read but no component writes it")]
     Unwritten(PortKey),
     #[error("port {0:?} depends on itself")]
     Cycle(PortKey),
+    #[error(
+        "the analytic partial of d{row}/dt by {column} is not among the declared dependencies"
+    )]
+    AnalyticUndeclared { row: String, column: String },
 }
 
 impl DependencyGraph {

@@ -6,6 +6,7 @@ pub mod components;
 pub mod dependencies;
 pub mod findings;
 pub mod ledger;
+pub mod partials;
 pub mod ports;
 mod recorder;
 pub mod recording;

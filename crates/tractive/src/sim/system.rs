@@ -5,6 +5,7 @@ use super::component::{Component, Context};
 use super::components::{Body, CoupledTrain, Drive, TractionCircuit, Wheelset};
 use super::dependencies::{DependencyError, DependencyGraph};
 use super::ledger::{EnergyTerm, PowerLedger};
+use super::partials::Partials;
 use super::ports::Ports;
 use super::signals::{OutputSink, RowWriter, Signal, SignalList, SignalSet};
 use super::solver::{OdeSystem, Sparsity};
@@ -18,6 +19,7 @@ use crate::scenario::{Coupling, JacobianMethod, Scenario};
 use crate::track::{Segment, Track, GRAVITY};
 use crate::train::RunningResistance;
 use crate::vehicle::adhesion::WheelOnRail;
+use nalgebra::DMatrix;
 
 /// Why a scenario could not be built into a system.
 #[derive(Debug, thiserror::Error)]
@@ -67,6 +69,8 @@ pub struct System {
     layout: StateLayout,
     /// Every declared dependency, in state-vector indices.
     pattern: Sparsity,
+    /// The entries the components differentiate analytically (a part of `pattern`), if any.
+    analytic: Option<Sparsity>,
     energy: [StateId; 9],
     /// Chainage states and their values at t = 0.
     initial: Vec<(StateId, f64)>,
@@ -199,6 +203,7 @@ impl System {
         for &(row, column) in &pairs {
             pattern.add(layout.index(row), layout.index(column));
         }
+        let analytic = Self::analytic_entries(&components, &layout, &pattern)?;
         let probe = Probe {
             armature: armature.map(|id| layout.index(id)),
             speed: layout.index(speed),
@@ -208,6 +213,7 @@ impl System {
             components,
             layout,
             pattern,
+            analytic,
             energy,
             initial,
             probe,
@@ -221,6 +227,35 @@ impl System {
             scratch: Vec::new(),
             tracked: Tracked::default(),
         })
+    }
+
+    /// The entries the components declare analytic, checked against the declared `pattern`;
+    /// `None` when there are none.
+    fn analytic_entries(
+        components: &[Box<dyn Component>],
+        layout: &StateLayout,
+        pattern: &Sparsity,
+    ) -> Result<Option<Sparsity>, DependencyError> {
+        let mut entries = Vec::new();
+        for c in components {
+            c.analytic_entries(&mut entries);
+        }
+        if entries.is_empty() {
+            return Ok(None);
+        }
+        let mut analytic = Sparsity::new(layout.len());
+        for (row, column) in entries {
+            let (i, j) = (layout.index(row), layout.index(column));
+            if !pattern.contains(i, j) {
+                let name = |k: usize| layout.specs()[k].name.clone();
+                return Err(DependencyError::AnalyticUndeclared {
+                    row: name(i),
+                    column: name(j),
+                });
+            }
+            analytic.add(i, j);
+        }
+        Ok(Some(analytic))
     }
 
     /// The state layout.
@@ -430,6 +465,32 @@ impl OdeSystem for System {
             return None;
         }
         Some(self.pattern.clone())
+    }
+
+    /// The entries the components differentiate themselves (with the coloured Jacobian only).
+    fn analytic_pattern(&self) -> Option<Sparsity> {
+        self.analytic.clone().filter(|_| self.coloured)
+    }
+
+    /// The components' partials at `y`, after an evaluation there (spent unless the last
+    /// evaluation was at `y`).
+    fn analytic_jacobian(&mut self, _t: f64, y: &[f64], jac: &mut DMatrix<f64>) -> usize {
+        let spent = if self.last_evaluated == y {
+            0
+        } else {
+            let mut scratch = std::mem::take(&mut self.scratch);
+            scratch.resize(y.len(), 0.0);
+            self.evaluate(y, &mut scratch);
+            self.scratch = scratch;
+            1
+        };
+        let view = StateView::new(y, &self.layout);
+        let ctx = Context::new(&self.setting, &self.stretch);
+        let mut partials = Partials::new(jac, &self.layout);
+        for c in &self.components {
+            c.partials(&ctx, &view, &self.ports, &mut partials);
+        }
+        spent
     }
 
     fn absolute_tolerance_scales(&self) -> Option<Vec<f64>> {

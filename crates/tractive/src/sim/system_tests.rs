@@ -1,6 +1,7 @@
 //! Checks of the assembled system at arbitrary states: the instantaneous power balance of the
 //! components closes to rounding, every loss is ≥ 0, the stored-energy rate is the derivative of
-//! the stored energy, and the declared sparsity covers every dependency a finite difference sees.
+//! the stored energy, the declared sparsity covers every dependency a finite difference sees,
+//! and the components' analytic partials are the derivatives that finite differences approach.
 
 use super::ledger::EnergyTerm;
 use super::system::System;
@@ -167,6 +168,47 @@ proptest! {
             }
             if column >= n - quadratures {
                 prop_assert!(f1 == f0, "quadrature {} is read", system.layout().specs()[column].name);
+            }
+        }
+    }
+
+    /// The Jacobian assembled from the components' analytic partials and finite differences for
+    /// the rest equals finite differences throughout: each analytic entry matches a central
+    /// difference to its accuracy, and no other entry is written.
+    #[test]
+    fn analytic_partials_equal_finite_differences(
+        variant in 0..VARIANTS.len(),
+        (position, field_step) in settings(),
+        seed in prop::collection::vec(0.0..1.0_f64, 8),
+    ) {
+        use crate::sim::solver::OdeSystem;
+        let (mut system, scenario) = system(variant, position, field_step);
+        let analytic = system.analytic_pattern().expect("the body's dx/dt = v at least");
+        let y = state(&system, &scenario, &seed, position > 0);
+        let n = y.len();
+        let mut jac = nalgebra::DMatrix::from_element(n, n, f64::NAN);
+        system.analytic_jacobian(0.0, &y, &mut jac);
+        let (mut up, mut down) = (vec![0.0; n], vec![0.0; n]);
+        for column in 0..n {
+            let mut shifted = y.clone();
+            shifted[column] = y[column] + 1e-6 * y[column].abs().max(1.0);
+            let h = shifted[column] - y[column];
+            system.evaluate(&shifted, &mut up);
+            shifted[column] = y[column] - h;
+            system.evaluate(&shifted, &mut down);
+            for row in 0..n {
+                let entry = jac[(row, column)];
+                let name = |k: usize| system.layout().specs()[k].name.clone();
+                if analytic.contains(row, column) {
+                    let difference = (up[row] - down[row]) / (2.0 * h);
+                    prop_assert!(
+                        (entry - difference).abs() <= 1e-6 * difference.abs().max(1.0),
+                        "d{}/dt by {}: {entry} analytic, {difference} by differences",
+                        name(row), name(column)
+                    );
+                } else {
+                    prop_assert!(entry.is_nan(), "{} by {} written", name(row), name(column));
+                }
             }
         }
     }

@@ -34,6 +34,15 @@ impl RunningResistance {
             + self.c_n_per_t_per_kmh2 * kmh * kmh.abs();
         per_tonne * mass_kg / 1000.0
     }
+
+    /// dF/dv of [`RunningResistance::force`], N·s/m (v in m/s, mass in kg).
+    pub fn slope(&self, mass_kg: f64, v: f64) -> f64 {
+        let kmh = v * 3.6;
+        let fade = (v / RESISTANCE_FADE_SPEED).tanh();
+        let per_tonne = self.a_n_per_t * (1.0 - fade * fade) / RESISTANCE_FADE_SPEED
+            + 3.6 * (self.b_n_per_t_per_kmh + 2.0 * self.c_n_per_t_per_kmh2 * kmh.abs());
+        per_tonne * mass_kg / 1000.0
+    }
 }
 
 /// Drawbar force F = k·(x_loco − x_train) + c·(v_loco − v_train), N; positive when pulling.

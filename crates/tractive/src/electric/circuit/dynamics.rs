@@ -99,8 +99,8 @@ pub fn torques_with_field_k(
 ) {
     params.debug_assert_per_motor(out);
     let m = params.motors_per_group;
-    for (j, torque) in out.iter_mut().enumerate() {
-        *torque = field_k[j / m] * currents.armature[j / m];
+    for (g, group) in out.chunks_exact_mut(m).enumerate() {
+        group.fill(field_k[g] * currents.armature[g]);
     }
 }
 

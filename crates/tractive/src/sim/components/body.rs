@@ -6,6 +6,7 @@ use super::resistance::{resist, RESISTANCE_TERMS};
 use crate::sim::component::{Component, Context};
 use crate::sim::dependencies::{DependencyGraph, PortKey, Source};
 use crate::sim::ledger::PowerLedger;
+use crate::sim::partials::Partials;
 use crate::sim::ports::Ports;
 use crate::sim::signals::{OutputSink, Signal, SignalGroup};
 use crate::sim::states::{Derivatives, StateDeclarations, StateId, StateView};
@@ -106,6 +107,15 @@ impl Component for Body {
         dy.set(self.position, body.speed);
         dy.set(self.speed, a);
         ledger.store(self.inertial_mass * body.speed * a);
+    }
+
+    /// dx/dt = v.
+    fn analytic_entries(&self, entries: &mut Vec<(StateId, StateId)>) {
+        entries.push((self.position, self.speed));
+    }
+
+    fn partials(&self, _ctx: &Context, _y: &StateView, _ports: &Ports, partials: &mut Partials) {
+        partials.set(self.position, self.speed, 1.0);
     }
 
     fn stored_energy(&self, _ctx: &Context, y: &StateView, _ports: &Ports) -> f64 {

@@ -9,9 +9,6 @@ use crate::sim::ports::Ports;
 use crate::sim::signals::{OutputSink, Signal, SignalGroup};
 use crate::sim::states::{Derivatives, StateDeclarations, StateId, StateView, StatesMut};
 
-/// Most motors a vehicle may have (the scenario allows up to 12 wheelsets, one motor each).
-pub const MAX_MOTORS: usize = 12;
-
 /// Armature and field current of each group of motors.
 #[derive(Debug, Clone)]
 pub struct TractionCircuit {
@@ -23,6 +20,9 @@ pub struct TractionCircuit {
     /// The last field currents and k(I_sz) of both groups, reused while the currents stay
     /// bit-identical (k is a pure function of them).
     last_field_k: Option<([u64; 2], [f64; 2])>,
+    /// Work space of an evaluation, one entry per motor: the torques, then the shaft speeds.
+    torques: Vec<f64>,
+    speeds: Vec<f64>,
 }
 
 impl TractionCircuit {
@@ -42,6 +42,8 @@ impl TractionCircuit {
             armature,
             field,
             last_field_k: None,
+            torques: vec![0.0; 2 * m],
+            speeds: vec![0.0; 2 * m],
         }
     }
 
@@ -79,13 +81,6 @@ impl TractionCircuit {
     /// The currents as the setting defines them (`raw` when the circuit is open).
     fn effective(setting: Option<&CircuitSetting>, raw: Currents) -> Currents {
         setting.map_or(raw, |s| raw.effective(s))
-    }
-
-    fn motor_speeds<'b>(ports: &Ports, buffer: &'b mut [f64; MAX_MOTORS]) -> &'b [f64] {
-        for (b, m) in buffer.iter_mut().zip(&ports.motors) {
-            *b = m.speed;
-        }
-        &buffer[..ports.motors.len()]
     }
 }
 
@@ -125,10 +120,8 @@ impl Component for TractionCircuit {
         let currents = Self::effective(ctx.setting, self.currents(y));
         let k = self.field_k(&currents);
         self.last_field_k = Some((currents.field.map(f64::to_bits), k));
-        let mut torques = [0.0; MAX_MOTORS];
-        let torques = &mut torques[..self.motors()];
-        circuit::torques_with_field_k(&self.params, &currents, k, torques);
-        for (port, &t) in ports.motors.iter_mut().zip(torques.iter()) {
+        circuit::torques_with_field_k(&self.params, &currents, k, &mut self.torques);
+        for (port, &t) in ports.motors.iter_mut().zip(&self.torques) {
             port.torque = t;
         }
         ports.circuit.main_current = currents.armature[0].abs().max(currents.armature[1].abs());
@@ -139,9 +132,11 @@ impl Component for TractionCircuit {
             ports.circuit.line_current = 0.0;
             return;
         };
-        let mut buffer = [0.0; MAX_MOTORS];
-        let speeds = Self::motor_speeds(ports, &mut buffer);
-        let d = circuit::derivatives_with_field_k(&self.params, setting, &currents, k, speeds);
+        for (speed, port) in self.speeds.iter_mut().zip(&ports.motors) {
+            *speed = port.speed;
+        }
+        let d =
+            circuit::derivatives_with_field_k(&self.params, setting, &currents, k, &self.speeds);
         for g in 0..2 {
             dy.set(self.armature[g], d.armature[g]);
             dy.set(self.field[g], d.field[g]);

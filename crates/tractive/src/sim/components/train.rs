@@ -4,10 +4,11 @@
 //! The coaches are points: the train's length is not modelled, so every coach meets the
 //! gradient and curvature of the stretch under the locomotive.
 
-use super::resistance::{resist, RESISTANCE_TERMS};
+use super::resistance::{resist, resist_slope, RESISTANCE_TERMS};
 use crate::sim::component::{Component, Context};
 use crate::sim::dependencies::{DependencyGraph, PortKey, Source};
 use crate::sim::ledger::{EnergyTerm, PowerLedger};
+use crate::sim::partials::Partials;
 use crate::sim::ports::Ports;
 use crate::sim::signals::{OutputSink, Signal, SignalGroup};
 use crate::sim::states::{Derivatives, StateDeclarations, StateId, StateView};
@@ -156,6 +157,43 @@ impl Component for CoupledTrain {
             ledger.book(EnergyTerm::DampingLoss, self.damping * rate * rate);
             ledger.store(self.inertial_mass * v * a + self.stiffness * e * rate);
             pull_ahead = pull_behind;
+        }
+    }
+
+    /// dx_k/dt = v_k, and a_k by the states of the coaches on either side of coach k (those of
+    /// the locomotive ahead of the first coach stay with finite differences).
+    fn analytic_entries(&self, entries: &mut Vec<(StateId, StateId)>) {
+        for (k, c) in self.coaches.iter().enumerate() {
+            entries.push((c.position, c.speed));
+            let neighbours =
+                self.coaches[k.saturating_sub(1)..(k + 2).min(self.coaches.len())].iter();
+            for n in neighbours {
+                entries.extend([(c.speed, n.position), (c.speed, n.speed)]);
+            }
+        }
+    }
+
+    /// M·∂a_k/∂(x, v) of the coach ahead = (k_d, c_d), of coach k = −(k_d, c_d + R′(v_k)) per
+    /// drawbar pulling on it, of the coach behind = (k_d, c_d).
+    fn partials(&self, ctx: &Context, y: &StateView, _ports: &Ports, partials: &mut Partials) {
+        let m = self.inertial_mass;
+        let (stiffness, damping) = (self.stiffness / m, self.damping / m);
+        for (k, c) in self.coaches.iter().enumerate() {
+            partials.set(c.position, c.speed, 1.0);
+            let v = y.get(c.speed);
+            let slope = resist_slope(&self.running, self.mass, v, ctx.stretch) / m;
+            let mut bars = 1.0;
+            if let Some(ahead) = k.checked_sub(1).map(|j| self.coaches[j]) {
+                partials.set(c.speed, ahead.position, stiffness);
+                partials.set(c.speed, ahead.speed, damping);
+            }
+            if let Some(behind) = self.coaches.get(k + 1) {
+                partials.set(c.speed, behind.position, stiffness);
+                partials.set(c.speed, behind.speed, damping);
+                bars = 2.0;
+            }
+            partials.set(c.speed, c.position, -bars * stiffness);
+            partials.set(c.speed, c.speed, -bars * damping - slope);
         }
     }
 

@@ -43,6 +43,15 @@ pub enum SolverError {
         /// The derivative declared to read it.
         row: usize,
     },
+    /// A declared analytic Jacobian entry (`OdeSystem::analytic_pattern`) lies outside the
+    /// declared sparsity pattern.
+    #[error("analytic Jacobian entry ({row}, {column}) is outside the sparsity pattern")]
+    AnalyticOutsidePattern {
+        /// Row of the entry.
+        row: usize,
+        /// Column of the entry.
+        column: usize,
+    },
     /// The requested end time lies before the current time or is not finite.
     #[error("invalid integration interval: t = {t} s, t_stop = {t_stop} s")]
     InvalidInterval {

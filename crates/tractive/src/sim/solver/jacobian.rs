@@ -89,10 +89,11 @@ pub(crate) fn coloured_difference(
     colouring.colour_count()
 }
 
-/// The finite-difference Jacobian the system's `structure` calls for: coloured when it declared
-/// a pattern, else dense over the columns before its quadratures. `perturbation` and `work` are
-/// work vectors of length n, `f0` is f(t, y), and `y` is restored on return. Returns the
-/// number of right-hand-side evaluations spent.
+/// The Jacobian the system's `structure` calls for: coloured finite differences when it
+/// declared a pattern, with the analytic entries it computes itself written over them when the
+/// structure takes those, else dense differences over the columns before its quadratures.
+/// `perturbation` and `work` are work vectors of length n, `f0` is f(t, y), and `y` is restored
+/// on return. Returns the number of right-hand-side evaluations spent.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn approximate(
     system: &mut impl OdeSystem,
@@ -106,18 +107,25 @@ pub(crate) fn approximate(
 ) -> usize {
     let scales = &structure.difference_scales;
     match &structure.pattern {
-        Some((pattern, colouring)) => coloured_difference(
-            system,
-            t,
-            y,
-            f0,
-            scales,
-            pattern,
-            colouring,
-            perturbation,
-            work,
-            jac,
-        ),
+        Some((pattern, colouring)) => {
+            let differenced = coloured_difference(
+                system,
+                t,
+                y,
+                f0,
+                scales,
+                pattern,
+                colouring,
+                perturbation,
+                work,
+                jac,
+            );
+            let analytic = match structure.analytic {
+                Some(_) => system.analytic_jacobian(t, y, jac),
+                None => 0,
+            };
+            differenced + analytic
+        }
         None => {
             let columns = y.len() - structure.quadratures;
             finite_difference(system, t, y, f0, scales, columns, work, jac)
@@ -298,5 +306,127 @@ mod tests {
         // Column 1 is ∂f/∂y₂ = (1, μ(1 − y₁²)) to O(√ε).
         assert!((jac[(0, 1)] - 1.0).abs() < 1e-7);
         assert!((jac[(1, 1)] - 5.0 * (1.0 - 0.16)).abs() < 1e-6);
+    }
+
+    /// f = (sin y₀ + y₁·y₂, y₁², y₂³): the first row reads every state; with it analytic the
+    /// other two columns share a colour and the first is not perturbed at all.
+    struct Coupled {
+        analytic_first_row: bool,
+        evaluations: usize,
+    }
+
+    impl Coupled {
+        fn first_row() -> Sparsity {
+            let mut row = Sparsity::new(3);
+            (0..3).for_each(|column| row.add(0, column));
+            row
+        }
+    }
+
+    impl OdeSystem for Coupled {
+        fn dimension(&self) -> usize {
+            3
+        }
+        fn rhs(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) {
+            self.evaluations += 1;
+            dy[0] = y[0].sin() + y[1] * y[2];
+            dy[1] = y[1] * y[1];
+            dy[2] = y[2].powi(3);
+        }
+        fn sparsity(&self) -> Option<Sparsity> {
+            let mut pattern = Self::first_row();
+            pattern.add(1, 1);
+            pattern.add(2, 2);
+            Some(pattern)
+        }
+        fn analytic_pattern(&self) -> Option<Sparsity> {
+            self.analytic_first_row.then(Self::first_row)
+        }
+        fn analytic_jacobian(&mut self, _t: f64, y: &[f64], jac: &mut DMatrix<f64>) -> usize {
+            jac[(0, 0)] = y[0].cos();
+            jac[(0, 1)] = y[2];
+            jac[(0, 2)] = y[1];
+            0
+        }
+    }
+
+    /// Analytic rows with coloured differences for the rest: the same Jacobian as differences
+    /// alone (to their accuracy) from one evaluation instead of three.
+    #[test]
+    fn analytic_rows_take_the_place_of_differences() {
+        let options = crate::sim::solver::SolverOptions::default();
+        let mut jacobians = Vec::new();
+        for analytic_first_row in [false, true] {
+            let mut system = Coupled {
+                analytic_first_row,
+                evaluations: 0,
+            };
+            let mut structure = Structure::new(3, &options);
+            structure.learn(&system, &options).expect("valid structure");
+            assert_eq!(structure.analytic.is_some(), analytic_first_row);
+            let mut y = [0.3, -1.2, 0.7];
+            let mut f0 = [0.0; 3];
+            system.rhs(0.0, &y, &mut f0);
+            system.evaluations = 0;
+            let mut jac = DMatrix::from_element(3, 3, f64::NAN);
+            let (mut perturbation, mut work) = ([0.0; 3], [0.0; 3]);
+            let spent = approximate(
+                &mut system,
+                0.0,
+                &mut y,
+                &f0,
+                &structure,
+                &mut perturbation,
+                &mut work,
+                &mut jac,
+            );
+            let colours = if analytic_first_row { 1 } else { 3 };
+            assert_eq!((spent, system.evaluations), (colours, colours));
+            jacobians.push(jac);
+        }
+        for (d, a) in jacobians[0].iter().zip(jacobians[1].iter()) {
+            assert!((d - a).abs() <= 1e-6 * a.abs().max(1.0), "{d} vs {a}");
+        }
+        assert_eq!(jacobians[1][(1, 0)], 0.0);
+    }
+
+    /// Analytic entries that save no colour are left to the differences; entries outside the
+    /// pattern are refused.
+    #[test]
+    fn analytic_entries_are_taken_only_where_they_pay() {
+        struct Diagonal(Option<Sparsity>);
+        impl OdeSystem for Diagonal {
+            fn dimension(&self) -> usize {
+                2
+            }
+            fn rhs(&mut self, _t: f64, y: &[f64], dy: &mut [f64]) {
+                dy[0] = y[0].exp();
+                dy[1] = -y[1];
+            }
+            fn sparsity(&self) -> Option<Sparsity> {
+                let mut pattern = Sparsity::new(2);
+                pattern.add(0, 0);
+                pattern.add(1, 1);
+                Some(pattern)
+            }
+            fn analytic_pattern(&self) -> Option<Sparsity> {
+                self.0.clone()
+            }
+        }
+        let options = crate::sim::solver::SolverOptions::default();
+        let mut one = Sparsity::new(2);
+        one.add(1, 1);
+        let mut structure = Structure::new(2, &options);
+        structure
+            .learn(&Diagonal(Some(one)), &options)
+            .expect("valid");
+        assert!(structure.analytic.is_none(), "one colour either way");
+        let mut outside = Sparsity::new(2);
+        outside.add(0, 1);
+        let refused = structure.learn(&Diagonal(Some(outside)), &options);
+        assert!(matches!(
+            refused,
+            Err(super::super::error::SolverError::AnalyticOutsidePattern { row: 0, column: 1 })
+        ));
     }
 }

@@ -67,6 +67,22 @@ impl Sparsity {
     pub fn entry_count(&self) -> usize {
         self.rows_by_column.iter().map(Vec::len).sum()
     }
+
+    /// The entries of this pattern that are not in `other` (of any dimension).
+    pub fn without(&self, other: &Sparsity) -> Sparsity {
+        let rows_by_column = self
+            .rows_by_column
+            .iter()
+            .enumerate()
+            .map(|(col, rows)| {
+                rows.iter()
+                    .copied()
+                    .filter(|&row| !other.contains(row, col))
+                    .collect()
+            })
+            .collect();
+        Sparsity { rows_by_column }
+    }
 }
 
 #[cfg(test)]
@@ -86,6 +102,10 @@ mod tests {
         assert!(pattern.contains(3, 1) && !pattern.contains(1, 3) && !pattern.contains(0, 9));
         assert_eq!(Sparsity::dense(3).entry_count(), 9);
         assert!(Sparsity::dense(3).contains(2, 0));
+        let mut part = Sparsity::new(4);
+        part.add(3, 1);
+        let rest = pattern.without(&part);
+        assert_eq!((rest.rows_of(1), rest.rows_of(0)), (&[0][..], &[2][..]));
     }
 
     #[test]

@@ -16,8 +16,15 @@ pub(crate) struct Structure {
     pub(crate) absolute: Vec<f64>,
     /// Floor of each finite-difference increment, atol_i/rtol, in the state's unit.
     pub(crate) difference_scales: Vec<f64>,
-    /// The declared sparsity pattern with its column colouring, if any.
+    /// The pattern finite differences fill, with its column colouring, if the system declared
+    /// one: the declared pattern less the analytic entries when those are taken.
     pub(crate) pattern: Option<(Sparsity, Colouring)>,
+    /// The analytic entries the system fills itself (see `OdeSystem::analytic_pattern`), when
+    /// they save colours.
+    pub(crate) analytic: Option<Sparsity>,
+    /// The pattern and analytic entries the system declared at the last call, from which the
+    /// two above were made.
+    declared: Option<(Sparsity, Option<Sparsity>)>,
 }
 
 impl Structure {
@@ -29,6 +36,8 @@ impl Structure {
             absolute: vec![options.absolute_tolerance; n],
             difference_scales: vec![options.absolute_tolerance / options.relative_tolerance; n],
             pattern: None,
+            analytic: None,
+            declared: None,
         }
     }
 
@@ -65,30 +74,67 @@ impl Structure {
         for (d, a) in self.difference_scales.iter_mut().zip(&self.absolute) {
             *d = a / options.relative_tolerance;
         }
-        self.pattern = match system.sparsity() {
-            None => None,
-            Some(pattern) => {
-                if pattern.dimension() != n {
-                    return Err(SolverError::DimensionMismatch {
-                        what: "sparsity pattern",
-                        expected: n,
-                        found: pattern.dimension(),
-                    });
-                }
-                for index in n - self.quadratures..n {
-                    if let Some(&row) = pattern.rows_of(index).first() {
-                        return Err(SolverError::QuadratureInPattern { index, row });
-                    }
-                }
-                match self.pattern.take() {
-                    Some((known, colouring)) if known == pattern => Some((known, colouring)),
-                    _ => {
-                        let colouring = Colouring::greedy(&pattern);
-                        Some((pattern, colouring))
-                    }
-                }
-            }
+        let Some(pattern) = system.sparsity() else {
+            (self.pattern, self.analytic, self.declared) = (None, None, None);
+            return Ok(());
         };
+        if pattern.dimension() != n {
+            return Err(SolverError::DimensionMismatch {
+                what: "sparsity pattern",
+                expected: n,
+                found: pattern.dimension(),
+            });
+        }
+        for index in n - self.quadratures..n {
+            if let Some(&row) = pattern.rows_of(index).first() {
+                return Err(SolverError::QuadratureInPattern { index, row });
+            }
+        }
+        let declared = (pattern, system.analytic_pattern());
+        if self.declared.as_ref() != Some(&declared) || self.pattern.is_none() {
+            let (differenced, colouring, analytic) = Self::split(&declared.0, &declared.1)?;
+            self.pattern = Some((differenced, colouring));
+            self.analytic = analytic;
+            self.declared = Some(declared);
+        }
         Ok(())
+    }
+
+    /// The pattern to difference with its colouring, and the analytic entries to take: the
+    /// declared `pattern` less `analytic` when that needs fewer colours, else the whole pattern
+    /// and none.
+    fn split(
+        pattern: &Sparsity,
+        analytic: &Option<Sparsity>,
+    ) -> Result<(Sparsity, Colouring, Option<Sparsity>), SolverError> {
+        let whole = Colouring::greedy(pattern);
+        let Some(analytic) = analytic else {
+            return Ok((pattern.clone(), whole, None));
+        };
+        if analytic.dimension() != pattern.dimension() {
+            return Err(SolverError::DimensionMismatch {
+                what: "analytic Jacobian pattern",
+                expected: pattern.dimension(),
+                found: analytic.dimension(),
+            });
+        }
+        let outside = (0..analytic.dimension())
+            .flat_map(|column| {
+                analytic
+                    .rows_of(column)
+                    .iter()
+                    .map(move |&row| (row, column))
+            })
+            .find(|&(row, column)| !pattern.contains(row, column));
+        if let Some((row, column)) = outside {
+            return Err(SolverError::AnalyticOutsidePattern { row, column });
+        }
+        let differenced = pattern.without(analytic);
+        let colouring = Colouring::greedy(&differenced);
+        Ok(if colouring.colour_count() < whole.colour_count() {
+            (differenced, colouring, Some(analytic.clone()))
+        } else {
+            (pattern.clone(), whole, None)
+        })
     }
 }

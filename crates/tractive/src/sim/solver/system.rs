@@ -39,6 +39,23 @@ pub trait OdeSystem {
         None
     }
 
+    /// The entries of ∂f/∂y that the system computes itself ([`OdeSystem::analytic_jacobian`]),
+    /// a part of the declared [`OdeSystem::sparsity`] (ignored without one), or `None` (the
+    /// default) when finite differences give every entry. Finite differences then skip them:
+    /// a column whose every entry is analytic is not perturbed, and two columns that share only
+    /// analytic rows may share a colour. The solver takes them where that saves evaluations
+    /// (fewer colours) and differences the whole pattern otherwise.
+    fn analytic_pattern(&self) -> Option<Sparsity> {
+        None
+    }
+
+    /// Writes the entries of [`OdeSystem::analytic_pattern`] at (t, y) into `jac`, leaving every
+    /// other entry as it is, and returns the number of right-hand-side evaluations it spent.
+    fn analytic_jacobian(&mut self, t: f64, y: &[f64], jac: &mut DMatrix<f64>) -> usize {
+        let _ = (t, y, jac);
+        0
+    }
+
     /// Called at the end of every accepted step (or at the located event point) with the new
     /// (t, y); unless it is an event point, the last `rhs` call was at this point.
     fn step_accepted(&mut self, t: f64, y: &[f64]) {
