@@ -1,5 +1,6 @@
 //! The shape every physical part of a system has: it declares its states, the dependencies of
-//! its derivatives, and takes part in the three evaluation passes (see [`super::ports`]).
+//! its derivatives, and takes part in the three evaluation passes (see [`super::ports`]); it may
+//! also give the partial derivatives of its own rows (see [`super::partials`]).
 
 use super::dependencies::DependencyGraph;
 use super::ledger::PowerLedger;
