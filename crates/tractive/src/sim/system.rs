@@ -6,6 +6,7 @@ use super::components::multibody::LumpedTrain;
 use super::components::{Body, CoupledTrain, Drive, Multibody, TractionCircuit, Wheelset};
 use super::dependencies::{DependencyError, DependencyGraph};
 use super::ledger::{EnergyTerm, PowerLedger};
+use super::partials::Partials;
 use super::ports::Ports;
 use super::signals::{OutputSink, RowWriter, Signal, SignalList, SignalSet};
 use super::solver::{OdeSystem, Sparsity};
@@ -20,6 +21,7 @@ use crate::track::geometry::TrackGeometry;
 use crate::track::{Stretch, Track, GRAVITY};
 use crate::train::RunningResistance;
 use crate::vehicle::adhesion::WheelOnRail;
+use nalgebra::DMatrix;
 
 /// Why a scenario could not be built into a system.
 #[derive(Debug, thiserror::Error)]
@@ -73,8 +75,10 @@ pub struct System {
     /// In evaluation order: circuit, drives, wheelsets, body, coupled train.
     components: Vec<Box<dyn Component>>,
     layout: StateLayout,
-    /// (row, column) of every declared dependency, in state-vector indices.
-    pattern: Vec<(usize, usize)>,
+    /// Every declared dependency, in state-vector indices.
+    pattern: Sparsity,
+    /// The entries the components differentiate analytically (a part of `pattern`), if any.
+    analytic: Option<Sparsity>,
     energy: [StateId; 9],
     /// Chainage states and their values at t = 0.
     initial: Vec<(StateId, f64)>,
@@ -267,10 +271,11 @@ impl System {
         graph.account_rows(&energy);
         let pairs = graph.resolve()?;
         let layout = states.into_layout(&pairs);
-        let pattern = pairs
-            .iter()
-            .map(|&(r, c)| (layout.index(r), layout.index(c)))
-            .collect();
+        let mut pattern = Sparsity::new(layout.len());
+        for &(row, column) in &pairs {
+            pattern.add(layout.index(row), layout.index(column));
+        }
+        let analytic = Self::analytic_entries(&components, &layout, &pattern)?;
         let probe = Probe {
             armature: armature.map(|id| layout.index(id)),
             speed: layout.index(speed),
@@ -280,6 +285,7 @@ impl System {
             components,
             layout,
             pattern,
+            analytic,
             energy,
             initial,
             probe,
@@ -293,6 +299,35 @@ impl System {
             scratch: Vec::new(),
             tracked: Tracked::default(),
         })
+    }
+
+    /// The entries the components declare analytic, checked against the declared `pattern`;
+    /// `None` when there are none.
+    fn analytic_entries(
+        components: &[Box<dyn Component>],
+        layout: &StateLayout,
+        pattern: &Sparsity,
+    ) -> Result<Option<Sparsity>, DependencyError> {
+        let mut entries = Vec::new();
+        for c in components {
+            c.analytic_entries(&mut entries);
+        }
+        if entries.is_empty() {
+            return Ok(None);
+        }
+        let mut analytic = Sparsity::new(layout.len());
+        for (row, column) in entries {
+            let (i, j) = (layout.index(row), layout.index(column));
+            if !pattern.contains(i, j) {
+                let name = |k: usize| layout.specs()[k].name.clone();
+                return Err(DependencyError::AnalyticUndeclared {
+                    row: name(i),
+                    column: name(j),
+                });
+            }
+            analytic.add(i, j);
+        }
+        Ok(Some(analytic))
     }
 
     /// The state layout.
@@ -324,6 +359,13 @@ impl System {
         self.stretch = self.track.at(x);
     }
 
+    /// Hold the inputs `other` holds (the circuit setting and the stretch of track): `self` is
+    /// then a twin of `other` for evaluations, when both were assembled from one scenario.
+    pub fn hold_inputs_of(&mut self, other: &System) {
+        self.setting = other.setting;
+        self.stretch = other.stretch;
+    }
+
     /// Switch the circuit to `to`, mapping the states (flux-conserving); returns the energy the
     /// switch destroys, J.
     pub fn switch_circuit(&mut self, y: &mut [f64], to: Option<CircuitSetting>) -> f64 {
@@ -349,10 +391,7 @@ impl System {
         let ledger = &mut self.ledger;
         ports.clear_loads();
         *ledger = PowerLedger::default();
-        let mut derivatives = Derivatives {
-            values: dy,
-            layout: &self.layout,
-        };
+        let mut derivatives = Derivatives::new(dy, &self.layout);
         for c in self.components.iter().rev() {
             c.publish(&view, ports);
         }
@@ -365,8 +404,11 @@ impl System {
         for (term, id) in EnergyTerm::ALL.iter().zip(self.energy) {
             derivatives.set(id, ledger.rate(*term));
         }
-        self.last_evaluated.clear();
-        self.last_evaluated.extend_from_slice(y);
+        if self.last_evaluated.len() == y.len() {
+            self.last_evaluated.copy_from_slice(y);
+        } else {
+            self.last_evaluated = y.to_vec();
+        }
     }
 
     /// Track the summary figures at (t, y), in time order; evaluates unless the last
@@ -494,11 +536,33 @@ impl OdeSystem for System {
         if !self.coloured {
             return None;
         }
-        let mut pattern = Sparsity::new(self.layout.len());
-        for &(row, column) in &self.pattern {
-            pattern.add(row, column);
+        Some(self.pattern.clone())
+    }
+
+    /// The entries the components differentiate themselves (with the coloured Jacobian only).
+    fn analytic_pattern(&self) -> Option<Sparsity> {
+        self.analytic.clone().filter(|_| self.coloured)
+    }
+
+    /// The components' partials at `y`, after an evaluation there (spent unless the last
+    /// evaluation was at `y`).
+    fn analytic_jacobian(&mut self, _t: f64, y: &[f64], jac: &mut DMatrix<f64>) -> usize {
+        let spent = if self.last_evaluated == y {
+            0
+        } else {
+            let mut scratch = std::mem::take(&mut self.scratch);
+            scratch.resize(y.len(), 0.0);
+            self.evaluate(y, &mut scratch);
+            self.scratch = scratch;
+            1
+        };
+        let view = StateView::new(y, &self.layout);
+        let ctx = Context::new(&self.setting, &self.stretch);
+        let mut partials = Partials::new(jac, &self.layout);
+        for c in &self.components {
+            c.partials(&ctx, &view, &self.ports, &mut partials);
         }
-        Some(pattern)
+        spent
     }
 
     fn absolute_tolerance_scales(&self) -> Option<Vec<f64>> {

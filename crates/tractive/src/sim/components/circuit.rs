@@ -9,9 +9,6 @@ use crate::sim::ports::Ports;
 use crate::sim::signals::{OutputSink, Signal, SignalGroup};
 use crate::sim::states::{Derivatives, StateDeclarations, StateId, StateView, StatesMut};
 
-/// Most motors a vehicle may have (the scenario allows up to 12 wheelsets, one motor each).
-pub const MAX_MOTORS: usize = 12;
-
 /// Armature and field current of each group of motors.
 #[derive(Debug, Clone)]
 pub struct TractionCircuit {
@@ -23,6 +20,9 @@ pub struct TractionCircuit {
     /// The last field currents and k(I_sz) of both groups, reused while the currents stay
     /// bit-identical (k is a pure function of them).
     last_field_k: Option<([u64; 2], [f64; 2])>,
+    /// Work space of an evaluation, one entry per motor: the torques, then the shaft speeds.
+    torques: Vec<f64>,
+    speeds: Vec<f64>,
 }
 
 impl TractionCircuit {
@@ -42,6 +42,8 @@ impl TractionCircuit {
             armature,
             field,
             last_field_k: None,
+            torques: vec![0.0; 2 * m],
+            speeds: vec![0.0; 2 * m],
         }
     }
 
@@ -62,16 +64,23 @@ impl TractionCircuit {
         }
     }
 
+    /// k(I_sz) of both groups at `currents`, each computed only when its field current is new:
+    /// not the one of the last evaluation, and for the second group not the first one's (in
+    /// series grouping both carry the same current).
+    fn field_k(&self, currents: &Currents) -> [f64; 2] {
+        let bits = currents.field.map(f64::to_bits);
+        let k = |g: usize| match self.last_field_k {
+            Some((last, k)) if last[g] == bits[g] => k[g],
+            _ => self.params.magnetisation.k(currents.field[g]),
+        };
+        let first = k(0);
+        let second = if bits[1] == bits[0] { first } else { k(1) };
+        [first, second]
+    }
+
     /// The currents as the setting defines them (`raw` when the circuit is open).
     fn effective(setting: Option<&CircuitSetting>, raw: Currents) -> Currents {
         setting.map_or(raw, |s| raw.effective(s))
-    }
-
-    fn motor_speeds<'b>(ports: &Ports, buffer: &'b mut [f64; MAX_MOTORS]) -> &'b [f64] {
-        for (b, m) in buffer.iter_mut().zip(&ports.motors) {
-            *b = m.speed;
-        }
-        &buffer[..ports.motors.len()]
     }
 }
 
@@ -109,19 +118,10 @@ impl Component for TractionCircuit {
         ledger: &mut PowerLedger,
     ) {
         let currents = Self::effective(ctx.setting, self.currents(y));
-        let key = currents.field.map(f64::to_bits);
-        let k = match self.last_field_k {
-            Some((last, k)) if last == key => k,
-            _ => {
-                let k = circuit::field_k(&self.params, &currents);
-                self.last_field_k = Some((key, k));
-                k
-            }
-        };
-        let mut torques = [0.0; MAX_MOTORS];
-        let torques = &mut torques[..self.motors()];
-        circuit::torques_with_field_k(&self.params, &currents, k, torques);
-        for (port, &t) in ports.motors.iter_mut().zip(torques.iter()) {
+        let k = self.field_k(&currents);
+        self.last_field_k = Some((currents.field.map(f64::to_bits), k));
+        circuit::torques_with_field_k(&self.params, &currents, k, &mut self.torques);
+        for (port, &t) in ports.motors.iter_mut().zip(&self.torques) {
             port.torque = t;
         }
         ports.circuit.main_current = currents.armature[0].abs().max(currents.armature[1].abs());
@@ -132,9 +132,11 @@ impl Component for TractionCircuit {
             ports.circuit.line_current = 0.0;
             return;
         };
-        let mut buffer = [0.0; MAX_MOTORS];
-        let speeds = Self::motor_speeds(ports, &mut buffer);
-        let d = circuit::derivatives_with_field_k(&self.params, setting, &currents, k, speeds);
+        for (speed, port) in self.speeds.iter_mut().zip(&ports.motors) {
+            *speed = port.speed;
+        }
+        let d =
+            circuit::derivatives_with_field_k(&self.params, setting, &currents, k, &self.speeds);
         for g in 0..2 {
             dy.set(self.armature[g], d.armature[g]);
             dy.set(self.field[g], d.field[g]);
@@ -224,10 +226,9 @@ impl Component for TractionCircuit {
                 c.field[g],
             );
         }
-        let mut buffer = [0.0; MAX_MOTORS];
-        let mut emfs = [0.0; MAX_MOTORS];
-        let speeds = Self::motor_speeds(ports, &mut buffer);
-        circuit::emfs(&self.params, &c, speeds, &mut emfs[..speeds.len()]);
+        // e_r1 = k(I_sz of motor 1's group)·ω_1 (as `circuit::emfs` computes it), with the k
+        // of the evaluation just done.
+        let emf_1 = self.field_k(&c)[0] * ports.motors[0].speed;
         sink.put(
             Detail,
             &|| {
@@ -237,7 +238,7 @@ impl Component for TractionCircuit {
                     "voltage induced in the armature of motor 1 (paper eq. 2.3)",
                 )
             },
-            emfs[0],
+            emf_1,
         );
         for (j, port) in ports.motors.iter().enumerate() {
             let group = if j == 0 { Figures } else { Detail };
