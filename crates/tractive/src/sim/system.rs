@@ -363,7 +363,7 @@ impl System {
     /// then a twin of `other` for evaluations, when both were assembled from one scenario.
     pub fn hold_inputs_of(&mut self, other: &System) {
         self.setting = other.setting;
-        self.stretch = other.stretch;
+        self.stretch = other.stretch.clone();
     }
 
     /// Switch the circuit to `to`, mapping the states (flux-conserving); returns the energy the

@@ -32,10 +32,16 @@ pub fn resist(
     rolling + grade + curving
 }
 
-/// dF/dv of [`resist`]: the running and curve resistance change with the speed, the gradient
-/// force does not; N·s/m.
-pub fn resist_slope(running: &RunningResistance, mass: f64, v: f64, segment: &Segment) -> f64 {
-    let (_, curve) = track::gradient_and_curve_per_weight(segment);
+/// dF/dv of [`resist`] at the locomotive's chainage x (m): the running and curve resistance
+/// change with the speed, the gradient force does not; N·s/m.
+pub fn resist_slope(
+    running: &RunningResistance,
+    mass: f64,
+    v: f64,
+    x: f64,
+    stretch: &Stretch,
+) -> f64 {
+    let curve = stretch.curve_per_weight(x);
     let fade = (v / RESISTANCE_FADE_SPEED).tanh();
     running.slope(mass, v) + mass * GRAVITY * curve * (1.0 - fade * fade) / RESISTANCE_FADE_SPEED
 }

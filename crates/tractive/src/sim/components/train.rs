@@ -187,13 +187,14 @@ impl Component for CoupledTrain {
 
     /// M·∂a_k/∂(x, v) of the coach ahead = (k_d, c_d), of coach k = −(k_d, c_d + R′(v_k)) per
     /// drawbar pulling on it, of the coach behind = (k_d, c_d).
-    fn partials(&self, ctx: &Context, y: &StateView, _ports: &Ports, partials: &mut Partials) {
+    fn partials(&self, ctx: &Context, y: &StateView, ports: &Ports, partials: &mut Partials) {
         let m = self.inertial_mass;
         let (stiffness, damping) = (self.stiffness / m, self.damping / m);
         for (k, c) in self.coaches.iter().enumerate() {
             partials.set(c.position, c.speed, 1.0);
             let v = y.get(c.speed);
-            let slope = resist_slope(&self.running, self.mass, v, ctx.stretch) / m;
+            let x_loco = ports.body.position;
+            let slope = resist_slope(&self.running, self.mass, v, x_loco, ctx.stretch) / m;
             let mut bars = 1.0;
             if let Some(ahead) = k.checked_sub(1).map(|j| self.coaches[j]) {
                 partials.set(c.speed, ahead.position, stiffness);
