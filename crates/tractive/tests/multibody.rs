@@ -171,3 +171,53 @@ fn the_3d_start_up_closes_its_energy_balance() {
     let residual = multibody.energy.relative_residual();
     assert!(residual.abs() < 1e-4, "{:?}", multibody.energy);
 }
+
+fn ready(text: &str, name: &str) -> Simulation {
+    let s = Scenario::from_sources(Some((name.into(), text)), &[]).expect("valid");
+    simulate(&s, &mut |_| {}).expect("runs")
+}
+
+#[test]
+fn through_a_canted_curve_the_leading_wheelset_runs_out_and_comes_back() {
+    let sim = ready(
+        include_str!("../../../scenarios/eu07_3d_curve.toml"),
+        "eu07_3d_curve.toml",
+    );
+    let (x, y) = (column(&sim, "x_w1"), column(&sim, "y_w1"));
+    let at = |chainage: f64| {
+        let i = x.iter().position(|&x| x >= chainage).expect("reached");
+        y[i]
+    };
+    // In the curve (left hand, 360 m to 1160 m) the leading wheelset runs towards the outer
+    // (right) rail; on the straights before and after it runs centred.
+    assert!(at(250.0).abs() < 1e-3, "before the curve: {} mm", at(250.0));
+    assert!(at(700.0) < -2.0, "in the curve: {} mm", at(700.0));
+    assert!(at(1400.0).abs() < 0.1, "after the curve: {} mm", at(1400.0));
+    // The rails push the wheelset inwards: the outer (right) wheel's lateral force is to the left.
+    let fy = column(&sim, "F_y1R");
+    let i = x.iter().position(|&x| x >= 700.0).unwrap();
+    assert!(fy[i] > 1e3, "F_y1R = {} N", fy[i]);
+    assert!(
+        sim.energy.relative_residual().abs() < 5e-3,
+        "{:?}",
+        sim.energy
+    );
+}
+
+#[test]
+fn on_irregular_track_the_wheelsets_follow_the_rails_and_the_energy_balance_holds() {
+    let sim = ready(
+        include_str!("../../../scenarios/eu07_3d_irregular.toml"),
+        "eu07_3d_irregular.toml",
+    );
+    let y = column(&sim, "y_w1");
+    let spread = y.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    assert!(spread > 0.5, "largest lateral displacement {spread} mm");
+    let (left, right) = (column(&sim, "Q_1L"), column(&sim, "Q_1R"));
+    assert!(left.iter().zip(&right).any(|(l, r)| (l - r).abs() > 1e3));
+    assert!(
+        sim.energy.relative_residual().abs() < 5e-3,
+        "{:?}",
+        sim.energy
+    );
+}

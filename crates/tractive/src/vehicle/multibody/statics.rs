@@ -14,7 +14,7 @@
 
 use nalgebra::{DMatrix, DVector, Vector3};
 
-use super::body::{BodyKind, BodyState, Z};
+use super::body::{BodyKind, BodyState, ROLL, Y, Z};
 use super::track_frame::TrackLine;
 use super::vehicle::{MultibodyVehicle, VehicleEvaluation, VehicleLoads, VehicleState};
 
@@ -36,6 +36,18 @@ pub enum StaticsError {
         /// Largest residual force or moment (N, N·m).
         residual: f64,
     },
+}
+
+/// The track seen from chainage s₀: the statics place the vehicle at s = 0 of it.
+struct FromChainage<'a> {
+    track: &'a dyn TrackLine,
+    start: f64,
+}
+
+impl TrackLine for FromChainage<'_> {
+    fn at(&self, s: f64) -> super::track_frame::FramePoint {
+        self.track.at(self.start + s)
+    }
 }
 
 /// The free position coordinates as (body, coordinate) pairs.
@@ -105,12 +117,22 @@ fn equilibrium(
         .table()
         .at(0.0)
         .map_or(0.0, |s| s.vertical);
-    if stiffness > 0.0 {
-        let sink = touching - (per_wheel / stiffness).powf(2.0 / 3.0);
-        for (row, &(i, k)) in free.iter().enumerate() {
-            if vehicle.bodies()[i].kind == BodyKind::Wheelset && k == Z {
-                x[row] = sink;
-            }
+    let sink = if stiffness > 0.0 {
+        (per_wheel / stiffness).powf(2.0 / 3.0)
+    } else {
+        0.0
+    };
+    // Each wheelset starts on its own rails, where the irregularities put them.
+    for (row, &(i, k)) in free.iter().enumerate() {
+        let body = &vehicle.bodies()[i];
+        if body.kind == BodyKind::Wheelset {
+            let rails = track.at(body.centre.x).irregularity;
+            x[row] = match k {
+                Y => rails.lateral,
+                Z => rails.vertical + touching - sink,
+                ROLL => rails.roll,
+                _ => 0.0,
+            };
         }
     }
     newton(vehicle, track, free, x)
@@ -167,6 +189,8 @@ pub fn settle(
     s: f64,
 ) -> Result<VehicleState, StaticsError> {
     let free = coordinates(vehicle);
+    let shifted = FromChainage { track, start: s };
+    let track: &dyn TrackLine = &shifted;
     for e in vehicle.suspensions_mut() {
         e.preload = Vector3::zeros();
         e.moment_preload = Vector3::zeros();
