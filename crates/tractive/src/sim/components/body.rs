@@ -7,7 +7,7 @@ use crate::sim::component::{Component, Context};
 use crate::sim::dependencies::{DependencyGraph, PortKey, Source};
 use crate::sim::ledger::PowerLedger;
 use crate::sim::partials::Partials;
-use crate::sim::ports::Ports;
+use crate::sim::ports::{BodyPort, Ports};
 use crate::sim::signals::{OutputSink, Signal, SignalGroup};
 use crate::sim::states::{Derivatives, StateDeclarations, StateId, StateView};
 use crate::train::RunningResistance;
@@ -135,40 +135,10 @@ impl Component for Body {
     }
 
     fn outputs(&self, _ctx: &Context, _y: &StateView, ports: &Ports, sink: &mut dyn OutputSink) {
-        use SignalGroup::{Detail, Figures};
+        use SignalGroup::Detail;
         let body = &ports.body;
-        sink.put(
-            Figures,
-            &|| Signal::new("speed", "km/h", "locomotive speed"),
-            body.speed * 3.6,
-        );
-        sink.put(
-            Detail,
-            &|| Signal::new("a", "m/s²", "locomotive acceleration"),
-            body.acceleration,
-        );
-        sink.put(
-            Figures,
-            &|| {
-                Signal::new(
-                    "F_t",
-                    "N",
-                    "tractive effort: sum of the longitudinal contact forces",
-                )
-            },
-            ports.wheelsets.iter().map(|w| w.contact_force).sum(),
-        );
-        sink.put(
-            Detail,
-            &|| {
-                Signal::new(
-                    "F_drawbar",
-                    "N",
-                    "drawbar force (0 with the lumped trailing load)",
-                )
-            },
-            body.coupler_force,
-        );
+        let tractive = ports.wheelsets.iter().map(|w| w.contact_force).sum();
+        put_motion_signals(sink, body, tractive);
         sink.put(
             Detail,
             &|| {
@@ -185,4 +155,41 @@ impl Component for Body {
     fn boxed_clone(&self) -> Box<dyn Component> {
         Box::new(self.clone())
     }
+}
+
+/// The vehicle's speed, acceleration, tractive effort `tractive` (N) and drawbar force.
+pub(crate) fn put_motion_signals(sink: &mut dyn OutputSink, body: &BodyPort, tractive: f64) {
+    use SignalGroup::{Detail, Figures};
+    sink.put(
+        Figures,
+        &|| Signal::new("speed", "km/h", "locomotive speed"),
+        body.speed * 3.6,
+    );
+    sink.put(
+        Detail,
+        &|| Signal::new("a", "m/s²", "locomotive acceleration"),
+        body.acceleration,
+    );
+    sink.put(
+        Figures,
+        &|| {
+            Signal::new(
+                "F_t",
+                "N",
+                "tractive effort: sum of the longitudinal contact forces",
+            )
+        },
+        tractive,
+    );
+    sink.put(
+        Detail,
+        &|| {
+            Signal::new(
+                "F_drawbar",
+                "N",
+                "drawbar force (0 with the lumped trailing load)",
+            )
+        },
+        body.coupler_force,
+    );
 }

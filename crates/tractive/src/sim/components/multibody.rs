@@ -7,6 +7,8 @@
 //! Every derivative of the vehicle is declared to read every state of the vehicle (the bodies
 //! are coupled through their suspensions and contacts) and every drive.
 
+use super::body::put_motion_signals;
+use super::wheelset::WheelsetSignals;
 use crate::sim::component::{Component, Context};
 use crate::sim::dependencies::{DependencyGraph, PortKey, Source};
 use crate::sim::ledger::{EnergyTerm, PowerLedger};
@@ -368,80 +370,23 @@ impl Component for Multibody {
         use SignalGroup::{Detail, Figures};
         let e = &self.evaluation;
         let body = &ports.body;
-        sink.put(
-            Figures,
-            &|| Signal::new("speed", "km/h", "locomotive speed"),
-            body.speed * 3.6,
-        );
-        sink.put(
-            Detail,
-            &|| Signal::new("a", "m/s²", "locomotive acceleration"),
-            body.acceleration,
-        );
-        sink.put(
-            Figures,
-            &|| {
-                Signal::new(
-                    "F_t",
-                    "N",
-                    "tractive effort: sum of the longitudinal contact forces",
-                )
-            },
-            body.force,
-        );
-        sink.put(
-            Detail,
-            &|| {
-                Signal::new(
-                    "F_drawbar",
-                    "N",
-                    "drawbar force (0 with the lumped trailing load)",
-                )
-            },
-            body.coupler_force,
-        );
+        put_motion_signals(sink, body, body.force);
         sink.put(Detail, &|| Signal::new("F_res", "N", "running and gradient resistance of the whole train (the locomotive's gradient acts on its bodies)"), body.train_resistance);
         for (j, (&w, c)) in self.vehicle.wheelsets().iter().zip(&e.contacts).enumerate() {
             let n = j + 1;
             let centre = self.vehicle.bodies()[w].centre;
             let b = &self.state.bodies[w];
-            let first = if n == 1 { Figures } else { Detail };
             let port = &ports.wheelsets[j];
-            sink.put(
-                Detail,
-                &|| {
-                    Signal::new(
-                        format!("omega_w{n}"),
-                        "rad/s",
-                        format!("angular velocity of wheelset {n}"),
-                    )
-                },
-                port.speed,
-            );
-            sink.put(
-                first,
-                &|| {
-                    Signal::new(
-                        format!("x_w{n}"),
-                        "m",
-                        format!("chainage of the centre of wheelset {n}"),
-                    )
-                },
-                self.state.s + centre.x + b.q[X],
-            );
-            sink.put(
-                first,
-                &|| {
-                    Signal::new(
-                        format!("v_w{n}"),
-                        "m/s",
-                        format!("velocity of the centre of wheelset {n}"),
-                    )
-                },
-                self.state.v + b.u[X],
-            );
-            sink.put(Figures, &|| Signal::new(format!("s_{n}"), "-", format!("longitudinal creepage of the left wheel of wheelset {n} (< 0 when driving)")), port.creepage);
-            sink.put(first, &|| Signal::new(format!("M_t{n}L"), "N·m", format!("traction torque at the contact of the left wheel of wheelset {n}, F_x{n}L·r")), c.wheels[0].force.x * c.wheels[0].rolling_radius);
+            WheelsetSignals {
+                number: n,
+                speed: port.speed,
+                chainage: self.state.s + centre.x + b.q[X],
+                velocity: self.state.v + b.u[X],
+                creepage: port.creepage,
+                left_force: c.wheels[0].force.x,
+                left_radius: c.wheels[0].rolling_radius,
+            }
+            .put(sink);
             sink.put(
                 Detail,
                 &|| {
@@ -454,7 +399,7 @@ impl Component for Multibody {
                 b.q[X] * 1e3,
             );
             sink.put(
-                Detail,
+                Figures,
                 &|| {
                     Signal::new(
                         format!("y_w{n}"),
@@ -465,7 +410,7 @@ impl Component for Multibody {
                 b.q[1] * 1e3,
             );
             sink.put(
-                Detail,
+                Figures,
                 &|| {
                     Signal::new(
                         format!("yaw_w{n}"),
@@ -479,10 +424,13 @@ impl Component for Multibody {
                 let wheel = &c.wheels[k];
                 let group = if n == 1 && k == 0 { Figures } else { Detail };
                 let name = if k == 0 { "left" } else { "right" };
-                sink.put(group, &|| Signal::new(format!("F_x{n}{side}"), "N", format!("longitudinal contact force of the rail on the {name} wheel of wheelset {n}")), wheel.force.x);
+                if k == 1 {
+                    sink.put(Detail, &|| Signal::new(format!("F_x{n}{side}"), "N", format!("longitudinal contact force of the rail on the {name} wheel of wheelset {n}")), wheel.force.x);
+                }
                 sink.put(group, &|| Signal::new(format!("F_y{n}{side}"), "N", format!("lateral contact force of the rail on the {name} wheel of wheelset {n} (+ left)")), wheel.force.y);
+                let loads = if k == 0 { Figures } else { Detail };
                 sink.put(
-                    Detail,
+                    loads,
                     &|| {
                         Signal::new(
                             format!("Q_{n}{side}"),

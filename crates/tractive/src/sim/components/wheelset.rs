@@ -185,9 +185,47 @@ impl Component for Wheelset {
     }
 
     fn outputs(&self, _ctx: &Context, _y: &StateView, ports: &Ports, sink: &mut dyn OutputSink) {
-        use SignalGroup::{Detail, Figures};
-        let n = self.index + 1;
         let port = &ports.wheelsets[self.index];
+        WheelsetSignals {
+            number: self.index + 1,
+            speed: port.speed,
+            chainage: ports.body.position,
+            velocity: ports.body.speed,
+            creepage: port.creepage,
+            left_force: port.left_contact_force,
+            left_radius: self.radius,
+        }
+        .put(sink);
+    }
+
+    fn boxed_clone(&self) -> Box<dyn Component> {
+        Box::new(self.clone())
+    }
+}
+
+/// What every wheelset reports, whatever the vehicle model carrying it.
+pub(crate) struct WheelsetSignals {
+    /// Wheelset number, from 1 at the front.
+    pub number: usize,
+    /// Angular velocity ω_w, rad/s.
+    pub speed: f64,
+    /// Chainage of its centre, m.
+    pub chainage: f64,
+    /// Velocity of its centre, m/s.
+    pub velocity: f64,
+    /// Longitudinal creepage of its left wheel, -.
+    pub creepage: f64,
+    /// Longitudinal force of the rail on its left wheel, N.
+    pub left_force: f64,
+    /// Rolling radius of its left wheel, m.
+    pub left_radius: f64,
+}
+
+impl WheelsetSignals {
+    /// Spin, chainage, velocity, creepage, and the left wheel's force and traction torque F·r.
+    pub(crate) fn put(&self, sink: &mut dyn OutputSink) {
+        use SignalGroup::{Detail, Figures};
+        let n = self.number;
         let first = if n == 1 { Figures } else { Detail };
         sink.put(
             Detail,
@@ -198,7 +236,7 @@ impl Component for Wheelset {
                     format!("angular velocity of wheelset {n}"),
                 )
             },
-            port.speed,
+            self.speed,
         );
         sink.put(
             first,
@@ -206,10 +244,10 @@ impl Component for Wheelset {
                 Signal::new(
                     format!("x_w{n}"),
                     "m",
-                    format!("displacement of the centre of wheelset {n} (the vehicle's chainage)"),
+                    format!("displacement of the centre of wheelset {n} (its chainage)"),
                 )
             },
-            ports.body.position,
+            self.chainage,
         );
         sink.put(
             first,
@@ -220,7 +258,7 @@ impl Component for Wheelset {
                     format!("velocity of the centre of wheelset {n}"),
                 )
             },
-            ports.body.speed,
+            self.velocity,
         );
         sink.put(
             Figures,
@@ -229,11 +267,11 @@ impl Component for Wheelset {
                     format!("s_{n}"),
                     "-",
                     format!(
-                        "longitudinal creepage of wheelset {n}, (v - ωr)/V_ref (< 0 when driving)"
+                        "longitudinal creepage of wheelset {n} (its left wheel), (v - ωr)/V_ref (< 0 when driving)"
                     ),
                 )
             },
-            port.creepage,
+            self.creepage,
         );
         sink.put(
             first,
@@ -246,7 +284,7 @@ impl Component for Wheelset {
                     ),
                 )
             },
-            port.left_contact_force,
+            self.left_force,
         );
         sink.put(
             first,
@@ -257,11 +295,7 @@ impl Component for Wheelset {
                     format!("traction torque at the contact of the left wheel of wheelset {n}, F_x{n}L·r"),
                 )
             },
-            port.left_contact_force * self.radius,
+            self.left_force * self.left_radius,
         );
-    }
-
-    fn boxed_clone(&self) -> Box<dyn Component> {
-        Box::new(self.clone())
     }
 }
