@@ -269,6 +269,25 @@ impl<'a> Packed<'a> {
     }
 }
 
+impl Packed<'_> {
+    /// Index in y of the position coordinate k of body i.
+    fn index_of(&self, i: usize, k: usize) -> usize {
+        2 + self
+            .slots
+            .iter()
+            .position(|s| *s == (i, k, false))
+            .expect("a position state")
+    }
+}
+
+/// Integrates `system` from (t, y) to `stop`.
+fn advance(solver: &mut Integrator, system: &mut Packed, t: &mut f64, y: &mut [f64], stop: f64) {
+    let mut clock = OutputClock::never();
+    solver
+        .integrate(system, &NoEvents, t, y, stop, &mut NoObserver, &mut clock)
+        .unwrap();
+}
+
 impl OdeSystem for Packed<'_> {
     fn dimension(&self) -> usize {
         2 + self.slots.len()
@@ -370,29 +389,14 @@ fn a_free_wheelset_oscillates_with_klingels_kinematic_wavelength() {
         ..SolverOptions::default()
     };
     let mut solver = Integrator::new(y.len(), options).unwrap();
-    let lateral = 2 + system
-        .slots
-        .iter()
-        .position(|s| *s == (0, Y, false))
-        .unwrap();
+    let lateral = system.index_of(0, Y);
     // Upward zero crossings of y(s), located between output samples every 5 cm.
     let (mut t, dt) = (0.0, 0.05 / v);
     let mut crossings = Vec::new();
     let mut last = (0.0, y[lateral]);
     while crossings.len() < 3 && t < 4.0 * expected / v {
-        let mut clock = OutputClock::never();
         let stop = t + dt;
-        solver
-            .integrate(
-                &mut system,
-                &NoEvents,
-                &mut t,
-                &mut y,
-                stop,
-                &mut NoObserver,
-                &mut clock,
-            )
-            .unwrap();
+        advance(&mut solver, &mut system, &mut t, &mut y, stop);
         let now = (y[0], y[lateral]);
         if last.1 < 0.0 && now.1 >= 0.0 {
             crossings.push(last.0 + (now.0 - last.0) * last.1 / (last.1 - now.1));
@@ -461,28 +465,13 @@ fn simulated_growth(vehicle: &mut MultibodyVehicle, v: f64, distance: f64) -> f6
         ..SolverOptions::default()
     };
     let mut solver = Integrator::new(y.len(), options).unwrap();
-    let lateral = 2 + system
-        .slots
-        .iter()
-        .position(|s| *s == (0, Y, false))
-        .unwrap();
+    let lateral = system.index_of(0, Y);
     let (mut t, steps) = (0.0, 400);
     let dt = distance / v / steps as f64;
     let (mut first, mut last) = (0.0f64, 0.0f64);
     for i in 0..steps {
-        let mut clock = OutputClock::never();
         let stop = t + dt;
-        solver
-            .integrate(
-                &mut system,
-                &NoEvents,
-                &mut t,
-                &mut y,
-                stop,
-                &mut NoObserver,
-                &mut clock,
-            )
-            .unwrap();
+        advance(&mut solver, &mut system, &mut t, &mut y, stop);
         if i < steps / 4 {
             first = first.max(y[lateral].abs());
         } else if i >= 3 * steps / 4 {
@@ -536,18 +525,7 @@ fn lateral_force_in_curve(curve: &SteadyCurve, v: f64, seconds: f64) -> (f64, f6
     };
     let mut solver = Integrator::new(y.len(), options).unwrap();
     let mut t = 0.0;
-    let mut clock = OutputClock::never();
-    solver
-        .integrate(
-            &mut system,
-            &NoEvents,
-            &mut t,
-            &mut y,
-            seconds,
-            &mut NoObserver,
-            &mut clock,
-        )
-        .unwrap();
+    advance(&mut solver, &mut system, &mut t, &mut y, seconds);
     let mut dy = vec![0.0; y.len()];
     system.rhs(t, &y, &mut dy);
     let total = system
