@@ -1,4 +1,5 @@
-//! Tangential wheel–rail contact: creepages and creep-force laws (Kalker linear, FASTSIM, Polach).
+//! Tangential wheel–rail contact: creepages, creep-force laws (Kalker linear, FASTSIM, Polach)
+//! and Kalker's exact theory as their reference.
 //!
 //! # Conventions
 //! Contact frame: x along the rolling direction (the direction the wheel travels over the rail),
@@ -18,9 +19,12 @@
 
 pub mod choice;
 pub mod creepage;
+pub mod exact;
 pub mod fastsim;
 pub mod kalker;
 pub mod polach;
+#[cfg(test)]
+mod reference_checks;
 
 pub use creepage::Creepage;
 

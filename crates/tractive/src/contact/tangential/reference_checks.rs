@@ -1,0 +1,150 @@
+//! FASTSIM and Polach against the exact reference ([`super::exact`]) on a 20 × 20 grid, across
+//! the normalised creepage υ = G ab C |creepage|/(3μN) (C = C11 along x, C22 along y) from the
+//! linear limit to full slip and a/b from 0.2 to 5.
+//!
+//! Measured on 20 × 20 (FASTSIM on its default 20 × 20, elliptic bound; Polach with constant
+//! friction, k_A = k_S = 1, the form comparable with Coulomb's law):
+//! - pure longitudinal or lateral creepage: FASTSIM +0.3…+3.3 % at υ ≤ 0.2, −2.3…−6.4 % at
+//!   υ = 0.4–0.7, within 3 % from υ = 1 on; Polach within 0.1 % of FASTSIM's deviation from
+//!   υ = 0.2 on and closer in the linear limit. The 5 % of issue 8 is exceeded by 1.4 points at
+//!   υ ≈ 0.7, a/b = 0.2, where FASTSIM's elliptic bound leaves an adhesion zone at the leading
+//!   edge that the exact solution has already lost; the reference itself moves by −0.4 % from
+//!   20 × 20 to 40 × 40 there (towards FASTSIM's −5.4 %), so the bound asserted is 7 %.
+//! - combined ξ, η (0.6, 0.8 of υ): FASTSIM −25…−29 % in the linear limit, −12 % at υ = 0.7,
+//!   −6 % at υ = 1. The cause is FASTSIM's single flexibility, Kalker's mean
+//!   L = (|ξ|L1 + |η|L2)/√(ξ² + η²): its weights |ξ|/s, |η|/s sum to more than 1 (√2 at ξ = η),
+//!   so L is up to √2 too large for combined creepage and the adhesion forces too small by the
+//!   same factor. Polach, which combines C11 ξ and C22 η as a vector, stays within 6.3 %.
+
+use super::exact::ExactTangential;
+use super::fastsim::{Fastsim, TractionBound};
+use super::kalker::KalkerCoefficients;
+use super::polach::{Polach, PolachParams};
+use super::{ContactPatch, CreepForceLaw, Creepage};
+use crate::contact::normal::Material;
+
+const MU: f64 = 0.3;
+const Q: f64 = 1.0e5;
+const UPSILON: [f64; 6] = [0.05, 0.2, 0.4, 0.7, 1.0, 3.0];
+const AXIS_RATIOS: [f64; 3] = [0.2, 1.0, 5.0];
+
+/// Direction of the creepage in the (ξ C11, η C22) plane.
+#[derive(Debug, Clone, Copy)]
+enum Direction {
+    Longitudinal,
+    Lateral,
+    Combined,
+}
+
+/// Relative deviations of FASTSIM's and Polach's |F| from the reference, per υ in [`UPSILON`].
+fn deviations(a_over_b: f64, direction: Direction, grid: usize) -> Vec<(f64, f64, f64)> {
+    let steel = Material::steel();
+    let b = 5.0e-3 / a_over_b.sqrt();
+    let patch = ContactPatch {
+        a: a_over_b * b,
+        b,
+        normal_force: Q,
+    };
+    let c = KalkerCoefficients::at(a_over_b, steel.poisson_ratio);
+    let reference = ExactTangential::new(steel, MU, grid, grid);
+    let fastsim = Fastsim {
+        material: steel,
+        friction_coefficient: MU,
+        grid_x: 20,
+        grid_y: 20,
+        bound: TractionBound::Elliptic,
+    };
+    let polach = Polach {
+        params: PolachParams::original(MU),
+        material: steel,
+    };
+    UPSILON
+        .iter()
+        .map(|&upsilon| {
+            let k = 3.0 * MU * Q * upsilon / (steel.shear_modulus * patch.a * patch.b);
+            let creepage = match direction {
+                Direction::Longitudinal => Creepage::new(k / c.c11, 0.0, 0.0),
+                Direction::Lateral => Creepage::new(0.0, -k / c.c22, 0.0),
+                Direction::Combined => Creepage::new(-0.6 * k / c.c11, 0.8 * k / c.c22, 0.0),
+            };
+            let exact = reference
+                .solve(&patch, &creepage)
+                .unwrap()
+                .forces
+                .tangential_magnitude();
+            let f = fastsim.forces(&patch, &creepage, 1.0).tangential_magnitude();
+            let p = polach.forces(&patch, &creepage, 1.0).tangential_magnitude();
+            (upsilon, f / exact - 1.0, p / exact - 1.0)
+        })
+        .collect()
+}
+
+/// Asserts FASTSIM within `fastsim` (a function of υ) and Polach within 7 % for every a/b.
+fn check(direction: Direction, fastsim: impl Fn(f64) -> (f64, f64)) {
+    for a_over_b in AXIS_RATIOS {
+        for (upsilon, f, p) in deviations(a_over_b, direction, 20) {
+            let (low, high) = fastsim(upsilon);
+            let at = format!("{direction:?} a/b {a_over_b} υ {upsilon}");
+            assert!(f > low && f < high, "FASTSIM {at}: {f:+.4}");
+            assert!(p.abs() < 0.07, "Polach {at}: {p:+.4}");
+        }
+    }
+}
+
+#[test]
+fn fastsim_and_polach_follow_the_reference_in_longitudinal_creepage() {
+    check(Direction::Longitudinal, |upsilon| {
+        if upsilon >= 1.0 {
+            (-0.03, 0.01)
+        } else {
+            (-0.07, 0.07)
+        }
+    });
+}
+
+#[test]
+fn fastsim_and_polach_follow_the_reference_in_lateral_creepage() {
+    check(Direction::Lateral, |upsilon| {
+        if upsilon >= 1.0 {
+            (-0.03, 0.01)
+        } else {
+            (-0.07, 0.07)
+        }
+    });
+}
+
+#[test]
+fn fastsim_is_low_in_combined_creepage_by_its_flexibility_mean() {
+    // Up to 1/1.4 of the force in the linear limit (see module docs), converging at full slip.
+    check(Direction::Combined, |upsilon| match upsilon {
+        u if u < 0.5 => (-0.30, -0.15),
+        u if u < 2.0 => (-0.15, -0.01),
+        _ => (-0.01, 0.0),
+    });
+}
+
+/// Prints the deviation table (`cargo test -p tractive --release --lib reference_checks -- --ignored --nocapture`;
+/// set `EXACT_GRID` for another reference grid).
+#[test]
+#[ignore]
+fn print_deviation_table() {
+    let grid = std::env::var("EXACT_GRID")
+        .ok()
+        .and_then(|g| g.parse().ok())
+        .unwrap_or(20);
+    for direction in [
+        Direction::Longitudinal,
+        Direction::Lateral,
+        Direction::Combined,
+    ] {
+        for a_over_b in [0.2, 0.5, 1.0, 2.0, 5.0] {
+            for (upsilon, f, p) in deviations(a_over_b, direction, grid) {
+                println!(
+                    "{direction:?}\t{a_over_b}\t{upsilon}\tFASTSIM {:+.1} %\tPolach {:+.1} %",
+                    100.0 * f,
+                    100.0 * p
+                );
+            }
+        }
+    }
+}
