@@ -79,7 +79,9 @@ pub enum ExactError {
         rule: &'static str,
     },
     /// The iteration did not reach the tolerance within the sweep limit.
-    #[error("no convergence after {sweeps} sweeps (largest traction change {change:e} of μ p_max)")]
+    #[error(
+        "no convergence after {sweeps} sweeps (largest traction change {change:e} of μ p_max)"
+    )]
     NotConverged {
         /// Sweeps done.
         sweeps: usize,
@@ -243,7 +245,12 @@ fn local_traction(r: (f64, f64), d: (f64, f64), bound: f64) -> (f64, f64) {
 
 impl ExactTangential {
     /// Solver for `material` at friction μ on a `grid_x` × `grid_y` grid, tolerance 1e-5, 100 000 sweeps.
-    pub fn new(material: Material, friction_coefficient: f64, grid_x: usize, grid_y: usize) -> Self {
+    pub fn new(
+        material: Material,
+        friction_coefficient: f64,
+        grid_x: usize,
+        grid_y: usize,
+    ) -> Self {
         Self {
             material,
             friction_coefficient,
@@ -378,13 +385,16 @@ impl ExactTangential {
             let upstream: Vec<(f64, f64)> = elements
                 .iter()
                 .map(|e| {
-                    elements.iter().zip(&previous).fold((0.0, 0.0), |acc, (f, t)| {
-                        let c = influence.between(e.index, f.index, 1);
-                        (
-                            acc.0 + c.xx * t.0 + c.xy * t.1,
-                            acc.1 + c.xy * t.0 + c.yy * t.1,
-                        )
-                    })
+                    elements
+                        .iter()
+                        .zip(&previous)
+                        .fold((0.0, 0.0), |acc, (f, t)| {
+                            let c = influence.between(e.index, f.index, 1);
+                            (
+                                acc.0 + c.xx * t.0 + c.xy * t.1,
+                                acc.1 + c.xy * t.0 + c.yy * t.1,
+                            )
+                        })
                 })
                 .collect();
             // Projected Gauss–Seidel on the step's convex problem.
@@ -519,7 +529,10 @@ mod tests {
                 let (e10, e20) = (coarse[k] / table[k] - 1.0, fine[k] / table[k] - 1.0);
                 assert!(e20.abs() < 0.04, "a/b {a_over_b} C{k}: {e20:+.4}");
                 assert!(e10.abs() < 0.075, "a/b {a_over_b} C{k}: {e10:+.4}");
-                assert!(e20.abs() < e10.abs(), "a/b {a_over_b} C{k}: {e10:+.4} → {e20:+.4}");
+                assert!(
+                    e20.abs() < e10.abs(),
+                    "a/b {a_over_b} C{k}: {e10:+.4} → {e20:+.4}"
+                );
             }
         }
     }
@@ -529,21 +542,38 @@ mod tests {
         for a_over_b in [0.2, 1.0, 5.0] {
             let p = patch(a_over_b);
             let c = KalkerCoefficients::at(a_over_b, 0.28);
-            let (xi, eta) = (normalised(&p, c.c11, 3.0), normalised(&p, c.c22, 3.0));
-            for creepage in [
-                Creepage::new(xi, 0.0, 0.0),
-                Creepage::new(0.0, -eta, 0.0),
-                Creepage::new(-0.6 * xi, 0.8 * eta, 0.0),
+            let along = |upsilon: f64| {
+                (
+                    normalised(&p, c.c11, upsilon),
+                    normalised(&p, c.c22, upsilon),
+                )
+            };
+            let ((xi, eta), (xi30, eta30)) = (along(3.0), along(30.0));
+            // Pure creepage: the force lies along it by symmetry (up to the sweep order, within
+            // the tolerance). Combined: the elastic part of
+            // the slip, anisotropic (C11 ≠ C22), tilts the tractions away from −w by an angle
+            // that falls like 1/υ (5 % at υ = 3), so the direction is checked at υ = 30.
+            for (creepage, direction_tolerance) in [
+                (Creepage::new(xi, 0.0, 0.0), 1e-4),
+                (Creepage::new(0.0, -eta, 0.0), 1e-4),
+                (Creepage::new(-0.6 * xi30, 0.8 * eta30, 0.0), 1e-2),
             ] {
                 let r = solver(20).solve(&p, &creepage).unwrap();
                 assert_eq!(r.slip_elements, r.contact_elements);
                 let f = r.forces;
                 let s = creepage.translational_magnitude();
-                // Every element slides, nearly along −w: the elastic part of the slip tilts the
-                // tractions a little (|F| 1.1e-4 below μN for the combined creepage at a/b = 1).
-                assert!((f.tangential_magnitude() / (MU * Q) - 1.0).abs() < 3e-4, "{f:?}");
-                assert!((f.fx / (MU * Q) + creepage.longitudinal / s).abs() < 1e-3);
-                assert!((f.fy / (MU * Q) + creepage.lateral / s).abs() < 1e-3);
+                assert!(
+                    (f.tangential_magnitude() / (MU * Q) - 1.0).abs() < 1e-4,
+                    "{f:?}"
+                );
+                let (dx, dy) = (
+                    f.fx / (MU * Q) + creepage.longitudinal / s,
+                    f.fy / (MU * Q) + creepage.lateral / s,
+                );
+                assert!(
+                    dx.abs() < direction_tolerance && dy.abs() < direction_tolerance,
+                    "a/b {a_over_b}: {dx:e} {dy:e}"
+                );
             }
         }
     }
@@ -553,9 +583,18 @@ mod tests {
         let p = patch(0.5);
         let s = solver(12);
         for (c, reversed) in [
-            (Creepage::new(4e-4, 0.0, 0.0), Creepage::new(-4e-4, 0.0, 0.0)),
-            (Creepage::new(0.0, 6e-4, 0.0), Creepage::new(0.0, -6e-4, 0.0)),
-            (Creepage::new(3e-4, -2e-4, 0.5), Creepage::new(-3e-4, 2e-4, -0.5)),
+            (
+                Creepage::new(4e-4, 0.0, 0.0),
+                Creepage::new(-4e-4, 0.0, 0.0),
+            ),
+            (
+                Creepage::new(0.0, 6e-4, 0.0),
+                Creepage::new(0.0, -6e-4, 0.0),
+            ),
+            (
+                Creepage::new(3e-4, -2e-4, 0.5),
+                Creepage::new(-3e-4, 2e-4, -0.5),
+            ),
         ] {
             let f = s.solve(&p, &c).unwrap().forces;
             let g = s.solve(&p, &reversed).unwrap().forces;
@@ -567,7 +606,10 @@ mod tests {
         // Pure longitudinal creepage gives no lateral force (the sweep order breaks the y
         // symmetry only within the tolerance).
         let f = s.solve(&p, &Creepage::new(4e-4, 0.0, 0.0)).unwrap().forces;
-        assert!(f.fy.abs() < 1e-4 * MU * Q && f.mz.abs() < 1e-4 * MU * Q * p.a, "{f:?}");
+        assert!(
+            f.fy.abs() < 1e-4 * MU * Q && f.mz.abs() < 1e-4 * MU * Q * p.a,
+            "{f:?}"
+        );
     }
 
     #[test]
@@ -615,12 +657,18 @@ mod tests {
         let e = ExactTangential::new(Material::steel(), f64::INFINITY, 5, 5)
             .solve(&patch(1.0), &c)
             .unwrap_err();
-        assert!(e.to_string().starts_with("friction_coefficient = inf"), "{e}");
+        assert!(
+            e.to_string().starts_with("friction_coefficient = inf"),
+            "{e}"
+        );
         let hurried = ExactTangential {
             max_sweeps: 2,
             ..solver(10)
         };
         let e = hurried.solve(&patch(1.0), &c).unwrap_err();
-        assert!(matches!(e, ExactError::NotConverged { sweeps: 2, .. }), "{e}");
+        assert!(
+            matches!(e, ExactError::NotConverged { sweeps: 2, .. }),
+            "{e}"
+        );
     }
 }

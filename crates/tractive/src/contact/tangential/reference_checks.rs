@@ -72,7 +72,9 @@ fn deviations(a_over_b: f64, direction: Direction, grid: usize) -> Vec<(f64, f64
                 .unwrap()
                 .forces
                 .tangential_magnitude();
-            let f = fastsim.forces(&patch, &creepage, 1.0).tangential_magnitude();
+            let f = fastsim
+                .forces(&patch, &creepage, 1.0)
+                .tangential_magnitude();
             let p = polach.forces(&patch, &creepage, 1.0).tangential_magnitude();
             (upsilon, f / exact - 1.0, p / exact - 1.0)
         })
