@@ -43,7 +43,8 @@ fn max_creepage(text: &str) -> Result<f64, String> {
 /// Options of `tractive contact creep`.
 #[derive(Args, Debug)]
 pub struct CreepArgs {
-    /// Creep-force laws to compare, comma-separated.
+    /// Creep-force laws to compare, comma-separated. How close each is to the exact solution
+    /// (Kalker's complete theory, 20 × 20 grid) is listed with the values (`--help`).
     #[arg(
         long,
         value_enum,

@@ -280,18 +280,27 @@ impl MaterialArgs {
     }
 }
 
-/// A creep-force law by name.
+/// A creep-force law by name. The figures against the exact solution are |F| deviations from
+/// Kalker's complete theory (`tangential::exact`, 20 × 20 grid, Hertz ellipse, a/b 0.2–5,
+/// constant μ) at υ = G ab C11|ξ|/(3μN): linear limit υ ≤ 0.05, partial slip 0.2–0.7, full slip ≥ 3.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum CreepModel {
     /// Polach with the dry-rail parameters (k_A 1.00, k_S 0.40, μ0 0.55, A 0.40, B 0.60 s/m).
+    /// Softer than the elastic theory by design (fit to measured adhesion): 30 % below the exact
+    /// solution in the linear limit and partial slip, 13 % at υ = 3.
     PolachDry,
     /// Polach with the commonly quoted wet-rail parameters (k_A 0.30, k_S 0.75, μ0 0.30, A 0.40, B 0.16 s/m).
+    /// 47 % below the exact solution in the linear limit, 18–33 % in partial slip, exact at full slip.
     PolachWet,
     /// Polach with the wet linear fits in μ0 (k_A = 2.8μ0 − 0.54, k_S = 1.2μ0 − 0.26, B = 1.6μ0 − 0.28).
     PolachWetFit,
-    /// Kalker's linear theory (no saturation: valid for small creepages only).
+    /// Kalker's linear theory (no saturation: valid for small creepages only). Closest in the
+    /// linear limit (it is the exact theory's limit), 17 % high at υ = 0.2, 3 × μN at υ = 1.
     Kalker,
-    /// Kalker's FASTSIM strip method with Coulomb friction μ.
+    /// Kalker's FASTSIM strip method with Coulomb friction μ. Pure longitudinal or lateral
+    /// creepage: within +3.3/−6.4 % of the exact solution at every υ (0.0 % at full slip), as
+    /// close as Polach with k_A = k_S = 1. Combined ξ and η: up to 29 % low in the linear limit,
+    /// 12–18 % in partial slip (its single flexibility overweights combined creepage).
     Fastsim,
 }
 

@@ -166,7 +166,12 @@ pub struct PointArgs {
     /// Regularisation speed v_reg of the creepage reference speed √(((V + ωr)/2)² + v_reg²), m/s.
     #[arg(long, value_name = "M_S", default_value_t = 0.1, value_parser = positive)]
     pub regularisation_speed_m_s: f64,
-    /// Creep-force law.
+    /// Creep-force law. Closest to the exact solution (Kalker's complete theory on a 20 × 20 grid,
+    /// Hertz ellipse, constant μ, normalised creepage υ = G ab C11|ξ|/(3μN), full slip from
+    /// υ ≈ 1): kalker in the linear limit only; fastsim on pure longitudinal or
+    /// lateral creepage (within 6.4 % at any creepage), but up to 29 % low on combined creepage;
+    /// the polach sets are softer by design (30 % dry, 47 % wet below it at small creepage). The
+    /// figures per law are listed with the values (`--help`) and in the README.
     #[arg(long, value_enum, default_value = "polach-dry")]
     pub creep: CreepModel,
     /// Normal contact. FASTSIM then works strip by strip on a semi-Hertzian patch; Polach and

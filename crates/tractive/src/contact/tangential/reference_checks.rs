@@ -36,8 +36,20 @@ enum Direction {
     Combined,
 }
 
+/// Relative deviations of the laws' |F| from the reference at one υ.
+#[derive(Debug, Clone, Copy)]
+struct Deviation {
+    upsilon: f64,
+    fastsim: f64,
+    /// Polach with constant friction and k_A = k_S = 1.
+    polach: f64,
+    /// Polach's dry and wet sets with μ0 = μ, at standstill slip velocity (μ = μ0).
+    polach_dry: f64,
+    polach_wet: f64,
+}
+
 /// Relative deviations of FASTSIM's and Polach's |F| from the reference, per υ in [`UPSILON`].
-fn deviations(a_over_b: f64, direction: Direction, grid: usize) -> Vec<(f64, f64, f64)> {
+fn deviations(a_over_b: f64, direction: Direction, grid: usize) -> Vec<Deviation> {
     let steel = Material::steel();
     let b = 5.0e-3 / a_over_b.sqrt();
     let patch = ContactPatch {
@@ -54,10 +66,15 @@ fn deviations(a_over_b: f64, direction: Direction, grid: usize) -> Vec<(f64, f64
         grid_y: 20,
         bound: TractionBound::Elliptic,
     };
-    let polach = Polach {
-        params: PolachParams::original(MU),
+    let polach = |params: PolachParams| Polach {
+        params,
         material: steel,
     };
+    let (original, dry, wet) = (
+        polach(PolachParams::original(MU)),
+        polach(PolachParams::dry().with_friction(MU)),
+        polach(PolachParams::wet().with_friction(MU)),
+    );
     UPSILON
         .iter()
         .map(|&upsilon| {
@@ -72,11 +89,16 @@ fn deviations(a_over_b: f64, direction: Direction, grid: usize) -> Vec<(f64, f64
                 .unwrap()
                 .forces
                 .tangential_magnitude();
-            let f = fastsim
-                .forces(&patch, &creepage, 1.0)
-                .tangential_magnitude();
-            let p = polach.forces(&patch, &creepage, 1.0).tangential_magnitude();
-            (upsilon, f / exact - 1.0, p / exact - 1.0)
+            let deviation = |law: &dyn CreepForceLaw| {
+                law.forces(&patch, &creepage, 0.0).tangential_magnitude() / exact - 1.0
+            };
+            Deviation {
+                upsilon,
+                fastsim: deviation(&fastsim),
+                polach: deviation(&original),
+                polach_dry: deviation(&dry),
+                polach_wet: deviation(&wet),
+            }
         })
         .collect()
 }
@@ -84,11 +106,11 @@ fn deviations(a_over_b: f64, direction: Direction, grid: usize) -> Vec<(f64, f64
 /// Asserts FASTSIM within `fastsim` (a function of υ) and Polach within 7 % for every a/b.
 fn check(direction: Direction, fastsim: impl Fn(f64) -> (f64, f64)) {
     for a_over_b in AXIS_RATIOS {
-        for (upsilon, f, p) in deviations(a_over_b, direction, 20) {
-            let (low, high) = fastsim(upsilon);
-            let at = format!("{direction:?} a/b {a_over_b} υ {upsilon}");
-            assert!(f > low && f < high, "FASTSIM {at}: {f:+.4}");
-            assert!(p.abs() < 0.07, "Polach {at}: {p:+.4}");
+        for d in deviations(a_over_b, direction, 20) {
+            let (low, high) = fastsim(d.upsilon);
+            let at = format!("{direction:?} a/b {a_over_b} υ {}", d.upsilon);
+            assert!(d.fastsim > low && d.fastsim < high, "FASTSIM {at}: {d:?}");
+            assert!(d.polach.abs() < 0.07, "Polach {at}: {d:?}");
         }
     }
 }
@@ -140,11 +162,14 @@ fn print_deviation_table() {
         Direction::Combined,
     ] {
         for a_over_b in [0.2, 0.5, 1.0, 2.0, 5.0] {
-            for (upsilon, f, p) in deviations(a_over_b, direction, grid) {
+            for d in deviations(a_over_b, direction, grid) {
                 println!(
-                    "{direction:?}\t{a_over_b}\t{upsilon}\tFASTSIM {:+.1} %\tPolach {:+.1} %",
-                    100.0 * f,
-                    100.0 * p
+                    "{direction:?}\t{a_over_b}\t{}\tFASTSIM {:+.1} %\tPolach {:+.1} %\tdry {:+.1} %\twet {:+.1} %",
+                    d.upsilon,
+                    100.0 * d.fastsim,
+                    100.0 * d.polach,
+                    100.0 * d.polach_dry,
+                    100.0 * d.polach_wet,
                 );
             }
         }
