@@ -671,4 +671,31 @@ mod tests {
             "{e}"
         );
     }
+
+    /// Grid study in partial slip (a/b = 1, longitudinal): measured |F|/(μN) at υ = 0.2, 0.4, 0.7
+    /// on 10, 20, 40: 0.5299, 0.8430, 0.9990; 0.5116, 0.8237, 0.9960; 0.5045, 0.8145, 0.9924.
+    /// About a minute in release; `cargo test -p tractive --release --lib exact -- --ignored`.
+    #[test]
+    #[ignore]
+    fn partial_slip_converges_with_the_grid() {
+        let p = patch(1.0);
+        let c = KalkerCoefficients::at(1.0, 0.28);
+        let force = |grid: usize, upsilon: f64| {
+            let xi = normalised(&p, c.c11, upsilon);
+            let r = solver(grid)
+                .solve(&p, &Creepage::new(xi, 0.0, 0.0))
+                .unwrap();
+            -r.forces.fx / (MU * Q)
+        };
+        for upsilon in [0.2, 0.4, 0.7] {
+            let (f10, f20, f40) = (force(10, upsilon), force(20, upsilon), force(40, upsilon));
+            // Monotone, each halving of the element at least a third smaller a step.
+            assert!(f10 > f20 && f20 > f40, "υ {upsilon}: {f10} {f20} {f40}");
+            assert!(
+                f20 - f40 < 0.67 * (f10 - f20),
+                "υ {upsilon}: {f10} {f20} {f40}"
+            );
+            assert!((f40 / f20 - 1.0).abs() < 0.015, "υ {upsilon}: {f20} {f40}");
+        }
+    }
 }

@@ -20,6 +20,11 @@
 //! exactly the normal force, so full sliding gives |F| = μN on any grid. The parabolic bound
 //! permits more traction at the patch edges and overestimates the partial-slip forces; the
 //! elliptic bound is the usual advice [pub: CONTACT guide].
+//!
+//! Against the exact reference ([`super::exact`], 20 × 20, a/b 0.2–5) the elliptic-bound force
+//! is within +3.3/−6.4 % for pure longitudinal or lateral creepage at any creepage, but up to
+//! 29 % low for combined ξ and η in the linear limit: the weights |ξ|/s, |η|/s of the mean L sum
+//! to up to √2 (measured in `reference_checks`).
 
 use super::kalker::KalkerCoefficients;
 use super::{ContactPatch, CreepForceLaw, CreepForces, Creepage, StripPatch};

@@ -5,11 +5,12 @@
 //! Measured on 20 × 20 (FASTSIM on its default 20 × 20, elliptic bound; Polach with constant
 //! friction, k_A = k_S = 1, the form comparable with Coulomb's law):
 //! - pure longitudinal or lateral creepage: FASTSIM +0.3…+3.3 % at υ ≤ 0.2, −2.3…−6.4 % at
-//!   υ = 0.4–0.7, within 3 % from υ = 1 on; Polach within 0.1 % of FASTSIM's deviation from
-//!   υ = 0.2 on and closer in the linear limit. The 5 % of issue 8 is exceeded by 1.4 points at
-//!   υ ≈ 0.7, a/b = 0.2, where FASTSIM's elliptic bound leaves an adhesion zone at the leading
-//!   edge that the exact solution has already lost; the reference itself moves by −0.4 % from
-//!   20 × 20 to 40 × 40 there (towards FASTSIM's −5.4 %), so the bound asserted is 7 %.
+//!   υ = 0.4–0.7, within 3 % from υ = 1 on; Polach within 0.4 points of FASTSIM's deviation
+//!   from υ = 0.2 on and closer in the linear limit. The 5 % of issue 8 is exceeded by up to 1.4
+//!   points near υ = 0.7, where FASTSIM's elliptic bound keeps an adhesion zone at the leading
+//!   edge that the exact solution has already lost. The reference's own grid error is about 1 %
+//!   there (a/b = 1, 20 × 20 → 40 × 40: |F| −1.4 % at υ = 0.2, −0.4 % at υ = 0.7, FASTSIM then
+//!   +4.6 % and −5.8 %), so the bound asserted is 7 %.
 //! - combined ξ, η (0.6, 0.8 of υ): FASTSIM −25…−29 % in the linear limit, −12 % at υ = 0.7,
 //!   −6 % at υ = 1. The cause is FASTSIM's single flexibility, Kalker's mean
 //!   L = (|ξ|L1 + |η|L2)/√(ξ² + η²): its weights |ξ|/s, |η|/s sum to more than 1 (√2 at ξ = η),
