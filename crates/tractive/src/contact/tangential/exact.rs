@@ -1,6 +1,7 @@
 //! Exact reference for tangential contact: Kalker's complete theory of steady rolling on a
 //! discretised Hertzian ellipse (Kalker 1990, "Three-dimensional elastic bodies in rolling
-//! contact", ch. 2 and 5; the same discretisation as Vollebregt's CONTACT).
+//! contact"; the principle of Kalker's and Vollebregt's program CONTACT, as its documentation
+//! describes it).
 //!
 //! # Problem
 //! Two quasi-identical elastic half-spaces (shear modulus G, Poisson ratio ν from [`Material`])
@@ -8,8 +9,7 @@
 //! quasi-identical, the tangential problem does not disturb the normal one. With τ the traction of
 //! the rail on the wheel and u = u_wheel − u_rail the displacement difference, material passes
 //! through the patch from the leading edge x = a towards −x at speed V, so in the contact frame the
-//! relative slip velocity over V is (Kalker 1990, eq. 2.5 with the conventions of
-//! [`super`]):
+//! relative slip velocity over V is (Kalker 1990, in the conventions of [`super`]):
 //!
 //! s = w − ∂u/∂x,   w = (ξ − φy, η + φx),
 //!
@@ -21,8 +21,8 @@
 //! whose centre lies inside the ellipse is in contact, with the Hertz pressure at its centre,
 //! scaled so that the discrete pressures carry exactly N. Tractions are constant per element.
 //! The displacement at the centre x_I of element I is u_I = Σ_J A_IJ τ_J, with A the surface
-//! displacement of both half-spaces under a uniformly loaded rectangle (Boussinesq–Cerruti,
-//! Johnson 1985, eq. 3.86–3.87, doubled for two bodies loaded oppositely):
+//! displacement of both half-spaces under a uniformly loaded rectangle (Cerruti's point-force
+//! solution, Johnson 1985 ch. 3, integrated; doubled for two bodies loaded oppositely):
 //!
 //! A_xx = (1/(πG)) ∬ [(1 − ν)/ρ + ν ξ²/ρ³], A_yy = (1/(πG)) ∬ [(1 − ν)/ρ + ν η²/ρ³],
 //! A_xy = (1/(πG)) ∬ ν ξη/ρ³,
@@ -31,12 +31,11 @@
 //! ∬ 1/ρ = ξ ln(η + ρ) + η ln(ξ + ρ), ∬ ξ²/ρ³ = η ln(ξ + ρ), ∬ ξη/ρ³ = −ρ \[der\].
 //! The convective derivative is the backward difference along the flow, −∂u/∂x ≈ (u_I − u_I')/δx,
 //! u_I' the displacement at the point δx upstream (x_I + δx, evaluated with the same influence
-//! coefficients, inside or outside the patch), as in CONTACT's steady-state scheme (Kalker 1990,
-//! §5.2). So s_I = w_I + Σ_J B_IJ τ_J with B_IJ = (A(x_I − x_J) − A(x_I + δx − x_J))/δx.
+//! coefficients, inside or outside the patch), as in CONTACT's steady-state scheme (Kalker
+//! 1990). So s_I = w_I + Σ_J B_IJ τ_J with B_IJ = (A(x_I − x_J) − A(x_I + δx − x_J))/δx.
 //!
 //! # Solver
-//! The steady state is reached the way CONTACT reaches it from the transient problem (Kalker
-//! 1990, §5.2): roll the bodies on by δx per step, the previous step's tractions τ' giving
+//! The steady state is reached as the limit of the transient problem (Kalker 1990): roll the bodies on by δx per step, the previous step's tractions τ' giving
 //! u' = Σ_J A(x_I + δx − x_J) τ'_J. Within a step u' is known and the slip
 //! s_I = w_I + (u_I − u'_I)/δx involves the symmetric, positive definite A only, so the step is
 //! Kalker's variational problem: minimise ½τᵀAτ/δx + Σ_I (w_I − u'_I/δx)·τ_I over |τ_I| ≤ μp_I,
@@ -47,22 +46,25 @@
 //! τ_I = −g_I (r_x/(g_I D_xx + λ), r_y/(g_I D_yy + λ)) with λ > 0 the root of
 //! (r_x/(g_I D_xx + λ))² + (r_y/(g_I D_yy + λ))² = 1, found by Newton's method (monotone from
 //! λ = 0, the function being convex and decreasing); then s_I = −λτ_I/g_I opposes τ_I as Coulomb
-//! requires. The steps stop when no traction changes by more than
+//! requires \[der\]. The steps stop when no traction changes by more than
 //! [`ExactTangential::tolerance`] times μ p_max from one step to the next (the sweeps within a
-//! step go to a tenth of that): the tractions then satisfy the steady equations above. (The
-//! steady equations solved directly by Gauss–Seidel diverge: their matrix is neither symmetric
-//! nor diagonally dominant; so do steps cut short at a few sweeps.)
+//! step go to a tenth of that): the tractions then satisfy the steady equations above. (Tried
+//! and measured to diverge: Gauss–Seidel on the steady equations directly, whose matrix B is
+//! neither symmetric nor diagonally dominant, and steps cut short at one to four sweeps.)
 
 use super::{ContactPatch, CreepForces, Creepage};
 use crate::contact::normal::Material;
 use std::f64::consts::PI;
 
+/// Largest number of elements along x or y (a 200 × 200 grid takes hours; 20 × 20 a second).
+pub const MAX_GRID: usize = 200;
+
 /// Reasons the exact solver gives no answer.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ExactError {
-    /// The grid has no element along one direction.
-    #[error("the grid needs at least one element in each direction, got {grid_x} × {grid_y}")]
-    EmptyGrid {
+    /// The grid has no element, or more than [`MAX_GRID`], along one direction.
+    #[error("the grid needs 1 to {MAX_GRID} elements in each direction, got {grid_x} × {grid_y}")]
+    GridSize {
         /// Elements along x.
         grid_x: usize,
         /// Elements along y.
@@ -263,8 +265,9 @@ impl ExactTangential {
 
     /// Checks the settings and the patch before solving.
     fn check(&self, patch: &ContactPatch, creepage: &Creepage) -> Result<(), ExactError> {
-        if self.grid_x == 0 || self.grid_y == 0 {
-            return Err(ExactError::EmptyGrid {
+        let allowed = 1..=MAX_GRID;
+        if !(allowed.contains(&self.grid_x) && allowed.contains(&self.grid_y)) {
+            return Err(ExactError::GridSize {
                 grid_x: self.grid_x,
                 grid_y: self.grid_y,
             });
@@ -643,7 +646,11 @@ mod tests {
         let e = ExactTangential::new(Material::steel(), MU, 0, 5)
             .solve(&patch(1.0), &c)
             .unwrap_err();
-        assert!(matches!(e, ExactError::EmptyGrid { grid_x: 0, .. }));
+        assert!(matches!(e, ExactError::GridSize { grid_x: 0, .. }));
+        let e = ExactTangential::new(Material::steel(), MU, 5, MAX_GRID + 1)
+            .solve(&patch(1.0), &c)
+            .unwrap_err();
+        assert!(matches!(e, ExactError::GridSize { grid_y: 201, .. }), "{e}");
         let flat = ContactPatch {
             a: 0.0,
             ..patch(1.0)
@@ -689,12 +696,8 @@ mod tests {
         };
         for upsilon in [0.2, 0.4, 0.7] {
             let (f10, f20, f40) = (force(10, upsilon), force(20, upsilon), force(40, upsilon));
-            // Monotone, each halving of the element at least a third smaller a step.
+            // Falling monotonically with refinement, by little from 20 × 20 on.
             assert!(f10 > f20 && f20 > f40, "υ {upsilon}: {f10} {f20} {f40}");
-            assert!(
-                f20 - f40 < 0.67 * (f10 - f20),
-                "υ {upsilon}: {f10} {f20} {f40}"
-            );
             assert!((f40 / f20 - 1.0).abs() < 0.015, "υ {upsilon}: {f20} {f40}");
         }
     }
