@@ -221,3 +221,29 @@ fn on_irregular_track_the_wheelsets_follow_the_rails_and_the_energy_balance_hold
         sim.energy
     );
 }
+
+#[test]
+fn a_wheelset_at_the_edge_of_its_contact_table_stops_the_run_and_says_why() {
+    // A table of ±4 mm: in the curve the leading wheelset runs out beyond it.
+    let text = include_str!("../../../scenarios/eu07_3d_curve.toml");
+    let set = ["vehicle.multibody.contact_range_mm=4".to_string()];
+    let s = Scenario::from_sources(Some(("eu07_3d_curve.toml".into(), text)), &set).expect("valid");
+    let sim = simulate(&s, &mut |_| {}).expect("runs");
+    assert!(
+        sim.end_time < s.simulation.duration_s,
+        "ran to {} s",
+        sim.end_time
+    );
+    let problem = sim.findings.problems.join("; ");
+    assert!(
+        problem.contains("wheelset 1 reached the edge of its contact table"),
+        "{problem}"
+    );
+    // It stopped where the wheelset met the edge, with the results up to there.
+    let y = column(&sim, "y_w1");
+    assert!(
+        y.last().unwrap().abs() > 3.5 && y.iter().all(|y| y.abs() <= 4.0 + 1e-6),
+        "{:?}",
+        y.last()
+    );
+}

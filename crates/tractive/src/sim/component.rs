@@ -2,12 +2,13 @@
 //! its derivatives, and takes part in the three evaluation passes (see [`super::ports`]); it may
 //! also give the partial derivatives of its own rows (see [`super::partials`]).
 
+use super::components::multibody::ContactWatch;
 use super::dependencies::DependencyGraph;
 use super::ledger::PowerLedger;
 use super::partials::Partials;
 use super::ports::Ports;
 use super::signals::OutputSink;
-use super::states::{Derivatives, StateId, StateView, StatesMut};
+use super::states::{Derivatives, StateId, StateLayout, StateView, StatesMut};
 use crate::electric::circuit::CircuitSetting;
 use crate::track::Stretch;
 
@@ -104,6 +105,13 @@ pub trait Component {
 
     /// The component's output signals, after a full evaluation.
     fn outputs(&self, ctx: &Context, y: &StateView, ports: &Ports, sink: &mut dyn OutputSink);
+
+    /// The watch on the wheelsets' contact ranges, for a component that carries wheelsets
+    /// moving sideways on their rails; state indices from `layout`.
+    fn contact_watch(&self, layout: &StateLayout) -> Option<ContactWatch> {
+        let _ = layout;
+        None
+    }
 
     /// A copy of the component, settings included (for a twin of the assembled system).
     fn boxed_clone(&self) -> Box<dyn Component>;

@@ -1,5 +1,6 @@
 //! Running a scenario: integrate between events, let the controller act on each, record.
 
+use super::components::multibody::ContactWatch;
 use super::findings::Findings;
 use super::ledger::EnergyTerm;
 use super::recorder::{Recorder, Streaming};
@@ -176,24 +177,30 @@ impl TrackWatch {
     }
 }
 
-/// Event functions of one integration: the controller's, then the track's (x − x_k).
+/// Event functions of one integration: the controller's, then the track's (x − x_k), then,
+/// for wheelsets that move sideways, the derailment watch (−margin to the contact table's edge).
 struct RunEvents<'a> {
     controller: &'a dyn Controller,
     probe: Probe,
     track: &'a [TrackWatch],
+    contact: Option<&'a ContactWatch>,
 }
 
 impl EventFunctions for RunEvents<'_> {
     fn count(&self) -> usize {
-        self.controller.event_count() + self.track.len()
+        self.controller.event_count() + self.track.len() + usize::from(self.contact.is_some())
     }
 
     fn evaluate(&self, t: f64, y: &[f64], out: &mut [f64]) {
         let m = self.probe.measure(y);
-        let (control, track) = out.split_at_mut(self.controller.event_count());
+        let (control, rest) = out.split_at_mut(self.controller.event_count());
         self.controller.event_functions(t, &m, control);
+        let (track, contact) = rest.split_at_mut(self.track.len());
         for (g, w) in track.iter_mut().zip(self.track) {
             *g = m.position - w.chainage();
+        }
+        if let (Some(watch), Some(g)) = (self.contact, contact.first_mut()) {
+            *g = -watch.margin(y).0;
         }
     }
 }
@@ -284,6 +291,19 @@ impl<S: RowSink> Runner<S> {
     }
 
     /// The track points ahead of the vehicle.
+    /// A wheelset reached the edge of its contact table: the run stops there, and says why.
+    fn derailed(&mut self, watch: &ContactWatch) {
+        let (_, wheelset) = watch.margin(&self.y);
+        let x = self.system.probe().measure(&self.y).position;
+        self.findings.problems.push(format!(
+            "wheelset {wheelset} reached the edge of its contact table ({:.1} mm from its \
+             rails' centre) at t = {:.2} s, chainage {x:.1} m: flange climbing or derailment; \
+             the run stopped there, and its results end at that point",
+            watch.half_range() * 1e3,
+            self.t
+        ));
+    }
+
     fn track_watch(&self) -> Vec<TrackWatch> {
         let x = self.system.probe().measure(&self.y).position;
         let track = self.system.track();
@@ -422,11 +442,13 @@ fn run_with<S: RowSink, V: Solver>(
         }
         integrator.set_max_steps(budget);
         twin.hold_inputs_of(&run.system);
+        let contact = run.system.contact_watch().cloned();
         let stop = {
             let events = RunEvents {
                 controller: run.controller.as_ref(),
                 probe: run.system.probe(),
                 track: &track,
+                contact: contact.as_ref(),
             };
             let mut streaming = Streaming {
                 recorder: &mut run.recorder,
@@ -468,6 +490,12 @@ fn run_with<S: RowSink, V: Solver>(
                     None => {
                         let decision = run.controller.on_event(index, run.t);
                         run.apply(decision);
+                    }
+                    Some(k) if k == track.len() => {
+                        if let Some(watch) = &contact {
+                            run.derailed(watch);
+                        }
+                        break;
                     }
                     Some(k) => match track[k] {
                         TrackWatch::End(end) => {

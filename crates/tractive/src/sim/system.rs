@@ -2,7 +2,7 @@
 //! declarations give, and the solver's interface.
 
 use super::component::{Component, Context};
-use super::components::multibody::LumpedTrain;
+use super::components::multibody::{ContactWatch, LumpedTrain};
 use super::components::{Body, CoupledTrain, Drive, Multibody, TractionCircuit, Wheelset};
 use super::dependencies::{DependencyError, DependencyGraph};
 use super::ledger::{EnergyTerm, PowerLedger};
@@ -98,6 +98,8 @@ pub struct System {
     scratch: Vec<f64>,
     /// Peaks and milestones over every accepted step.
     tracked: Tracked,
+    /// The wheelsets' contact ranges, when the vehicle's wheelsets move sideways.
+    contact: Option<ContactWatch>,
 }
 
 /// Chainage, speed and initial values of a vehicle's states.
@@ -276,6 +278,7 @@ impl System {
             pattern.add(layout.index(row), layout.index(column));
         }
         let analytic = Self::analytic_entries(&components, &layout, &pattern)?;
+        let contact = components.iter().find_map(|c| c.contact_watch(&layout));
         let probe = Probe {
             armature: armature.map(|id| layout.index(id)),
             speed: layout.index(speed),
@@ -298,6 +301,7 @@ impl System {
             last_evaluated: Vec::new(),
             scratch: Vec::new(),
             tracked: Tracked::default(),
+            contact,
         })
     }
 
@@ -338,6 +342,11 @@ impl System {
     /// The track.
     pub fn track(&self) -> &Track {
         &self.track
+    }
+
+    /// The watch on the wheelsets' contact ranges (the multibody vehicle's).
+    pub fn contact_watch(&self) -> Option<&ContactWatch> {
+        self.contact.as_ref()
     }
 
     /// Where the watched values sit.

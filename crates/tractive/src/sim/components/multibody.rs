@@ -9,16 +9,18 @@
 
 use super::body::put_motion_signals;
 use super::wheelset::WheelsetSignals;
+use std::rc::Rc;
+
 use crate::sim::component::{Component, Context};
 use crate::sim::dependencies::{DependencyGraph, PortKey, Source};
 use crate::sim::ledger::{EnergyTerm, PowerLedger};
 use crate::sim::ports::Ports;
 use crate::sim::signals::{OutputSink, Signal, SignalGroup};
-use crate::sim::states::{Derivatives, StateDeclarations, StateId, StateView};
+use crate::sim::states::{Derivatives, StateDeclarations, StateId, StateLayout, StateView};
 use crate::track::geometry::TrackGeometry;
 use crate::track::GRAVITY;
 use crate::train::RunningResistance;
-use crate::vehicle::multibody::body::{BodyKind, PITCH, X, Z};
+use crate::vehicle::multibody::body::{BodyKind, PITCH, X, Y, Z};
 use crate::vehicle::multibody::track_frame::TrackLine;
 use crate::vehicle::multibody::{MultibodyVehicle, VehicleEvaluation, VehicleLoads, VehicleState};
 
@@ -33,6 +35,45 @@ const UNITS: [(&str, &str); 6] = [
     ("rad", "rad/s"),
     ("rad", "rad/s"),
 ];
+
+/// Where each wheelset sits against the lateral range of its contact table, for the run's
+/// derailment event: margin = min over wheelsets of the distance from y − y_rails to the
+/// table's edge (m).
+#[derive(Debug, Clone)]
+pub struct ContactWatch {
+    /// State-vector index of the reference chainage.
+    position: usize,
+    /// Per wheelset: state-vector index of its lateral displacement and its nominal x (m).
+    lateral: Vec<(usize, f64)>,
+    /// Lateral range of the contact table relative to the rails (m).
+    range: (f64, f64),
+    track: Rc<TrackGeometry>,
+}
+
+impl ContactWatch {
+    /// The smallest distance of any wheelset from the edge of its contact table (m; negative
+    /// beyond it) and that wheelset's number (from 1).
+    pub fn margin(&self, y: &[f64]) -> (f64, usize) {
+        let s = y[self.position];
+        let mut worst = (f64::INFINITY, 0);
+        for (j, &(index, x)) in self.lateral.iter().enumerate() {
+            let rails = TrackLine::at(self.track.as_ref(), s + x)
+                .irregularity
+                .lateral;
+            let relative = y[index] - rails;
+            let margin = (self.range.1 - relative).min(relative - self.range.0);
+            if margin < worst.0 {
+                worst = (margin, j + 1);
+            }
+        }
+        worst
+    }
+
+    /// Half the width of the table's range (m).
+    pub fn half_range(&self) -> f64 {
+        0.5 * (self.range.1 - self.range.0)
+    }
+}
 
 /// One body's declared states: (coordinate index, position state, velocity state).
 type Slots = Vec<(usize, Option<StateId>, StateId)>;
@@ -50,7 +91,7 @@ pub struct LumpedTrain {
 #[derive(Clone)]
 pub struct Multibody {
     vehicle: MultibodyVehicle,
-    track: TrackGeometry,
+    track: Rc<TrackGeometry>,
     running: RunningResistance,
     lumped: Option<LumpedTrain>,
     position: StateId,
@@ -106,7 +147,7 @@ impl Multibody {
             state: rest.clone(),
             rest,
             vehicle,
-            track,
+            track: Rc::new(track),
             running,
             lumped,
             position,
@@ -125,6 +166,25 @@ impl Multibody {
     /// The declared chainage.
     pub fn position(&self) -> StateId {
         self.position
+    }
+
+    /// The watch on the wheelsets' lateral positions, with state indices from `layout`.
+    pub fn contact_watch(&self, layout: &StateLayout) -> ContactWatch {
+        let lateral = self
+            .vehicle
+            .wheelsets()
+            .iter()
+            .filter_map(|&w| {
+                let (_, q, _) = self.slots[w].iter().find(|(k, _, _)| *k == Y)?;
+                Some((layout.index((*q)?), self.vehicle.bodies()[w].centre.x))
+            })
+            .collect();
+        ContactWatch {
+            position: layout.index(self.position),
+            lateral,
+            range: self.vehicle.contact().table().range(),
+            track: Rc::clone(&self.track),
+        }
     }
 
     /// Every declared state and its value at rest (the settled vehicle).
@@ -273,7 +333,7 @@ impl Component for Multibody {
         };
         let mut evaluation = std::mem::take(&mut self.evaluation);
         self.vehicle
-            .evaluate(&self.track, &self.state, &loads, &mut evaluation);
+            .evaluate(self.track.as_ref(), &self.state, &loads, &mut evaluation);
         self.evaluation = evaluation;
         let e = &self.evaluation;
         dy.set(self.position, v);
@@ -319,7 +379,7 @@ impl Component for Multibody {
             .iter()
             .zip(&self.state.bodies)
             .map(|(body, b)| {
-                let grade = TrackLine::at(&self.track, s + body.centre.x).gradient;
+                let grade = TrackLine::at(self.track.as_ref(), s + body.centre.x).gradient;
                 body.mass * GRAVITY * grade * (v + b.u[X])
             })
             .sum();
@@ -530,6 +590,10 @@ impl Component for Multibody {
                 }
             }
         }
+    }
+
+    fn contact_watch(&self, layout: &StateLayout) -> Option<ContactWatch> {
+        Some(Multibody::contact_watch(self, layout))
     }
 
     fn boxed_clone(&self) -> Box<dyn Component> {
