@@ -64,5 +64,25 @@ fn coloured_jacobian(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, startup, coloured_jacobian);
+/// The 3D start-up: `scenarios/eu07_3d_straight.toml` (multibody vehicle, contact table,
+/// Polach dry, five coaches on drawbars), 120 s, without a time series.
+fn multibody(c: &mut Criterion) {
+    let text = include_str!("../../../scenarios/eu07_3d_straight.toml");
+    let overrides = ["simulation.signals=summary_only".to_string()];
+    let scenario = Scenario::from_sources(Some(("eu07_3d_straight.toml".into(), text)), &overrides)
+        .expect("valid scenario");
+    let stats = simulate(&scenario, &mut |_| {}).expect("run").stats;
+    println!(
+        "multibody: {} steps, {} rejected, {} rhs evaluations, {} jacobians",
+        stats.steps, stats.rejected_steps, stats.rhs_evaluations, stats.jacobian_evaluations
+    );
+    let mut group = c.benchmark_group("multibody_3d_120s");
+    group.sample_size(10);
+    group.bench_function("eu07_3d_straight", |b| {
+        b.iter(|| simulate(&scenario, &mut |_| {}).expect("run"))
+    });
+    group.finish();
+}
+
+criterion_group!(benches, startup, coloured_jacobian, multibody);
 criterion_main!(benches);
