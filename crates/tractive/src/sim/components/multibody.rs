@@ -372,16 +372,13 @@ impl Component for Multibody {
             e.elements.iter().map(|l| l.dissipation).sum(),
         );
         ledger.book(EnergyTerm::RunningWork, resistance * v);
-        let s = self.state.s;
         let climbing: f64 = self
             .vehicle
             .bodies()
             .iter()
             .zip(&self.state.bodies)
-            .map(|(body, b)| {
-                let grade = TrackLine::at(self.track.as_ref(), s + body.centre.x).gradient;
-                body.mass * GRAVITY * grade * (v + b.u[X])
-            })
+            .zip(&self.evaluation.frames)
+            .map(|((body, b), frame)| body.mass * GRAVITY * frame.gradient * (v + b.u[X]))
             .sum();
         ledger.book(EnergyTerm::GradientWork, climbing);
         let train_rate = trailing_mass * v * self.evaluation.acceleration;

@@ -62,13 +62,13 @@ fn body(name: String, kind: BodyKind, data: &BodyData, extra_kg: f64, x: f64) ->
     )
 }
 
-/// A left and a right element of `spring` joining `a` to `b` at x.
-fn pair(name: &str, a: usize, b: usize, x: f64, spring: &SpringDamper) -> [Suspension; 2] {
-    [1.0, -1.0].map(|side: f64| Suspension {
-        name: format!("{name} {}", if side > 0.0 { "left" } else { "right" }),
+/// An element of `spring` named `name` joining `a` to `b` at the point (x, y, spring height).
+fn element(name: String, a: usize, b: usize, x: f64, y: f64, spring: &SpringDamper) -> Suspension {
+    Suspension {
+        name,
         body_a: a,
         body_b: b,
-        point: Vector3::new(x, side * spring.lateral_semi_spacing_m, spring.height_m),
+        point: Vector3::new(x, y, spring.height_m),
         stiffness: Vector3::from(spring.stiffness_n_per_m),
         damping: Vector3::from(spring.damping_n_s_per_m),
         rotational_stiffness: Vector3::zeros(),
@@ -76,6 +76,14 @@ fn pair(name: &str, a: usize, b: usize, x: f64, spring: &SpringDamper) -> [Suspe
         bump_stop: None,
         preload: Vector3::zeros(),
         moment_preload: Vector3::zeros(),
+    }
+}
+
+/// A left and a right element of `spring` joining `a` to `b` at x.
+fn pair(name: &str, a: usize, b: usize, x: f64, spring: &SpringDamper) -> [Suspension; 2] {
+    [("left", 1.0), ("right", -1.0)].map(|(side, sign)| {
+        let y = sign * spring.lateral_semi_spacing_m;
+        element(format!("{name} {side}"), a, b, x, y, spring)
     })
 }
 
@@ -167,9 +175,8 @@ pub fn from_scenario(s: &Scenario) -> Result<MultibodyVehicle, MultibodyBuildErr
             stiffness_n_per_m: [m.traction_link.stiffness_n_per_m, 0.0, 0.0],
             damping_n_s_per_m: [0.0; 3],
         };
-        let [mut traction, _] = pair("", 0, frame, centre, &link);
-        traction.name = format!("traction link {}", b + 1);
-        elements.push(traction);
+        let name = format!("traction link {}", b + 1);
+        elements.push(element(name, 0, frame, centre, 0.0, &link));
         for x in axle_positions(centre, per_bogie, m.bogie_wheelbase_m) {
             let w = bodies.len();
             let number = drives.len() + 1;

@@ -115,6 +115,10 @@ pub struct VehicleEvaluation {
     pub wrenches: Vec<(Vector3<f64>, Vector3<f64>)>,
     /// The first wheelset whose contact was lost, with why.
     pub loss: Option<(usize, ContactLoss)>,
+    /// Per body: the track at its frame.
+    pub frames: Vec<FramePoint>,
+    /// Per body: what its frame's motion adds.
+    motions: Vec<FrameMotion>,
 }
 
 /// A multibody vehicle on its track.
@@ -126,6 +130,8 @@ pub struct MultibodyVehicle {
     contact: WheelRail,
     drives: Vec<WheelsetDrive>,
     wheelsets: Vec<usize>,
+    /// Per body: its place among the wheelsets and the drive turning it, if any.
+    spin_slots: Vec<Option<(usize, Option<usize>)>>,
     reference: Option<usize>,
     coupler_point: Vector3<f64>,
     prescribed_speed: bool,
@@ -197,8 +203,14 @@ impl MultibodyVehicle {
             }
         }
         let attachments = suspensions.iter().map(|e| e.attachment(&bodies)).collect();
-        let wheelsets = (0..count)
+        let wheelsets: Vec<usize> = (0..count)
             .filter(|&i| bodies[i].kind == BodyKind::Wheelset)
+            .collect();
+        let spin_slots = (0..count)
+            .map(|i| {
+                let j = wheelsets.iter().position(|&w| w == i)?;
+                Some((j, drives.iter().position(|d| d.wheelset == i)))
+            })
             .collect();
         Ok(Self {
             bodies,
@@ -207,6 +219,7 @@ impl MultibodyVehicle {
             contact,
             drives,
             wheelsets,
+            spin_slots,
             reference: carbodies.first().copied(),
             coupler_point,
             prescribed_speed,
@@ -278,12 +291,12 @@ impl MultibodyVehicle {
         out: &mut VehicleEvaluation,
     ) {
         let v = state.v;
-        let points: Vec<FramePoint> = self
-            .bodies
-            .iter()
-            .map(|b| track.at(state.s + b.centre.x))
-            .collect();
-        let motions: Vec<FrameMotion> = points.iter().map(|p| FrameMotion::of(p, v)).collect();
+        let mut points = std::mem::take(&mut out.frames);
+        points.clear();
+        points.extend(self.bodies.iter().map(|b| track.at(state.s + b.centre.x)));
+        let mut motions = std::mem::take(&mut out.motions);
+        motions.clear();
+        motions.extend(points.iter().map(|p| FrameMotion::of(p, v)));
         out.wrenches.clear();
         out.wrenches.extend(
             self.bodies
@@ -304,12 +317,17 @@ impl MultibodyVehicle {
             *force += pull + Vector3::new(-loads.resistance, 0.0, 0.0);
             *moment += arm.cross(&pull);
         }
-        let rates: Vec<BodyState> = motions
-            .iter()
-            .enumerate()
-            .map(|(i, motion)| self.body_rates(i, state, motion, loads, out))
-            .collect();
+        let mut rates = std::mem::take(&mut out.rates);
+        rates.clear();
+        rates.extend(
+            motions
+                .iter()
+                .enumerate()
+                .map(|(i, motion)| self.body_rates(i, state, motion, loads, out)),
+        );
         out.rates = rates;
+        out.frames = points;
+        out.motions = motions;
     }
 
     /// Centre of body i in its frame, ρ = (0, 0, h) + r, and its velocity ṙ.
@@ -474,10 +492,8 @@ impl MultibodyVehicle {
         rates.u[Y] = linear.y;
         rates.u[Z] = linear.z;
         let inertia = &body.inertia;
-        match body.kind {
-            BodyKind::Wheelset => {
-                let j = self.wheelsets.iter().position(|&w| w == i).unwrap_or(0);
-                let drive = self.drives.iter().position(|d| d.wheelset == i);
+        match (body.kind, self.spin_slots[i]) {
+            (BodyKind::Wheelset, Some((j, drive))) => {
                 let torque = drive
                     .and_then(|d| loads.drive_torque.get(d))
                     .copied()
@@ -492,7 +508,7 @@ impl MultibodyVehicle {
                 rates.u[YAW] = (moment.z - inertia.y * spin * b.u[ROLL]) / inertia.z - alpha.z;
                 rates.u[PITCH] = (torque + out.contact_torque[j]) / (inertia.y + attached);
             }
-            BodyKind::Carbody | BodyKind::Frame | BodyKind::Guided => {
+            _ => {
                 rates.u[ROLL] = moment.x / inertia.x - alpha.x;
                 rates.u[PITCH] = moment.y / inertia.y - alpha.y;
                 rates.u[YAW] = moment.z / inertia.z - alpha.z;
