@@ -102,6 +102,9 @@ pub struct Multibody {
     evaluation: VehicleEvaluation,
     state: VehicleState,
     wheelset_speeds: Vec<StateId>,
+    /// Each drive's torque and attached inertia at the evaluation (work space).
+    drive_torque: Vec<f64>,
+    drive_inertia: Vec<f64>,
 }
 
 impl Multibody {
@@ -155,6 +158,8 @@ impl Multibody {
             slots,
             evaluation: VehicleEvaluation::default(),
             wheelset_speeds,
+            drive_torque: Vec::new(),
+            drive_inertia: Vec::new(),
         }
     }
 
@@ -307,8 +312,12 @@ impl Component for Multibody {
         ledger: &mut PowerLedger,
     ) {
         self.read(y);
-        let torque: Vec<f64> = ports.wheelsets.iter().map(|w| w.drive_torque).collect();
-        let inertia: Vec<f64> = ports.wheelsets.iter().map(|w| w.drive_inertia).collect();
+        self.drive_torque.clear();
+        self.drive_torque
+            .extend(ports.wheelsets.iter().map(|w| w.drive_torque));
+        self.drive_inertia.clear();
+        self.drive_inertia
+            .extend(ports.wheelsets.iter().map(|w| w.drive_inertia));
         let v = self.state.v;
         let mass = self.vehicle.total_mass();
         let resistance = self.running.force(mass, v);
@@ -325,8 +334,8 @@ impl Component for Multibody {
             None => (0.0, ports.body.coupler_force),
         };
         let loads = VehicleLoads {
-            drive_torque: &torque,
-            drive_inertia: &inertia,
+            drive_torque: &self.drive_torque,
+            drive_inertia: &self.drive_inertia,
             resistance,
             coupler_pull: train_pull,
             trailing_mass,
