@@ -247,3 +247,28 @@ fn a_wheelset_at_the_edge_of_its_contact_table_stops_the_run_and_says_why() {
         y.last()
     );
 }
+
+#[test]
+fn the_online_contact_search_gives_the_tables_start_up_on_straight_track() {
+    // The first 8 s of the start-up (standing, then the first notches), with both searches.
+    let run = |search: &str| {
+        let set = [
+            "simulation.duration_s=8".to_string(),
+            format!("vehicle.multibody.contact_search=\"{search}\""),
+        ];
+        let text = include_str!("../../../scenarios/eu07_3d_straight.toml");
+        let s = Scenario::from_sources(Some(("eu07_3d_straight.toml".into(), text)), &set)
+            .expect("valid");
+        simulate(&s, &mut |_| {}).expect("runs")
+    };
+    let (table, online) = (run("table"), run("online"));
+    let last = |sim: &Simulation, name: &str| *column(sim, name).last().unwrap();
+    let speed = last(&table, "speed");
+    assert!(speed > 5.0, "{speed} km/h");
+    assert!((last(&online, "speed") / speed - 1.0).abs() < 1e-3);
+    for j in 1..=4 {
+        let q = format!("Q_{j}L");
+        let (a, b) = (last(&table, &q), last(&online, &q));
+        assert!((b / a - 1.0).abs() < 5e-3, "{q}: table {a:.0} N, online {b:.0} N");
+    }
+}

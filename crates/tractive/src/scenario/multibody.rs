@@ -75,6 +75,19 @@ pub enum MountingChoice {
     Frame,
 }
 
+/// How the wheel–rail contact points are found (`vehicle.multibody.contact_search`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ContactSearch {
+    /// From a rigid-contact table over the lateral position, built once per run: one point per
+    /// wheel, a tread-to-flange jump resolved to one table step.
+    #[default]
+    Table,
+    /// Searched at each wheelset's pose (lateral, vertical, roll, yaw) at every evaluation:
+    /// tread and flange at once where both touch; slower.
+    Online,
+}
+
 /// A two-bogie vehicle: carbody on two bogies, each with `locomotive.wheelsets / 2` wheelsets
 /// spread evenly over its wheelbase; primary springs at every axlebox, secondary springs on
 /// each side of each bogie, one traction link per bogie, the motors hung as `motor_mounting`.
@@ -100,4 +113,7 @@ pub struct MultibodyVehicleData {
     pub contact_range_mm: f64,
     /// Step of the contact table.
     pub contact_step_mm: f64,
+    /// Contact points from the table or searched online.
+    #[serde(default)]
+    pub contact_search: ContactSearch,
 }

@@ -16,6 +16,8 @@
 //!    is parallel to the wheel tangent, so the minimiser is the common normal and d is the
 //!    signed normal gap (Newton on d′ with central differences, safeguarded in the bracket).
 
+use std::borrow::Cow;
+
 use crate::contact::profile::{Profile, TrackGauge, WheelsetDims};
 
 use super::contact_point::{
@@ -54,11 +56,12 @@ pub struct SeparationSample {
     pub contact_angle: f64,
 }
 
-/// Wheel and rail profiles placed in the track, ready for repeated searches.
+/// Wheel and rail profiles placed in the track, ready for repeated searches; the profiles
+/// borrowed, or owned after [`ContactGeometry::into_owned`].
 #[derive(Debug, Clone)]
 pub struct ContactGeometry<'a> {
-    wheel: &'a Profile,
-    rail: &'a Profile,
+    wheel: Cow<'a, Profile>,
+    rail: Cow<'a, Profile>,
     placement: RailPlacement,
     half_tape_distance: f64,
     nominal_radius: f64,
@@ -128,14 +131,27 @@ impl<'a> ContactGeometry<'a> {
         let rail_range = rail.y_range();
         let ends = [rail_range.0, rail_range.1].map(|u| placement.to_track(u, rail.value(u)).0);
         Ok(Self {
-            wheel,
-            rail,
+            wheel: Cow::Borrowed(wheel),
+            rail: Cow::Borrowed(rail),
             placement,
             half_tape_distance: 0.5 * wheelset.tape_circle_distance(),
             nominal_radius: wheelset.nominal_rolling_radius,
             rail_range,
             rail_lateral: (ends[0].min(ends[1]), ends[0].max(ends[1])),
         })
+    }
+
+    /// The same geometry owning copies of its profiles, free of the borrowed ones.
+    pub fn into_owned(self) -> ContactGeometry<'static> {
+        ContactGeometry {
+            wheel: Cow::Owned(self.wheel.into_owned()),
+            rail: Cow::Owned(self.rail.into_owned()),
+            placement: self.placement,
+            half_tape_distance: self.half_tape_distance,
+            nominal_radius: self.nominal_radius,
+            rail_range: self.rail_range,
+            rail_lateral: self.rail_lateral,
+        }
     }
 
     /// The left rail's placement (the right one is its mirror image).

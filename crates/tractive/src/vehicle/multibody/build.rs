@@ -7,11 +7,13 @@ use super::body::{BodyKind, RigidBody};
 use super::suspension::Suspension;
 use super::vehicle::{MotorMounting, MultibodyVehicle, VehicleError, WheelsetDrive};
 use super::wheel_rail::WheelRail;
-use crate::contact::geometry::{ContactTable, GeometryError};
+use crate::contact::geometry::{ContactGeometry, ContactTable, GeometryError};
 use crate::contact::normal::Material;
 use crate::contact::profile::{s1002, uic60, S1002Params, TrackGauge, WheelsetDims};
 use crate::contact::tangential::choice::{CreepLawChoice, CreepLawError};
-use crate::scenario::{BodyData, MountingChoice, MultibodyVehicleData, Scenario, SpringDamper};
+use crate::scenario::{
+    BodyData, ContactSearch, MountingChoice, MultibodyVehicleData, Scenario, SpringDamper,
+};
 
 /// Why the scenario's multibody vehicle cannot be built.
 #[derive(Debug, thiserror::Error)]
@@ -99,7 +101,8 @@ fn axle_positions(centre: f64, per_bogie: usize, wheelbase: f64) -> Vec<f64> {
 }
 
 /// The contact of the scenario's wheelsets: S1002 on UIC60 1:40, standard gauge, the
-/// locomotive's wheel radius, the adhesion section's Polach law.
+/// locomotive's wheel radius, the adhesion section's Polach law, points from the table or
+/// searched online.
 fn contact(s: &Scenario, m: &MultibodyVehicleData) -> Result<WheelRail, MultibodyBuildError> {
     let radius = s.locomotive.wheel_diameter_m / 2.0;
     let wheel = s1002::wheel(&S1002Params::default())?;
@@ -109,23 +112,20 @@ fn contact(s: &Scenario, m: &MultibodyVehicleData) -> Result<WheelRail, Multibod
         ..WheelsetDims::default()
     };
     let range = m.contact_range_mm * 1e-3;
-    let table = ContactTable::build(
-        &wheel,
-        &rail,
-        &TrackGauge::default(),
-        &dims,
-        -range,
-        range,
-        m.contact_step_mm * 1e-3,
-    )?;
+    let geometry = ContactGeometry::new(&wheel, &rail, &TrackGauge::default(), &dims)?;
+    let table = ContactTable::from_geometry(&geometry, -range, range, m.contact_step_mm * 1e-3)?;
     let law = CreepLawChoice::Polach(s.adhesion.polach());
-    Ok(WheelRail::new(
+    let contact = WheelRail::new(
         table,
         radius,
         Material::steel(),
         law,
         s.adhesion.regularisation_speed_m_s,
-    )?)
+    )?;
+    Ok(match m.contact_search {
+        ContactSearch::Table => contact,
+        ContactSearch::Online => contact.with_online_search(geometry.into_owned()),
+    })
 }
 
 /// Builds the multibody vehicle of a validated scenario; the wheelsets come front to back

@@ -11,7 +11,7 @@ use super::vehicle::{
     MotorMounting, MultibodyVehicle, VehicleEvaluation, VehicleLoads, VehicleState, WheelsetDrive,
 };
 use super::wheel_rail::WheelRail;
-use crate::contact::geometry::ContactTable;
+use crate::contact::geometry::{ContactGeometry, ContactTable};
 use crate::contact::normal::Material;
 use crate::contact::profile::{s1002, uic60, S1002Params, TrackGauge, WheelsetDims};
 use crate::contact::tangential::choice::{CreepLawChoice, PolachChoice, PolachSet};
@@ -20,29 +20,32 @@ use crate::sim::solver::{
 };
 use crate::track::GRAVITY;
 
-/// S1002 on UIC60 1:40, standard gauge, the given nominal radius, Polach dry.
-fn contact(nominal_radius: f64) -> WheelRail {
+/// S1002 on UIC60 1:40, standard gauge, the given nominal radius, Polach dry; the points
+/// from the table, or searched online.
+fn contact_searched(nominal_radius: f64, online: bool) -> WheelRail {
     let wheel = s1002::wheel(&S1002Params::default()).unwrap();
     let rail = uic60::rail();
     let dims = WheelsetDims {
         nominal_rolling_radius: nominal_radius,
         ..WheelsetDims::default()
     };
-    let table = ContactTable::build(
-        &wheel,
-        &rail,
-        &TrackGauge::default(),
-        &dims,
-        -0.008,
-        0.008,
-        5e-5,
-    )
-    .unwrap();
+    let geometry = ContactGeometry::new(&wheel, &rail, &TrackGauge::default(), &dims).unwrap();
+    let table = ContactTable::from_geometry(&geometry, -0.008, 0.008, 5e-5).unwrap();
     let law = CreepLawChoice::Polach(PolachChoice {
         rail: PolachSet::Dry,
         friction_coefficient: None,
     });
-    WheelRail::new(table, nominal_radius, Material::steel(), law, 0.01).unwrap()
+    let contact = WheelRail::new(table, nominal_radius, Material::steel(), law, 0.01).unwrap();
+    if online {
+        contact.with_online_search(geometry.into_owned())
+    } else {
+        contact
+    }
+}
+
+/// S1002 on UIC60 1:40 from the table.
+fn contact(nominal_radius: f64) -> WheelRail {
+    contact_searched(nominal_radius, false)
 }
 
 fn body(name: &str, kind: BodyKind, mass: f64, inertia: [f64; 3], centre: [f64; 3]) -> RigidBody {
@@ -559,3 +562,46 @@ fn in_a_steady_curve_the_rails_carry_the_uncompensated_lateral_acceleration() {
         "Σ Y at balance {at_balance:.0} N"
     );
 }
+
+#[test]
+fn the_online_search_agrees_with_the_table_where_each_wheel_has_one_tread_point() {
+    // Poses 0.1 mm below the rigid contact of the table, lateral −4…4 mm, yaw 0 and ±3 mrad:
+    // the table linearises the penetration about its rigid pose at zero yaw, the search
+    // measures it at the pose itself; they differ by second-order terms.
+    let table = contact_searched(0.625, false);
+    let online = contact_searched(0.625, true);
+    let velocity = crate::contact::kinematics::WheelsetVelocity {
+        forward: 20.0,
+        rolling: 20.0 / 0.625,
+        lateral: 0.01,
+        ..Default::default()
+    };
+    let mut compared = 0;
+    for i in 0..=16 {
+        let lateral = -0.004 + i as f64 * 0.0005;
+        let rigid = table.table().at(lateral).unwrap();
+        for yaw in [-0.003, 0.0, 0.003] {
+            let pose = crate::contact::geometry::WheelsetPose {
+                lateral,
+                vertical: rigid.vertical - 1e-4,
+                roll: rigid.roll,
+                yaw,
+            };
+            let (a, b) = (
+                table.wrench(&pose, &velocity).unwrap(),
+                online.wrench(&pose, &velocity).unwrap(),
+            );
+            if b.wheels.iter().any(|w| w.patches != 1) {
+                continue;
+            }
+            compared += 1;
+            for (p, q) in a.wheels.iter().zip(&b.wheels) {
+                let scale = p.normal_force;
+                assert!((q.normal_force / scale - 1.0).abs() < 0.01, "N {} vs {}", p.normal_force, q.normal_force);
+                assert!((q.force - p.force).norm() < 0.01 * scale, "F {:?} vs {:?}", p.force, q.force);
+            }
+        }
+    }
+    assert!(compared > 30, "{compared} poses with one point per wheel");
+}
+

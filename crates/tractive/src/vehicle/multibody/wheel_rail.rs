@@ -10,13 +10,20 @@
 //! (Hertz 1882), the creep forces those of the chosen law at the creepages of the moving
 //! wheelset (`contact::kinematics`), and the wrench about the wheelset centre
 //! F = Σ F_k, M = Σ (P_k − C) × F_k + M_z,k n_k.
+//!
+//! With the online search ([`WheelRail::with_online_search`]) the table only bounds the
+//! lateral range: every local minimum of the wheel–rail distance at the wheelset's own pose
+//! (lateral, vertical, roll and yaw) is a contact point with the penetration δ the search
+//! measures along its common normal, so a wheel touching on tread and flange at once carries
+//! two patches, each with its own Hertz force and creep forces.
 
 use std::rc::Rc;
 
 use nalgebra::Vector3;
 
 use crate::contact::geometry::{
-    ContactPoint, ContactTable, PatchKind, Side, TableSample, WheelsetPose, FLANGE_CONTACT_ANGLE,
+    ContactGeometry, ContactPoint, ContactTable, PatchKind, Side, TableSample, WheelContacts,
+    WheelsetPose, FLANGE_CONTACT_ANGLE,
 };
 use crate::contact::kinematics::{axle_direction, wheelset_centre, WheelsetVelocity};
 use crate::contact::normal::Material;
@@ -28,6 +35,8 @@ use crate::contact::tangential::{friction_power, CreepForceLaw, Creepage};
 #[derive(Clone)]
 pub struct WheelRail {
     table: ContactTable,
+    /// The profiles placed for a search at every evaluation, when the contact is searched online.
+    online: Option<Rc<ContactGeometry<'static>>>,
     nominal_radius: f64,
     material: Material,
     choice: CreepLawChoice,
@@ -40,6 +49,7 @@ impl std::fmt::Debug for WheelRail {
         f.debug_struct("WheelRail")
             .field("range", &self.table.range())
             .field("nominal_radius", &self.nominal_radius)
+            .field("online", &self.online.is_some())
             .field("law", &self.choice)
             .finish()
     }
@@ -48,12 +58,17 @@ impl std::fmt::Debug for WheelRail {
 /// One wheel's contact at one instant.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct WheelForce {
-    /// Normal force N (N, ≥ 0).
+    /// Normal force N, summed over the wheel's patches (N, ≥ 0).
     pub normal_force: f64,
-    /// Penetration δ (m; < 0 a gap).
-    pub penetration: f64,
-    /// Force of the rail on the wheel, track axes (N).
+    /// The part of `normal_force` on flange patches (N, ≥ 0).
+    pub flange_normal_force: f64,
+    /// Loaded patches on the wheel (one from the table; one or more from an online search).
+    pub patches: usize,
+    /// Force of the rail on the wheel, summed over its patches, track axes (N).
     pub force: Vector3<f64>,
+    /// Penetration δ (m; < 0 a gap); this and the quantities below are those of the most
+    /// loaded patch (of the deepest point when none is loaded).
+    pub penetration: f64,
     /// Contact angle γ (rad).
     pub contact_angle: f64,
     /// Rolling radius r (m).
@@ -66,7 +81,7 @@ pub struct WheelForce {
     pub semi_axes: [f64; 2],
     /// Creepages (ξ, η, φ).
     pub creepage: Creepage,
-    /// Frictional power T·γ dissipated in the patch (W, ≥ 0).
+    /// Frictional power T·γ dissipated in the wheel's patches (W, ≥ 0).
     pub friction_power: f64,
 }
 
@@ -107,12 +122,27 @@ impl WheelRail {
         let (law, _) = choice.validate(material)?;
         Ok(Self {
             table,
+            online: None,
             nominal_radius,
             material,
             choice,
             law: Rc::from(law),
             regularisation_speed,
         })
+    }
+
+    /// The same contact, its points searched online at every evaluation in `geometry` (the
+    /// profiles the table was built from); the table then only bounds the lateral range.
+    pub fn with_online_search(self, geometry: ContactGeometry<'static>) -> Self {
+        Self {
+            online: Some(Rc::new(geometry)),
+            ..self
+        }
+    }
+
+    /// Whether the contact points are searched online.
+    pub fn searches_online(&self) -> bool {
+        self.online.is_some()
     }
 
     /// Nominal rolling radius r₀ (m).
@@ -168,34 +198,74 @@ impl WheelRail {
         };
         let centre = wheelset_centre(pose, self.nominal_radius);
         let mut wrench = WheelsetWrench::default();
+        let found = self.online.as_ref().map(|g| (g, g.search(pose)));
         for (k, side) in [Side::Left, Side::Right].into_iter().enumerate() {
-            let point = self.contact_point(&sample, k, side, pose);
-            let evaluation = model.evaluate(&point, Some(self.normal_force(&point)));
-            let mut wheel = WheelForce {
-                penetration: point.penetration,
-                contact_angle: point.contact_angle,
-                rolling_radius: point.rolling_radius,
-                wheel_y: point.wheel_y,
-                rail_y: point.rail_y,
-                creepage: evaluation.kinematics.creepage,
-                ..WheelForce::default()
+            let (wheel, moment) = match &found {
+                None => {
+                    let point = self.contact_point(&sample, k, side, pose);
+                    self.wheel_force(&model, std::iter::once(&point), centre)
+                }
+                Some((geometry, contacts)) => {
+                    let points = if k == 0 { &contacts.left } else { &contacts.right };
+                    let spans = deepest_per_span(geometry, pose, side, points);
+                    let on_wheel: Vec<_> = spans.iter().map(on_the_wheel).collect();
+                    self.wheel_force(&model, on_wheel.iter(), centre)
+                }
             };
-            if let PatchLoad::Loaded(patch) = evaluation.load {
-                wheel.normal_force = patch.normal_force;
-                wheel.force = patch.wrench.force;
-                wheel.semi_axes = [patch.ellipse.a, patch.ellipse.b];
-                wheel.friction_power = friction_power(
-                    &patch.creep_forces,
-                    &wheel.creepage,
-                    evaluation.kinematics.reference_speed,
-                );
-                let arm = Vector3::from(point.position) - centre;
-                wrench.force += patch.wrench.force;
-                wrench.moment += arm.cross(&patch.wrench.force) + patch.wrench.moment;
-            }
+            wrench.force += wheel.force;
+            wrench.moment += moment;
             wrench.wheels[k] = wheel;
         }
         Ok(wrench)
+    }
+
+    /// One wheel's contact from its `points`: the patches' forces summed, the moment
+    /// Σ (P_k − C) × F_k + M_z,k n_k about the wheelset centre C, and the most loaded patch's
+    /// geometry, ellipse and creepages (the deepest point's when none carries load).
+    fn wheel_force<'p>(
+        &self,
+        model: &WheelsetContactModel<'_>,
+        points: impl Iterator<Item = &'p ContactPoint>,
+        centre: Vector3<f64>,
+    ) -> (WheelForce, Vector3<f64>) {
+        let mut wheel = WheelForce::default();
+        let mut moment = Vector3::zeros();
+        let mut lead = (f64::NEG_INFINITY, f64::NEG_INFINITY);
+        for point in points {
+            let evaluation = model.evaluate(point, Some(self.normal_force(point)));
+            let creepage = evaluation.kinematics.creepage;
+            let mut semi_axes = [0.0; 2];
+            let mut normal_force = 0.0;
+            if let PatchLoad::Loaded(patch) = evaluation.load {
+                normal_force = patch.normal_force;
+                semi_axes = [patch.ellipse.a, patch.ellipse.b];
+                wheel.patches += 1;
+                wheel.normal_force += normal_force;
+                if point.kind == PatchKind::Flange {
+                    wheel.flange_normal_force += normal_force;
+                }
+                wheel.force += patch.wrench.force;
+                wheel.friction_power += friction_power(
+                    &patch.creep_forces,
+                    &creepage,
+                    evaluation.kinematics.reference_speed,
+                );
+                let arm = Vector3::from(point.position) - centre;
+                moment += arm.cross(&patch.wrench.force) + patch.wrench.moment;
+            }
+            let rank = (normal_force, point.penetration);
+            if rank > lead {
+                lead = rank;
+                wheel.penetration = point.penetration;
+                wheel.contact_angle = point.contact_angle;
+                wheel.rolling_radius = point.rolling_radius;
+                wheel.wheel_y = point.wheel_y;
+                wheel.rail_y = point.rail_y;
+                wheel.semi_axes = semi_axes;
+                wheel.creepage = creepage;
+            }
+        }
+        (wheel, moment)
     }
 
     /// Hertz's N = K_H δ^(3/2) of the point (N; zero for a gap or a non-Hertzian point).
@@ -241,5 +311,55 @@ impl WheelRail {
             curvatures: sample.curvatures[k],
             penetration,
         }
+    }
+}
+
+/// Stations sampled between two neighbouring contact points to tell whether the wheel and rail
+/// overlap all the way between them.
+const SPAN_SAMPLES: usize = 8;
+
+/// The deepest of `points` in each rigid-overlap span: neighbours between which the wheel
+/// overlaps the rail at every sampled station are one patch, not two. A conformal tread (the
+/// S1002 on UIC60 1:40 near the centre overlaps over some 20 mm at 0.1 mm of approach) has
+/// several shallow distance minima in one overlap; one Hertz patch each would count the
+/// region twice, and a minimum appearing inside it would make the force jump.
+fn deepest_per_span(
+    geometry: &ContactGeometry<'_>,
+    pose: &WheelsetPose,
+    side: Side,
+    points: &WheelContacts,
+) -> Vec<ContactPoint> {
+    let mut kept: Vec<ContactPoint> = Vec::with_capacity(points.len());
+    for point in points.iter() {
+        let joined = kept.last().is_some_and(|last| {
+            last.penetration > 0.0
+                && point.penetration > 0.0
+                && geometry
+                    .separation(pose, side, last.wheel_y, point.wheel_y, SPAN_SAMPLES)
+                    .iter()
+                    .all(|s| s.separation < 0.0)
+        });
+        match kept.last_mut() {
+            Some(last) if joined => {
+                if point.penetration > last.penetration {
+                    *last = *point;
+                }
+            }
+            _ => kept.push(*point),
+        }
+    }
+    kept
+}
+
+/// The search's point moved from the rail's surface to the wheel's, P − δ n with the rail
+/// normal n = (0, ∓sin γ, cos γ): the point at which the table takes the creepages, so that
+/// both give one rolling radius (m).
+fn on_the_wheel(point: &ContactPoint) -> ContactPoint {
+    let (sin, cos) = point.contact_angle.sin_cos();
+    let depth = point.penetration;
+    let [x, y, z] = point.position;
+    ContactPoint {
+        position: [x, y + point.side.sign() * sin * depth, z - cos * depth],
+        ..*point
     }
 }
