@@ -269,6 +269,59 @@ fn the_online_contact_search_gives_the_tables_start_up_on_straight_track() {
     for j in 1..=4 {
         let q = format!("Q_{j}L");
         let (a, b) = (last(&table, &q), last(&online, &q));
-        assert!((b / a - 1.0).abs() < 5e-3, "{q}: table {a:.0} N, online {b:.0} N");
+        assert!(
+            (b / a - 1.0).abs() < 5e-3,
+            "{q}: table {a:.0} N, online {b:.0} N"
+        );
     }
+}
+
+/// The curve scenario with a lateral bump stop and a bogie restraint between carbody and bogies.
+fn curve_with_stops(stop_curve: &str) -> Result<Scenario, tractive::scenario::ScenarioError> {
+    let set = [
+        "vehicle.multibody.lateral_bump_stop={ height_m = 0.8, free_play_mm = 2.0, curve_mm_n = "
+            .to_string()
+            + stop_curve
+            + " }",
+        "vehicle.multibody.bogie_restraint={ stiffness_nm_per_rad = [0.0, 0.0, 10500.0], damping_nm_s_per_rad = [0.0, 0.0, 50000.0] }".to_string(),
+    ];
+    let text = include_str!("../../../scenarios/eu07_3d_curve.toml");
+    Scenario::from_sources(Some(("eu07_3d_curve.toml".into(), text)), &set)
+}
+
+#[test]
+fn a_bump_stop_curve_that_does_not_rise_is_refused_with_its_path() {
+    let error = curve_with_stops("[[4.0, 2000.0], [3.0, 20000.0]]").unwrap_err();
+    let text = error.to_string();
+    assert!(
+        text.contains("vehicle.multibody.lateral_bump_stop.curve_mm_n[1][0]")
+            && text.contains("must increase"),
+        "{text}"
+    );
+    let error = curve_with_stops("[[1.0, 2000.0]]").unwrap_err().to_string();
+    assert!(error.contains("curve_mm_n[0][0]"), "{error}");
+}
+
+#[test]
+fn with_bump_stops_and_bogie_restraints_the_curve_run_changes_and_closes_its_energy_balance() {
+    let plain = ready(
+        include_str!("../../../scenarios/eu07_3d_curve.toml"),
+        "eu07_3d_curve.toml",
+    );
+    let s = curve_with_stops("[[4.0, 2000.0], [8.0, 20000.0]]").expect("valid");
+    let stopped = simulate(&s, &mut |_| {}).expect("runs");
+    let (a, b) = (column(&plain, "carbody_y"), column(&stopped, "carbody_y"));
+    let change = a
+        .iter()
+        .zip(&b)
+        .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
+    assert!(
+        change > 0.5,
+        "largest change of the carbody's lateral displacement {change} mm"
+    );
+    assert!(
+        stopped.energy.relative_residual().abs() < 5e-3,
+        "{:?}",
+        stopped.energy
+    );
 }

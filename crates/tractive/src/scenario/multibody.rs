@@ -65,6 +65,29 @@ pub struct TractionLink {
     pub stiffness_n_per_m: f64,
 }
 
+/// The carbody–bogie turning restraint at the bogie centre: bogie yaw (rotational) stiffness,
+/// anti-roll bar and yaw dampers, each per bogie as an equivalent rotational element.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BogieRestraint {
+    /// Roll (anti-roll bar), pitch and yaw stiffness between carbody and bogie.
+    #[serde(default)]
+    pub stiffness_nm_per_rad: [f64; 3],
+    /// Roll, pitch and yaw damping (yaw dampers: 2·c·b² for a pair of dampers of c at ±b).
+    #[serde(default)]
+    pub damping_nm_s_per_rad: [f64; 3],
+}
+
+/// The lateral bump stop between carbody and bogie: free play, then a force–deflection curve.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LateralBumpStop {
+    pub height_m: f64,
+    pub free_play_mm: f64,
+    /// Points (deflection mm, force N) beyond the free play, both increasing.
+    pub curve_mm_n: Vec<[f64; 2]>,
+}
+
 /// How each motor's reaction reaches its bogie frame.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -106,6 +129,12 @@ pub struct MultibodyVehicleData {
     pub primary: SpringDamper,
     pub secondary: SpringDamper,
     pub traction_link: TractionLink,
+    /// Turning restraint of each bogie against the carbody, if any.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bogie_restraint: Option<BogieRestraint>,
+    /// Lateral bump stop of each bogie against the carbody, if any.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub lateral_bump_stop: Option<LateralBumpStop>,
     pub coupler_height_m: f64,
     /// Half the length over the buffers, where the train pulls.
     pub coupler_distance_m: f64,

@@ -1125,6 +1125,47 @@ fn check_multibody(c: &mut Checker, s: &Scenario) {
         &format!("{p}.traction_link.stiffness_n_per_m"),
         m.traction_link.stiffness_n_per_m,
     );
+    if let Some(r) = &m.bogie_restraint {
+        for (i, v) in r.stiffness_nm_per_rad.iter().enumerate() {
+            c.non_negative(
+                &format!("{p}.bogie_restraint.stiffness_nm_per_rad[{i}]"),
+                *v,
+            );
+        }
+        for (i, v) in r.damping_nm_s_per_rad.iter().enumerate() {
+            c.non_negative(
+                &format!("{p}.bogie_restraint.damping_nm_s_per_rad[{i}]"),
+                *v,
+            );
+        }
+    }
+    if let Some(stop) = &m.lateral_bump_stop {
+        let q = format!("{p}.lateral_bump_stop");
+        c.non_negative(&format!("{q}.height_m"), stop.height_m);
+        c.non_negative(&format!("{q}.free_play_mm"), stop.free_play_mm);
+        if stop.curve_mm_n.is_empty() {
+            c.fail(
+                &format!("{q}.curve_mm_n"),
+                "needs at least one (deflection mm, force N) point",
+                0.0,
+            );
+        }
+        let mut previous = [stop.free_play_mm, 0.0];
+        for (i, point) in stop.curve_mm_n.iter().enumerate() {
+            for (k, what) in [(0, "deflection"), (1, "force")] {
+                if c.finite(&format!("{q}.curve_mm_n[{i}][{k}]"), point[k])
+                    && point[k] <= previous[k]
+                {
+                    c.fail(
+                        &format!("{q}.curve_mm_n[{i}][{k}]"),
+                        &format!("the {what} must increase from point to point (and the first deflection exceed the free play)"),
+                        point[k],
+                    );
+                }
+            }
+            previous = *point;
+        }
+    }
     c.positive(&format!("{p}.contact_range_mm"), m.contact_range_mm);
     if c.finite(&format!("{p}.contact_step_mm"), m.contact_step_mm)
         && !(m.contact_step_mm > 0.0 && m.contact_range_mm / m.contact_step_mm <= 2000.0)

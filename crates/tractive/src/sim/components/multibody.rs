@@ -507,7 +507,17 @@ impl Component for Multibody {
                     wheel.force.z,
                 );
                 sink.put(Detail, &|| Signal::new(format!("N_flange_{n}{side}"), "N", format!("normal force on the flange patches (contact angle of 30° or more) of the {name} wheel of wheelset {n}")), wheel.flange_normal_force);
-                sink.put(Detail, &|| Signal::new(format!("patches_{n}{side}"), "-", format!("loaded contact patches of the {name} wheel of wheelset {n}")), wheel.patches as f64);
+                sink.put(
+                    Detail,
+                    &|| {
+                        Signal::new(
+                            format!("patches_{n}{side}"),
+                            "-",
+                            format!("loaded contact patches of the {name} wheel of wheelset {n}"),
+                        )
+                    },
+                    wheel.patches as f64,
+                );
                 sink.put(Detail, &|| Signal::new(format!("YQ_{n}{side}"), "-", format!("derailment quotient Y/Q of the {name} wheel of wheelset {n}, Y towards the field side")), if wheel.force.z > 0.0 { -(if k == 0 { 1.0 } else { -1.0 }) * wheel.force.y / wheel.force.z } else { 0.0 });
                 sink.put(
                     Detail,

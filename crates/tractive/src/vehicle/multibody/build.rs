@@ -4,6 +4,7 @@
 use nalgebra::Vector3;
 
 use super::body::{BodyKind, RigidBody};
+use super::bump_stop::BumpStop;
 use super::suspension::Suspension;
 use super::vehicle::{MotorMounting, MultibodyVehicle, VehicleError, WheelsetDrive};
 use super::wheel_rail::WheelRail;
@@ -87,6 +88,56 @@ fn pair(name: &str, a: usize, b: usize, x: f64, spring: &SpringDamper) -> [Suspe
         let y = sign * spring.lateral_semi_spacing_m;
         element(format!("{name} {side}"), a, b, x, y, spring)
     })
+}
+
+/// The turning restraint of bogie `b` (frame body `frame`, centred at x) against the carbody.
+fn bogie_restraint(m: &MultibodyVehicleData, b: usize, frame: usize, x: f64) -> Option<Suspension> {
+    let r = m.bogie_restraint.as_ref()?;
+    let none = SpringDamper {
+        lateral_semi_spacing_m: 0.0,
+        height_m: m.secondary.height_m,
+        stiffness_n_per_m: [0.0; 3],
+        damping_n_s_per_m: [0.0; 3],
+    };
+    let mut e = element(
+        format!("bogie restraint {}", b + 1),
+        0,
+        frame,
+        x,
+        0.0,
+        &none,
+    );
+    e.rotational_stiffness = Vector3::from(r.stiffness_nm_per_rad);
+    e.rotational_damping = Vector3::from(r.damping_nm_s_per_rad);
+    Some(e)
+}
+
+/// The lateral bump stop of bogie `b` (frame body `frame`, centred at x) against the carbody.
+fn bump_stop(m: &MultibodyVehicleData, b: usize, frame: usize, x: f64) -> Option<Suspension> {
+    let stop = m.lateral_bump_stop.as_ref()?;
+    let none = SpringDamper {
+        lateral_semi_spacing_m: 0.0,
+        height_m: stop.height_m,
+        stiffness_n_per_m: [0.0; 3],
+        damping_n_s_per_m: [0.0; 3],
+    };
+    let mut e = element(
+        format!("lateral bump stop {}", b + 1),
+        0,
+        frame,
+        x,
+        0.0,
+        &none,
+    );
+    e.bump_stop = Some(BumpStop {
+        clearance: stop.free_play_mm * 1e-3,
+        curve: stop
+            .curve_mm_n
+            .iter()
+            .map(|&[d, f]| (d * 1e-3, f))
+            .collect(),
+    });
+    Some(e)
 }
 
 /// Longitudinal positions of the wheelsets of a bogie centred at `centre` (m), front first.
@@ -177,6 +228,8 @@ pub fn from_scenario(s: &Scenario) -> Result<MultibodyVehicle, MultibodyBuildErr
         };
         let name = format!("traction link {}", b + 1);
         elements.push(element(name, 0, frame, centre, 0.0, &link));
+        elements.extend(bogie_restraint(m, b, frame, centre));
+        elements.extend(bump_stop(m, b, frame, centre));
         for x in axle_positions(centre, per_bogie, m.bogie_wheelbase_m) {
             let w = bodies.len();
             let number = drives.len() + 1;

@@ -597,11 +597,20 @@ fn the_online_search_agrees_with_the_table_where_each_wheel_has_one_tread_point(
             compared += 1;
             for (p, q) in a.wheels.iter().zip(&b.wheels) {
                 let scale = p.normal_force;
-                assert!((q.normal_force / scale - 1.0).abs() < 0.01, "N {} vs {}", p.normal_force, q.normal_force);
-                assert!((q.force - p.force).norm() < 0.01 * scale, "F {:?} vs {:?}", p.force, q.force);
+                assert!(
+                    (q.normal_force / scale - 1.0).abs() < 0.01,
+                    "N {} vs {}",
+                    p.normal_force,
+                    q.normal_force
+                );
+                assert!(
+                    (q.force - p.force).norm() < 0.01 * scale,
+                    "F {:?} vs {:?}",
+                    p.force,
+                    q.force
+                );
             }
         }
     }
     assert!(compared > 30, "{compared} poses with one point per wheel");
 }
-

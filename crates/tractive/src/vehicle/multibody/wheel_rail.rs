@@ -206,7 +206,11 @@ impl WheelRail {
                     self.wheel_force(&model, std::iter::once(&point), centre)
                 }
                 Some((geometry, contacts)) => {
-                    let points = if k == 0 { &contacts.left } else { &contacts.right };
+                    let points = if k == 0 {
+                        &contacts.left
+                    } else {
+                        &contacts.right
+                    };
                     let spans = deepest_per_span(geometry, pose, side, points);
                     let on_wheel: Vec<_> = spans.iter().map(on_the_wheel).collect();
                     self.wheel_force(&model, on_wheel.iter(), centre)
