@@ -8,13 +8,13 @@ use super::recording::Recording;
 use super::signals::{Signal, SignalSet};
 use super::sink::RowSink;
 use super::solver::{
-    EventFunctions, Integrator, OutputClock, Solver, SolverError, SolverOptions, SolverStats,
-    StopReason,
+    EventFunctions, Integrator, JacobianReuse, OutputClock, Solver, SolverError, SolverOptions,
+    SolverStats, StopReason,
 };
 use super::system::{BuildError, Probe, System};
 use super::tracker::Tracked;
 use crate::control::{self, ControlEvent, Controller, ControllerState, Decision, Measured};
-use crate::scenario::{BeyondEnd, Scenario, ScenarioError, SolverChoice};
+use crate::scenario::{BeyondEnd, Scenario, ScenarioError, SolverChoice, VehicleModel};
 
 /// Why a run failed.
 #[derive(Debug, thiserror::Error)]
@@ -367,6 +367,12 @@ pub fn simulate_into<S: RowSink>(
         absolute_tolerance: sim.absolute_tolerance,
         max_step: Some(sim.max_step_s),
         max_steps: sim.max_steps,
+        // The multibody vehicle's Jacobian is a dense block over some 80 coupled states, a
+        // hundred right-hand sides when taken by differences: kept longer, it halves the run.
+        jacobian_reuse: match scenario.vehicle.model {
+            VehicleModel::Longitudinal => JacobianReuse::Eager,
+            VehicleModel::Multibody => JacobianReuse::Lazy,
+        },
         ..SolverOptions::default()
     };
     let n = system.layout().len();

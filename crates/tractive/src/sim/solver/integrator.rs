@@ -19,8 +19,6 @@ use super::tableau::{Tableau, STAGES};
 
 /// Consecutive singular iteration matrices tolerated before giving up.
 const MAX_SINGULAR: usize = 5;
-/// Accepted steps after which a Jacobian is refreshed even if the steps went well.
-const MAX_JACOBIAN_AGE: usize = 20;
 /// Relative resolution of the event location.
 const EVENT_RELATIVE_TOLERANCE: f64 = 1e-12;
 
@@ -469,8 +467,10 @@ impl Solver for Integrator {
         }
         .min(max_step);
         let underflow = 16.0 * f64::EPSILON * t.abs().max(t_stop.abs());
+        let reuse = self.options.jacobian_reuse;
         let mut need_jacobian = true;
         let mut jacobian_age = 0_usize;
+        let mut rejections_in_row = 0_usize;
         let mut lu_step: Option<f64> = None;
         let mut control = StepController::default();
         let mut failure: Option<NonFinite> = None;
@@ -534,7 +534,9 @@ impl Solver for Integrator {
                 Ok(err) if err > 1.0 => {
                     self.stats.rejected_steps += 1;
                     failure = None;
-                    need_jacobian = jacobian_age > 0;
+                    rejections_in_row += 1;
+                    need_jacobian =
+                        jacobian_age > 0 && rejections_in_row >= reuse.rejections_to_refresh();
                     h = control.rejected(h_try, err);
                     continue;
                 }
@@ -542,14 +544,16 @@ impl Solver for Integrator {
             };
 
             // Accepted.
+            rejections_in_row = 0;
             self.stats.steps += 1;
             failure = None;
             jacobian_age += 1;
             let h_next = control.accepted(h_try, err);
             h = h_next.min(max_step);
             // An old Jacobian may be what limits the step: refresh it when the step has to
-            // shrink, and in any case after MAX_JACOBIAN_AGE steps.
-            if (h_next < h_try && jacobian_age > 1) || jacobian_age >= MAX_JACOBIAN_AGE {
+            // shrink (if the policy says so), and in any case after its largest age.
+            let shrinks = h_next < h_try && jacobian_age > 1 && reuse.refresh_on_shrink();
+            if shrinks || jacobian_age >= reuse.max_age() {
                 need_jacobian = true;
             }
 

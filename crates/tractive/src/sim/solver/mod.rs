@@ -38,7 +38,7 @@ pub use error::SolverError;
 pub use integrator::Integrator;
 pub use method::{Solver, StopReason};
 pub use observer::{NoObserver, Observer};
-pub use options::SolverOptions;
+pub use options::{JacobianReuse, SolverOptions};
 pub use output_clock::OutputClock;
 pub use sparsity::Sparsity;
 pub use stats::SolverStats;

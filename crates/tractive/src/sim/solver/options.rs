@@ -2,11 +2,48 @@
 
 use super::error::SolverError;
 
+/// How long the integrator keeps a Jacobian (a W-method keeps its order with an old one; only
+/// its stability and so the step size suffer when the Jacobian has drifted too far).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum JacobianReuse {
+    /// Refreshed after 20 accepted steps, whenever the step has to shrink, and after any
+    /// rejected step taken with an old one: for small systems, where a Jacobian is cheap.
+    #[default]
+    Eager,
+    /// Refreshed after 60 accepted steps and after the second rejection in a row only: for
+    /// large systems, where a finite-difference Jacobian costs as many evaluations of the
+    /// right-hand side as the system has coupled states.
+    Lazy,
+}
+
+impl JacobianReuse {
+    /// Accepted steps after which a Jacobian is refreshed even if the steps went well.
+    pub fn max_age(self) -> usize {
+        match self {
+            JacobianReuse::Eager => 20,
+            JacobianReuse::Lazy => 60,
+        }
+    }
+
+    /// Whether a step that has to shrink refreshes the Jacobian.
+    pub fn refresh_on_shrink(self) -> bool {
+        self == JacobianReuse::Eager
+    }
+
+    /// Rejections in a row, with an old Jacobian, that refresh it.
+    pub fn rejections_to_refresh(self) -> usize {
+        match self {
+            JacobianReuse::Eager => 1,
+            JacobianReuse::Lazy => 2,
+        }
+    }
+}
+
 /// Settings of one integrator.
 ///
 /// Defaults: `relative_tolerance = 1e-5`, `absolute_tolerance = 1e-6` (in the state's SI unit),
 /// no prescribed initial step (estimated at each start), no step limit, `max_steps = 100_000`
-/// per call of `Solver::integrate`.
+/// per call of `Solver::integrate`, eager Jacobian refreshes.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SolverOptions {
     /// Relative local error tolerance, dimensionless, in (0, 1).
@@ -19,6 +56,8 @@ pub struct SolverOptions {
     pub max_step: Option<f64>,
     /// Largest number of step attempts (accepted and rejected) in one `integrate` call.
     pub max_steps: usize,
+    /// When an old Jacobian is refreshed.
+    pub jacobian_reuse: JacobianReuse,
 }
 
 impl Default for SolverOptions {
@@ -29,6 +68,7 @@ impl Default for SolverOptions {
             initial_step: None,
             max_step: None,
             max_steps: 100_000,
+            jacobian_reuse: JacobianReuse::Eager,
         }
     }
 }
