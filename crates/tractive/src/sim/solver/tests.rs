@@ -43,6 +43,7 @@ fn fixed_step(h: f64) -> SolverOptions {
         initial_step: Some(h),
         max_step: Some(h),
         max_steps: 1_000_000,
+        ..SolverOptions::default()
     }
 }
 
@@ -164,6 +165,31 @@ fn robertson_matches_the_reference_with_pinned_work() {
     assert!((210..=222).contains(&stats.steps), "{stats:?}");
     assert!(stats.rejected_steps <= 6, "{stats:?}");
     assert!((34..=36).contains(&stats.jacobian_evaluations), "{stats:?}");
+}
+
+/// The lazy Jacobian reuse still meets the reference on Robertson's problem (a W-method keeps
+/// its order with an old Jacobian), with fewer Jacobians than the eager one.
+#[test]
+fn lazy_jacobian_reuse_keeps_the_accuracy_with_fewer_jacobians() {
+    let eager = SolverOptions {
+        relative_tolerance: 1e-6,
+        absolute_tolerance: 1e-10,
+        ..SolverOptions::default()
+    };
+    let lazy = SolverOptions {
+        jacobian_reuse: JacobianReuse::Lazy,
+        ..eager
+    };
+    let (_, eager_stats) = solve(&mut Robertson, eager, &[1.0, 0.0, 0.0], 40.0);
+    let (y, stats) = solve(&mut Robertson, lazy, &[1.0, 0.0, 0.0], 40.0);
+    let reference = [0.715_827_068_7, 9.185_534_764e-6, 0.284_163_745_7];
+    for (got, want) in y.iter().zip(&reference) {
+        assert!(((got - want) / want).abs() < 1e-5, "{got} vs {want}");
+    }
+    assert!(
+        stats.jacobian_evaluations < eager_stats.jacobian_evaluations,
+        "lazy {stats:?}, eager {eager_stats:?}"
+    );
 }
 
 /// Fires when y₁ rises through zero (the upward relaxation jump of Van der Pol).

@@ -433,12 +433,14 @@ fn jacobian(system: &mut Packed, y: &[f64]) -> DMatrix<f64> {
     jac
 }
 
-/// The restrained wheelset settled on its rails, offset by `lateral` (m), rolling at v (m/s).
+/// The restrained wheelsets settled on their rails, offset by `lateral` (m), rolling at v (m/s).
 fn rolling_restrained(vehicle: &mut MultibodyVehicle, lateral: f64, v: f64) -> VehicleState {
     let mut state = settle(vehicle, &StraightTrack, 0.0).unwrap();
     state.v = v;
-    state.bodies[0].q[Y] += lateral;
-    state.bodies[0].u[PITCH] = v / vehicle.contact().centred_rolling_radius();
+    for &w in vehicle.wheelsets() {
+        state.bodies[w].q[Y] += lateral;
+        state.bodies[w].u[PITCH] = v / vehicle.contact().centred_rolling_radius();
+    }
     state
 }
 
@@ -468,7 +470,7 @@ fn simulated_growth(vehicle: &mut MultibodyVehicle, v: f64, distance: f64) -> f6
         ..SolverOptions::default()
     };
     let mut solver = Integrator::new(y.len(), options).unwrap();
-    let lateral = system.index_of(0, Y);
+    let lateral = system.index_of(vehicle.wheelsets()[0], Y);
     let (mut t, steps) = (0.0, 400);
     let dt = distance / v / steps as f64;
     let (mut first, mut last) = (0.0f64, 0.0f64);
@@ -486,7 +488,13 @@ fn simulated_growth(vehicle: &mut MultibodyVehicle, v: f64, distance: f64) -> f6
 
 #[test]
 fn a_restrained_wheelset_hunts_above_the_critical_speed_of_its_linearised_equations() {
-    let mut vehicle = wheelset(Some([0.5e6, 0.25e6]));
+    let critical = hunts_above_its_linearised_critical_speed(wheelset(Some([0.5e6, 0.25e6])));
+    assert!((critical - 44.0).abs() < 2.0, "{critical:.1} m/s");
+}
+
+/// The linearised critical speed of `vehicle` (m/s), checked by nonlinear runs 5 % below it
+/// (the hunting decays) and 5 % above it (it grows).
+fn hunts_above_its_linearised_critical_speed(mut vehicle: MultibodyVehicle) -> f64 {
     // The linearised critical speed by bisection on the sign of the hunting mode's real part.
     let (mut lo, mut hi) = (5.0, 200.0);
     assert!(hunting_growth(&mut vehicle, lo) < 0.0 && hunting_growth(&mut vehicle, hi) > 0.0);
@@ -507,6 +515,7 @@ fn a_restrained_wheelset_hunts_above_the_critical_speed_of_its_linearised_equati
         below < 1.0 && above > 1.0,
         "critical {critical:.1} m/s: growth {below:.3} below, {above:.3} above"
     );
+    critical
 }
 
 /// Σ of the rails' lateral forces on every wheel after `seconds` at speed v in `curve`, and
