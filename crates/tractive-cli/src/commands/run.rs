@@ -178,11 +178,23 @@ fn print_summary(
         "  peak tractive effort    {:8.1} kN",
         s.peak_tractive_effort_kn
     )?;
+    outln!("  rms main current        {:8.1} A", s.rms_main_current_a)?;
     outln!(
-        "  to 40 / 60 / 80 km/h    {} / {} / {}",
+        "  to 40 / 60 / 80 / 100 km/h  {} / {} / {} / {}",
         opt(s.time_to_40_kmh_s),
         opt(s.time_to_60_kmh_s),
-        opt(s.time_to_80_kmh_s)
+        opt(s.time_to_80_kmh_s),
+        opt(s.time_to_100_kmh_s)
+    )?;
+    let kmh = |v: Option<f64>| {
+        v.map_or("none below 400 km/h".to_string(), |v| {
+            format!("{v:.1} km/h")
+        })
+    };
+    outln!(
+        "  balancing speed         {} (last notch, ruling gradient); motors allow {:.1} km/h",
+        kmh(s.balancing_speed_kmh),
+        s.top_speed_kmh
     )?;
     outln!(
         "  after {:.0} s             {:.1} km/h, {:.0} m",
@@ -195,7 +207,18 @@ fn print_summary(
         s.energy_from_line_mj,
         s.energy_in_starting_resistors_mj
     )?;
-    outln!("  peak wheel creepage     {:8.4}", s.peak_wheel_creepage)?;
+    if let Some(per_km) = s.energy_per_km_kwh {
+        outln!(
+            "  energy per km           {per_km:8.2} kWh/km ({:.1} Wh per tonne-km)",
+            s.energy_per_tonne_km_wh.unwrap_or(f64::NAN)
+        )?;
+    }
+    outln!(
+        "  peak wheel creepage     {:8.4} ({:.1} s above {})",
+        s.peak_wheel_creepage,
+        s.slip_time_s,
+        s.slip_creepage
+    )?;
     if s.overload_trips > 0 {
         outln!(
             "  OVERLOAD RELAY TRIPPED at {:.2} s: the controller dropped to off",

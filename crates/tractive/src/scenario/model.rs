@@ -95,6 +95,9 @@ pub struct Motor {
     pub armature_inductance_h: f64,
     pub field_inductance_h: f64,
     pub rotor_inertia_kgm2: f64,
+    /// Highest speed the motor may run at, rpm: with the gear ratio and the wheel diameter it
+    /// sets the top speed the motors allow.
+    pub max_speed_rpm: f64,
     pub magnetisation: MagnetisationTable,
 }
 

@@ -119,6 +119,19 @@ const ROTOR_INERTIA: Limit = Limit {
     reason: "traction-motor armatures have 10 to 100 kg·m²",
 };
 
+/// Maximum speed of one motor: (0, 10 000] rpm, held in rad/s.
+const MOTOR_MAX_SPEED: Limit = Limit {
+    quantity: "motor maximum speed",
+    min: 0.0,
+    min_allowed: false,
+    max: 10_000.0 * RPM,
+    display_unit: ("rpm", 1.0 / RPM),
+    reason: "DC traction motors run at most about 1000 to 4500 rpm",
+};
+
+/// One revolution per minute in rad/s.
+const RPM: f64 = std::f64::consts::TAU / 60.0;
+
 /// Inertia of one wheelset with its gear wheel: (0, 2000] kg·m².
 const WHEELSET_INERTIA: Limit = Limit {
     quantity: "wheelset inertia",
@@ -465,6 +478,12 @@ pub(super) fn check(s: &Scenario) -> Vec<ScenarioIssue> {
         m.rotor_inertia_kgm2,
         1.0,
         &ROTOR_INERTIA,
+    );
+    c.positive_within(
+        "motor.max_speed_rpm",
+        m.max_speed_rpm,
+        RPM,
+        &MOTOR_MAX_SPEED,
     );
     check_magnetisation(
         &mut c,
@@ -1365,6 +1384,10 @@ mod tests {
             (
                 "[motor]\nfield_inductance_h = 1e-9",
                 "motor.field_inductance_h: winding inductance must be in [0.01, 1000] mH",
+            ),
+            (
+                "[motor]\nmax_speed_rpm = 20000",
+                "motor.max_speed_rpm: motor maximum speed must be in (0, 10000] rpm",
             ),
             (
                 "[motor]\narmature_resistance_ohm = 50",

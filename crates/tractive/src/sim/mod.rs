@@ -4,6 +4,7 @@
 pub mod component;
 pub mod components;
 pub mod dependencies;
+pub mod dwell;
 pub mod findings;
 pub mod ledger;
 pub mod partials;
@@ -11,6 +12,7 @@ pub mod ports;
 mod recorder;
 pub mod recording;
 pub mod run;
+pub mod running_limits;
 pub mod signals;
 pub mod sink;
 pub mod solver;

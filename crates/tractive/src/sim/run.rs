@@ -158,6 +158,15 @@ pub struct Simulation<S = Recording> {
     pub end: Measured,
     /// Controller state at the end.
     pub final_controller: ControllerState,
+    /// Time at each controller position 0..=last, s ([`super::dwell`]).
+    pub time_at_position_s: Vec<f64>,
+    /// Balancing speed at the running notch on the ruling gradient, km/h; `None` when there is
+    /// none below 400 km/h ([`super::running_limits`]).
+    pub balancing_speed_kmh: Option<f64>,
+    /// Top speed the motors allow, km/h.
+    pub motor_top_speed_kmh: f64,
+    /// Mass of the locomotive and its trailing load, t.
+    pub gross_mass_t: f64,
 }
 
 /// A track point the next integration watches.
@@ -512,7 +521,12 @@ fn run_with<S: RowSink, V: Solver>(
     progress(run.t);
     let energy = run.energy(stored_at_start);
     run.findings.check_energy(&energy);
+    let last_position = run.controller.table().last_position();
     Ok(Simulation {
+        time_at_position_s: super::dwell::time_at_positions(&run.events, last_position, run.t),
+        balancing_speed_kmh: super::running_limits::balancing_speed_kmh(scenario),
+        motor_top_speed_kmh: super::running_limits::motor_top_speed_kmh(scenario),
+        gross_mass_t: scenario.locomotive.mass_t + scenario.train.mass_t,
         end: run.system.probe().measure(&run.y),
         final_controller: run.controller.state(),
         recording: run.recorder.sink,

@@ -5,6 +5,7 @@
 use super::run::CaseResult;
 use super::Study;
 use crate::sim::summary::Summary;
+use std::collections::HashMap;
 use std::fmt;
 use toml::Value;
 
@@ -65,14 +66,20 @@ impl StudyTable {
                 row.extend(case.inputs.iter().map(|(_, value)| input_cell(value)));
                 row.push(Cell::Text(result.status.as_str().to_string()));
                 row.push(result.error.clone().map_or(Cell::Empty, Cell::Text));
-                match &result.summary {
-                    Some(summary) => row.extend(
-                        numeric_metrics(summary)
-                            .into_iter()
-                            .map(|(_, v)| v.map_or(Cell::Empty, Cell::Number)),
-                    ),
-                    None => row.extend(metrics.iter().map(|_| Cell::Empty)),
-                }
+                // By name: cases whose controllers have other numbers of positions have other
+                // `time_at_position_s` metrics.
+                let found: HashMap<String, Option<f64>> = result
+                    .summary
+                    .as_ref()
+                    .map(|s| numeric_metrics(s).into_iter().collect())
+                    .unwrap_or_default();
+                row.extend(metrics.iter().map(|name| {
+                    found
+                        .get(name)
+                        .copied()
+                        .flatten()
+                        .map_or(Cell::Empty, Cell::Number)
+                }));
                 row
             })
             .collect();
