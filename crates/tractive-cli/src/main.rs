@@ -75,6 +75,20 @@ enum Command {
         #[arg(long)]
         quiet: bool,
     },
+    /// Minimise or maximise one summary metric over one to three scenario values, subject to
+    /// constraints on other metrics; write the optimum and the path of the search.
+    #[command(after_help = EXIT_CODES)]
+    Optimise {
+        /// Study file (TOML): base scenario, `set`, `[objective]`, `[[parameter]]`,
+        /// `[[constraint]]`, `[search]` (see the README).
+        study: PathBuf,
+        /// Directory for optimum.json, search.csv and the optimum's scenario.toml.
+        #[arg(long, default_value = "optimum")]
+        out: PathBuf,
+        /// No search table and no optimum on the terminal.
+        #[arg(long)]
+        quiet: bool,
+    },
     /// Scenario files.
     Scenario {
         #[command(subcommand)]
@@ -154,6 +168,9 @@ fn main() -> ExitCode {
             jobs,
             quiet,
         } => commands::sweep::sweep(&study, &out, jobs, quiet),
+        Command::Optimise { study, out, quiet } => {
+            commands::optimise::optimise(&study, &out, quiet)
+        }
         Command::Scenario {
             action: ScenarioAction::Default,
         } => {

@@ -3,6 +3,7 @@
 pub mod compare;
 pub mod contact;
 pub mod motor;
+pub mod optimise;
 pub mod run;
 pub mod signals;
 pub mod sweep;

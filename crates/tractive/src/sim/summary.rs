@@ -7,7 +7,7 @@ use serde::Serialize;
 use std::collections::BTreeMap;
 
 /// Key results of a run. Units are in the field names.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Default, Serialize)]
 pub struct Summary {
     pub scenario: String,
     pub duration_s: f64,
@@ -68,7 +68,7 @@ pub struct Summary {
 }
 
 /// Where the line's energy went, MJ, and the relative residual of the balance.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Default, Serialize)]
 pub struct EnergyBalance {
     pub from_line_mj: f64,
     pub circuit_resistive_mj: f64,
@@ -84,6 +84,12 @@ pub struct EnergyBalance {
 }
 
 const MJ: f64 = 1.0e6;
+
+/// The key of `position` in `time_at_position_s`: zero-padded to the digits of the `last`.
+pub fn position_key(position: usize, last: usize) -> String {
+    let digits = last.to_string().len();
+    format!("{position:0digits$}")
+}
 
 /// One kilowatt-hour, J.
 const KWH: f64 = 3.6e6;
@@ -106,12 +112,7 @@ impl Summary {
         let distance_m = sim.end.position - sim.start_position;
         let km = (distance_m > 0.0).then_some(distance_m / 1000.0);
         let per_km_kwh = km.map(|km| e.from_line / KWH / km);
-        let digits = sim
-            .time_at_position_s
-            .len()
-            .saturating_sub(1)
-            .to_string()
-            .len();
+        let last = sim.time_at_position_s.len().saturating_sub(1);
         Summary {
             scenario: name.to_string(),
             duration_s,
@@ -157,7 +158,7 @@ impl Summary {
                 .time_at_position_s
                 .iter()
                 .enumerate()
-                .map(|(p, &t)| (format!("{p:0digits$}"), t))
+                .map(|(p, &t)| (position_key(p, last), t))
                 .collect(),
             energy_balance: EnergyBalance {
                 from_line_mj: e.from_line / MJ,

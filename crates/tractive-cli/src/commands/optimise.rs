@@ -1,0 +1,147 @@
+//! `tractive optimise`: search one to three scenario values for the best metric under
+//! constraints, and write the optimum, its constraint values and the path of the search.
+
+use crate::atomic::{write_file, ResultDir};
+use crate::error::CliError;
+use crate::stdout::outln;
+use std::io::Write;
+use std::path::Path;
+use tractive::study::{Cell, Optimisation};
+
+/// Check the study, search, write `optimum.json`, `search.csv` and the optimum's
+/// `scenario.toml` into `out`, and print the path and the optimum.
+pub fn optimise(study_path: &Path, out: &Path, quiet: bool) -> Result<(), CliError> {
+    let study = Optimisation::load(study_path).map_err(|e| CliError::Input(e.to_string()))?;
+    let result_dir = ResultDir::create(out)?;
+    let dir = result_dir.path();
+    let searched = study.run().map_err(|e| CliError::Failure(e.to_string()))?;
+    let (columns, rows) = study.path_table(&searched);
+    write_text(&dir.join("search.csv"), &csv_text(&columns, &rows)?)?;
+    let report = study.report(&searched);
+    let json = serde_json::to_string_pretty(&report)
+        .map_err(|e| CliError::Failure(format!("optimum.json: {e}")))?;
+    write_text(&dir.join("optimum.json"), &(json + "\n"))?;
+    let best = searched.best.map(|b| &searched.path[b]);
+    if let Some(scenario) = best.and_then(|p| p.detail.scenario_toml.as_ref()) {
+        write_text(&dir.join("scenario.toml"), scenario)?;
+    }
+    result_dir.commit()?;
+
+    if !quiet {
+        print_path(&columns, &rows)?;
+        outln!(
+            "{}: {} runs, {}",
+            report.method,
+            report.runs,
+            report.stopped
+        )?;
+    }
+    let Some(point) = best else {
+        return Err(CliError::Failure(format!(
+            "no run met every constraint ({} runs, see search.csv in {})",
+            report.runs,
+            out.display()
+        )));
+    };
+    if !quiet {
+        let values: Vec<String> = point.detail.overrides.clone();
+        outln!(
+            "optimum (run {}): {} gives {} = {}",
+            report.run.unwrap_or_default(),
+            values.join(", "),
+            report.objective.metric,
+            short(report.objective.value)
+        )?;
+        for c in &report.constraints {
+            let from = c.bound_from.map_or(String::new(), |p| format!(" ({p})"));
+            outln!(
+                "  {} = {} {} {}{from}: met",
+                c.metric,
+                short(c.value),
+                c.relation,
+                short(c.bound)
+            )?;
+        }
+        outln!(
+            "Results in {}: optimum.json, search.csv, scenario.toml",
+            out.display()
+        )?;
+    }
+    Ok(())
+}
+
+/// The path of the search as CSV.
+fn csv_text(columns: &[String], rows: &[Vec<Cell>]) -> Result<String, CliError> {
+    let fail = |e: csv::Error| CliError::Failure(format!("search.csv: {e}"));
+    let mut writer = csv::Writer::from_writer(Vec::new());
+    writer.write_record(columns).map_err(fail)?;
+    for row in rows {
+        writer
+            .write_record(row.iter().map(Cell::to_string))
+            .map_err(fail)?;
+    }
+    let bytes = writer
+        .into_inner()
+        .map_err(|e| CliError::Failure(format!("search.csv: {e}")))?;
+    String::from_utf8(bytes).map_err(|e| CliError::Failure(format!("search.csv: {e}")))
+}
+
+fn write_text(path: &Path, text: &str) -> Result<(), CliError> {
+    write_file(path, |w| w.write_all(text.as_bytes())).map_err(|e| {
+        let name = path.file_name().unwrap_or_default().to_string_lossy();
+        CliError::Failure(format!("cannot write {name}: {e}"))
+    })
+}
+
+/// The path of the search on the terminal, the error column left out.
+fn print_path(columns: &[String], rows: &[Vec<Cell>]) -> Result<(), CliError> {
+    let shown = columns.len() - 1;
+    let cells: Vec<Vec<String>> = rows
+        .iter()
+        .map(|row| {
+            row[..shown]
+                .iter()
+                .map(|cell| match cell {
+                    Cell::Number(x) => short(Some(*x)),
+                    Cell::Text(text) => text.clone(),
+                    Cell::Empty => "-".into(),
+                })
+                .collect()
+        })
+        .collect();
+    let widths: Vec<usize> = (0..shown)
+        .map(|j| {
+            cells
+                .iter()
+                .map(|row| row[j].chars().count())
+                .chain([columns[j].chars().count()])
+                .max()
+                .unwrap_or(0)
+        })
+        .collect();
+    let line = |fields: &[String]| {
+        fields
+            .iter()
+            .zip(&widths)
+            .map(|(f, w)| format!("{f:>w$}"))
+            .collect::<Vec<_>>()
+            .join("  ")
+    };
+    outln!("{}", line(&columns[..shown]))?;
+    for row in &cells {
+        outln!("{}", line(row))?;
+    }
+    Ok(())
+}
+
+/// A number to at most four decimals (a failed run's cost in scientific notation), `-` for none.
+fn short(x: Option<f64>) -> String {
+    match x {
+        None => "-".into(),
+        Some(x) if x.abs() >= 1e9 => format!("{x:e}"),
+        Some(x) => format!("{x:.4}")
+            .trim_end_matches('0')
+            .trim_end_matches('.')
+            .to_string(),
+    }
+}
