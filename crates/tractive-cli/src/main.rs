@@ -71,6 +71,11 @@ enum Command {
         /// Worker threads; 0 uses every core.
         #[arg(long, default_value_t = 0)]
         jobs: usize,
+        /// Take the cases an earlier (interrupted) sweep into the same --out finished from its
+        /// journal (--out/.sweep-journal/, by a hash of each case's resolved scenario) and run
+        /// only the others.
+        #[arg(long)]
+        resume: bool,
         /// No progress bar and no table on the terminal.
         #[arg(long)]
         quiet: bool,
@@ -166,8 +171,9 @@ fn main() -> ExitCode {
             study,
             out,
             jobs,
+            resume,
             quiet,
-        } => commands::sweep::sweep(&study, &out, jobs, quiet),
+        } => commands::sweep::sweep(&study, &out, jobs, resume, quiet),
         Command::Optimise { study, out, quiet } => {
             commands::optimise::optimise(&study, &out, quiet)
         }

@@ -141,3 +141,49 @@ fn a_failed_case_is_recorded_and_the_others_run() {
     assert!(error.contains("drive.gear_ratio"), "{error}");
     assert!(out.join("cases/0003/summary.json").exists());
 }
+
+#[test]
+fn resume_takes_finished_cases_from_the_journal_and_gives_the_same_results() {
+    let study = |ratios: &str| {
+        format!(
+            "set = [\"simulation.duration_s=10\"]\n[[vary]]\npath = \"drive.gear_ratio\"\n\
+             values = [{ratios}]\n"
+        )
+    };
+    let run = |dir: &Path, text: &str, resume: bool| {
+        let file = dir.join("study.toml");
+        std::fs::write(&file, text).unwrap();
+        let out = dir.join("out");
+        let mut args = vec!["sweep", file.to_str().unwrap(), "--jobs", "2"];
+        args.extend(["--out", out.to_str().unwrap()]);
+        if resume {
+            args.push("--resume");
+        }
+        tractive(&args)
+    };
+    // A sweep that stopped after two of its four cases: the journal holds those two.
+    let resumed = tempfile::tempdir().unwrap();
+    assert!(run(resumed.path(), &study("4.0, 5.0"), false)
+        .status
+        .success());
+    let o = run(resumed.path(), &study("4.0, 4.5, 5.0, 5.5"), true);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        stdout.contains("2 of 4 cases taken from .sweep-journal, 2 run"),
+        "{stdout}"
+    );
+    // The same table as a sweep that ran every case.
+    let fresh = tempfile::tempdir().unwrap();
+    assert!(run(fresh.path(), &study("4.0, 4.5, 5.0, 5.5"), false)
+        .status
+        .success());
+    let table = |dir: &Path| std::fs::read_to_string(dir.join("out/study.csv")).unwrap();
+    assert_eq!(table(resumed.path()), table(fresh.path()));
+    // Resuming a finished sweep runs nothing; without --resume the journal starts afresh.
+    let o = run(resumed.path(), &study("4.0, 4.5, 5.0, 5.5"), true);
+    assert!(String::from_utf8_lossy(&o.stdout).contains("4 of 4 cases taken"));
+    assert!(run(resumed.path(), &study("4.0"), false).status.success());
+    let journal = std::fs::read_dir(resumed.path().join("out/.sweep-journal")).unwrap();
+    assert_eq!(journal.count(), 1);
+}

@@ -5,10 +5,15 @@ use crate::atomic::{write_file, ResultDir};
 use crate::error::CliError;
 use crate::progress::CaseProgress;
 use crate::stdout::outln;
+use std::collections::HashMap;
 use std::io::{self, Write};
 use std::path::Path;
 use std::time::Instant;
+use tractive::study::resume::{case_key, Journal};
 use tractive::study::{CaseResult, CaseStatus, Cell, Study, StudyTable};
+
+/// The journal of finished cases inside `--out`, for `--resume`.
+pub const JOURNAL: &str = ".sweep-journal";
 
 /// The metrics of the end-of-sweep table and the plots: column and heading.
 pub const KEY_METRICS: [(&str, &str); 4] = [
@@ -19,20 +24,73 @@ pub const KEY_METRICS: [(&str, &str); 4] = [
 ];
 
 /// Check the study, run its cases on `jobs` threads (0: every core) and write the results.
-pub fn sweep(study_path: &Path, out: &Path, jobs: usize, quiet: bool) -> Result<(), CliError> {
+///
+/// Each finished case is recorded in `out/.sweep-journal/` as it finishes; with `resume`, the
+/// cases recorded there (by the hash of their resolved scenario) are taken from it instead of
+/// run, so an interrupted sweep goes on where it stopped. Without `resume` the journal starts
+/// afresh.
+pub fn sweep(
+    study_path: &Path,
+    out: &Path,
+    jobs: usize,
+    resume: bool,
+    quiet: bool,
+) -> Result<(), CliError> {
     let study = Study::load(study_path).map_err(|e| CliError::Input(e.to_string()))?;
+    let journal = Journal::new(&out.join(JOURNAL));
+    let journal_error =
+        |e: io::Error| CliError::Failure(format!("{}: {e}", out.join(JOURNAL).display()));
+    let mut done = if resume {
+        journal.recorded_cases(&study.cases)
+    } else {
+        journal.clear().map_err(journal_error)?;
+        HashMap::new()
+    };
     let result_dir = ResultDir::create(out)?;
     let dir = result_dir.path();
-    let progress = CaseProgress::new(study.cases.len(), quiet);
+    let remaining = Study {
+        cases: study
+            .cases
+            .iter()
+            .filter(|c| !done.contains_key(&c.number))
+            .cloned()
+            .collect(),
+        ..study.clone()
+    };
+    let progress = CaseProgress::new(remaining.cases.len(), quiet);
     let started = Instant::now();
-    let results = study
-        .run(jobs, &|_| {
+    let keys: HashMap<usize, String> = remaining
+        .cases
+        .iter()
+        .filter_map(|c| Some((c.number, case_key(c)?)))
+        .collect();
+    let ran = remaining
+        .run(jobs, &|result| {
+            if let Some(key) = keys.get(&result.number) {
+                if let Err(e) = journal.record(key, result) {
+                    writeln!(
+                        io::stderr(),
+                        "warning: case {}: not recorded for --resume: {e}",
+                        result.number
+                    )
+                    .ok();
+                }
+            }
             progress.case_done();
             crate::interrupt::checkpoint();
         })
         .map_err(|e| CliError::Failure(e.to_string()))?;
     let wall = started.elapsed();
     progress.finish();
+    let resumed = done.len();
+    for result in ran {
+        done.insert(result.number, result);
+    }
+    let results: Vec<CaseResult> = study
+        .cases
+        .iter()
+        .filter_map(|c| done.remove(&c.number))
+        .collect();
 
     let table = StudyTable::of(&study, &results);
     write_text(&dir.join("study.csv"), &csv_text(&table)?)?;
@@ -48,6 +106,13 @@ pub fn sweep(study_path: &Path, out: &Path, jobs: usize, quiet: bool) -> Result<
         .count();
     if !quiet {
         print_table(&study, &table)?;
+        if resume {
+            outln!(
+                "{resumed} of {} cases taken from {JOURNAL}, {} run",
+                results.len(),
+                results.len() - resumed
+            )?;
+        }
         outln!(
             "{ok} of {} cases ok in {:.1} s. Results in {}: study.csv, study.toml, cases/, {} plot files",
             results.len(),

@@ -3,11 +3,11 @@
 use super::run::{EventKind, Simulation};
 use super::solver::SolverStats;
 use super::tracker::SLIP_CREEPAGE;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
 /// Key results of a run. Units are in the field names.
-#[derive(Debug, Clone, PartialEq, Default, Serialize)]
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct Summary {
     pub scenario: String,
     pub duration_s: f64,
@@ -68,7 +68,7 @@ pub struct Summary {
 }
 
 /// Where the line's energy went, MJ, and the relative residual of the balance.
-#[derive(Debug, Clone, PartialEq, Default, Serialize)]
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct EnergyBalance {
     pub from_line_mj: f64,
     pub circuit_resistive_mj: f64,

@@ -11,7 +11,7 @@ use crate::control::Measured;
 /// Speeds whose first crossing time and distance the summary reports, km/h.
 pub const MILESTONE_SPEEDS_KMH: [f64; 4] = [40.0, 60.0, 80.0, 100.0];
 
-/// Creepage beyond which a wheel counts as slipping (macro-slip), -. [est]: the dry default
+/// Creepage beyond which a wheel counts as slipping (macro-slip), -. \[est\]: the dry default
 /// start-up stays below 0.003 (micro-slip, where Polach's creep force still rises), while a
 /// wheel slipping on the wet rail (`scenarios/wet_rail_wheel_slip.toml`) runs far past it.
 pub const SLIP_CREEPAGE: f64 = 0.02;

@@ -15,6 +15,7 @@ mod error;
 mod file;
 pub mod optimise;
 mod random;
+pub mod resume;
 mod run;
 mod table;
 

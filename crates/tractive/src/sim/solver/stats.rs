@@ -1,7 +1,7 @@
 //! Work counters of an integrator.
 
 /// Counters accumulated over the whole life of a solver (an `Integrator` or another `Solver`).
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct SolverStats {
     /// Accepted steps.
     pub steps: usize,

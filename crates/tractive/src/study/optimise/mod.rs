@@ -7,7 +7,7 @@
 //! (`metric` with `at_most` or `at_least`, a number or the scenario path of a number read from
 //! each run's scenario, e.g. `at_most = "control.overload_current_a"`) and optional `[search]`
 //! settings (`max_runs`, `penalty`, `cost_tolerance`). Metrics are the study table's columns
-//! ([`super::numeric_metrics`]). [`Optimisation::load`] checks everything before any run; how
+//! ([`super::StudyTable`]). [`Optimisation::load`] checks everything before any run; how
 //! the search treats constraints is in [`search`].
 
 mod file;
@@ -225,7 +225,7 @@ impl Optimisation {
             if let Some(parameter) = parameter(&place, entry, &mut report) {
                 for end in [parameter.dimension.lo, parameter.dimension.hi] {
                     let set = format!("{}={}", entry.path, number_text(end, entry.integer));
-                    if let Err(e) = optimisation.scenario(&[set.clone()]) {
+                    if let Err(e) = optimisation.scenario(std::slice::from_ref(&set)) {
                         let first = e.lines().next().unwrap_or_default().to_string();
                         report(format!("{place}.bounds"), format!("{set}: {first}"));
                     }

@@ -131,7 +131,7 @@ const BUDGET: &str = "run budget used";
 pub fn search<T: Clone>(
     dimensions: &[Dimension],
     settings: &Settings,
-    evaluate: &mut dyn FnMut(&[f64]) -> (Outcome, T),
+    evaluate: &mut Evaluate<'_, T>,
 ) -> Result<Searched<T>, SearchError> {
     let problem = Penalised {
         dimensions,
@@ -198,11 +198,14 @@ fn violation(relation: Relation, value: Option<f64>, bound: f64) -> f64 {
     excess.max(0.0) / scale
 }
 
+/// The evaluation of a point: its outcome and what else it returns.
+type Evaluate<'a, T> = dyn FnMut(&[f64]) -> (Outcome, T) + 'a;
+
 /// The penalised problem handed to argmin, keeping every distinct point.
 struct Penalised<'a, T> {
     dimensions: &'a [Dimension],
     settings: &'a Settings,
-    evaluate: RefCell<&'a mut dyn FnMut(&[f64]) -> (Outcome, T)>,
+    evaluate: RefCell<&'a mut Evaluate<'a, T>>,
     path: RefCell<Vec<Point<T>>>,
 }
 
