@@ -187,3 +187,77 @@ fn resume_takes_finished_cases_from_the_journal_and_gives_the_same_results() {
     let journal = std::fs::read_dir(resumed.path().join("out/.sweep-journal")).unwrap();
     assert_eq!(journal.count(), 1);
 }
+
+#[cfg(unix)]
+#[test]
+fn a_sweep_stopped_by_sigint_resumes_where_it_stopped() {
+    let dir = tempfile::tempdir().unwrap();
+    // 100 short cases on one thread: seconds of work, stopped after its first case.
+    let study = dir.path().join("study.toml");
+    std::fs::write(
+        &study,
+        "set = [\"simulation.duration_s=10\"]\n[[vary]]\npath = \"train.mass_t\"\n\
+         from = 100\nto = 500\nsteps = 100\n",
+    )
+    .unwrap();
+    let out = dir.path().join("out");
+    let args = [
+        "sweep",
+        study.to_str().unwrap(),
+        "--quiet",
+        "--jobs",
+        "1",
+        "--out",
+        out.to_str().unwrap(),
+    ];
+    let mut child = Command::new(env!("CARGO_BIN_EXE_tractive"))
+        .args(args)
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let journal = out.join(".sweep-journal");
+    let recorded = || {
+        std::fs::read_dir(&journal).map_or(0, |entries| {
+            entries
+                .filter(|e| {
+                    e.as_ref()
+                        .unwrap()
+                        .path()
+                        .extension()
+                        .is_some_and(|x| x == "json")
+                })
+                .count()
+        })
+    };
+    while recorded() == 0 {
+        assert!(child.try_wait().unwrap().is_none(), "the sweep ended early");
+        std::thread::sleep(std::time::Duration::from_millis(2));
+    }
+    let status = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let o = child.wait_with_output().unwrap();
+    assert_eq!(o.status.code(), Some(130), "{}", stderr(&o));
+    assert!(
+        !out.join("study.csv").exists(),
+        "no results table after the interruption"
+    );
+    let finished = recorded();
+    assert!((1..100).contains(&finished), "{finished} cases recorded");
+
+    let mut resumed = args.to_vec();
+    resumed.retain(|a| *a != "--quiet");
+    resumed.push("--resume");
+    let o = tractive(&resumed);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    let taken = format!(
+        "{finished} of 100 cases taken from .sweep-journal, {} run",
+        100 - finished
+    );
+    assert!(stdout.contains(&taken), "{taken} in {stdout}");
+    let table = std::fs::read_to_string(out.join("study.csv")).unwrap();
+    assert_eq!(table.lines().count(), 101);
+}
