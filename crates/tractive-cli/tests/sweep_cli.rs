@@ -261,3 +261,41 @@ fn a_sweep_stopped_by_sigint_resumes_where_it_stopped() {
     let table = std::fs::read_to_string(out.join("study.csv")).unwrap();
     assert_eq!(table.lines().count(), 101);
 }
+
+#[test]
+fn two_varied_parameters_get_a_heat_map_of_each_key_metric() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = sweep(
+        dir.path(),
+        "set = [\"simulation.duration_s=10\"]\n\
+         [[vary]]\npath = \"drive.gear_ratio\"\nvalues = [4.0, 5.0]\n\
+         [[vary]]\npath = \"train.mass_t\"\nvalues = [200, 300, 400]\n",
+        "2",
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let plots = dir.path().join("out/plots");
+    for metric in [
+        "time_to_80_kmh_s",
+        "peak_main_current_a",
+        "energy_from_line_mj",
+    ] {
+        let svg = std::fs::read_to_string(plots.join(format!("heatmap_{metric}.svg"))).unwrap();
+        assert!(svg.contains("drive.gear_ratio") && svg.contains("train.mass_t"));
+        assert!(plots.join(format!("heatmap_{metric}.png")).is_file());
+    }
+    // One varied parameter: no heat map.
+    let o = sweep(
+        dir.path(),
+        "set = [\"simulation.duration_s=10\"]\n[[vary]]\npath = \"drive.gear_ratio\"\nvalues = [4.0, 5.0]\n",
+        "2",
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let heat_maps = std::fs::read_dir(dir.path().join("out/plots"))
+        .unwrap()
+        .filter(|e| {
+            let name = e.as_ref().unwrap().file_name();
+            name.to_string_lossy().starts_with("heatmap_")
+        })
+        .count();
+    assert_eq!(heat_maps, 0);
+}

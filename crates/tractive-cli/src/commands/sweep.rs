@@ -96,8 +96,11 @@ pub fn sweep(
     write_text(&dir.join("study.csv"), &csv_text(&table)?)?;
     write_text(&dir.join("study.toml"), &study.resolved_toml())?;
     write_cases(&study, &results, &dir.join("cases"))?;
-    let figures = crate::plot::write_sweep_figures(&study, &table, &dir.join("plots"))
-        .map_err(|e| CliError::Failure(format!("plots: {e}")))?;
+    let plots = dir.join("plots");
+    let plot_error = |e: crate::plot::PlotError| CliError::Failure(format!("plots: {e}"));
+    let mut figures =
+        crate::plot::write_sweep_figures(&study, &table, &plots).map_err(plot_error)?;
+    figures.extend(crate::plot::write_heat_maps(&study, &table, &plots).map_err(plot_error)?);
     result_dir.commit()?;
 
     let ok = results

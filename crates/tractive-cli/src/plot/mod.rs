@@ -7,6 +7,7 @@ mod contact_spec;
 mod decimate;
 mod draw;
 mod figure;
+mod heatmap;
 mod legend;
 mod output;
 mod range;
@@ -23,6 +24,7 @@ use plotters::style::{register_font, FontStyle};
 
 pub use self::contact_spec::{CONTACT_GEOMETRY_FIGURES, CREEP_FIGURES};
 use self::figure::Figure;
+pub use self::heatmap::write_heat_maps;
 use self::output::{Format, OutputFailure};
 pub use self::spec::FigureSpec;
 use self::spec::FIGURES;
