@@ -12,9 +12,10 @@ use tractive::study::{Cell, Optimisation};
 /// `scenario.toml` into `out`, and print the path and the optimum.
 pub fn optimise(study_path: &Path, out: &Path, quiet: bool) -> Result<(), CliError> {
     let study = Optimisation::load(study_path).map_err(|e| CliError::Input(e.to_string()))?;
+    // No temporary result during the search: a signal ends the program at once.
+    let searched = study.run().map_err(|e| CliError::Failure(e.to_string()))?;
     let result_dir = ResultDir::create(out)?;
     let dir = result_dir.path();
-    let searched = study.run().map_err(|e| CliError::Failure(e.to_string()))?;
     let (columns, rows) = study.path_table(&searched);
     write_text(&dir.join("search.csv"), &csv_text(&columns, &rows)?)?;
     let report = study.report(&searched);

@@ -11,7 +11,7 @@
 //! rises: their one crossing is found by bisection.
 
 use crate::control::{ControllerState, PositionTable};
-use crate::electric::circuit::{steady_state, torques, CircuitSetting};
+use crate::electric::circuit::{steady_state, torques, CircuitParams, CircuitSetting};
 use crate::scenario::{ControlMode, Scenario};
 use crate::track::GRAVITY;
 use crate::train::RunningResistance;
@@ -51,14 +51,18 @@ pub fn running_notch(s: &Scenario) -> ControllerState {
 
 /// Steady tractive effort at the rails at speed v (m/s), F = Σ_j i·η·k(I_sz)·I_t / r with the
 /// steady currents at motor speeds ω_m = i·v/r, N; `None` if the circuit has no solution.
-pub fn steady_effort(s: &Scenario, setting: &CircuitSetting, v: f64) -> Option<f64> {
-    let params = s.circuit_params().ok()?;
+pub fn steady_effort(
+    s: &Scenario,
+    params: &CircuitParams,
+    setting: &CircuitSetting,
+    v: f64,
+) -> Option<f64> {
     let radius = s.locomotive.wheel_diameter_m / 2.0;
     let (i, eta) = (s.drive.gear_ratio, s.drive.gear_efficiency);
     let speeds = vec![i * v / radius; s.locomotive.wheelsets];
-    let currents = steady_state(&params, setting, &speeds).ok()?;
+    let currents = steady_state(params, setting, &speeds).ok()?;
     let mut motor_torques = vec![0.0; speeds.len()];
-    torques(&params, &currents, &mut motor_torques);
+    torques(params, &currents, &mut motor_torques);
     Some(motor_torques.iter().map(|m| i * eta * m / radius).sum())
 }
 
@@ -84,7 +88,8 @@ pub fn ruling_gradient(s: &Scenario) -> f64 {
 pub fn balancing_speed_kmh(s: &Scenario) -> Option<f64> {
     let table = PositionTable::from_scenario(&s.circuit);
     let setting = table.setting(running_notch(s))?;
-    let surplus = |v: f64| Some(steady_effort(s, &setting, v)? - steady_resistance(s, v));
+    let params = s.circuit_params().ok()?;
+    let surplus = |v: f64| Some(steady_effort(s, &params, &setting, v)? - steady_resistance(s, v));
     let (mut low, mut high) = (0.0, SEARCH_LIMIT);
     if surplus(low)? <= 0.0 || surplus(high)? >= 0.0 {
         return None;
@@ -128,7 +133,8 @@ mod tests {
         let setting = PositionTable::from_scenario(&s.circuit)
             .setting(notch)
             .unwrap();
-        let effort = steady_effort(&s, &setting, vb).unwrap();
+        let params = s.circuit_params().unwrap();
+        let effort = steady_effort(&s, &params, &setting, vb).unwrap();
         let resistance = steady_resistance(&s, vb);
         assert!((effort - resistance).abs() < 1e-6 * resistance);
         // On the flat, 304 t: r(v)·m by hand at the balancing speed.

@@ -381,8 +381,8 @@ impl Optimisation {
         }
     }
 
-    /// The path of the search as a table: `run`, the parameters, `status`, `feasible`, `cost`,
-    /// the objective, each constraint's value and bound, `error`.
+    /// The path of the search as a table: `run`, the parameters, `status`, `feasible`, `cost`
+    /// (empty for a failed run), the objective, each constraint's value and bound, `error`.
     pub fn path_table(&self, searched: &Searched<Run>) -> (Vec<String>, Vec<Vec<Cell>>) {
         let mut columns = vec!["run".to_string()];
         columns.extend(self.parameters.iter().map(|p| p.path.clone()));
@@ -403,7 +403,11 @@ impl Optimisation {
                 row.extend(point.values.iter().map(|&v| Cell::Number(v)));
                 row.push(Cell::Text(point.detail.result.status.as_str().into()));
                 row.push(Cell::Text(point.feasible.to_string()));
-                row.push(Cell::Number(point.cost));
+                row.push(if point.cost == search::FAILED {
+                    Cell::Empty
+                } else {
+                    Cell::Number(point.cost)
+                });
                 row.push(number(point.outcome.objective));
                 for &(value, bound) in &point.outcome.constraints {
                     row.push(number(value));
@@ -444,7 +448,9 @@ impl Optimisation {
                         Bound::Value(_) => None,
                     },
                     value,
-                    satisfied: best.is_some(),
+                    satisfied: value
+                        .zip(bound)
+                        .is_some_and(|(g, b)| c.relation.holds(g, b)),
                 }
             })
             .collect();

@@ -16,7 +16,7 @@
 //! **Integer parameters** are rounded before evaluation; once the method has stopped, the best
 //! point's integer neighbours (±1 in each integer parameter) are tried until none is better.
 
-use argmin::core::{CostFunction, Error, Executor, State};
+use argmin::core::{CostFunction, Error, Executor, State, TerminationReason};
 use argmin::solver::goldensectionsearch::GoldenSectionSearch;
 use argmin::solver::neldermead::NelderMead;
 use std::cell::RefCell;
@@ -58,6 +58,14 @@ pub enum Relation {
 }
 
 impl Relation {
+    /// Whether g meets bound b.
+    pub fn holds(self, g: f64, b: f64) -> bool {
+        match self {
+            Relation::AtMost => g <= b,
+            Relation::AtLeast => g >= b,
+        }
+    }
+
     /// `<=` or `>=`.
     pub fn symbol(self) -> &'static str {
         match self {
@@ -133,6 +141,9 @@ pub fn search<T: Clone>(
     settings: &Settings,
     evaluate: &mut Evaluate<'_, T>,
 ) -> Result<Searched<T>, SearchError> {
+    if dimensions.is_empty() {
+        return Err(SearchError("there is no parameter to search over".into()));
+    }
     let problem = Penalised {
         dimensions,
         settings,
@@ -357,11 +368,14 @@ fn nelder_mead<T: Clone>(problem: &Penalised<'_, T>) -> Result<String, Error> {
     let result = Executor::new(CostOf(problem), solver)
         .configure(|state| state.max_iters(problem.settings.max_runs as u64))
         .run()?;
-    Ok(format!(
-        "{:?} after {} iterations (cost spread tolerance {tolerance})",
-        result.state().get_termination_reason(),
-        result.state().get_iter()
-    ))
+    let iterations = result.state().get_iter();
+    Ok(match result.state().get_termination_reason() {
+        Some(TerminationReason::SolverConverged) => format!(
+            "converged: the vertices' costs agree within {tolerance} after {iterations} iterations"
+        ),
+        Some(reason) => format!("stopped: {reason} after {iterations} iterations"),
+        None => format!("stopped after {iterations} iterations"),
+    })
 }
 
 /// The problem by reference, as the simplex method takes it.
@@ -474,6 +488,7 @@ mod tests {
         )
         .unwrap();
         assert_eq!(found.method, "Nelder-Mead");
+        assert!(found.stopped.starts_with("converged"), "{}", found.stopped);
         let x = optimum(&found);
         assert!(
             (x[0] - 0.5).abs() < 2e-3 && (x[1] - 1.5).abs() < 2e-3,
@@ -498,6 +513,16 @@ mod tests {
         .unwrap();
         assert_eq!(optimum(&found), [6.0]);
         assert!(found.path.iter().all(|p| p.values[0].fract() == 0.0));
+    }
+
+    #[test]
+    fn no_parameter_is_an_error_not_a_run() {
+        let mut f = analytic(|_| 0.0, |_| vec![]);
+        let error = search(&[], &settings(Sense::Minimise, vec![]), &mut f).unwrap_err();
+        assert_eq!(
+            error.to_string(),
+            "the search failed: there is no parameter to search over"
+        );
     }
 
     #[test]
