@@ -25,7 +25,8 @@ Exit codes:
      --out is then left as it was
   2  bad input: an option, a scenario value or an input file (missing, unreadable or
      malformed) is unusable; nothing is run and nothing is written
-  130, 143  stopped by SIGINT (Ctrl-C) or SIGTERM; no partial result is left behind";
+  130, 143  stopped by SIGINT (Ctrl-C) or SIGTERM; no partial result is left behind (a
+     sweep keeps the journal of its finished cases for --resume)";
 
 /// Electromechanical simulation of an electric rail vehicle pulling its train.
 #[derive(Parser, Debug)]
