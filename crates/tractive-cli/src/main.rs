@@ -25,7 +25,8 @@ Exit codes:
      --out is then left as it was
   2  bad input: an option, a scenario value or an input file (missing, unreadable or
      malformed) is unusable; nothing is run and nothing is written
-  130, 143  stopped by SIGINT (Ctrl-C) or SIGTERM; no partial result is left behind";
+  130, 143  stopped by SIGINT (Ctrl-C) or SIGTERM; no partial result is left behind (a
+     sweep keeps the journal of its finished cases for --resume)";
 
 /// Electromechanical simulation of an electric rail vehicle pulling its train.
 #[derive(Parser, Debug)]
@@ -71,7 +72,26 @@ enum Command {
         /// Worker threads; 0 uses every core.
         #[arg(long, default_value_t = 0)]
         jobs: usize,
+        /// Take the cases an earlier (interrupted) sweep into the same --out finished from its
+        /// journal (--out/.sweep-journal/, by a hash of each case's resolved scenario) and run
+        /// only the others.
+        #[arg(long)]
+        resume: bool,
         /// No progress bar and no table on the terminal.
+        #[arg(long)]
+        quiet: bool,
+    },
+    /// Minimise or maximise one summary metric over one to three scenario values, subject to
+    /// constraints on other metrics; write the optimum and the path of the search.
+    #[command(after_help = EXIT_CODES)]
+    Optimise {
+        /// Study file (TOML): base scenario, `set`, `[objective]`, `[[parameter]]`,
+        /// `[[constraint]]`, `[search]` (see the README).
+        study: PathBuf,
+        /// Directory for optimum.json, search.csv and the optimum's scenario.toml.
+        #[arg(long, default_value = "optimum")]
+        out: PathBuf,
+        /// No search table and no optimum on the terminal.
         #[arg(long)]
         quiet: bool,
     },
@@ -152,8 +172,12 @@ fn main() -> ExitCode {
             study,
             out,
             jobs,
+            resume,
             quiet,
-        } => commands::sweep::sweep(&study, &out, jobs, quiet),
+        } => commands::sweep::sweep(&study, &out, jobs, resume, quiet),
+        Command::Optimise { study, out, quiet } => {
+            commands::optimise::optimise(&study, &out, quiet)
+        }
         Command::Scenario {
             action: ScenarioAction::Default,
         } => {

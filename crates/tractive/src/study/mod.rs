@@ -13,13 +13,16 @@ mod case;
 mod dimension;
 mod error;
 mod file;
+pub mod optimise;
 mod random;
+pub mod resume;
 mod run;
 mod table;
 
 pub use case::Case;
 pub use dimension::Dimension;
 pub use error::{StudyError, StudyIssue};
+pub use optimise::Optimisation;
 pub use random::SplitMix64;
 pub use run::{CaseResult, CaseStatus, WorkersError};
 pub use table::{Cell, StudyTable};
