@@ -597,3 +597,22 @@ fn a_bad_irregularity_file_is_refused_naming_its_line_and_column() {
     assert!(stderr(&o).contains(&expected), "{}", stderr(&o));
     assert!(!out.exists(), "nothing written");
 }
+
+#[test]
+fn a_multibody_run_writes_the_3d_vehicles_plots() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = short_run(dir.path(), &["--set", "vehicle.model=multibody"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for stem in [
+        "fig13_lateral_contact_force",
+        "axle_loads",
+        "wheelset_lateral",
+        "derailment_quotient",
+    ] {
+        for ext in ["svg", "png"] {
+            let file = dir.path().join("plots").join(format!("{stem}.{ext}"));
+            let size = std::fs::metadata(&file).map(|m| m.len()).unwrap_or(0);
+            assert!(size > 1000, "{} has {size} bytes", file.display());
+        }
+    }
+}

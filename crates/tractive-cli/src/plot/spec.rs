@@ -288,6 +288,21 @@ pub const FIGURES: &[FigureSpec] = &[
             &[solid("Q_1L"), dashed("Q_2L"), solid("Q_3L"), dashed("Q_4L")],
         )],
     ),
+    FigureSpec {
+        stem: "derailment_quotient",
+        title: "Derailment quotient Y/Q of the leading wheelsets along the track",
+        x_signal: "x_w1",
+        x: Axis::plain("Chainage of wheelset 1", "m"),
+        panels: &[panel(
+            Axis::plain("Y/Q, Y towards the field side", "-"),
+            &[
+                solid("YQ_1L"),
+                dashed("YQ_1R"),
+                solid("YQ_3L"),
+                dashed("YQ_3R"),
+            ],
+        )],
+    },
     over_time(
         "wheelset_lateral",
         "Lateral displacement and yaw of the wheelsets",
