@@ -32,6 +32,17 @@ pub struct Findings {
 }
 
 impl Findings {
+    /// Warn when a wheel's Y/Q passed Nadal's flange-climb limit (`ratio` its largest Y/Q over
+    /// that limit): the criterion is a conservative one, so it is a warning, not a failure.
+    pub fn check_flange_climb(&mut self, ratio: f64) {
+        if ratio > 1.0 {
+            self.warnings.push(format!(
+                "a wheel's Y/Q reached {ratio:.2} times Nadal's flange-climb limit at its \
+                 contact angle: its flange may climb the rail (see the YQ_ signals)"
+            ));
+        }
+    }
+
     /// Check the energy accounts at the end of a run: the balance closes within
     /// [`MAX_ENERGY_RESIDUAL`], and no loss or work against a resistance is negative.
     pub fn check_energy(&mut self, energy: &EnergyAccount) {

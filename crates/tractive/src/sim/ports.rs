@@ -40,6 +40,8 @@ pub struct WheelsetPort {
     pub left_contact_force: f64,
     /// Longitudinal creepage ξ of the left wheel, -.
     pub creepage: f64,
+    /// The larger of the two wheels' Y/Q over Nadal's flange-climb limit, - (multibody vehicle).
+    pub flange_climb_ratio: f64,
 }
 
 /// The vehicle body.

@@ -527,6 +527,9 @@ fn run_with<S: RowSink, V: Solver>(
     progress(run.t);
     let energy = run.energy(stored_at_start);
     run.findings.check_energy(&energy);
+    let tracked = run.system.tracked().with_peaks_of(&run.recorder.peaks);
+    run.findings
+        .check_flange_climb(tracked.peak_flange_climb_ratio);
     let last_position = run.controller.table().last_position();
     Ok(Simulation {
         time_at_position_s: super::dwell::time_at_positions(&run.events, last_position, run.t),
@@ -542,7 +545,7 @@ fn run_with<S: RowSink, V: Solver>(
         energy,
         events: run.events,
         stats: integrator.stats(),
-        tracked: run.system.tracked().with_peaks_of(&run.recorder.peaks),
+        tracked,
         start_position,
     })
 }

@@ -53,6 +53,9 @@ pub struct Summary {
     pub slip_time_s: f64,
     /// The creepage threshold of `slip_time_s`, -.
     pub slip_creepage: f64,
+    /// Largest Y/Q of any wheel over Nadal's flange-climb limit at its contact angle (above 1 a
+    /// flange may climb; zero without flange contact, and for the longitudinal model), -.
+    pub peak_flange_climb_ratio: f64,
     pub notches: usize,
     pub overload_trips: usize,
     /// Time of the first overload trip, if any.
@@ -145,6 +148,7 @@ impl Summary {
             peak_wheel_creepage: tracked.peak_creepage,
             slip_time_s: tracked.slip_time_s,
             slip_creepage: SLIP_CREEPAGE,
+            peak_flange_climb_ratio: tracked.peak_flange_climb_ratio,
             notches: sim
                 .events
                 .iter()

@@ -44,6 +44,8 @@ pub struct Tracked {
     pub peak_creepage: f64,
     /// Largest motor speed magnitude of any motor, rad/s.
     pub peak_motor_speed: f64,
+    /// Largest Y/Q of any wheel over Nadal's flange-climb limit, -.
+    pub peak_flange_climb_ratio: f64,
     /// First time the speed reached each of `MILESTONE_SPEEDS_KMH`, interpolated, s.
     pub milestones_s: [Option<f64>; 4],
     /// Chainage at each of those times, interpolated, m.
@@ -108,6 +110,9 @@ impl Tracked {
                 .max(other.peak_tractive_effort_n),
             peak_creepage: self.peak_creepage.max(other.peak_creepage),
             peak_motor_speed: self.peak_motor_speed.max(other.peak_motor_speed),
+            peak_flange_climb_ratio: self
+                .peak_flange_climb_ratio
+                .max(other.peak_flange_climb_ratio),
             ..*self
         }
     }
@@ -123,6 +128,9 @@ impl Tracked {
         self.peak_creepage = self.peak_creepage.max(largest_creepage(ports));
         for m in &ports.motors {
             self.peak_motor_speed = self.peak_motor_speed.max(m.speed.abs());
+        }
+        for w in &ports.wheelsets {
+            self.peak_flange_climb_ratio = self.peak_flange_climb_ratio.max(w.flange_climb_ratio);
         }
     }
 }

@@ -362,6 +362,10 @@ impl Component for Multibody {
             port.contact_force = c.wheels[0].force.x + c.wheels[1].force.x;
             port.left_contact_force = c.wheels[0].force.x;
             port.creepage = c.wheels[0].creepage.longitudinal;
+            let contact = self.vehicle.contact();
+            port.flange_climb_ratio = (0..2)
+                .map(|k| contact.flange_climb_ratio(&c.wheels[k], k))
+                .fold(0.0, f64::max);
             tractive += port.contact_force;
         }
         let body = &mut ports.body;

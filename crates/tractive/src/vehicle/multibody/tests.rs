@@ -623,3 +623,28 @@ fn the_online_search_agrees_with_the_table_where_each_wheel_has_one_tread_point(
     }
     assert!(compared > 30, "{compared} poses with one point per wheel");
 }
+
+#[test]
+fn the_flange_climb_ratio_is_y_over_q_over_nadals_limit() {
+    // Polach dry: μ0 = 0.55; a 70° flange with Y/Q at Nadal's limit
+    // (tan 70° − 0.55)/(1 + 0.55 tan 70°) = 0.8751 gives 1, on either wheel.
+    let contact = contact(0.625);
+    let gamma = 70f64.to_radians();
+    let limit = (gamma.tan() - 0.55) / (1.0 + 0.55 * gamma.tan());
+    assert!((limit - 0.8751).abs() < 1e-4);
+    let q = 50e3;
+    let wheel = |y: f64| super::wheel_rail::WheelForce {
+        contact_angle: gamma,
+        force: Vector3::new(0.0, y, q),
+        ..Default::default()
+    };
+    // The left wheel's flange is pushed to the right (−y) by the rail, the right one's to the left.
+    assert!((contact.flange_climb_ratio(&wheel(-limit * q), 0) - 1.0).abs() < 1e-9);
+    assert!((contact.flange_climb_ratio(&wheel(limit * q), 1) - 1.0).abs() < 1e-9);
+    // On the tread (below 30°) the criterion does not apply.
+    let tread = super::wheel_rail::WheelForce {
+        contact_angle: 0.05,
+        ..wheel(-0.5 * q)
+    };
+    assert_eq!(contact.flange_climb_ratio(&tread, 0), 0.0);
+}

@@ -41,6 +41,8 @@ pub struct WheelRail {
     material: Material,
     choice: CreepLawChoice,
     law: Rc<dyn CreepForceLaw>,
+    /// The law's static friction coefficient μ, where it has one (Polach's μ0).
+    friction_coefficient: Option<f64>,
     regularisation_speed: f64,
 }
 
@@ -119,7 +121,7 @@ impl WheelRail {
         choice: CreepLawChoice,
         regularisation_speed: f64,
     ) -> Result<Self, CreepLawError> {
-        let (law, _) = choice.validate(material)?;
+        let (law, friction_coefficient) = choice.validate(material)?;
         Ok(Self {
             table,
             online: None,
@@ -127,6 +129,7 @@ impl WheelRail {
             material,
             choice,
             law: Rc::from(law),
+            friction_coefficient,
             regularisation_speed,
         })
     }
@@ -137,6 +140,31 @@ impl WheelRail {
         Self {
             online: Some(Rc::new(geometry)),
             ..self
+        }
+    }
+
+    /// Y/Q of wheel `k` (0 left, 1 right) over Nadal's flange-climb limit
+    /// (tan γ − μ)/(1 + μ tan γ) at its contact angle γ (Nadal 1908), Y the lateral force on
+    /// the rail towards the field side; zero off the flange (γ below [`FLANGE_CONTACT_ANGLE`]),
+    /// unloaded, or with a law without a friction coefficient (-).
+    pub fn flange_climb_ratio(&self, wheel: &WheelForce, k: usize) -> f64 {
+        let (Some(mu), true) = (
+            self.friction_coefficient,
+            wheel.contact_angle >= FLANGE_CONTACT_ANGLE && wheel.force.z > 0.0,
+        ) else {
+            return 0.0;
+        };
+        let tan = wheel.contact_angle.tan();
+        let limit = (tan - mu) / (1.0 + mu * tan);
+        let towards_field = if k == 0 {
+            -wheel.force.y
+        } else {
+            wheel.force.y
+        };
+        if limit > 0.0 {
+            towards_field / wheel.force.z / limit
+        } else {
+            0.0
         }
     }
 
