@@ -626,12 +626,14 @@ fn the_online_search_agrees_with_the_table_where_each_wheel_has_one_tread_point(
 
 #[test]
 fn the_flange_climb_ratio_is_y_over_q_over_nadals_limit() {
-    // Polach dry: μ0 = 0.55; a 70° flange with Y/Q at Nadal's limit
-    // (tan 70° − 0.55)/(1 + 0.55 tan 70°) = 0.8751 gives 1, on either wheel.
+    // Polach dry: μ0 = 0.55; at the 70° flange angle Nadal's limit is
+    // (tan 70° − 0.55)/(1 + 0.55 tan 70°) = 0.8751; a wheel on its flange (any contact angle
+    // from 30°) with Y/Q at that limit gives 1, on either side.
     let contact = contact(0.625);
-    let gamma = 70f64.to_radians();
-    let limit = (gamma.tan() - 0.55) / (1.0 + 0.55 * gamma.tan());
+    let flange = 70f64.to_radians();
+    let limit = (flange.tan() - 0.55) / (1.0 + 0.55 * flange.tan());
     assert!((limit - 0.8751).abs() < 1e-4);
+    let gamma = 40f64.to_radians();
     let q = 50e3;
     let wheel = |y: f64| super::wheel_rail::WheelForce {
         contact_angle: gamma,

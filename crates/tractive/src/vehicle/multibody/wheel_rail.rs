@@ -43,6 +43,7 @@ pub struct WheelRail {
     law: Rc<dyn CreepForceLaw>,
     /// The law's static friction coefficient μ, where it has one (Polach's μ0).
     friction_coefficient: Option<f64>,
+
     regularisation_speed: f64,
 }
 
@@ -56,6 +57,11 @@ impl std::fmt::Debug for WheelRail {
             .finish()
     }
 }
+
+/// Flange angle of Nadal's flange-climb limit, 70° (rad) \[est: the S1002's flange flank
+/// angle as commonly quoted; its steepest contact angle on UIC60 1:40, where the flange
+/// climbs, is of that size\].
+pub const NADAL_FLANGE_ANGLE: f64 = 70.0 * std::f64::consts::PI / 180.0;
 
 /// One wheel's contact at one instant.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -144,9 +150,10 @@ impl WheelRail {
     }
 
     /// Y/Q of wheel `k` (0 left, 1 right) over Nadal's flange-climb limit
-    /// (tan γ − μ)/(1 + μ tan γ) at its contact angle γ (Nadal 1908), Y the lateral force on
-    /// the rail towards the field side; zero off the flange (γ below [`FLANGE_CONTACT_ANGLE`]),
-    /// unloaded, or with a law without a friction coefficient (-).
+    /// (tan γ_f − μ)/(1 + μ tan γ_f) at the flange angle γ_f = [`NADAL_FLANGE_ANGLE`] (Nadal
+    /// 1908), Y the lateral force on the rail towards the field side,
+    /// while the wheel touches on its flange (contact angle at least [`FLANGE_CONTACT_ANGLE`]);
+    /// zero otherwise, unloaded, or with a law without a friction coefficient (-).
     pub fn flange_climb_ratio(&self, wheel: &WheelForce, k: usize) -> f64 {
         let (Some(mu), true) = (
             self.friction_coefficient,
@@ -154,7 +161,7 @@ impl WheelRail {
         ) else {
             return 0.0;
         };
-        let tan = wheel.contact_angle.tan();
+        let tan = NADAL_FLANGE_ANGLE.tan();
         let limit = (tan - mu) / (1.0 + mu * tan);
         let towards_field = if k == 0 {
             -wheel.force.y
