@@ -39,3 +39,33 @@ macro_rules! outln {
 }
 
 pub(crate) use {out, outln};
+
+/// Print `headings` and each row of `cells` right-aligned, each column as wide as its widest entry.
+pub fn print_columns<H: AsRef<str>>(headings: &[H], cells: &[Vec<String>]) -> Result<(), CliError> {
+    let widths: Vec<usize> = headings
+        .iter()
+        .enumerate()
+        .map(|(j, h)| {
+            cells
+                .iter()
+                .map(|row| row[j].chars().count())
+                .chain([h.as_ref().chars().count()])
+                .max()
+                .unwrap_or(0)
+        })
+        .collect();
+    let line = |fields: &[String]| {
+        fields
+            .iter()
+            .zip(&widths)
+            .map(|(f, w)| format!("{f:>w$}"))
+            .collect::<Vec<_>>()
+            .join("  ")
+    };
+    let headings: Vec<String> = headings.iter().map(|h| h.as_ref().to_string()).collect();
+    outln!("{}", line(&headings))?;
+    for row in cells {
+        outln!("{}", line(row))?;
+    }
+    Ok(())
+}

@@ -3,7 +3,7 @@
 
 use crate::atomic::{write_file, ResultDir};
 use crate::error::CliError;
-use crate::stdout::outln;
+use crate::stdout::{outln, print_columns};
 use std::io::Write;
 use std::path::Path;
 use tractive::study::{Cell, Optimisation};
@@ -110,29 +110,7 @@ fn print_path(columns: &[String], rows: &[Vec<Cell>]) -> Result<(), CliError> {
                 .collect()
         })
         .collect();
-    let widths: Vec<usize> = (0..shown)
-        .map(|j| {
-            cells
-                .iter()
-                .map(|row| row[j].chars().count())
-                .chain([columns[j].chars().count()])
-                .max()
-                .unwrap_or(0)
-        })
-        .collect();
-    let line = |fields: &[String]| {
-        fields
-            .iter()
-            .zip(&widths)
-            .map(|(f, w)| format!("{f:>w$}"))
-            .collect::<Vec<_>>()
-            .join("  ")
-    };
-    outln!("{}", line(&columns[..shown]))?;
-    for row in &cells {
-        outln!("{}", line(row))?;
-    }
-    Ok(())
+    print_columns(&columns[..shown], &cells)
 }
 
 /// A number to at most four decimals (a failed run's cost in scientific notation), `-` for none.

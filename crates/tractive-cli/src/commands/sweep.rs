@@ -4,7 +4,7 @@
 use crate::atomic::{write_file, ResultDir};
 use crate::error::CliError;
 use crate::progress::CaseProgress;
-use crate::stdout::outln;
+use crate::stdout::{outln, print_columns};
 use std::collections::HashMap;
 use std::io::{self, Write};
 use std::path::Path;
@@ -211,32 +211,7 @@ fn print_table(study: &Study, table: &StudyTable) -> Result<(), CliError> {
                 .collect()
         })
         .collect();
-    let widths: Vec<usize> = headings
-        .iter()
-        .enumerate()
-        .map(|(j, h)| {
-            cells
-                .iter()
-                .map(|row| row[j].chars().count())
-                .chain([h.chars().count()])
-                .max()
-                .unwrap_or(0)
-        })
-        .collect();
-    let line = |fields: &[String]| {
-        fields
-            .iter()
-            .zip(&widths)
-            .map(|(f, w)| format!("{f:>w$}"))
-            .collect::<Vec<_>>()
-            .join("  ")
-    };
-    let headings: Vec<String> = headings.iter().map(|h| h.to_string()).collect();
-    outln!("{}", line(&headings))?;
-    for row in &cells {
-        outln!("{}", line(row))?;
-    }
-    Ok(())
+    print_columns(&headings, &cells)
 }
 
 /// A cell for the terminal: numbers to at most four decimals, `-` for none.

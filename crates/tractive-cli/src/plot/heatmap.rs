@@ -1,7 +1,6 @@
 //! Heat maps of a study over two varied parameters: one cell per case at its two values,
 //! coloured by a key metric, with a colour bar; a case without the metric is a grey cell.
 
-use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use plotters::prelude::*;
@@ -9,12 +8,11 @@ use tractive::study::{Study, StudyTable};
 
 use super::draw::FONT_FAMILY;
 use super::range::{finite_bounds, y_range};
-use super::{register_fonts, PlotError};
-use crate::atomic::write_file;
-use crate::commands::sweep::KEY_METRICS;
+use super::study::{chart, write_key_metrics, StudyPlot};
+use super::PlotError;
 
 /// Size of a heat map in pixels, and the width of its colour bar.
-const SIZE: (u32, u32) = (900, 600);
+pub(super) const SIZE: (u32, u32) = (900, 600);
 const BAR_WIDTH: u32 = 130;
 
 /// Anchors of the colour map from the lowest to the highest value (viridis, sampled).
@@ -33,7 +31,7 @@ const MISSING: RGBColor = RGBColor(200, 200, 200);
 const BAR_SLICES: usize = 64;
 
 /// The cells of one figure: x and y of each case and its value.
-struct Cells<'a> {
+pub(super) struct Cells<'a> {
     x: &'a [f64],
     y: &'a [f64],
     values: Vec<Option<f64>>,
@@ -54,55 +52,17 @@ pub fn write_heat_maps(
     let (Some(x), Some(y)) = (numeric(x_name), numeric(y_name)) else {
         return Ok(Vec::new());
     };
-    register_fonts()?;
-    std::fs::create_dir_all(out_dir).map_err(|source| PlotError::OutputDir {
-        path: out_dir.to_path_buf(),
-        source,
-    })?;
-    let mut written = Vec::new();
-    for (metric, heading) in KEY_METRICS {
-        let Some(values) = table.numbers(metric) else {
-            continue;
-        };
-        let cells = Cells {
-            x: &x,
-            y: &y,
-            values,
-        };
-        let title = format!("{heading} over {x_name} and {y_name}");
-        let axes = (x_name, y_name, heading);
-        let svg_path = out_dir.join(format!("heatmap_{metric}.svg"));
-        let mut svg = String::new();
-        {
-            let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
-            draw(&root, &title, axes, &cells).map_err(|e| PlotError::Draw {
-                path: svg_path.clone(),
-                message: e.to_string(),
-            })?;
+    write_key_metrics(table, out_dir, "heatmap_", |heading, values| {
+        StudyPlot::HeatMap {
+            title: format!("{heading} over {x_name} and {y_name}"),
+            axes: (x_name, y_name, heading),
+            cells: Cells {
+                x: &x,
+                y: &y,
+                values,
+            },
         }
-        write_file(&svg_path, |w| w.write_all(svg.as_bytes())).map_err(|source| {
-            PlotError::Write {
-                path: svg_path.clone(),
-                source,
-            }
-        })?;
-        written.push(svg_path);
-        let png_path = out_dir.join(format!("heatmap_{metric}.png"));
-        let mut rgb = vec![0u8; SIZE.0 as usize * SIZE.1 as usize * 3];
-        {
-            let root = BitMapBackend::with_buffer(&mut rgb, SIZE).into_drawing_area();
-            draw(&root, &title, axes, &cells).map_err(|e| PlotError::Draw {
-                path: png_path.clone(),
-                message: e.to_string(),
-            })?;
-        }
-        super::output::write_png(&png_path, SIZE, &rgb).map_err(|source| PlotError::Write {
-            path: png_path.clone(),
-            source,
-        })?;
-        written.push(png_path);
-    }
-    Ok(written)
+    })
 }
 
 /// The colour of fraction t ∈ [0, 1] of the value range: linear between the two anchors
@@ -143,7 +103,8 @@ fn cell_of(edges: &[(f64, f64, f64)], value: f64) -> (f64, f64) {
         .map_or((value, value), |&(_, low, high)| (low, high))
 }
 
-fn draw<DB: DrawingBackend>(
+/// Draws a heat map with its colour bar onto `root`.
+pub(super) fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, plotters::coord::Shift>,
     title: &str,
     (x_caption, y_caption, value_caption): (&str, &str, &str),
@@ -162,20 +123,14 @@ fn draw<DB: DrawingBackend>(
     let bounds = finite_bounds(cells.values.iter().flatten().copied());
     let (v_lo, v_hi) = y_range(bounds);
     let fraction = |v: f64| (v - v_lo) / (v_hi - v_lo);
-    let mut chart = ChartBuilder::on(&map_area)
-        .caption(title, (FONT_FAMILY, 22))
-        .margin(15)
-        .x_label_area_size(50)
-        .y_label_area_size(70)
-        .build_cartesian_2d(x_lo..x_hi, y_lo..y_hi)?;
-    chart
-        .configure_mesh()
-        .disable_mesh()
-        .x_desc(x_caption)
-        .y_desc(y_caption)
-        .axis_desc_style((FONT_FAMILY, 18))
-        .label_style((FONT_FAMILY, 15))
-        .draw()?;
+    let ranges = (x_lo..x_hi, y_lo..y_hi);
+    let mut chart = chart(
+        &map_area,
+        (title, 22),
+        ranges,
+        (x_caption, y_caption),
+        false,
+    )?;
     chart.draw_series(cells.x.iter().zip(cells.y).zip(&cells.values).map(
         |((&x, &y), value)| {
             let (x0, x1) = cell_of(&x_edges, x);

@@ -13,6 +13,7 @@ mod output;
 mod range;
 mod spec;
 mod stroke;
+mod study;
 mod sweep;
 mod thinned;
 
@@ -25,7 +26,7 @@ use plotters::style::{register_font, FontStyle};
 pub use self::contact_spec::{CONTACT_GEOMETRY_FIGURES, CREEP_FIGURES};
 use self::figure::Figure;
 pub use self::heatmap::write_heat_maps;
-use self::output::{Format, OutputFailure};
+use self::output::{Drawing, Format, OutputFailure};
 pub use self::spec::FigureSpec;
 use self::spec::FIGURES;
 pub use self::sweep::write_sweep_figures;
@@ -88,32 +89,48 @@ pub fn write_figure_set(
     runs: &[(&str, &SignalTable)],
     out_dir: &Path,
 ) -> Result<Vec<PathBuf>, PlotError> {
-    register_fonts()?;
-    std::fs::create_dir_all(out_dir).map_err(|source| PlotError::OutputDir {
-        path: out_dir.to_path_buf(),
-        source,
-    })?;
+    prepare(out_dir)?;
     let mut written = Vec::new();
     for spec in specs {
         let Some(figure) = Figure::gather(spec, runs) else {
             continue;
         };
-        for format in Format::ALL {
-            let path = out_dir.join(format!("{}.{}", spec.stem, format.extension()));
-            format
-                .write(&figure, &path)
-                .map_err(|failure| match failure {
-                    OutputFailure::Draw(message) => PlotError::Draw {
-                        path: path.clone(),
-                        message,
-                    },
-                    OutputFailure::Write(source) => PlotError::Write {
-                        path: path.clone(),
-                        source,
-                    },
-                })?;
-            written.push(path);
-        }
+        written.extend(write_drawing(&figure, out_dir, spec.stem)?);
+    }
+    Ok(written)
+}
+
+/// Registers the fonts and creates `out_dir` if needed, before any figure is written into it.
+fn prepare(out_dir: &Path) -> Result<(), PlotError> {
+    register_fonts()?;
+    std::fs::create_dir_all(out_dir).map_err(|source| PlotError::OutputDir {
+        path: out_dir.to_path_buf(),
+        source,
+    })
+}
+
+/// Writes `drawing` as `<stem>.svg` and `<stem>.png` in `out_dir` and returns the paths.
+fn write_drawing<D: Drawing>(
+    drawing: &D,
+    out_dir: &Path,
+    stem: &str,
+) -> Result<Vec<PathBuf>, PlotError> {
+    let mut written = Vec::new();
+    for format in Format::ALL {
+        let path = out_dir.join(format!("{stem}.{}", format.extension()));
+        format
+            .write(drawing, &path)
+            .map_err(|failure| match failure {
+                OutputFailure::Draw(message) => PlotError::Draw {
+                    path: path.clone(),
+                    message,
+                },
+                OutputFailure::Write(source) => PlotError::Write {
+                    path: path.clone(),
+                    source,
+                },
+            })?;
+        written.push(path);
     }
     Ok(written)
 }

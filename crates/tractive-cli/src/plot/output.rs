@@ -1,8 +1,9 @@
-//! Rendering a figure to SVG text or PNG bytes and writing it.
+//! Rendering a drawing (a figure or a study plot) to SVG text or PNG bytes and writing it.
 
 use std::io::{self, Write};
 use std::path::Path;
 
+use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::draw::draw_figure;
@@ -17,6 +18,39 @@ pub enum Format {
     Svg,
     /// 8-bit RGB raster image.
     Png,
+}
+
+/// Something that draws itself on any plotters backend, in the manner fit for each format.
+pub trait Drawing {
+    /// Size of the rendered drawing in pixels.
+    fn size(&self) -> (u32, u32);
+
+    /// Draws onto `root`, which is to be written as `format`.
+    fn draw<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, Shift>,
+        format: Format,
+    ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>>;
+}
+
+impl Drawing for Figure<'_> {
+    /// Size of the rendered figure in pixels.
+    fn size(&self) -> (u32, u32) {
+        Figure::size(self)
+    }
+
+    /// Draws the figure, its curves joined in SVG and in separate pieces in PNG.
+    fn draw<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, Shift>,
+        format: Format,
+    ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+        let joins = match format {
+            Format::Svg => Joins::Joined,
+            Format::Png => Joins::Separate,
+        };
+        draw_figure(root, self, joins)
+    }
 }
 
 /// Why a figure file could not be produced.
@@ -40,44 +74,48 @@ impl Format {
         }
     }
 
-    /// Renders `figure` and writes it to `path`.
-    pub fn write(self, figure: &Figure<'_>, path: &Path) -> Result<(), OutputFailure> {
+    /// Renders `drawing` and writes it to `path`.
+    pub fn write<D: Drawing>(self, drawing: &D, path: &Path) -> Result<(), OutputFailure> {
         match self {
             Format::Svg => {
-                let text = render_svg(figure).map_err(OutputFailure::Draw)?;
+                let text = render_svg(drawing).map_err(OutputFailure::Draw)?;
                 write_file(path, |w| w.write_all(text.as_bytes()))
             }
             Format::Png => {
-                let rgb = render_rgb(figure).map_err(OutputFailure::Draw)?;
-                write_png(path, figure.size(), &rgb)
+                let rgb = render_rgb(drawing).map_err(OutputFailure::Draw)?;
+                write_png(path, drawing.size(), &rgb)
             }
         }
         .map_err(OutputFailure::Write)
     }
 }
 
-fn render_svg(figure: &Figure<'_>) -> Result<String, String> {
+fn render_svg<D: Drawing>(drawing: &D) -> Result<String, String> {
     let mut text = String::new();
     {
-        let root = SVGBackend::with_string(&mut text, figure.size()).into_drawing_area();
-        draw_figure(&root, figure, Joins::Joined).map_err(|e| e.to_string())?;
+        let root = SVGBackend::with_string(&mut text, drawing.size()).into_drawing_area();
+        drawing
+            .draw(&root, Format::Svg)
+            .map_err(|e| e.to_string())?;
     }
     Ok(text)
 }
 
-fn render_rgb(figure: &Figure<'_>) -> Result<Vec<u8>, String> {
-    let (width, height) = figure.size();
+fn render_rgb<D: Drawing>(drawing: &D) -> Result<Vec<u8>, String> {
+    let (width, height) = drawing.size();
     let mut rgb = vec![0u8; width as usize * height as usize * 3];
     {
         // The buffer has exactly width × height RGB pixels, as the backend requires.
         let root = BitMapBackend::with_buffer(&mut rgb, (width, height)).into_drawing_area();
-        draw_figure(&root, figure, Joins::Separate).map_err(|e| e.to_string())?;
+        drawing
+            .draw(&root, Format::Png)
+            .map_err(|e| e.to_string())?;
     }
     Ok(rgb)
 }
 
 /// Write an RGB image of `size` pixels as a PNG file.
-pub fn write_png(path: &Path, size: (u32, u32), rgb: &[u8]) -> io::Result<()> {
+fn write_png(path: &Path, size: (u32, u32), rgb: &[u8]) -> io::Result<()> {
     write_file(path, |w| encode_png(w, size, rgb))
 }
 

@@ -2,7 +2,6 @@
 //! of the second varied parameter when there is one.
 
 use std::collections::BTreeMap;
-use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use plotters::prelude::*;
@@ -10,12 +9,11 @@ use tractive::study::{Study, StudyTable};
 
 use super::draw::FONT_FAMILY;
 use super::range::{finite_bounds, x_range, y_range};
-use super::{register_fonts, PlotError};
-use crate::atomic::write_file;
-use crate::commands::sweep::KEY_METRICS;
+use super::study::{chart, write_key_metrics, StudyPlot};
+use super::PlotError;
 
 /// Size of a study figure in pixels.
-const SIZE: (u32, u32) = (900, 600);
+pub(super) const SIZE: (u32, u32) = (900, 600);
 /// Line colours, one per value of the second parameter, used in turn.
 const COLOURS: [RGBColor; 6] = [
     RGBColor(31, 119, 180),
@@ -27,7 +25,7 @@ const COLOURS: [RGBColor; 6] = [
 ];
 
 /// One line of a figure: its legend (the second parameter's value) and its points.
-struct Line {
+pub(super) struct Line {
     legend: Option<String>,
     points: Vec<(f64, f64)>,
 }
@@ -52,50 +50,11 @@ pub fn write_sweep_figures(
         .dimensions
         .get(1)
         .and_then(|d| column_text(table, &d.paths[0]).map(|text| (d.paths[0].as_str(), text)));
-    register_fonts()?;
-    std::fs::create_dir_all(out_dir).map_err(|source| PlotError::OutputDir {
-        path: out_dir.to_path_buf(),
-        source,
-    })?;
-    let mut written = Vec::new();
-    for (metric, heading) in KEY_METRICS {
-        let Some(y) = table.numbers(metric) else {
-            continue;
-        };
-        let lines = lines(&x, &y, series.as_ref());
-        let title = format!("{heading} against {x_name}");
-        let svg_path = out_dir.join(format!("{metric}.svg"));
-        let mut svg = String::new();
-        {
-            let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
-            draw(&root, &title, x_name, heading, &lines).map_err(|e| PlotError::Draw {
-                path: svg_path.clone(),
-                message: e.to_string(),
-            })?;
-        }
-        write_file(&svg_path, |w| w.write_all(svg.as_bytes())).map_err(|source| {
-            PlotError::Write {
-                path: svg_path.clone(),
-                source,
-            }
-        })?;
-        written.push(svg_path);
-        let png_path = out_dir.join(format!("{metric}.png"));
-        let mut rgb = vec![0u8; SIZE.0 as usize * SIZE.1 as usize * 3];
-        {
-            let root = BitMapBackend::with_buffer(&mut rgb, SIZE).into_drawing_area();
-            draw(&root, &title, x_name, heading, &lines).map_err(|e| PlotError::Draw {
-                path: png_path.clone(),
-                message: e.to_string(),
-            })?;
-        }
-        super::output::write_png(&png_path, SIZE, &rgb).map_err(|source| PlotError::Write {
-            path: png_path.clone(),
-            source,
-        })?;
-        written.push(png_path);
-    }
-    Ok(written)
+    write_key_metrics(table, out_dir, "", |heading, y| StudyPlot::Lines {
+        title: format!("{heading} against {x_name}"),
+        axes: (x_name, heading),
+        lines: lines(&x, &y, series.as_ref()),
+    })
 }
 
 /// The cells of column `name` as text (the legend labels of the second parameter).
@@ -138,7 +97,8 @@ fn lines(x: &[Option<f64>], y: &[Option<f64>], series: Option<&(&str, Vec<String
         .collect()
 }
 
-fn draw<DB: DrawingBackend>(
+/// Draws a study figure with its lines, and their legend when they have one, onto `root`.
+pub(super) fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, plotters::coord::Shift>,
     title: &str,
     x_caption: &str,
@@ -149,19 +109,8 @@ fn draw<DB: DrawingBackend>(
     let points = || lines.iter().flat_map(|l| l.points.iter());
     let (x_lo, x_hi) = x_range(finite_bounds(points().map(|p| p.0)));
     let (y_lo, y_hi) = y_range(finite_bounds(points().map(|p| p.1)));
-    let mut chart = ChartBuilder::on(root)
-        .caption(title, (FONT_FAMILY, 24))
-        .margin(15)
-        .x_label_area_size(50)
-        .y_label_area_size(70)
-        .build_cartesian_2d(x_lo..x_hi, y_lo..y_hi)?;
-    chart
-        .configure_mesh()
-        .x_desc(x_caption)
-        .y_desc(y_caption)
-        .axis_desc_style((FONT_FAMILY, 18))
-        .label_style((FONT_FAMILY, 15))
-        .draw()?;
+    let ranges = (x_lo..x_hi, y_lo..y_hi);
+    let mut chart = chart(root, (title, 24), ranges, (x_caption, y_caption), true)?;
     for (line, colour) in lines.iter().zip(COLOURS.iter().cycle()) {
         let style = colour.stroke_width(2);
         let series = chart.draw_series(LineSeries::new(line.points.iter().copied(), style))?;

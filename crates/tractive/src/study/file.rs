@@ -2,8 +2,13 @@
 //! `[[vary]]` entry means is decided in [`super::dimension`], so that all its problems can be
 //! reported with their paths.
 
+use std::path::Path;
+
+use serde::de::DeserializeOwned;
 use serde::Deserialize;
 use toml::Value;
+
+use super::error::StudyError;
 
 /// A study file.
 #[derive(Debug, Clone, Deserialize)]
@@ -47,4 +52,34 @@ pub(super) struct VaryEntry {
     pub samples: Option<i64>,
     /// Seed of the random samples.
     pub seed: Option<u64>,
+}
+
+/// Read the study file at `path`: its name as messages give it, and its text.
+pub(super) fn read(path: &Path) -> Result<(String, String), StudyError> {
+    let origin = path.display().to_string();
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| StudyError::single(&origin, "", format!("cannot read the study file: {e}")))?;
+    Ok((origin, text))
+}
+
+/// Parse study text named `origin` as TOML into `T`, a problem named by its place in the file.
+pub(super) fn parse<T: DeserializeOwned>(origin: &str, text: &str) -> Result<T, StudyError> {
+    let table = text.parse::<toml::Table>().map_err(|e| {
+        StudyError::single(
+            origin,
+            "",
+            format!("not valid TOML: {}", e.to_string().trim_end()),
+        )
+    })?;
+    serde_path_to_error::deserialize(Value::Table(table)).map_err(|e| {
+        let path = e.path().to_string();
+        let message = e.into_inner().to_string();
+        let first = message
+            .lines()
+            .next()
+            .unwrap_or_default()
+            .trim()
+            .to_string();
+        StudyError::single(origin, if path == "." { "" } else { &path }, first)
+    })
 }

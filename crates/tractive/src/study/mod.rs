@@ -64,35 +64,14 @@ struct ResolvedStudy<'a> {
 impl Study {
     /// Read and check a study file; a relative `base` is taken from the study file's directory.
     pub fn load(path: &Path) -> Result<Study, StudyError> {
-        let origin = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| {
-            StudyError::single(&origin, "", format!("cannot read the study file: {e}"))
-        })?;
+        let (origin, text) = file::read(path)?;
         let dir = path.parent().unwrap_or(Path::new(""));
         Study::from_text(&origin, &text, dir)
     }
 
     /// Check study text named `origin`, with a relative `base` taken from `dir`.
     pub fn from_text(origin: &str, text: &str, dir: &Path) -> Result<Study, StudyError> {
-        let table = text.parse::<toml::Table>().map_err(|e| {
-            StudyError::single(
-                origin,
-                "",
-                format!("not valid TOML: {}", e.to_string().trim_end()),
-            )
-        })?;
-        let file: StudyFile =
-            serde_path_to_error::deserialize(toml::Value::Table(table)).map_err(|e| {
-                let path = e.path().to_string();
-                let message = e.into_inner().to_string();
-                let first = message
-                    .lines()
-                    .next()
-                    .unwrap_or_default()
-                    .trim()
-                    .to_string();
-                StudyError::single(origin, if path == "." { "" } else { &path }, first)
-            })?;
+        let file: StudyFile = file::parse(origin, text)?;
         let mut issues = Vec::new();
         let base = file.base.as_ref().map(|b| dir.join(b));
         let base_text = match &base {

@@ -100,31 +100,13 @@ pub struct Run {
 impl Optimisation {
     /// Read and check a study file; a relative `base` is taken from the study file's directory.
     pub fn load(path: &Path) -> Result<Optimisation, StudyError> {
-        let origin = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| {
-            StudyError::single(&origin, "", format!("cannot read the study file: {e}"))
-        })?;
+        let (origin, text) = super::file::read(path)?;
         Optimisation::from_text(&origin, &text, path.parent().unwrap_or(Path::new("")))
     }
 
     /// Check study text named `origin`, with a relative `base` taken from `dir`.
     pub fn from_text(origin: &str, text: &str, dir: &Path) -> Result<Optimisation, StudyError> {
-        let value = text.parse::<toml::Table>().map_err(|e| {
-            let message = format!("not valid TOML: {}", e.to_string().trim_end());
-            StudyError::single(origin, "", message)
-        })?;
-        let file: OptimiseFile =
-            serde_path_to_error::deserialize(Value::Table(value)).map_err(|e| {
-                let path = e.path().to_string();
-                let message = e.into_inner().to_string();
-                let first = message
-                    .lines()
-                    .next()
-                    .unwrap_or_default()
-                    .trim()
-                    .to_string();
-                StudyError::single(origin, if path == "." { "" } else { &path }, first)
-            })?;
+        let file: OptimiseFile = super::file::parse(origin, text)?;
         let mut issues = Vec::new();
         let mut report = |path: String, message: String| issues.push(StudyIssue { path, message });
         let base = match &file.base {
