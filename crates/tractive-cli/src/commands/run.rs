@@ -11,7 +11,7 @@ use std::path::Path;
 use std::time::Instant;
 use tractive::scenario::{name_with_overrides, Scenario};
 use tractive::sim::summary::Summary;
-use tractive::sim::{simulate_into, EventKind, RowSink, Signal, Simulation};
+use tractive::sim::{simulate_into, RowSink, Signal, Simulation};
 use tractive::track::geometry::TrackGeometry;
 use tractive::track::irregularity::csv as irregularity_csv;
 
@@ -142,16 +142,13 @@ fn scenario_label(path: Option<&Path>) -> String {
 fn events_csv<S>(sim: &Simulation<S>) -> String {
     let mut text = String::from("t [s],event,position [-],field_step [-],I_t [A]\n");
     for e in &sim.events {
-        let kind = match e.kind {
-            EventKind::Notch => "notch",
-            EventKind::OverloadTrip => "overload_trip",
-            EventKind::TargetSpeed => "target_speed",
-            EventKind::TrackSegment => "track_segment",
-            EventKind::EndOfTrack => "end_of_track",
-        };
         text.push_str(&format!(
-            "{},{kind},{},{},{}\n",
-            e.t, e.controller.position, e.controller.field_step, e.current
+            "{},{},{},{},{}\n",
+            e.t,
+            e.kind.as_str(),
+            e.controller.position,
+            e.controller.field_step,
+            e.current
         ));
     }
     text

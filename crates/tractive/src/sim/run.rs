@@ -57,6 +57,20 @@ pub enum EventKind {
     EndOfTrack,
 }
 
+impl EventKind {
+    /// The event's name, as `events.csv` writes it: `notch`, `overload_trip`, `target_speed`,
+    /// `track_segment` or `end_of_track`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            EventKind::Notch => "notch",
+            EventKind::OverloadTrip => "overload_trip",
+            EventKind::TargetSpeed => "target_speed",
+            EventKind::TrackSegment => "track_segment",
+            EventKind::EndOfTrack => "end_of_track",
+        }
+    }
+}
+
 impl From<ControlEvent> for EventKind {
     fn from(e: ControlEvent) -> EventKind {
         match e {

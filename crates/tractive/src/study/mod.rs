@@ -7,22 +7,31 @@
 //! (an unknown key, a bad range, an override path the scenario does not have) is a
 //! [`StudyError`] naming its place; a bad value in one case fails that case only. Cases then run
 //! in parallel ([`Study::run`]) with no time series recorded, unless the study sets
-//! `simulation.signals`; [`StudyTable`] lays the results out one row per case.
+//! `simulation.signals`; [`StudyTable`] lays the results out one row per case. A study can
+//! also be cut into shares ([`Shard`]) or sent away case by case ([`ShippedCase`]), and the
+//! parts joined again into the same table ([`StudyTable::merge`]).
 
 mod case;
 mod dimension;
 mod error;
 mod file;
+mod list;
+mod merge;
 mod random;
 mod run;
+mod shard;
+mod shipped;
 mod table;
 
 pub use case::Case;
 pub use dimension::Dimension;
 pub use error::{StudyError, StudyIssue};
+pub use merge::{MergeError, TablePart};
 pub use random::SplitMix64;
 pub use run::{CaseResult, CaseStatus, WorkersError};
-pub use table::{Cell, StudyTable};
+pub use shard::{Shard, ShardError};
+pub use shipped::ShippedCase;
+pub use table::{Cell, ColumnKind, StudyTable};
 
 use crate::scenario::{name_with_overrides, Scenario, ScenarioError, SignalSet};
 use file::StudyFile;

@@ -94,8 +94,35 @@ impl StudyTable {
     }
 }
 
+/// What a column holds, for writers that type their columns (Parquet, Arrow).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ColumnKind {
+    /// Numbers, some perhaps empty.
+    Number,
+    /// Text in at least one row (numbers in it are written as text).
+    Text,
+}
+
+impl StudyTable {
+    /// The kind of every column: `error` and the columns where any row holds text are text,
+    /// the others numbers.
+    pub fn column_kinds(&self) -> Vec<ColumnKind> {
+        (0..self.columns.len())
+            .map(|j| {
+                let text = self.columns[j] == "error"
+                    || self.rows.iter().any(|row| matches!(row[j], Cell::Text(_)));
+                if text {
+                    ColumnKind::Text
+                } else {
+                    ColumnKind::Number
+                }
+            })
+            .collect()
+    }
+}
+
 /// A varied input as a cell: numbers as numbers, the rest as text.
-fn input_cell(value: &Value) -> Cell {
+pub(super) fn input_cell(value: &Value) -> Cell {
     match value {
         Value::Integer(i) => Cell::Number(*i as f64),
         Value::Float(x) => Cell::Number(*x),
