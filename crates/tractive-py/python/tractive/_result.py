@@ -1,0 +1,80 @@
+"""One run's results: the time series, the summary and the events."""
+
+from __future__ import annotations
+
+import json
+from typing import Any, Dict
+
+import pyarrow as pa
+
+from . import _native
+
+
+def _column(samples: bytes, rows: int) -> pa.Array:
+    return pa.Array.from_buffers(pa.float64(), rows, [None, pa.py_buffer(samples)])
+
+
+class Result:
+    """The results of :func:`run`.
+
+    ``timeseries`` has a column per recorded signal (``tractive signals`` lists them), one row
+    per output sample, each field's metadata holding its ``unit`` and ``meaning``; ``summary``
+    is the dictionary of ``summary.json``; ``events`` the table of ``events.csv`` (columns
+    ``t``, ``event``, ``position``, ``field_step``, ``I_t``).
+    """
+
+    timeseries: pa.Table
+    summary: Dict[str, Any]
+    events: pa.Table
+
+    def __init__(self, raw: _native.RawRun) -> None:
+        columns = raw.columns()
+        rows = len(columns[0][3]) // 8 if columns else 0
+        fields = [
+            pa.field(name, pa.float64(), metadata={"unit": unit, "meaning": meaning})
+            for name, unit, meaning, _ in columns
+        ]
+        self.timeseries = pa.Table.from_arrays(
+            [_column(samples, rows) for *_, samples in columns], schema=pa.schema(fields)
+        )
+        self.summary = json.loads(raw.summary_json())
+        t, kind, position, field_step, current = raw.events()
+        self.events = pa.table(
+            {
+                "t": pa.array(t, pa.float64()),
+                "event": pa.array(kind, pa.string()),
+                "position": pa.array(position, pa.uint32()),
+                "field_step": pa.array(field_step, pa.uint32()),
+                "I_t": pa.array(current, pa.float64()),
+            }
+        )
+
+    def to_pandas(self) -> "Any":
+        """The time series as a pandas DataFrame (needs pandas)."""
+        return self.timeseries.to_pandas()
+
+    def to_polars(self) -> "Any":
+        """The time series as a polars DataFrame (needs polars)."""
+        import polars
+
+        return polars.from_arrow(self.timeseries)
+
+    def unit(self, signal: str) -> str:
+        """The unit of a recorded signal, e.g. ``"A"`` for ``I_t``."""
+        return self.timeseries.schema.field(signal).metadata[b"unit"].decode()
+
+    def __repr__(self) -> str:
+        return (
+            f"Result({self.summary['scenario']!r}: {self.timeseries.num_rows} rows, "
+            f"{self.events.num_rows} events)"
+        )
+
+
+def run(scenario: _native.Scenario) -> Result:
+    """Run a scenario, as ``tractive run`` does, with the time series kept in memory.
+
+    The interpreter's lock is released while it runs. A run that failed its own checks still
+    returns, its reasons in ``summary["problems"]``; a bad scenario raises
+    :class:`ScenarioError`, a run that cannot finish :class:`RunError`.
+    """
+    return Result(_native.run(scenario))
