@@ -61,16 +61,27 @@ enum Command {
         quiet: bool,
     },
     /// Run every case of a study (a scenario with values varied) and write the results table.
-    #[command(after_help = EXIT_CODES)]
+    #[command(
+        after_help = EXIT_CODES,
+        args_conflicts_with_subcommands = true,
+        subcommand_negates_reqs = true
+    )]
     Sweep {
+        #[command(subcommand)]
+        action: Option<SweepAction>,
         /// Study file (TOML): the base scenario, overrides for every case, what varies.
-        study: PathBuf,
+        #[arg(required = true)]
+        study: Option<PathBuf>,
         /// Directory for the results (created if needed).
         #[arg(long, default_value = "sweep")]
         out: PathBuf,
         /// Worker threads; 0 uses every core.
         #[arg(long, default_value_t = 0)]
         jobs: usize,
+        /// Run only share I of N of the cases (for a batch system's array job): the cases
+        /// numbered I, I + N, I + 2N, …; `tractive sweep merge` joins the shares' results.
+        #[arg(long, value_name = "I/N")]
+        shard: Option<String>,
         /// No progress bar and no table on the terminal.
         #[arg(long)]
         quiet: bool,
@@ -107,6 +118,24 @@ enum Command {
     Contact {
         #[command(subcommand)]
         action: commands::contact::ContactCommand,
+    },
+}
+
+#[derive(Subcommand, Debug)]
+enum SweepAction {
+    /// Join the results of a study's shares (`tractive sweep STUDY --shard I/N`, each in its own
+    /// directory) into the results one run of the whole study writes.
+    #[command(after_help = EXIT_CODES)]
+    Merge {
+        /// The shares' result directories, each with its study.csv, study.toml and cases/.
+        #[arg(required = true, num_args = 1..)]
+        dirs: Vec<PathBuf>,
+        /// Directory for the joined results (created if needed).
+        #[arg(long, default_value = "sweep")]
+        out: PathBuf,
+        /// No table on the terminal.
+        #[arg(long)]
+        quiet: bool,
     },
 }
 
@@ -149,11 +178,20 @@ fn main() -> ExitCode {
             quiet,
         } => commands::run::run(scenario.as_deref(), &out, &overrides, quiet),
         Command::Sweep {
+            action: Some(SweepAction::Merge { dirs, out, quiet }),
+            ..
+        } => commands::sweep_merge::merge(&dirs, &out, quiet),
+        Command::Sweep {
+            action: None,
             study,
             out,
             jobs,
+            shard,
             quiet,
-        } => commands::sweep::sweep(&study, &out, jobs, quiet),
+        } => match study {
+            Some(study) => commands::sweep::sweep(&study, &out, jobs, shard.as_deref(), quiet),
+            None => Err(CliError::Input("sweep: give a study file".into())),
+        },
         Command::Scenario {
             action: ScenarioAction::Default,
         } => {

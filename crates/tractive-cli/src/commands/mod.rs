@@ -6,3 +6,4 @@ pub mod motor;
 pub mod run;
 pub mod signals;
 pub mod sweep;
+pub mod sweep_merge;

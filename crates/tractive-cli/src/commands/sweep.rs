@@ -1,5 +1,5 @@
-//! `tractive sweep`: run every case of a study and write the results table, each case's
-//! scenario and summary, the resolved study and the plots.
+//! `tractive sweep`: run every case of a study (or one share of them, `--shard I/N`) and write
+//! the results table, each case's scenario and summary, the resolved study and the plots.
 
 use crate::atomic::{write_file, ResultDir};
 use crate::error::CliError;
@@ -8,7 +8,7 @@ use crate::stdout::outln;
 use std::io::{self, Write};
 use std::path::Path;
 use std::time::Instant;
-use tractive::study::{CaseResult, CaseStatus, Cell, Study, StudyTable};
+use tractive::study::{CaseResult, CaseStatus, Cell, Shard, Study, StudyTable};
 
 /// The metrics of the end-of-sweep table and the plots: column and heading.
 pub const KEY_METRICS: [(&str, &str); 4] = [
@@ -18,9 +18,24 @@ pub const KEY_METRICS: [(&str, &str); 4] = [
     ("final_speed_kmh", "v end [km/h]"),
 ];
 
-/// Check the study, run its cases on `jobs` threads (0: every core) and write the results.
-pub fn sweep(study_path: &Path, out: &Path, jobs: usize, quiet: bool) -> Result<(), CliError> {
+/// Check the study, run its cases (those of `shard` only, a spec `I/N`, when given) on `jobs`
+/// threads (0: every core) and write the results.
+pub fn sweep(
+    study_path: &Path,
+    out: &Path,
+    jobs: usize,
+    shard: Option<&str>,
+    quiet: bool,
+) -> Result<(), CliError> {
+    let shard = shard
+        .map(str::parse::<Shard>)
+        .transpose()
+        .map_err(|e| CliError::Input(format!("--shard {e}")))?;
     let study = Study::load(study_path).map_err(|e| CliError::Input(e.to_string()))?;
+    let study = match shard {
+        Some(shard) => study.shard(shard),
+        None => study,
+    };
     let result_dir = ResultDir::create(out)?;
     let dir = result_dir.path();
     let progress = CaseProgress::new(study.cases.len(), quiet);
@@ -35,11 +50,8 @@ pub fn sweep(study_path: &Path, out: &Path, jobs: usize, quiet: bool) -> Result<
     progress.finish();
 
     let table = StudyTable::of(&study, &results);
-    write_text(&dir.join("study.csv"), &csv_text(&table)?)?;
-    write_text(&dir.join("study.toml"), &study.resolved_toml())?;
     write_cases(&study, &results, &dir.join("cases"))?;
-    let figures = crate::plot::write_sweep_figures(&study, &table, &dir.join("plots"))
-        .map_err(|e| CliError::Failure(format!("plots: {e}")))?;
+    let figures = write_table(&study, &table, dir)?;
     result_dir.commit()?;
 
     let ok = results
@@ -53,7 +65,7 @@ pub fn sweep(study_path: &Path, out: &Path, jobs: usize, quiet: bool) -> Result<
             results.len(),
             wall.as_secs_f64(),
             out.display(),
-            figures.len()
+            figures
         )?;
     }
     for failed in results.iter().filter(|r| r.status == CaseStatus::Failed) {
@@ -66,6 +78,15 @@ pub fn sweep(study_path: &Path, out: &Path, jobs: usize, quiet: bool) -> Result<
         ));
     }
     Ok(())
+}
+
+/// `study.csv`, `study.toml` and the plots of `table` into `dir`; the number of plot files.
+pub fn write_table(study: &Study, table: &StudyTable, dir: &Path) -> Result<usize, CliError> {
+    write_text(&dir.join("study.csv"), &csv_text(table)?)?;
+    write_text(&dir.join("study.toml"), &study.resolved_toml())?;
+    let figures = crate::plot::write_sweep_figures(study, table, &dir.join("plots"))
+        .map_err(|e| CliError::Failure(format!("plots: {e}")))?;
+    Ok(figures.len())
 }
 
 /// The results table as CSV.
@@ -114,7 +135,7 @@ fn write_text(path: &Path, text: &str) -> Result<(), CliError> {
 }
 
 /// A short table: case, varied inputs, status and the key metrics.
-fn print_table(study: &Study, table: &StudyTable) -> Result<(), CliError> {
+pub fn print_table(study: &Study, table: &StudyTable) -> Result<(), CliError> {
     let varied = study.varied_paths();
     let mut wanted: Vec<&str> = vec!["case"];
     wanted.extend(&varied);

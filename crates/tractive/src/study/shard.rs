@@ -19,7 +19,7 @@ pub struct Shard {
 
 /// A shard spec that is not `I/N` with 1 ≤ I ≤ N.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("--shard {spec}: {rule}")]
+#[error("{spec}: {rule}")]
 pub struct ShardError {
     /// The spec as given.
     pub spec: String,
@@ -111,22 +111,10 @@ mod tests {
     #[test]
     fn a_bad_spec_names_itself_and_the_rule() {
         let message = |spec: &str| spec.parse::<Shard>().unwrap_err().to_string();
-        assert_eq!(
-            message("0/3"),
-            "--shard 0/3: I must be from 1 to N = 3, got 0"
-        );
-        assert_eq!(
-            message("4/3"),
-            "--shard 4/3: I must be from 1 to N = 3, got 4"
-        );
-        assert_eq!(
-            message("x"),
-            "--shard x: must be I/N, share I of N, e.g. 2/3"
-        );
-        assert_eq!(
-            message("1/x"),
-            "--shard 1/x: N must be a whole number, got `x`"
-        );
-        assert_eq!(message("1/0"), "--shard 1/0: N must be at least 1");
+        assert_eq!(message("0/3"), "0/3: I must be from 1 to N = 3, got 0");
+        assert_eq!(message("4/3"), "4/3: I must be from 1 to N = 3, got 4");
+        assert_eq!(message("x"), "x: must be I/N, share I of N, e.g. 2/3");
+        assert_eq!(message("1/x"), "1/x: N must be a whole number, got `x`");
+        assert_eq!(message("1/0"), "1/0: N must be at least 1");
     }
 }
