@@ -18,26 +18,35 @@ pub struct RawRun {
 
 #[pymethods]
 impl RawRun {
-    /// Every recorded signal: (name, unit, meaning, its samples as little-endian doubles).
-    fn columns<'py>(&self, py: Python<'py>) -> Vec<(String, String, String, Bound<'py, PyBytes>)> {
-        let recording = &self.sim.recording;
-        let rows = recording.len();
-        recording
+    /// Every recorded signal as (name, unit, meaning), in column order.
+    fn signals(&self) -> Vec<(String, &'static str, String)> {
+        self.sim
+            .recording
             .signals()
             .iter()
-            .enumerate()
-            .map(|(k, signal)| {
-                let bytes: Vec<u8> = (0..rows)
-                    .flat_map(|i| recording.row(i)[k].to_le_bytes())
-                    .collect();
-                (
-                    signal.name.clone(),
-                    signal.unit.to_string(),
-                    signal.meaning.clone(),
-                    PyBytes::new(py, &bytes),
-                )
-            })
+            .map(|s| (s.name.clone(), s.unit, s.meaning.clone()))
             .collect()
+    }
+
+    /// Number of rows of the time series.
+    fn rows(&self) -> usize {
+        self.sim.recording.len()
+    }
+
+    /// The samples column after column (each `rows` long), as little-endian doubles.
+    fn samples<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyBytes>> {
+        let recording = &self.sim.recording;
+        let rows = recording.len();
+        let width = recording.signals().len();
+        PyBytes::new_with(py, rows * width * 8, |bytes| {
+            for i in 0..rows {
+                for (k, x) in recording.row(i).iter().enumerate() {
+                    let at = (k * rows + i) * 8;
+                    bytes[at..at + 8].copy_from_slice(&x.to_le_bytes());
+                }
+            }
+            Ok(())
+        })
     }
 
     /// The summary as JSON text, as `summary.json` holds it.

@@ -17,7 +17,7 @@ pub fn to_toml(obj: &Bound<'_, PyAny>) -> Result<Value, String> {
         return obj
             .extract::<i64>()
             .map(Value::Integer)
-            .map_err(|_| format!("{} does not fit a 64-bit integer", repr(obj)));
+            .map_err(|_| "an integer must fit 64 bits".to_string());
     }
     if obj.is_instance_of::<PyFloat>() {
         return obj

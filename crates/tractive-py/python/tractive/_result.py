@@ -3,15 +3,12 @@
 from __future__ import annotations
 
 import json
+from functools import cached_property
 from typing import Any, Dict
 
 import pyarrow as pa
 
 from . import _native
-
-
-def _column(samples: bytes, rows: int) -> pa.Array:
-    return pa.Array.from_buffers(pa.float64(), rows, [None, pa.py_buffer(samples)])
 
 
 class Result:
@@ -20,23 +17,15 @@ class Result:
     ``timeseries`` has a column per recorded signal (``tractive signals`` lists them), one row
     per output sample, each field's metadata holding its ``unit`` and ``meaning``; ``summary``
     is the dictionary of ``summary.json``; ``events`` the table of ``events.csv`` (columns
-    ``t``, ``event``, ``position``, ``field_step``, ``I_t``).
+    ``t``, ``event``, ``position``, ``field_step``, ``I_t``). The time series is made into a
+    table when it is first read.
     """
 
-    timeseries: pa.Table
     summary: Dict[str, Any]
     events: pa.Table
 
     def __init__(self, raw: _native.RawRun) -> None:
-        columns = raw.columns()
-        rows = len(columns[0][3]) // 8 if columns else 0
-        fields = [
-            pa.field(name, pa.float64(), metadata={"unit": unit, "meaning": meaning})
-            for name, unit, meaning, _ in columns
-        ]
-        self.timeseries = pa.Table.from_arrays(
-            [_column(samples, rows) for *_, samples in columns], schema=pa.schema(fields)
-        )
+        self._raw = raw
         self.summary = json.loads(raw.summary_json())
         t, kind, position, field_step, current = raw.events()
         self.events = pa.table(
@@ -48,6 +37,23 @@ class Result:
                 "I_t": pa.array(current, pa.float64()),
             }
         )
+
+    @cached_property
+    def timeseries(self) -> pa.Table:
+        """The time series, a float64 column per signal; ``unit`` and ``meaning`` are in each
+        field's metadata."""
+        rows = self._raw.rows()
+        samples = pa.py_buffer(self._raw.samples())
+        signals = self._raw.signals()
+        fields = [
+            pa.field(name, pa.float64(), metadata={"unit": unit, "meaning": meaning})
+            for name, unit, meaning in signals
+        ]
+        arrays = [
+            pa.Array.from_buffers(pa.float64(), rows, [None, samples.slice(k * rows * 8, rows * 8)])
+            for k in range(len(signals))
+        ]
+        return pa.Table.from_arrays(arrays, schema=pa.schema(fields))
 
     def to_pandas(self) -> "Any":
         """The time series as a pandas DataFrame (needs pandas)."""
@@ -65,7 +71,7 @@ class Result:
 
     def __repr__(self) -> str:
         return (
-            f"Result({self.summary['scenario']!r}: {self.timeseries.num_rows} rows, "
+            f"Result({self.summary['scenario']!r}: {self._raw.rows()} rows, "
             f"{self.events.num_rows} events)"
         )
 
