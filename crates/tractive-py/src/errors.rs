@@ -34,6 +34,13 @@ create_exception!(
 );
 create_exception!(
     tractive,
+    ContactError,
+    TractiveError,
+    "A wheelset state the contact tools refuse (an argument out of range, named in the \
+     message) or cannot solve (no rigid contact, loads no height and roll carry)."
+);
+create_exception!(
+    tractive,
     InternalError,
     TractiveError,
     "A fault inside tractive (a Rust panic); please report it with the scenario."

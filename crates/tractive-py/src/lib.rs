@@ -2,6 +2,7 @@
 //! library, which computes everything. The Python half (`python/tractive/`) turns what these
 //! return into pyarrow tables and dictionaries.
 
+mod contact;
 mod errors;
 mod guard;
 mod run;
@@ -19,10 +20,12 @@ fn tractive_native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("StudyError", py.get_type::<errors::StudyError>())?;
     m.add("RunError", py.get_type::<errors::RunError>())?;
     m.add("InternalError", py.get_type::<errors::InternalError>())?;
+    m.add("ContactError", py.get_type::<errors::ContactError>())?;
     m.add_class::<scenario::PyScenario>()?;
     m.add_class::<run::RawRun>()?;
     m.add_class::<study::PyStudy>()?;
     m.add_function(wrap_pyfunction!(run::run, m)?)?;
     m.add_function(wrap_pyfunction!(study::run_shipped, m)?)?;
+    m.add_function(wrap_pyfunction!(contact::contact_point, m)?)?;
     Ok(())
 }

@@ -10,9 +10,12 @@ pyarrow tables and dictionaries::
     r.timeseries          # pyarrow.Table, the unit of each column in its field metadata
     r.summary["final_speed_kmh"]
     tractive.sweep("studies/gear_ratio.toml")
+    tractive.contact.point(y_mm=3.0, load_kn=98)
 """
 
+from . import contact
 from ._native import (
+    ContactError,
     InternalError,
     RunError,
     Scenario,
@@ -24,6 +27,7 @@ from ._result import Result, run
 from ._sweep import sweep
 
 __all__ = [
+    "ContactError",
     "InternalError",
     "Result",
     "RunError",
@@ -31,6 +35,7 @@ __all__ = [
     "ScenarioError",
     "StudyError",
     "TractiveError",
+    "contact",
     "run",
     "sweep",
 ]

@@ -4,7 +4,6 @@
 mod creep;
 mod geometry;
 mod options;
-mod patch;
 mod point;
 
 use clap::Subcommand;

@@ -12,9 +12,7 @@ use tractive::contact::profile::{
     s1002, smoothing, uic60, Inclination, Profile, ProfileError, ProfileKind, S1002Params,
     TrackGauge, WheelsetDims,
 };
-use tractive::contact::tangential::choice::{
-    CreepLawChoice, PolachChoice, PolachSet, FASTSIM_MAX_GRID,
-};
+use tractive::contact::tangential::choice::{CreepLawChoice, FASTSIM_MAX_GRID};
 use tractive::contact::tangential::fastsim::TractionBound;
 use tractive::contact::tangential::CreepForceLaw;
 
@@ -322,9 +320,6 @@ impl CreepModel {
     }
 }
 
-/// Friction coefficient of FASTSIM when `--mu` is not given \[est\].
-const FASTSIM_MU: f64 = 0.3;
-
 /// FASTSIM grid `NXxNY`.
 fn grid(text: &str) -> Result<(usize, usize), String> {
     let bad =
@@ -378,27 +373,12 @@ impl LawArgs {
     /// Builds `model` with these parameters and `material` through the library's
     /// [`CreepLawChoice::validate`], naming the option whose value breaks a rule.
     pub fn law(&self, model: CreepModel, material: Material) -> Result<Law, CliError> {
-        let polach = |rail: PolachSet| {
-            CreepLawChoice::Polach(PolachChoice {
-                rail,
-                friction_coefficient: self.mu,
-            })
+        let bound = match self.fastsim_bound {
+            BoundChoice::Elliptic => TractionBound::Elliptic,
+            BoundChoice::Parabolic => TractionBound::Parabolic,
         };
-        let choice = match model {
-            CreepModel::PolachDry => polach(PolachSet::Dry),
-            CreepModel::PolachWet => polach(PolachSet::Wet),
-            CreepModel::PolachWetFit => polach(PolachSet::WetLinearFit),
-            CreepModel::Kalker => CreepLawChoice::KalkerLinear,
-            CreepModel::Fastsim => CreepLawChoice::Fastsim {
-                friction_coefficient: self.mu.unwrap_or(FASTSIM_MU),
-                grid_x: self.fastsim_grid.0,
-                grid_y: self.fastsim_grid.1,
-                bound: match self.fastsim_bound {
-                    BoundChoice::Elliptic => TractionBound::Elliptic,
-                    BoundChoice::Parabolic => TractionBound::Parabolic,
-                },
-            },
-        };
+        let choice = CreepLawChoice::named(model.name(), self.mu, self.fastsim_grid, bound)
+            .ok_or_else(|| CliError::Input(format!("--creep {}: no such law", model.name())))?;
         let (law, mu) = choice.validate(material).map_err(|e| {
             let option = match e.field {
                 "friction_coefficient" => "--mu",

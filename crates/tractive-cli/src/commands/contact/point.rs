@@ -2,25 +2,19 @@
 
 use clap::Args;
 use clap::ValueEnum;
-use serde::Serialize;
-use tractive::contact::geometry::{
-    ContactPoint, GeometryError, WheelContacts, WheelLoads, WheelsetPose, LOAD_TOLERANCE,
-};
+use tractive::contact::geometry::{GeometryError, WheelLoads};
 use tractive::contact::kinematics::WheelsetVelocity;
 use tractive::contact::limits;
-use tractive::contact::non_elliptic::{
-    normal_vertical, wheelset_patches, NonEllipticError, WheelPatch,
-    LOAD_TOLERANCE as SEMI_HERTZ_LOAD_TOLERANCE,
+use tractive::contact::normal::choice::{NormalContactChoice, DEFAULT_SEMI_HERTZ_STRIPS};
+use tractive::contact::point::{
+    point_report, ModelReport, PointError, PointQuery, PointReport, SemiHertzPatches, Support,
+    SupportRequest,
 };
-use tractive::contact::normal::choice::{
-    NormalContact, NormalContactChoice, DEFAULT_SEMI_HERTZ_STRIPS,
-};
-use tractive::contact::patch::{PatchLoad, WheelsetContactModel};
+use tractive::contact::report::{PatchReport, SemiHertzReport, Status};
 
 use super::options::{
     finite, non_negative, positive, within, CreepModel, LawArgs, MaterialArgs, ProfileArgs,
 };
-use super::patch::{PatchReport, SemiHertzReport, Status, Vec3};
 use crate::error::CliError;
 use crate::stdout::{out, outln};
 
@@ -192,85 +186,6 @@ pub struct PointArgs {
     pub json: bool,
 }
 
-/// How the vertical position was found.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-#[serde(tag = "mode", rename_all = "kebab-case")]
-pub enum Support {
-    /// Vertical equilibrium under the wheel loads, normal and creep forces together (N).
-    WheelLoads { left_n: f64, right_n: f64 },
-    /// Vertical equilibrium under the normal forces' vertical parts alone (N).
-    NormalLoads { left_n: f64, right_n: f64 },
-    /// Rigid contact lowered by the penetration (m).
-    Penetration { penetration_m: f64 },
-    /// Height and roll given.
-    Pose,
-}
-
-/// The wheelset state.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct WheelsetReport {
-    /// Lateral displacement (m).
-    pub lateral_m: f64,
-    /// Axle height above r₀ over the top-of-rail plane (m).
-    pub vertical_m: f64,
-    /// Roll, + lifting the left wheel (rad).
-    pub roll_rad: f64,
-    /// Yaw, + front to the left (rad).
-    pub yaw_rad: f64,
-    /// Forward speed (m/s).
-    pub speed_m_s: f64,
-    /// Angular velocity about the axle (rad/s).
-    pub angular_velocity_rad_s: f64,
-    /// Lateral velocity (m/s).
-    pub lateral_velocity_m_s: f64,
-    /// Nominal rolling radius (m).
-    pub nominal_radius_m: f64,
-}
-
-/// Creep law and material.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct ModelReport {
-    /// Normal-contact model name.
-    pub normal_contact: &'static str,
-    /// Creep-force law name.
-    pub creep_law: &'static str,
-    /// Friction coefficient μ0 (null for kalker).
-    pub friction_coefficient: Option<f64>,
-    /// Shear modulus (Pa).
-    pub shear_modulus_pa: f64,
-    /// Poisson ratio (-).
-    pub poisson_ratio: f64,
-}
-
-/// The whole output of `contact point`.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct PointReport {
-    /// Wheelset state.
-    pub wheelset: WheelsetReport,
-    /// How the vertical position was found.
-    pub support: Support,
-    /// Creep law and material.
-    pub model: ModelReport,
-    /// Patches of the left wheel, increasing wheel profile y.
-    pub left: Vec<PatchReport>,
-    /// Patches of the right wheel, increasing wheel profile y.
-    pub right: Vec<PatchReport>,
-    /// Semi-Hertzian patches (with `--normal semi-hertzian`): they carry the forces then.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub semi_hertzian: Option<SemiHertzPatches>,
-    /// Sum of all contact forces on the wheelset in track axes (N).
-    pub total_force_n: Vec3,
-}
-
-/// The semi-Hertzian patches of both wheels.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct SemiHertzPatches {
-    /// Left wheel, increasing wheel profile y.
-    pub left: Vec<SemiHertzReport>,
-    /// Right wheel.
-    pub right: Vec<SemiHertzReport>,
-}
-
 /// Converts a geometry failure for the state asked for into a command error naming the options
 /// that set that state.
 fn geometry_failure(e: GeometryError, args: &PointArgs) -> CliError {
@@ -313,209 +228,48 @@ pub fn run(args: &PointArgs) -> Result<(), CliError> {
     let material = args.material.material();
     let law = args.law.law(args.creep, material)?;
     let geometry = profiles.geometry()?;
-    let r0 = profiles.dims.nominal_rolling_radius;
-    let lateral = args.y_mm * 1e-3;
-    let yaw = args.yaw_mrad * 1e-3;
-    let fail = |e| geometry_failure(e, args);
-
     let normal = args
         .normal
         .choice()
         .validate(args.strips)
         .map_err(|e| CliError::Input(format!("--strips {}: {}", e.value, e.rule)))?;
     let speed = args.speed_kmh / 3.6;
+    let r0 = profiles.dims.nominal_rolling_radius;
     let velocity = WheelsetVelocity {
         forward: speed,
         lateral: args.lateral_velocity_m_s,
         rolling: args.omega_rad_s.unwrap_or(speed / r0),
         ..WheelsetVelocity::default()
     };
-    let model_at = |pose: WheelsetPose| WheelsetContactModel {
-        pose,
+    let support = if let (Some(z), Some(roll)) = (args.vertical_mm, args.roll_mrad) {
+        SupportRequest::Pose {
+            vertical: z * 1e-3,
+            roll: roll * 1e-3,
+        }
+    } else if let Some(depth) = args.penetration_mm {
+        SupportRequest::Penetration(depth * 1e-3)
+    } else {
+        let (l, r) = args.normal_load_kn.unwrap_or(args.load_kn);
+        let loads = WheelLoads {
+            left: l * 1e3,
+            right: r * 1e3,
+        };
+        match args.normal_load_kn {
+            Some(_) => SupportRequest::NormalLoads(loads),
+            None => SupportRequest::WheelLoads(loads),
+        }
+    };
+    let query = PointQuery {
+        geometry: &geometry,
         nominal_radius: r0,
+        lateral: args.y_mm * 1e-3,
+        yaw: args.yaw_mrad * 1e-3,
+        support,
         velocity,
         regularisation_speed: args.regularisation_speed_m_s,
         material,
         law: law.law.as_ref(),
-    };
-    let semi_patches = |pose: &WheelsetPose, strips: usize| {
-        wheelset_patches(&geometry, pose, strips, &material).map_err(NonEllipticError::from)
-    };
-    // Vertical force of each wheel (N): normal forces alone or with the creep forces.
-    let vertical =
-        |pose: &WheelsetPose, with_creep: bool| -> Result<(f64, f64), NonEllipticError> {
-            let model = model_at(*pose);
-            match normal {
-                NormalContact::Hertz => {
-                    let contacts = geometry.search(pose);
-                    let wheel = |points: &WheelContacts| {
-                        points
-                            .iter()
-                            .try_fold(0.0, |sum, p| match model.evaluate(p, None).load {
-                                PatchLoad::Unloaded => Ok(sum),
-                                PatchLoad::NonHertzian(h) => {
-                                    Err(NonEllipticError::from(GeometryError::Hertz(h)))
-                                }
-                                PatchLoad::Loaded(l) if with_creep => Ok(sum + l.wrench.force.z),
-                                PatchLoad::Loaded(l) => {
-                                    Ok(sum + l.normal_force * p.contact_angle.cos())
-                                }
-                            })
-                    };
-                    Ok((wheel(&contacts.left)?, wheel(&contacts.right)?))
-                }
-                NormalContact::SemiHertzian { strips } => {
-                    let [left, right] = semi_patches(pose, strips)?;
-                    let wheel = |patches: &[WheelPatch]| -> f64 {
-                        patches
-                            .iter()
-                            .map(|p| {
-                                if with_creep {
-                                    model.evaluate_non_elliptic(p).wrench.force.z
-                                } else {
-                                    normal_vertical(p)
-                                }
-                            })
-                            .sum()
-                    };
-                    Ok((wheel(&left), wheel(&right)))
-                }
-            }
-        };
-    let balance_failure = |e: NonEllipticError| match e {
-        NonEllipticError::Geometry(g) => fail(g),
-        NonEllipticError::SemiHertz(h) => CliError::Failure(format!("semi-Hertzian patch: {h}")),
-    };
-
-    let (pose, contacts, forces, support) =
-        if let (Some(z), Some(roll)) = (args.vertical_mm, args.roll_mrad) {
-            let pose = WheelsetPose {
-                lateral,
-                vertical: z * 1e-3,
-                roll: roll * 1e-3,
-                yaw,
-            };
-            (pose, geometry.search(&pose), None, Support::Pose)
-        } else if let Some(depth) = args.penetration_mm {
-            let (mut pose, _) = geometry.rigid_contact(lateral, yaw, None).map_err(fail)?;
-            pose.vertical -= depth * 1e-3;
-            let support = Support::Penetration {
-                penetration_m: depth * 1e-3,
-            };
-            (pose, geometry.search(&pose), None, support)
-        } else {
-            let with_creep = args.normal_load_kn.is_none();
-            let (l, r) = args.normal_load_kn.unwrap_or(args.load_kn);
-            let loads = WheelLoads {
-                left: l * 1e3,
-                right: r * 1e3,
-            };
-            let support = if with_creep {
-                Support::WheelLoads {
-                    left_n: loads.left,
-                    right_n: loads.right,
-                }
-            } else {
-                Support::NormalLoads {
-                    left_n: loads.left,
-                    right_n: loads.right,
-                }
-            };
-            // Hertz's normal-force equilibrium: exact for Hertz without creep, and the start
-            // of every other balance.
-            let eq = geometry
-                .vertical_equilibrium(lateral, yaw, loads, &material)
-                .map_err(fail)?;
-            if normal == NormalContact::Hertz && !with_creep {
-                (eq.pose, eq.contacts, Some(eq.normal_forces), support)
-            } else {
-                let tolerance = match normal {
-                    NormalContact::Hertz => LOAD_TOLERANCE,
-                    NormalContact::SemiHertzian { .. } => SEMI_HERTZ_LOAD_TOLERANCE,
-                };
-                let pose =
-                    geometry
-                        .balance_vertical(eq.pose, loads, tolerance, |p| vertical(p, with_creep))
-                        .map_err(|e| match e {
-                            NonEllipticError::Geometry(GeometryError::LoadsNotCarried {
-                                ..
-                            }) if with_creep => CliError::Input(format!(
-                                "--load-kn {l},{r} at --y-mm {} --yaw-mrad {}: no height and roll \
-                                 carry these loads with the vertical parts of the creep forces of \
-                                 --creep {} at --speed-kmh {} --omega-rad-s {} \
-                                 --lateral-velocity-m-s {}; --normal-load-kn balances the normal \
-                                 forces alone",
-                                args.y_mm,
-                                args.yaw_mrad,
-                                args.creep.name(),
-                                args.speed_kmh,
-                                velocity.rolling,
-                                args.lateral_velocity_m_s
-                            )),
-                            other => balance_failure(other),
-                        })?;
-                (pose, geometry.search(&pose), None, support)
-            }
-        };
-
-    let model = model_at(pose);
-    let side = |points: &mut dyn Iterator<Item = &ContactPoint>, index: usize| {
-        points
-            .enumerate()
-            .map(|(k, p)| PatchReport::new(p, &model.evaluate(p, forces.map(|f| f[index][k]))))
-            .collect::<Vec<_>>()
-    };
-    let left = side(&mut contacts.left.iter(), 0);
-    let right = side(&mut contacts.right.iter(), 1);
-    let semi_hertzian = match normal {
-        NormalContact::Hertz => None,
-        NormalContact::SemiHertzian { strips } => {
-            let [l, r] = semi_patches(&pose, strips).map_err(balance_failure)?;
-            let reports = |patches: &[WheelPatch]| {
-                patches
-                    .iter()
-                    .map(|p| SemiHertzReport::new(p, &model.evaluate_non_elliptic(p)))
-                    .collect::<Vec<_>>()
-            };
-            Some(SemiHertzPatches {
-                left: reports(&l),
-                right: reports(&r),
-            })
-        }
-    };
-    // With semi-Hertzian patches these carry the forces; the points then only show Hertz's.
-    let forces: Vec<Vec3> = match &semi_hertzian {
-        None => left
-            .iter()
-            .chain(&right)
-            .filter_map(|p| p.track.map(|t| t.force_n))
-            .collect(),
-        Some(s) => s
-            .left
-            .iter()
-            .chain(&s.right)
-            .map(|p| p.track.force_n)
-            .collect(),
-    };
-    let mut total = [0.0; 3];
-    for force in forces {
-        for (t, f) in total.iter_mut().zip(force) {
-            *t += f;
-        }
-    }
-
-    let report = PointReport {
-        wheelset: WheelsetReport {
-            lateral_m: pose.lateral,
-            vertical_m: pose.vertical,
-            roll_rad: pose.roll,
-            yaw_rad: pose.yaw,
-            speed_m_s: velocity.forward,
-            angular_velocity_rad_s: velocity.rolling,
-            lateral_velocity_m_s: velocity.lateral,
-            nominal_radius_m: r0,
-        },
-        support,
+        normal,
         model: ModelReport {
             normal_contact: args.normal.name(),
             creep_law: law.model.name(),
@@ -523,11 +277,27 @@ pub fn run(args: &PointArgs) -> Result<(), CliError> {
             shear_modulus_pa: material.shear_modulus,
             poisson_ratio: material.poisson_ratio,
         },
-        left,
-        right,
-        semi_hertzian,
-        total_force_n: total,
     };
+    let report = point_report(&query).map_err(|e| match e {
+        PointError::Geometry(g) => geometry_failure(g, args),
+        PointError::CreepLoadsNotCarried => {
+            let (l, r) = args.load_kn;
+            CliError::Input(format!(
+                "--load-kn {l},{r} at --y-mm {} --yaw-mrad {}: no height and roll \
+                 carry these loads with the vertical parts of the creep forces of \
+                 --creep {} at --speed-kmh {} --omega-rad-s {} \
+                 --lateral-velocity-m-s {}; --normal-load-kn balances the normal \
+                 forces alone",
+                args.y_mm,
+                args.yaw_mrad,
+                args.creep.name(),
+                args.speed_kmh,
+                velocity.rolling,
+                args.lateral_velocity_m_s
+            ))
+        }
+        PointError::SemiHertz(h) => CliError::Failure(format!("semi-Hertzian patch: {h}")),
+    })?;
     if args.json {
         let text = serde_json::to_string_pretty(&report)
             .map_err(|e| CliError::Failure(format!("JSON output: {e}")))?;

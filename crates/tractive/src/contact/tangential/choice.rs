@@ -115,7 +115,50 @@ pub enum CreepLawChoice {
     },
 }
 
+/// The creep laws by name, as `tractive contact --creep` and the Python package take them.
+pub const CREEP_LAW_NAMES: [&str; 5] = [
+    "polach-dry",
+    "polach-wet",
+    "polach-wet-fit",
+    "kalker",
+    "fastsim",
+];
+
+/// Friction coefficient of FASTSIM when none is given \[est\].
+pub const FASTSIM_DEFAULT_MU: f64 = 0.3;
+
 impl CreepLawChoice {
+    /// The law named `name` (one of [`CREEP_LAW_NAMES`], `None` for any other) with the
+    /// friction coefficient `mu` (for Polach the set's own μ0 without it, for FASTSIM
+    /// [`FASTSIM_DEFAULT_MU`]; Kalker's linear law has none), and FASTSIM's grid (elements per
+    /// strip, strips) and traction bound.
+    pub fn named(
+        name: &str,
+        mu: Option<f64>,
+        (grid_x, grid_y): (usize, usize),
+        bound: TractionBound,
+    ) -> Option<CreepLawChoice> {
+        let polach = |rail: PolachSet| {
+            CreepLawChoice::Polach(PolachChoice {
+                rail,
+                friction_coefficient: mu,
+            })
+        };
+        match name {
+            "polach-dry" => Some(polach(PolachSet::Dry)),
+            "polach-wet" => Some(polach(PolachSet::Wet)),
+            "polach-wet-fit" => Some(polach(PolachSet::WetLinearFit)),
+            "kalker" => Some(CreepLawChoice::KalkerLinear),
+            "fastsim" => Some(CreepLawChoice::Fastsim {
+                friction_coefficient: mu.unwrap_or(FASTSIM_DEFAULT_MU),
+                grid_x,
+                grid_y,
+                bound,
+            }),
+            _ => None,
+        }
+    }
+
     /// The law when every rule holds, for wheel and rail of `material`, with its static friction
     /// coefficient (`None` for Kalker's linear law, which has none).
     pub fn validate(

@@ -1,11 +1,12 @@
-//! The report of one evaluated contact patch (`contact::patch` of the library): Hertz ellipse,
-//! creepages and creep forces, in the contact plane and in track axes; and that of a
-//! semi-Hertzian patch (`contact::non_elliptic`). Field names carry their SI unit.
+//! The report of one evaluated contact patch ([`super::patch`]): Hertz ellipse, creepages and
+//! creep forces, in the contact plane and in track axes; and that of a semi-Hertzian patch
+//! ([`super::non_elliptic`]). Field names carry their SI unit, as `tractive contact point
+//! --json` prints them.
 
+use super::geometry::{ContactPoint, PatchKind, Side};
+use super::non_elliptic::{NonEllipticEvaluation, WheelPatch};
+use super::patch::{PatchEvaluation, PatchLoad};
 use serde::Serialize;
-use tractive::contact::geometry::{ContactPoint, PatchKind, Side};
-use tractive::contact::non_elliptic::{NonEllipticEvaluation, WheelPatch};
-use tractive::contact::patch::{PatchEvaluation, PatchLoad};
 
 /// A vector in track axes, as printed.
 pub type Vec3 = [f64; 3];
