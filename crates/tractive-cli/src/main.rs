@@ -5,6 +5,8 @@ mod commands;
 mod csv_rows;
 mod error;
 mod interrupt;
+#[cfg(feature = "parquet")]
+mod parquet_rows;
 mod plot;
 mod progress;
 mod stdout;
@@ -56,6 +58,11 @@ enum Command {
         /// argument for the shell when it holds spaces or brackets: --set 'name=EU07, 300 t'.
         #[arg(long = "set", value_name = "PATH=VALUE")]
         overrides: Vec<String>,
+        /// File format of the time series: timeseries.csv, timeseries.parquet (the unit and
+        /// meaning of each signal in its column's metadata; builds with `--features parquet`)
+        /// or both.
+        #[arg(long, value_enum, default_value = "csv")]
+        format: commands::run::Format,
         /// No progress bar and no summary on the terminal.
         #[arg(long)]
         quiet: bool,
@@ -175,8 +182,9 @@ fn main() -> ExitCode {
             scenario,
             out,
             overrides,
+            format,
             quiet,
-        } => commands::run::run(scenario.as_deref(), &out, &overrides, quiet),
+        } => commands::run::run(scenario.as_deref(), &out, &overrides, format, quiet),
         Command::Sweep {
             action: Some(SweepAction::Merge { dirs, out, quiet }),
             ..

@@ -15,21 +15,80 @@ use tractive::sim::{simulate_into, RowSink, Signal, Simulation};
 use tractive::track::geometry::TrackGeometry;
 use tractive::track::irregularity::csv as irregularity_csv;
 
-/// Where a run's rows go: streamed to `timeseries.csv`, and thinned for the plots.
+/// The file formats of the time series (`--format`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Format {
+    /// `timeseries.csv`.
+    Csv,
+    /// `timeseries.parquet`, the unit and meaning of each signal in its column's metadata
+    /// (in builds with `--features parquet`).
+    Parquet,
+    /// Both files.
+    Both,
+}
+
+#[cfg(feature = "parquet")]
+type ParquetSink = crate::parquet_rows::ParquetRows;
+
+/// In a build without Parquet support no Parquet file is ever made.
+#[cfg(not(feature = "parquet"))]
+type ParquetSink = std::convert::Infallible;
+
+/// Where a run's rows go: streamed to `timeseries.csv` and/or `timeseries.parquet`, and
+/// thinned for the plots.
 struct RunRows {
-    csv: CsvRows,
+    csv: Option<CsvRows>,
+    parquet: Option<ParquetSink>,
     plots: Thinned,
 }
 
 impl RowSink for RunRows {
     fn columns(&mut self, signals: &[Signal]) -> io::Result<()> {
-        self.csv.columns(signals)?;
+        if let Some(csv) = &mut self.csv {
+            csv.columns(signals)?;
+        }
+        #[cfg(feature = "parquet")]
+        if let Some(parquet) = &mut self.parquet {
+            parquet.columns(signals)?;
+        }
         self.plots.columns(signals)
     }
 
     fn row(&mut self, values: &[f64]) -> io::Result<()> {
-        self.csv.row(values)?;
+        if let Some(csv) = &mut self.csv {
+            csv.row(values)?;
+        }
+        #[cfg(feature = "parquet")]
+        if let Some(parquet) = &mut self.parquet {
+            parquet.row(values)?;
+        }
         self.plots.row(values)
+    }
+}
+
+/// The Parquet file of the time series in `dir`, when `format` asks for one.
+#[cfg(feature = "parquet")]
+fn parquet_sink(format: Format, dir: &Path) -> Result<Option<ParquetSink>, CliError> {
+    match format {
+        Format::Csv => Ok(None),
+        Format::Parquet | Format::Both => {
+            crate::parquet_rows::ParquetRows::create(&dir.join("timeseries.parquet"))
+                .map(Some)
+                .map_err(|e| CliError::Failure(e.to_string()))
+        }
+    }
+}
+
+/// A build without Parquet support refuses a format that needs it.
+#[cfg(not(feature = "parquet"))]
+fn check_format(format: Format) -> Result<(), CliError> {
+    match format {
+        Format::Csv => Ok(()),
+        Format::Parquet | Format::Both => Err(CliError::Input(
+            "--format parquet|both: this tractive was built without Parquet support; install \
+             it with `cargo install --path crates/tractive-cli --features parquet`"
+                .into(),
+        )),
     }
 }
 
@@ -38,8 +97,11 @@ pub fn run(
     scenario_path: Option<&Path>,
     out: &Path,
     overrides: &[String],
+    format: Format,
     quiet: bool,
 ) -> Result<(), CliError> {
+    #[cfg(not(feature = "parquet"))]
+    check_format(format)?;
     let mut scenario =
         Scenario::load(scenario_path, overrides).map_err(|e| CliError::Input(e.to_string()))?;
     scenario.name = name_with_overrides(&scenario.name, overrides);
@@ -54,9 +116,20 @@ pub fn run(
     let result_dir = ResultDir::create(out)?;
     let dir = result_dir.path();
     let fail = |what: &str, e: &dyn std::fmt::Display| CliError::Failure(format!("{what}: {e}"));
+    let csv = match format {
+        Format::Parquet => None,
+        Format::Csv | Format::Both => Some(
+            CsvRows::create(&dir.join("timeseries.csv"))
+                .map_err(|e| CliError::Failure(e.to_string()))?,
+        ),
+    };
+    #[cfg(feature = "parquet")]
+    let parquet = parquet_sink(format, dir)?;
+    #[cfg(not(feature = "parquet"))]
+    let parquet = None;
     let rows = RunRows {
-        csv: CsvRows::create(&dir.join("timeseries.csv"))
-            .map_err(|e| CliError::Failure(e.to_string()))?,
+        csv,
+        parquet,
         plots: Thinned::new(scenario.simulation.duration_s),
     };
     let mut progress = Progress::new(scenario.simulation.duration_s, quiet);
@@ -73,13 +146,30 @@ pub fn run(
     let summary = Summary::of(&scenario.name, scenario.simulation.duration_s, &sim);
     let events = events_csv(&sim);
     let event_count = sim.events.len();
-    let RunRows { csv, plots } = sim.recording;
+    let RunRows {
+        csv,
+        parquet,
+        plots,
+    } = sim.recording;
 
-    progress.phase(&format!(
-        "writing timeseries.csv ({:.1} MB) to disk",
-        csv.bytes() as f64 / 1e6
-    ));
-    csv.finish().map_err(|e| CliError::Failure(e.to_string()))?;
+    if let Some(csv) = csv {
+        progress.phase(&format!(
+            "writing timeseries.csv ({:.1} MB) to disk",
+            csv.bytes() as f64 / 1e6
+        ));
+        csv.finish().map_err(|e| CliError::Failure(e.to_string()))?;
+    }
+    #[cfg(feature = "parquet")]
+    if let Some(parquet) = parquet {
+        progress.phase("writing timeseries.parquet to disk");
+        parquet
+            .finish()
+            .map_err(|e| CliError::Failure(e.to_string()))?;
+    }
+    #[cfg(not(feature = "parquet"))]
+    if let Some(never) = parquet {
+        match never {}
+    }
     progress.phase("writing summary.json, scenario.toml and events.csv");
     let json = serde_json::to_string_pretty(&summary).map_err(|e| fail("summary.json", &e))?;
     write_text(&dir.join("summary.json"), &(json + "\n"))?;
@@ -109,6 +199,7 @@ pub fn run(
             event_count,
             wall.as_secs_f64(),
             out,
+            format,
             figures.len(),
         )?;
         if irregularities.is_some() {
@@ -166,8 +257,14 @@ fn print_summary(
     events: usize,
     wall_s: f64,
     out: &Path,
+    format: Format,
     figures: usize,
 ) -> Result<(), CliError> {
+    let series = match format {
+        Format::Csv => "timeseries.csv",
+        Format::Parquet => "timeseries.parquet",
+        Format::Both => "timeseries.csv, timeseries.parquet",
+    };
     let opt = |v: Option<f64>| v.map_or("not reached".to_string(), |t| format!("{t:.1} s"));
     outln!("{}", s.scenario)?;
     outln!("  peak main current       {:8.1} A", s.peak_main_current_a)?;
@@ -207,13 +304,13 @@ fn print_summary(
     )?;
     if figures == 0 {
         return outln!(
-            "Results in {}: summary.json, events.csv, scenario.toml; timeseries.csv and plots/ \
-             are empty (simulation.signals = \"summary_only\")",
+            "Results in {}: summary.json, events.csv, scenario.toml; {series} and plots/ are \
+             empty (simulation.signals = \"summary_only\")",
             out.display()
         );
     }
     outln!(
-        "Results in {}: timeseries.csv, summary.json, events.csv, scenario.toml, {} plot files",
+        "Results in {}: {series}, summary.json, events.csv, scenario.toml, {} plot files",
         out.display(),
         figures
     )

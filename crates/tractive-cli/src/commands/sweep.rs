@@ -80,9 +80,13 @@ pub fn sweep(
     Ok(())
 }
 
-/// `study.csv`, `study.toml` and the plots of `table` into `dir`; the number of plot files.
+/// `study.csv` (and `study.parquet` in builds with Parquet support), `study.toml` and the
+/// plots of `table` into `dir`; the number of plot files.
 pub fn write_table(study: &Study, table: &StudyTable, dir: &Path) -> Result<usize, CliError> {
     write_text(&dir.join("study.csv"), &csv_text(table)?)?;
+    #[cfg(feature = "parquet")]
+    crate::parquet_rows::write_study(&dir.join("study.parquet"), table)
+        .map_err(|e| CliError::Failure(format!("cannot write {e}")))?;
     write_text(&dir.join("study.toml"), &study.resolved_toml())?;
     let figures = crate::plot::write_sweep_figures(study, table, &dir.join("plots"))
         .map_err(|e| CliError::Failure(format!("plots: {e}")))?;
