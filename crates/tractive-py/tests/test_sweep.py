@@ -85,3 +85,15 @@ def test_a_list_of_scenarios_is_a_study_of_one_case_each():
     assert table.column("final_speed_kmh").to_pylist()[1] == single["final_speed_kmh"]
     with ProcessPoolExecutor(max_workers=2) as pool:
         assert tractive.sweep(scenarios, executor=pool).equals(table)
+
+
+def test_three_command_line_shares_merged_give_the_table_of_a_sweep(study, cli, tmp_path):
+    shares = []
+    for index in (1, 2, 3):
+        out = tmp_path / f"share{index}"
+        cli("sweep", str(study), "--quiet", "--shard", f"{index}/3", "--out", str(out))
+        shares.append(str(out))
+    cli("sweep", "merge", *shares, "--quiet", "--out", str(tmp_path / "merged"))
+    with open(tmp_path / "merged" / "study.csv", newline="") as f:
+        rows = list(csv.reader(f))
+    assert_same_table(tractive.sweep(study), (rows[0], rows[1:]))
