@@ -21,9 +21,9 @@ def cli() -> "callable":
     if not binary.is_file():
         pytest.fail(f"no tractive binary at {binary}: build it with `cargo build --release`")
 
-    def run(*args: str) -> subprocess.CompletedProcess:
+    def run(*args: str, exit_code: int = 0) -> subprocess.CompletedProcess:
         done = subprocess.run([str(binary), *args], capture_output=True, text=True)
-        assert done.returncode == 0, done.stderr
+        assert done.returncode == exit_code, done.stderr
         return done
 
     return run

@@ -91,7 +91,10 @@ def test_three_command_line_shares_merged_give_the_table_of_a_sweep(study, cli, 
     shares = []
     for index in (1, 2, 3):
         out = tmp_path / f"share{index}"
-        cli("sweep", str(study), "--quiet", "--shard", f"{index}/3", "--out", str(out))
+        # Share 2 holds cases 2 and 5, the two that fail: a sweep of only failed cases exits 1.
+        exit_code = 1 if index == 2 else 0
+        cli("sweep", str(study), "--quiet", "--shard", f"{index}/3", "--out", str(out),
+            exit_code=exit_code)
         shares.append(str(out))
     cli("sweep", "merge", *shares, "--quiet", "--out", str(tmp_path / "merged"))
     with open(tmp_path / "merged" / "study.csv", newline="") as f:
