@@ -5,6 +5,8 @@ mod commands;
 mod csv_rows;
 mod error;
 mod interrupt;
+#[cfg(feature = "parquet")]
+mod parquet_rows;
 mod plot;
 mod progress;
 mod stdout;
@@ -57,21 +59,37 @@ enum Command {
         /// argument for the shell when it holds spaces or brackets: --set 'name=EU07, 300 t'.
         #[arg(long = "set", value_name = "PATH=VALUE")]
         overrides: Vec<String>,
+        /// File format of the time series: timeseries.csv, timeseries.parquet (the unit and
+        /// meaning of each signal in its column's metadata; builds with `--features parquet`)
+        /// or both.
+        #[arg(long, value_enum, default_value = "csv")]
+        format: commands::run::Format,
         /// No progress bar and no summary on the terminal.
         #[arg(long)]
         quiet: bool,
     },
     /// Run every case of a study (a scenario with values varied) and write the results table.
-    #[command(after_help = EXIT_CODES)]
+    #[command(
+        after_help = EXIT_CODES,
+        args_conflicts_with_subcommands = true,
+        subcommand_negates_reqs = true
+    )]
     Sweep {
+        #[command(subcommand)]
+        action: Option<SweepAction>,
         /// Study file (TOML): the base scenario, overrides for every case, what varies.
-        study: PathBuf,
+        #[arg(required = true)]
+        study: Option<PathBuf>,
         /// Directory for the results (created if needed).
         #[arg(long, default_value = "sweep")]
         out: PathBuf,
         /// Worker threads; 0 uses every core.
         #[arg(long, default_value_t = 0)]
         jobs: usize,
+        /// Run only share I of N of the cases (for a batch system's array job): the cases
+        /// numbered I, I + N, I + 2N, …; `tractive sweep merge` joins the shares' results.
+        #[arg(long, value_name = "I/N")]
+        shard: Option<String>,
         /// Take the cases an earlier (interrupted) sweep into the same --out finished from its
         /// journal (--out/.sweep-journal/, by a hash of each case's resolved scenario) and run
         /// only the others.
@@ -131,6 +149,24 @@ enum Command {
 }
 
 #[derive(Subcommand, Debug)]
+enum SweepAction {
+    /// Join the results of a study's shares (`tractive sweep STUDY --shard I/N`, each in its own
+    /// directory) into the results one run of the whole study writes.
+    #[command(after_help = EXIT_CODES)]
+    Merge {
+        /// The shares' result directories, each with its study.csv, study.toml and cases/.
+        #[arg(required = true, num_args = 1..)]
+        dirs: Vec<PathBuf>,
+        /// Directory for the joined results (created if needed).
+        #[arg(long, default_value = "sweep")]
+        out: PathBuf,
+        /// No table on the terminal.
+        #[arg(long)]
+        quiet: bool,
+    },
+}
+
+#[derive(Subcommand, Debug)]
 enum ScenarioAction {
     /// Print the default scenario as a commented TOML file to start from.
     Default,
@@ -166,15 +202,27 @@ fn main() -> ExitCode {
             scenario,
             out,
             overrides,
+            format,
             quiet,
-        } => commands::run::run(scenario.as_deref(), &out, &overrides, quiet),
+        } => commands::run::run(scenario.as_deref(), &out, &overrides, format, quiet),
         Command::Sweep {
+            action: Some(SweepAction::Merge { dirs, out, quiet }),
+            ..
+        } => commands::sweep_merge::merge(&dirs, &out, quiet),
+        Command::Sweep {
+            action: None,
             study,
             out,
             jobs,
+            shard,
             resume,
             quiet,
-        } => commands::sweep::sweep(&study, &out, jobs, resume, quiet),
+        } => match study {
+            Some(study) => {
+                commands::sweep::sweep(&study, &out, jobs, shard.as_deref(), resume, quiet)
+            }
+            None => Err(CliError::Input("sweep: give a study file".into())),
+        },
         Command::Optimise { study, out, quiet } => {
             commands::optimise::optimise(&study, &out, quiet)
         }

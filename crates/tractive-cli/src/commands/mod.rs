@@ -7,3 +7,4 @@ pub mod optimise;
 pub mod run;
 pub mod signals;
 pub mod sweep;
+pub mod sweep_merge;

@@ -1,5 +1,5 @@
-//! `tractive sweep`: run every case of a study and write the results table, each case's
-//! scenario and summary, the resolved study and the plots.
+//! `tractive sweep`: run every case of a study (or one share of them, `--shard I/N`) and write
+//! the results table, each case's scenario and summary, the resolved study and the plots.
 
 use crate::atomic::{write_file, ResultDir};
 use crate::error::CliError;
@@ -10,7 +10,7 @@ use std::io::{self, Write};
 use std::path::Path;
 use std::time::Instant;
 use tractive::study::resume::{case_key, Journal};
-use tractive::study::{CaseResult, CaseStatus, Cell, Study, StudyTable};
+use tractive::study::{CaseResult, CaseStatus, Cell, Shard, Study, StudyTable};
 
 /// The journal of finished cases inside `--out`, for `--resume`.
 pub const JOURNAL: &str = ".sweep-journal";
@@ -23,7 +23,8 @@ pub const KEY_METRICS: [(&str, &str); 4] = [
     ("final_speed_kmh", "v end [km/h]"),
 ];
 
-/// Check the study, run its cases on `jobs` threads (0: every core) and write the results.
+/// Check the study, run its cases (those of `shard` only, a spec `I/N`, when given) on `jobs`
+/// threads (0: every core) and write the results.
 ///
 /// Each finished case is recorded in `out/.sweep-journal/` as it finishes; with `resume`, the
 /// cases recorded there (by the hash of their resolved scenario) are taken from it instead of
@@ -33,10 +34,19 @@ pub fn sweep(
     study_path: &Path,
     out: &Path,
     jobs: usize,
+    shard: Option<&str>,
     resume: bool,
     quiet: bool,
 ) -> Result<(), CliError> {
+    let shard = shard
+        .map(str::parse::<Shard>)
+        .transpose()
+        .map_err(|e| CliError::Input(format!("--shard {e}")))?;
     let study = Study::load(study_path).map_err(|e| CliError::Input(e.to_string()))?;
+    let study = match shard {
+        Some(shard) => study.shard(shard),
+        None => study,
+    };
     let journal = Journal::new(&out.join(JOURNAL));
     let journal_error =
         |e: io::Error| CliError::Failure(format!("{}: {e}", out.join(JOURNAL).display()));
@@ -93,14 +103,8 @@ pub fn sweep(
         .collect();
 
     let table = StudyTable::of(&study, &results);
-    write_text(&dir.join("study.csv"), &csv_text(&table)?)?;
-    write_text(&dir.join("study.toml"), &study.resolved_toml())?;
     write_cases(&study, &results, &dir.join("cases"))?;
-    let plots = dir.join("plots");
-    let plot_error = |e: crate::plot::PlotError| CliError::Failure(format!("plots: {e}"));
-    let mut figures =
-        crate::plot::write_sweep_figures(&study, &table, &plots).map_err(plot_error)?;
-    figures.extend(crate::plot::write_heat_maps(&study, &table, &plots).map_err(plot_error)?);
+    let figures = write_table(&study, &table, dir)?;
     result_dir.commit()?;
 
     let ok = results
@@ -121,7 +125,7 @@ pub fn sweep(
             results.len(),
             wall.as_secs_f64(),
             out.display(),
-            figures.len()
+            figures
         )?;
     }
     for failed in results.iter().filter(|r| r.status == CaseStatus::Failed) {
@@ -134,6 +138,21 @@ pub fn sweep(
         ));
     }
     Ok(())
+}
+
+/// `study.csv` (and `study.parquet` in builds with Parquet support), `study.toml` and the
+/// plots of `table` into `dir`; the number of plot files.
+pub fn write_table(study: &Study, table: &StudyTable, dir: &Path) -> Result<usize, CliError> {
+    write_text(&dir.join("study.csv"), &csv_text(table)?)?;
+    #[cfg(feature = "parquet")]
+    crate::parquet_rows::write_study(&dir.join("study.parquet"), table)
+        .map_err(|e| CliError::Failure(format!("cannot write {e}")))?;
+    write_text(&dir.join("study.toml"), &study.resolved_toml())?;
+    let plots = dir.join("plots");
+    let plot_error = |e: crate::plot::PlotError| CliError::Failure(format!("plots: {e}"));
+    let mut figures = crate::plot::write_sweep_figures(study, table, &plots).map_err(plot_error)?;
+    figures.extend(crate::plot::write_heat_maps(study, table, &plots).map_err(plot_error)?);
+    Ok(figures.len())
 }
 
 /// The results table as CSV.
@@ -182,7 +201,7 @@ fn write_text(path: &Path, text: &str) -> Result<(), CliError> {
 }
 
 /// A short table: case, varied inputs, status and the key metrics.
-fn print_table(study: &Study, table: &StudyTable) -> Result<(), CliError> {
+pub fn print_table(study: &Study, table: &StudyTable) -> Result<(), CliError> {
     let varied = study.varied_paths();
     let mut wanted: Vec<&str> = vec!["case"];
     wanted.extend(&varied);
