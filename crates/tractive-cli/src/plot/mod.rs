@@ -147,7 +147,7 @@ mod tests {
 
     /// A start-up-like run: every signal the figures use, `n` samples over 40 s.
     fn synthetic_run(n: usize, gain: f64) -> SignalTable {
-        let signals: [Signal; 31] = [
+        let signals: [Signal; 35] = [
             ("t", "s", |t| t),
             ("I_t", "A", |t| {
                 600.0 + 150.0 * (t * 1.3).sin() * (-t / 20.0).exp()
@@ -181,6 +181,10 @@ mod tests {
             ("yaw_w2", "mrad", |t| 0.8 * (t * 0.5).cos()),
             ("yaw_w3", "mrad", |t| 0.6 * (t * 0.5).cos()),
             ("yaw_w4", "mrad", |t| 0.4 * (t * 0.5).cos()),
+            ("YQ_1L", "-", |t| 0.1 + 0.05 * (t * 0.5).sin()),
+            ("YQ_1R", "-", |t| 0.08 - 0.04 * (t * 0.5).sin()),
+            ("YQ_3L", "-", |t| 0.09 + 0.04 * (t * 0.5).sin()),
+            ("YQ_3R", "-", |t| 0.07 - 0.03 * (t * 0.5).sin()),
         ];
         let time: Vec<f64> = (0..n).map(|i| 40.0 * i as f64 / (n - 1) as f64).collect();
         SignalTable {
