@@ -4,6 +4,7 @@
 //! one way: a [`scenario::Scenario`] is validated, built into a model, integrated by the solver
 //! and recorded as named signals.
 
+pub mod compare;
 pub mod contact;
 pub mod control;
 pub mod drive;
