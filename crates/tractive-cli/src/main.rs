@@ -5,6 +5,7 @@ mod commands;
 mod csv_rows;
 mod error;
 mod interrupt;
+mod measured_csv;
 mod plot;
 mod progress;
 mod stdout;
@@ -109,14 +110,36 @@ enum Command {
         #[arg(long = "set", value_name = "PATH=VALUE")]
         overrides: Vec<String>,
     },
-    /// Overlay two (or more) runs on the same plots.
+    /// Overlay two (or more) runs on the same plots, or one run and a measured record.
+    ///
+    /// With --measured, the record is shifted in time onto the run and each --map pair gets
+    /// its RMS error, largest error and normalised RMS (RMS over the measured range), printed
+    /// and written to comparison.json beside the overlaid plots.
+    #[command(after_help = EXIT_CODES)]
     Compare {
-        /// Result directories of earlier runs (each with a timeseries.csv).
-        #[arg(required = true, num_args = 2..)]
+        /// Result directories of earlier runs (each with a timeseries.csv): two or more, or
+        /// one with --measured.
+        #[arg(required = true, num_args = 1..)]
         runs: Vec<PathBuf>,
-        /// Directory for the comparison plots.
+        /// Directory for the comparison plots (and comparison.json).
         #[arg(long, default_value = "compare")]
         out: PathBuf,
+        /// Measured record (CSV with a header row): a time column and the columns --map names.
+        #[arg(long)]
+        measured: Option<PathBuf>,
+        /// Pair a simulated signal with a measured column, e.g. --map I_t=current_A
+        /// (repeatable; the first pair sets the automatic shift).
+        #[arg(long = "map", value_name = "SIM=MEASURED", requires = "measured",
+              value_parser = commands::measured::parse_mapping)]
+        maps: Vec<commands::measured::Mapping>,
+        /// Time column of the measured record, in seconds.
+        #[arg(long, default_value = "t_s", requires = "measured")]
+        time_column: String,
+        /// Seconds subtracted from the measured times, or `auto`: the shift within ±25 % of
+        /// the overlap that best correlates the first --map pair (sub-sample by a parabola).
+        #[arg(long, default_value = "auto", requires = "measured",
+              value_parser = commands::measured::parse_shift, allow_negative_numbers = true)]
+        shift: commands::measured::Shift,
     },
     /// Traction-motor tools.
     Motor {
@@ -187,7 +210,31 @@ fn main() -> ExitCode {
             scenario,
             overrides,
         } => commands::signals::print(scenario.as_deref(), &overrides),
-        Command::Compare { runs, out } => commands::compare::compare(&runs, &out),
+        Command::Compare {
+            runs,
+            out,
+            measured,
+            maps,
+            time_column,
+            shift,
+        } => match (measured, runs.as_slice()) {
+            (Some(measured), [run]) => commands::measured::compare_measured(
+                run,
+                &measured,
+                &maps,
+                &time_column,
+                shift,
+                &out,
+            ),
+            (Some(_), _) => Err(CliError::Input(format!(
+                "--measured compares one run with the record, not {}",
+                runs.len()
+            ))),
+            (None, [_, _, ..]) => commands::compare::compare(&runs, &out),
+            (None, _) => Err(CliError::Input(
+                "compare needs two runs or more, or one run and --measured FILE".into(),
+            )),
+        },
         Command::Motor {
             action:
                 MotorAction::FitMagnetisation {

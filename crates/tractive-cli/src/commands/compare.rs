@@ -12,24 +12,10 @@ use std::path::{Component, Path, PathBuf};
 /// A time series without samples or without the time column is refused; one that lacks signals
 /// another run has is plotted with a warning on standard error naming what is missing.
 pub fn compare(runs: &[PathBuf], out: &Path) -> Result<(), CliError> {
-    let mut tables = Vec::new();
-    for dir in runs {
-        let path = dir.join("timeseries.csv");
-        let table = SignalTable::read_csv(&path).map_err(|e| CliError::Input(e.to_string()))?;
-        if table.column("t").is_none() {
-            return Err(CliError::Input(format!(
-                "{}: no time column `t [s]`: not the time series of a run",
-                path.display()
-            )));
-        }
-        if table.columns.first().is_none_or(Vec::is_empty) {
-            return Err(CliError::Input(format!(
-                "{}: no samples, only the title row: nothing to compare",
-                path.display()
-            )));
-        }
-        tables.push(table);
-    }
+    let tables = runs
+        .iter()
+        .map(|dir| read_run(dir))
+        .collect::<Result<Vec<_>, _>>()?;
     warn_of_missing_signals(runs, &tables);
     let labels = distinguishing_labels(runs);
     let refs: Vec<(&str, &SignalTable)> = labels.iter().map(String::as_str).zip(&tables).collect();
@@ -42,6 +28,26 @@ pub fn compare(runs: &[PathBuf], out: &Path) -> Result<(), CliError> {
         figures.len(),
         out.display()
     )
+}
+
+/// The time series of the run in `dir`; one without samples or without the time column is
+/// refused.
+pub fn read_run(dir: &Path) -> Result<SignalTable, CliError> {
+    let path = dir.join("timeseries.csv");
+    let table = SignalTable::read_csv(&path).map_err(|e| CliError::Input(e.to_string()))?;
+    if table.column("t").is_none() {
+        return Err(CliError::Input(format!(
+            "{}: no time column `t [s]`: not the time series of a run",
+            path.display()
+        )));
+    }
+    if table.columns.first().is_none_or(Vec::is_empty) {
+        return Err(CliError::Input(format!(
+            "{}: no samples, only the title row: nothing to compare",
+            path.display()
+        )));
+    }
+    Ok(table)
 }
 
 /// For each run that lacks signals another run has, a warning on standard error: its curves
@@ -76,7 +82,7 @@ fn warn_of_missing_signals(runs: &[PathBuf], tables: &[SignalTable]) {
 
 /// A label per run: the shortest end of its path that no other run's path ends with (`A/run`
 /// and `B/run` for two directories called `run`); the same path given twice is numbered.
-fn distinguishing_labels(runs: &[PathBuf]) -> Vec<String> {
+pub fn distinguishing_labels(runs: &[PathBuf]) -> Vec<String> {
     let parts: Vec<Vec<String>> = runs
         .iter()
         .map(|dir| {

@@ -2,6 +2,7 @@
 
 pub mod compare;
 pub mod contact;
+pub mod measured;
 pub mod motor;
 pub mod optimise;
 pub mod run;
