@@ -120,10 +120,10 @@ mod tests {
 
     #[test]
     fn reads_the_time_and_the_columns_asked_for_in_their_order() {
-        let record = read("t_s,v_kmh,note,current_A\n0,1,x,10\n0.5,2,y,20\n", &[
-            "current_A",
-            "v_kmh",
-        ])
+        let record = read(
+            "t_s,v_kmh,note,current_A\n0,1,x,10\n0.5,2,y,20\n",
+            &["current_A", "v_kmh"],
+        )
         .unwrap();
         assert_eq!(record.time, [0.0, 0.5]);
         assert_eq!(record.columns, [vec![10.0, 20.0], vec![1.0, 2.0]]);
@@ -146,6 +146,9 @@ mod tests {
         let short = read("t_s,a\n0,1\n", &["a"]).unwrap_err();
         assert!(short.contains("at least two"), "{short}");
         let no_time = read("time,a\n0,1\n", &["a"]).unwrap_err();
-        assert!(no_time.contains("no column `t_s` (the time column"), "{no_time}");
+        assert!(
+            no_time.contains("no column `t_s` (the time column"),
+            "{no_time}"
+        );
     }
 }

@@ -110,7 +110,15 @@ pub fn compare_measured(
     let sim_t = table.column("t").unwrap_or_default();
     let wanted: Vec<&str> = maps.iter().map(|m| m.measured.as_str()).collect();
     let record = read_measured(measured, time_column, &wanted)?;
-    let applied = applied_shift(shift, sim_t, simulated[0], &record.time, &record.columns[0], first, measured)?;
+    let applied = applied_shift(
+        shift,
+        sim_t,
+        simulated[0],
+        &record.time,
+        &record.columns[0],
+        first,
+        measured,
+    )?;
 
     let mut rows = Vec::new();
     for ((map, sim_y), meas_y) in maps.iter().zip(&simulated).zip(&record.columns) {

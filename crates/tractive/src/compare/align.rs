@@ -143,10 +143,12 @@ fn correlation_at(x: &[Option<f64>], y: &[Option<f64>], lag: isize) -> Option<f6
         .iter()
         .fold((0.0, 0.0), |(sx, sy), (x, y)| (sx + x, sy + y));
     let (mean_x, mean_y) = (sum_x / n, sum_y / n);
-    let (sxy, sxx, syy) = pairs.iter().fold((0.0, 0.0, 0.0), |(sxy, sxx, syy), (x, y)| {
-        let (dx, dy) = (x - mean_x, y - mean_y);
-        (sxy + dx * dy, sxx + dx * dx, syy + dy * dy)
-    });
+    let (sxy, sxx, syy) = pairs
+        .iter()
+        .fold((0.0, 0.0, 0.0), |(sxy, sxx, syy), (x, y)| {
+            let (dx, dy) = (x - mean_x, y - mean_y);
+            (sxy + dx * dy, sxx + dx * dx, syy + dy * dy)
+        });
     let norm = (sxx * syy).sqrt();
     (norm > 0.0).then(|| sxy / norm)
 }

@@ -53,11 +53,10 @@ pub fn error_metrics(
                 (at, top)
             }
         });
-    let (low, high) = compared
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &(_, _, m)| {
-            (lo.min(m), hi.max(m))
-        });
+    let (low, high) = compared.iter().fold(
+        (f64::INFINITY, f64::NEG_INFINITY),
+        |(lo, hi), &(_, _, m)| (lo.min(m), hi.max(m)),
+    );
     let range = high - low;
     Some(ErrorMetrics {
         samples: compared.len(),
@@ -88,7 +87,10 @@ mod tests {
         // RMS = √((1 + 0 + 4 + 0)/4) = √1.25; the measured range over them is 6 − 1 = 5.
         assert!((m.rms - 1.25f64.sqrt()).abs() < 1e-12, "{m:?}");
         assert_eq!((m.max_abs, m.max_abs_at_s), (2.0, 2.0));
-        assert!((m.nrms.unwrap() - 1.25f64.sqrt() / 5.0).abs() < 1e-12, "{m:?}");
+        assert!(
+            (m.nrms.unwrap() - 1.25f64.sqrt() / 5.0).abs() < 1e-12,
+            "{m:?}"
+        );
     }
 
     #[test]
