@@ -111,6 +111,7 @@ fn title_name(title: &str) -> Option<&str> {
 mod tests {
     use super::*;
 
+    /// Reads `text` as a measured file with the time column `t_s`.
     fn read(text: &str, wanted: &[&str]) -> Result<MeasuredRecord, String> {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("measured.csv");

@@ -5,6 +5,7 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
+/// Runs the binary with `args`.
 fn tractive(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_tractive"))
         .args(args)
@@ -58,6 +59,7 @@ fn measured_file(run: &Path, path: &Path, delay: f64) {
     std::fs::write(path, text).unwrap();
 }
 
+/// The JSON file at `path`.
 fn json(path: &Path) -> serde_json::Value {
     serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
 }

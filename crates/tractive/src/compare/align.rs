@@ -173,6 +173,7 @@ mod tests {
         (t / 4.0).tanh() + 0.5 * (-((t - 15.0) / 3.0).powi(2)).exp() + 0.2 * (0.4 * t).sin()
     }
 
+    /// `count` samples of [`signal`] delayed by `shift`, every `step` from `start`.
     fn sampled(start: f64, step: f64, count: usize, shift: f64) -> (Vec<f64>, Vec<f64>) {
         let t: Vec<f64> = (0..count).map(|k| start + k as f64 * step).collect();
         let y = t.iter().map(|&t| signal(t - shift)).collect();

@@ -6,7 +6,7 @@
 /// `t` increases; where two samples share a time the later one is taken.
 pub fn interpolate(t: &[f64], y: &[f64], at: f64) -> Option<f64> {
     let n = t.len().min(y.len());
-    let (first, last) = (*t.first()?, t[n - 1]);
+    let (first, last) = (*t[..n].first()?, t[n - 1]);
     if !(first..=last).contains(&at) {
         return None;
     }
@@ -46,6 +46,7 @@ mod tests {
         assert_eq!(interpolate(&t, &y, -0.1), None);
         assert_eq!(interpolate(&t, &y, 3.1), None);
         assert_eq!(interpolate(&[], &[], 0.0), None);
+        assert_eq!(interpolate(&[0.0, 1.0], &[], 0.5), None);
     }
 
     #[test]
