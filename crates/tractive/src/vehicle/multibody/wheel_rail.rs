@@ -41,8 +41,9 @@ pub struct WheelRail {
     material: Material,
     choice: CreepLawChoice,
     law: Rc<dyn CreepForceLaw>,
-    /// The law's static friction coefficient μ, where it has one (Polach's μ0).
-    friction_coefficient: Option<f64>,
+    /// Nadal's limit Y/Q at [`NADAL_FLANGE_ANGLE`] with the law's static friction coefficient,
+    /// where it has one and the limit is positive (-).
+    nadal_limit: Option<f64>,
 
     regularisation_speed: f64,
 }
@@ -128,6 +129,10 @@ impl WheelRail {
         regularisation_speed: f64,
     ) -> Result<Self, CreepLawError> {
         let (law, friction_coefficient) = choice.validate(material)?;
+        let tan = NADAL_FLANGE_ANGLE.tan();
+        let nadal_limit = friction_coefficient
+            .map(|mu| (tan - mu) / (1.0 + mu * tan))
+            .filter(|&limit| limit > 0.0);
         Ok(Self {
             table,
             online: None,
@@ -135,7 +140,7 @@ impl WheelRail {
             material,
             choice,
             law: Rc::from(law),
-            friction_coefficient,
+            nadal_limit,
             regularisation_speed,
         })
     }
@@ -155,24 +160,18 @@ impl WheelRail {
     /// while the wheel touches on its flange (contact angle at least [`FLANGE_CONTACT_ANGLE`]);
     /// zero otherwise, unloaded, or with a law without a friction coefficient (-).
     pub fn flange_climb_ratio(&self, wheel: &WheelForce, k: usize) -> f64 {
-        let (Some(mu), true) = (
-            self.friction_coefficient,
+        let (Some(limit), true) = (
+            self.nadal_limit,
             wheel.contact_angle >= FLANGE_CONTACT_ANGLE && wheel.force.z > 0.0,
         ) else {
             return 0.0;
         };
-        let tan = NADAL_FLANGE_ANGLE.tan();
-        let limit = (tan - mu) / (1.0 + mu * tan);
         let towards_field = if k == 0 {
             -wheel.force.y
         } else {
             wheel.force.y
         };
-        if limit > 0.0 {
-            towards_field / wheel.force.z / limit
-        } else {
-            0.0
-        }
+        towards_field / wheel.force.z / limit
     }
 
     /// Whether the contact points are searched online.
