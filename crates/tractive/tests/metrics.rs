@@ -165,5 +165,10 @@ fn the_top_speed_follows_the_motor_limit_through_the_gear() {
         "drive.gear_ratio=4.0",
     ]);
     // 2000 rpm = 209.44 rad/s at the motor, 52.36 rad/s at the wheel, · 0.625 m = 32.72 m/s.
-    close(s.top_speed_kmh, 117.81, 1e-4, "top speed");
+    close(
+        s.top_speed_kmh.unwrap_or(f64::NAN),
+        117.81,
+        1e-4,
+        "top speed",
+    );
 }

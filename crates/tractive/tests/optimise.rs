@@ -35,7 +35,7 @@ fn the_gear_ratio_optimum_meets_every_constraint_and_beats_its_grid_neighbours()
     let ratio = best.values[0];
     let summary = best.detail.result.summary.as_ref().unwrap();
     assert!(summary.peak_main_current_a <= 600.0);
-    assert!(summary.top_speed_kmh >= 125.0);
+    assert!(summary.top_speed_kmh.is_some_and(|v| v >= 125.0));
     assert!(summary.overload_trips == 0);
     let t100 = summary.time_to_100_kmh_s.unwrap();
     // The motor-speed limit binds: 2390 rpm at 125 km/h is i = 4.505.
@@ -47,7 +47,8 @@ fn the_gear_ratio_optimum_meets_every_constraint_and_beats_its_grid_neighbours()
         let mut overrides = study.set.clone();
         overrides.push(format!("drive.gear_ratio={neighbour}"));
         let s = single_run(&overrides);
-        let feasible = s.peak_main_current_a <= 600.0 && s.top_speed_kmh >= 125.0;
+        let feasible =
+            s.peak_main_current_a <= 600.0 && s.top_speed_kmh.is_some_and(|v| v >= 125.0);
         if feasible {
             let t = s.time_to_100_kmh_s.unwrap();
             assert!(

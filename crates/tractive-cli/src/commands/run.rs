@@ -252,21 +252,9 @@ fn write_text(path: &Path, text: &str) -> Result<(), CliError> {
     })
 }
 
-fn print_summary(
-    s: &Summary,
-    events: usize,
-    wall_s: f64,
-    out: &Path,
-    format: Format,
-    figures: usize,
-) -> Result<(), CliError> {
-    let series = match format {
-        Format::Csv => "timeseries.csv",
-        Format::Parquet => "timeseries.parquet",
-        Format::Both => "timeseries.csv, timeseries.parquet",
-    };
+/// The traction figures of a vehicle with motors (`top` the speed they allow, km/h).
+fn print_traction(s: &Summary, top: f64) -> Result<(), CliError> {
     let opt = |v: Option<f64>| v.map_or("not reached".to_string(), |t| format!("{t:.1} s"));
-    outln!("{}", s.scenario)?;
     outln!("  peak main current       {:8.1} A", s.peak_main_current_a)?;
     outln!(
         "  peak tractive effort    {:8.1} kN",
@@ -286,9 +274,8 @@ fn print_summary(
         })
     };
     outln!(
-        "  balancing speed         {} (last notch, ruling gradient); motors allow {:.1} km/h",
-        kmh(s.balancing_speed_kmh),
-        s.top_speed_kmh
+        "  balancing speed         {} (last notch, ruling gradient); motors allow {top:.1} km/h",
+        kmh(s.balancing_speed_kmh)
     )?;
     outln!(
         "  after {:.0} s             {:.1} km/h, {:.0} m",
@@ -306,6 +293,51 @@ fn print_summary(
             "  energy per km           {per_km:8.2} kWh/km ({:.1} Wh per tonne-km)",
             s.energy_per_tonne_km_wh.unwrap_or(f64::NAN)
         )?;
+    }
+    Ok(())
+}
+
+/// The figures of a vehicle without motors held at its speed: distance, the work that holds
+/// it, the flange-climb margin.
+fn print_held(s: &Summary) -> Result<(), CliError> {
+    outln!(
+        "  held at                 {:8.1} km/h for {:.0} s, {:.0} m",
+        s.final_speed_kmh,
+        s.end_time_s,
+        s.final_distance_m
+    )?;
+    outln!(
+        "  work holding the speed  {:8.3} MJ",
+        s.energy_balance.holding_mj
+    )?;
+    if let Some(per_km) = s.energy_per_km_kwh {
+        outln!("  per km                  {per_km:8.3} kWh/km")?;
+    }
+    let ratio = s.peak_flange_climb_ratio;
+    if ratio > 0.0 {
+        outln!("  peak Y/Q over Nadal     {ratio:8.3} (its flange may climb above 1)")
+    } else {
+        outln!("  flange contact          none")
+    }
+}
+
+fn print_summary(
+    s: &Summary,
+    events: usize,
+    wall_s: f64,
+    out: &Path,
+    format: Format,
+    figures: usize,
+) -> Result<(), CliError> {
+    let series = match format {
+        Format::Csv => "timeseries.csv",
+        Format::Parquet => "timeseries.parquet",
+        Format::Both => "timeseries.csv, timeseries.parquet",
+    };
+    outln!("{}", s.scenario)?;
+    match s.top_speed_kmh {
+        Some(top) => print_traction(s, top)?,
+        None => print_held(s)?,
     }
     outln!(
         "  peak wheel creepage     {:8.4} ({:.1} s above {})",

@@ -153,12 +153,16 @@ impl Schedule {
     }
 }
 
-/// The controller a scenario asks for.
+/// The controller a scenario asks for; for a vehicle held at speed (no motors), one that
+/// stays off.
 pub fn from_scenario(s: &scenario::Scenario) -> Box<dyn Controller> {
     let table = PositionTable::from_scenario(&s.circuit);
     let relay = OverloadRelay {
         setting_a: s.control.overload_current_a,
     };
+    if s.vehicle.held_speed_kmh.is_some() {
+        return Box::new(Timetable::new(table, Schedule::from_scenario(&[]), relay));
+    }
     match s.control.mode {
         scenario::ControlMode::Automatic => {
             let a = &s.control.automatic;

@@ -23,6 +23,18 @@ pub struct Vehicle {
     /// The multibody vehicle's data, needed with `model = "multibody"`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub multibody: Option<MultibodyVehicleData>,
+    /// A vehicle without motors held at this speed from the start, whatever the forces on it
+    /// (a coach in a dynamics benchmark): no circuit, drives, controller or train, the
+    /// wheelsets rolling freely. Multibody model only.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub held_speed_kmh: Option<f64>,
+}
+
+impl Vehicle {
+    /// The held speed in m/s, for a vehicle without motors; `None` for a powered one.
+    pub fn held_speed(&self) -> Option<f64> {
+        self.held_speed_kmh.map(|v| v / 3.6)
+    }
 }
 
 /// One rigid body: mass, principal inertias and height of its centre of gravity.

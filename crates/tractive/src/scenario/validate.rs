@@ -1065,7 +1065,23 @@ fn check_control(c: &mut Checker, s: &Scenario) {
 /// The multibody vehicle's data, read only with `vehicle.model = "multibody"`.
 fn check_multibody(c: &mut Checker, s: &Scenario) {
     if s.vehicle.model != super::VehicleModel::Multibody {
+        if let Some(v) = s.vehicle.held_speed_kmh {
+            c.fail(
+                "vehicle.held_speed_kmh",
+                "needs vehicle.model = \"multibody\" (the longitudinal model has its motors)",
+                v,
+            );
+        }
         return;
+    }
+    if let Some(v) = s.vehicle.held_speed_kmh {
+        if c.finite("vehicle.held_speed_kmh", v) && !(v > 0.0 && v <= 500.0) {
+            c.fail(
+                "vehicle.held_speed_kmh",
+                "must be > 0 and at most 500 km/h",
+                v,
+            );
+        }
     }
     let Some(m) = &s.vehicle.multibody else {
         c.fail(
@@ -1140,10 +1156,17 @@ fn check_multibody(c: &mut Checker, s: &Scenario) {
         &format!("{p}.traction_link.height_m"),
         m.traction_link.height_m,
     );
-    c.positive(
-        &format!("{p}.traction_link.stiffness_n_per_m"),
-        m.traction_link.stiffness_n_per_m,
-    );
+    let link = m.traction_link.stiffness_n_per_m;
+    if c.finite(&format!("{p}.traction_link.stiffness_n_per_m"), link)
+        && !(link > 0.0 || (link == 0.0 && m.secondary.stiffness_n_per_m[0] > 0.0))
+    {
+        c.fail(
+            &format!("{p}.traction_link.stiffness_n_per_m"),
+            "must be > 0, or 0 when the secondary springs hold the bogie longitudinally \
+             (secondary.stiffness_n_per_m[0] > 0)",
+            link,
+        );
+    }
     if let Some(r) = &m.bogie_restraint {
         for (i, v) in r.stiffness_nm_per_rad.iter().enumerate() {
             c.non_negative(
@@ -1217,6 +1240,41 @@ mod tests {
             Ok(_) => String::new(),
             Err(e) => e.to_string(),
         }
+    }
+
+    #[test]
+    fn a_held_speed_needs_the_multibody_vehicle_and_a_plausible_value() {
+        let longitudinal = issues_of("[vehicle]\nheld_speed_kmh = 100.0\n");
+        assert!(
+            longitudinal.contains("vehicle.held_speed_kmh: needs vehicle.model = \"multibody\""),
+            "{longitudinal}"
+        );
+        let reversed = issues_of("[vehicle]\nmodel = \"multibody\"\nheld_speed_kmh = -5.0\n");
+        assert!(
+            reversed.contains("vehicle.held_speed_kmh: must be > 0 and at most 500 km/h"),
+            "{reversed}"
+        );
+        assert_eq!(
+            issues_of("[vehicle]\nmodel = \"multibody\"\nheld_speed_kmh = 120.0\n"),
+            ""
+        );
+    }
+
+    #[test]
+    fn a_bogie_held_by_neither_traction_link_nor_secondary_springs_is_refused() {
+        let loose = "[vehicle]\nmodel = \"multibody\"\n\
+                     [vehicle.multibody.traction_link]\nstiffness_n_per_m = 0.0\n";
+        assert!(
+            issues_of(loose).contains(
+                "vehicle.multibody.traction_link.stiffness_n_per_m: must be > 0, or 0 when"
+            ),
+            "{}",
+            issues_of(loose)
+        );
+        let sprung = format!(
+            "{loose}[vehicle.multibody.secondary]\nstiffness_n_per_m = [160.0e3, 0.25e6, 0.9e6]\n"
+        );
+        assert_eq!(issues_of(&sprung), "");
     }
 
     #[test]

@@ -40,7 +40,7 @@ pub enum Source {
 pub struct DependencyGraph {
     ports: HashMap<PortKey, Vec<Source>>,
     rows: Vec<(StateId, Vec<Source>)>,
-    flows: [Vec<Source>; 9],
+    flows: [Vec<Source>; EnergyTerm::ALL.len()],
 }
 
 /// A port that is read but that no component writes, ports that depend on each other, or an
@@ -77,10 +77,10 @@ impl DependencyGraph {
     }
 
     /// The energy accounts are states too: each one's rate reads what its flows read.
-    pub fn account_rows(&mut self, accounts: &[StateId; 9]) {
-        for (k, id) in accounts.iter().enumerate() {
-            let sources = std::mem::take(&mut self.flows[k]);
-            self.rows.push((*id, sources));
+    pub fn account_rows(&mut self, accounts: &[(EnergyTerm, StateId)]) {
+        for &(term, id) in accounts {
+            let sources = std::mem::take(&mut self.flows[term as usize]);
+            self.rows.push((id, sources));
         }
     }
 

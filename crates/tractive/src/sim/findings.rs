@@ -50,8 +50,8 @@ impl Findings {
         // A NaN residual fails too.
         if residual.is_nan() || residual.abs() > MAX_ENERGY_RESIDUAL {
             self.problems.push(format!(
-                "the energy balance does not close: {residual:.3e} of the energy drawn from the \
-                 line is unaccounted for (at most ±{MAX_ENERGY_RESIDUAL:e} is allowed)"
+                "the energy balance does not close: {residual:.3e} of the energy put in (from \
+                 the line, by a holding force, by the rails' irregularities) is unaccounted for (at most ±{MAX_ENERGY_RESIDUAL:e} is allowed)"
             ));
         }
         let scale = energy.magnitude().max(SCALE_FLOOR_J);
@@ -87,6 +87,8 @@ mod tests {
             running_resistance_work: 5e5,
             gradient_work: -2e5,
             curve_resistance_work: 0.0,
+            holding_work: 0.0,
+            track_work: 0.0,
             stored: 10e6 - 3e6 - 1e3 - 1e5 - 2e5 - 1e3 - 5e5 + 2e5,
         }
     }
@@ -133,6 +135,23 @@ mod tests {
         energy.switching_losses = -1.0;
         energy.stored += 1.0;
         assert_eq!(findings(&energy).problems.len(), 1);
+    }
+
+    #[test]
+    fn a_vehicle_held_at_speed_balances_the_holding_work_instead_of_the_line() {
+        let held = EnergyAccount {
+            holding_work: 2e6,
+            creep_losses: 0.5e6,
+            damping_losses: 0.1e6,
+            running_resistance_work: 1.4e6,
+            ..EnergyAccount::default()
+        };
+        assert_eq!(findings(&held), Findings::default());
+        let unbalanced = EnergyAccount {
+            creep_losses: 0.6e6,
+            ..held
+        };
+        assert!(findings(&unbalanced).problems[0].contains("5.000e-2"));
     }
 
     #[test]

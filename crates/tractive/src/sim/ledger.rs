@@ -22,11 +22,15 @@ pub enum EnergyTerm {
     GradientWork,
     /// ∫ curve-resistance power.
     CurveWork,
+    /// ∫ H·v dt, the work of the force that holds a vehicle without motors at its speed.
+    HoldingWork,
+    /// ∫ work of the rails on the wheelsets as their irregularities move under them.
+    TrackWork,
 }
 
 impl EnergyTerm {
     /// Every account, in state order.
-    pub const ALL: [EnergyTerm; 9] = [
+    pub const ALL: [EnergyTerm; 11] = [
         EnergyTerm::Line,
         EnergyTerm::CircuitLoss,
         EnergyTerm::StartingLoss,
@@ -36,6 +40,8 @@ impl EnergyTerm {
         EnergyTerm::RunningWork,
         EnergyTerm::GradientWork,
         EnergyTerm::CurveWork,
+        EnergyTerm::HoldingWork,
+        EnergyTerm::TrackWork,
     ];
 
     /// Name of the account's state, e.g. `E_CreepLoss`.
@@ -55,12 +61,23 @@ impl EnergyTerm {
             EnergyTerm::RunningWork => "work against the running resistance",
             EnergyTerm::GradientWork => "work against the gradient",
             EnergyTerm::CurveWork => "work against the curve resistance",
+            EnergyTerm::HoldingWork => "work of the force holding the speed",
+            EnergyTerm::TrackWork => "work of the rails' irregularities on the wheelsets",
         }
     }
 
     /// Whether the account can only grow: a dissipation (heat) or work against a resistance.
     pub fn never_negative(self) -> bool {
-        !matches!(self, EnergyTerm::Line | EnergyTerm::GradientWork)
+        !(self.is_source() || self == EnergyTerm::GradientWork)
+    }
+
+    /// Whether the account is energy put into the vehicle: from the line, by the holding
+    /// force or by the moving rails.
+    pub fn is_source(self) -> bool {
+        matches!(
+            self,
+            EnergyTerm::Line | EnergyTerm::HoldingWork | EnergyTerm::TrackWork
+        )
     }
 
     /// Whether the account is a part of another one (the starting resistors of the circuit).
@@ -72,7 +89,7 @@ impl EnergyTerm {
 /// Power flows of one evaluation, W.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct PowerLedger {
-    rates: [f64; 9],
+    rates: [f64; EnergyTerm::ALL.len()],
     /// d/dt of the energy stored in masses, rotors, springs and inductances.
     storage: f64,
 }
@@ -98,14 +115,20 @@ impl PowerLedger {
         self.storage
     }
 
-    /// Power from the line minus every way it goes (losses, work, storage), W: zero up to rounding.
+    /// Power put in (line, holding force) minus every way it goes (losses, work, storage), W:
+    /// zero up to rounding.
     pub fn imbalance(&self) -> f64 {
-        let spent: f64 = EnergyTerm::ALL
-            .iter()
-            .filter(|t| **t != EnergyTerm::Line && !t.is_part())
-            .map(|t| self.rate(*t))
-            .sum();
-        self.rate(EnergyTerm::Line) - spent - self.storage
+        let (put_in, spent) = EnergyTerm::ALL.iter().filter(|t| !t.is_part()).fold(
+            (0.0, 0.0),
+            |(put_in, spent), t| {
+                if t.is_source() {
+                    (put_in + self.rate(*t), spent)
+                } else {
+                    (put_in, spent + self.rate(*t))
+                }
+            },
+        );
+        put_in - spent - self.storage
     }
 
     /// Sum of the magnitudes of every flow, W: the scale that `imbalance` is rounding against.

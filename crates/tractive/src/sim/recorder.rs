@@ -63,15 +63,17 @@ impl<S: RowSink> Recorder<S> {
         if self.set == SignalSet::SummaryOnly || self.failure.is_some() {
             return false;
         }
-        let state = controller.state();
-        let setting = controller.setting();
-        self.row.extend_from_slice(&[
-            t,
-            state.position as f64,
-            state.field_step as f64,
-            controller.table().grouping_code(state),
-            setting.map_or(0.0, |s| s.starting_resistance),
-        ]);
+        self.row.push(t);
+        if system.has_motors() {
+            let state = controller.state();
+            let setting = controller.setting();
+            self.row.extend_from_slice(&[
+                state.position as f64,
+                state.field_step as f64,
+                controller.table().grouping_code(state),
+                setting.map_or(0.0, |s| s.starting_resistance),
+            ]);
+        }
         system.record(y, self.set, &mut self.scratch, &mut self.row);
         match self.sink.row(&self.row) {
             Ok(()) => self.rows += 1,

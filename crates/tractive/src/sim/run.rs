@@ -105,12 +105,17 @@ pub struct EnergyAccount {
     pub running_resistance_work: f64,
     pub gradient_work: f64,
     pub curve_resistance_work: f64,
+    /// Work of the force holding a vehicle without motors at its speed.
+    pub holding_work: f64,
+    /// Work of the rails on the wheelsets as their irregularities move under them.
+    pub track_work: f64,
     /// Kinetic (translating and rotating), spring and magnetic energy at the end minus at the start.
     pub stored: f64,
 }
 
 impl EnergyAccount {
-    /// Energy from the line minus every way it went, relative to the energy from the line.
+    /// Energy put in (from the line, by the holding force, by the moving rails) minus every way
+    /// it went, relative to the energy put in.
     pub fn relative_residual(&self) -> f64 {
         let spent = self.circuit_losses
             + self.switching_losses
@@ -121,7 +126,8 @@ impl EnergyAccount {
             + self.gradient_work
             + self.curve_resistance_work
             + self.stored;
-        (self.from_line - spent) / self.from_line.abs().max(f64::MIN_POSITIVE)
+        let put_in = self.from_line + self.holding_work + self.track_work;
+        (put_in - spent) / put_in.abs().max(f64::MIN_POSITIVE)
     }
 
     /// The account of a ledger term, J.
@@ -136,6 +142,8 @@ impl EnergyAccount {
             EnergyTerm::RunningWork => self.running_resistance_work,
             EnergyTerm::GradientWork => self.gradient_work,
             EnergyTerm::CurveWork => self.curve_resistance_work,
+            EnergyTerm::HoldingWork => self.holding_work,
+            EnergyTerm::TrackWork => self.track_work,
         }
     }
 
@@ -177,8 +185,8 @@ pub struct Simulation<S = Recording> {
     /// Balancing speed at the running notch on the ruling gradient, km/h; `None` when there is
     /// none below 400 km/h ([`super::running_limits`]).
     pub balancing_speed_kmh: Option<f64>,
-    /// Top speed the motors allow, km/h.
-    pub motor_top_speed_kmh: f64,
+    /// Top speed the motors allow, km/h; `None` for a vehicle without motors.
+    pub motor_top_speed_kmh: Option<f64>,
     /// Mass of the locomotive and its trailing load, t.
     pub gross_mass_t: f64,
 }
@@ -246,13 +254,16 @@ fn controller_signals() -> [Signal; 4] {
     ]
 }
 
-/// Every column of the time series a scenario records, in order.
+/// Every column of the time series a scenario records, in order; the controller's only for
+/// a vehicle with motors.
 pub fn recorded_signals(system: &mut System, set: SignalSet) -> Vec<Signal> {
     if set == SignalSet::SummaryOnly {
         return Vec::new();
     }
     let mut signals = vec![Signal::new("t", "s", "time")];
-    signals.extend(controller_signals());
+    if system.has_motors() {
+        signals.extend(controller_signals());
+    }
     signals.extend(system.signals(set));
     signals
 }
@@ -356,6 +367,8 @@ impl<S: RowSink> Runner<S> {
             running_resistance_work: e(EnergyTerm::RunningWork),
             gradient_work: e(EnergyTerm::GradientWork),
             curve_resistance_work: e(EnergyTerm::CurveWork),
+            holding_work: e(EnergyTerm::HoldingWork),
+            track_work: e(EnergyTerm::TrackWork),
             stored: 0.0,
         };
         let y = self.y.clone();
@@ -545,11 +558,15 @@ fn run_with<S: RowSink, V: Solver>(
     run.findings
         .check_flange_climb(tracked.peak_flange_climb_ratio);
     let last_position = run.controller.table().last_position();
+    let powered = run.system.has_motors();
     Ok(Simulation {
         time_at_position_s: super::dwell::time_at_positions(&run.events, last_position, run.t),
-        balancing_speed_kmh: super::running_limits::balancing_speed_kmh(scenario),
-        motor_top_speed_kmh: super::running_limits::motor_top_speed_kmh(scenario),
-        gross_mass_t: scenario.locomotive.mass_t + scenario.train.mass_t,
+        balancing_speed_kmh: powered
+            .then(|| super::running_limits::balancing_speed_kmh(scenario))
+            .flatten(),
+        motor_top_speed_kmh: powered.then(|| super::running_limits::motor_top_speed_kmh(scenario)),
+        gross_mass_t: scenario.locomotive.mass_t
+            + if powered { scenario.train.mass_t } else { 0.0 },
         end: run.system.probe().measure(&run.y),
         final_controller: run.controller.state(),
         recording: run.recorder.sink,

@@ -32,17 +32,19 @@ pub struct Summary {
     /// on the ruling gradient of the track (see `tractive::sim::running_limits`); `None` when
     /// there is no such speed below 400 km/h.
     pub balancing_speed_kmh: Option<f64>,
-    /// Top speed the motors allow: `motor.max_speed_rpm` at the wheels through the gear.
-    pub top_speed_kmh: f64,
+    /// Top speed the motors allow: `motor.max_speed_rpm` at the wheels through the gear;
+    /// `None` for a vehicle without motors.
+    pub top_speed_kmh: Option<f64>,
     /// Largest speed of any motor during the run, rpm.
     pub peak_motor_speed_rpm: f64,
     pub final_speed_kmh: f64,
     pub final_distance_m: f64,
     pub energy_from_line_mj: f64,
     pub energy_in_starting_resistors_mj: f64,
-    /// Energy from the line per km travelled, kWh/km; `None` for a train that did not move.
+    /// Energy put in (from the line; by the holding force for a vehicle held at speed) per km
+    /// travelled, kWh/km; `None` for a train that did not move.
     pub energy_per_km_kwh: Option<f64>,
-    /// Energy from the line per tonne (locomotive and trailing load) and km, Wh/(t·km).
+    /// The same per tonne (locomotive and trailing load) and km, Wh/(t·km).
     pub energy_per_tonne_km_wh: Option<f64>,
     /// Root mean square over the run of the main current (the largest armature current, also
     /// `peak_main_current_a`'s), the motors' thermal load, A.
@@ -70,7 +72,8 @@ pub struct Summary {
     pub output_rows: usize,
 }
 
-/// Where the line's energy went, MJ, and the relative residual of the balance.
+/// Where the energy put in (from the line, by a holding force) went, MJ, and the relative
+/// residual of the balance.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 pub struct EnergyBalance {
     pub from_line_mj: f64,
@@ -83,6 +86,12 @@ pub struct EnergyBalance {
     pub creep_mj: f64,
     pub gear_mj: f64,
     pub damping_mj: f64,
+    /// Work of the force holding a vehicle without motors at its speed.
+    #[serde(default)]
+    pub holding_mj: f64,
+    /// Work of the rails on the wheelsets as their irregularities move under them.
+    #[serde(default)]
+    pub track_irregularities_mj: f64,
     pub relative_residual: f64,
 }
 
@@ -114,7 +123,7 @@ impl Summary {
             .map(|x| x.map(|x| x - sim.start_position));
         let distance_m = sim.end.position - sim.start_position;
         let km = (distance_m > 0.0).then_some(distance_m / 1000.0);
-        let per_km_kwh = km.map(|km| e.from_line / KWH / km);
+        let per_km_kwh = km.map(|km| (e.from_line + e.holding_work) / KWH / km);
         let last = sim.time_at_position_s.len().saturating_sub(1);
         Summary {
             scenario: name.to_string(),
@@ -175,6 +184,8 @@ impl Summary {
                 creep_mj: e.creep_losses / MJ,
                 gear_mj: e.gear_losses / MJ,
                 damping_mj: e.damping_losses / MJ,
+                holding_mj: e.holding_work / MJ,
+                track_irregularities_mj: e.track_work / MJ,
                 relative_residual: e.relative_residual(),
             },
             solver: sim.stats,

@@ -48,7 +48,8 @@ const WHEELS_PER_WHEELSET: usize = 2;
 /// Where the controller's and the track's watched values sit in the state vector.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Probe {
-    armature: [usize; 2],
+    /// The armature currents of the two groups; `None` without motors.
+    armature: Option<[usize; 2]>,
     speed: usize,
     position: usize,
 }
@@ -57,15 +58,18 @@ impl Probe {
     /// The watched values of state `y`.
     pub fn measure(&self, y: &[f64]) -> Measured {
         Measured {
-            main_current: y[self.armature[0]].abs().max(y[self.armature[1]].abs()),
+            main_current: self
+                .armature
+                .map_or(0.0, |[a, b]| y[a].abs().max(y[b].abs())),
             speed: y[self.speed],
             position: y[self.position],
         }
     }
 
-    /// The armature current of the first group in state `y` (the main current I_t), A.
+    /// The armature current of the first group in state `y` (the main current I_t), A; zero
+    /// without motors.
     pub fn main_armature(&self, y: &[f64]) -> f64 {
-        y[self.armature[0]]
+        self.armature.map_or(0.0, |[a, _]| y[a])
     }
 }
 
@@ -79,7 +83,8 @@ pub struct System {
     pattern: Sparsity,
     /// The entries the components differentiate analytically (a part of `pattern`), if any.
     analytic: Option<Sparsity>,
-    energy: [StateId; 9],
+    /// The energy accounts the system keeps, each with its state.
+    energy: Vec<(EnergyTerm, StateId)>,
     /// Chainage states and their values at t = 0.
     initial: Vec<(StateId, f64)>,
     probe: Probe,
@@ -205,13 +210,22 @@ fn multibody_vehicle(
     let rest = crate::vehicle::multibody::settle(&mut vehicle, &track, s.track.start_m)?;
     let t = &s.train;
     let running = RunningResistance::from_scenario(&t.resistance);
-    let lumped = (t.coupling == Coupling::Lumped).then_some(LumpedTrain {
-        inertial_mass: t.mass_t * 1000.0 * t.rotating_mass_factor,
-        mass: t.mass_t * 1000.0,
-    });
+    let held = s.vehicle.held_speed();
+    let lumped = match (held, t.coupling) {
+        // A vehicle held at speed pulls no train.
+        (Some(_), _) => Some(LumpedTrain {
+            inertial_mass: 0.0,
+            mass: 0.0,
+        }),
+        (None, Coupling::Lumped) => Some(LumpedTrain {
+            inertial_mass: t.mass_t * 1000.0 * t.rotating_mass_factor,
+            mass: t.mass_t * 1000.0,
+        }),
+        (None, Coupling::Drawbar) => None,
+    };
     let component = Multibody::new(vehicle, track, rest, running, lumped, states);
     let (speed, position) = (component.speed(), component.position());
-    let mut initial = component.initial();
+    let mut initial = component.initial(held.unwrap_or(0.0));
     initial.push((position, s.track.start_m));
     if let Some(train) = drawbar_train(s, states, &mut initial) {
         components.push(Box::new(train));
@@ -220,16 +234,34 @@ fn multibody_vehicle(
     Ok((speed, position, initial))
 }
 
+/// Whether a system of scenario `s` keeps the energy account `term`: the holding work only for
+/// a vehicle held at speed, the track's work only for a multibody vehicle on irregular rails.
+fn keeps_account(s: &Scenario, term: EnergyTerm) -> bool {
+    match term {
+        EnergyTerm::HoldingWork => s.vehicle.held_speed().is_some(),
+        EnergyTerm::TrackWork => {
+            s.vehicle.model == VehicleModel::Multibody && s.track.irregularities.is_some()
+        }
+        _ => true,
+    }
+}
+
 impl System {
     /// Assemble the system of a validated scenario.
     pub fn from_scenario(s: &Scenario) -> Result<System, BuildError> {
         let mut states = StateDeclarations::default();
         let mut components: Vec<Box<dyn Component>> = Vec::new();
 
-        let circuit = TractionCircuit::new(s.circuit_params()?, &mut states);
-        let armature = circuit.armature();
-        let motors = circuit.motors();
-        components.push(Box::new(circuit));
+        let (armature, motors) = match s.vehicle.held_speed() {
+            // A vehicle held at speed has no motors.
+            Some(_) => (None, 0),
+            None => {
+                let circuit = TractionCircuit::new(s.circuit_params()?, &mut states);
+                let at = (Some(circuit.armature()), circuit.motors());
+                components.push(Box::new(circuit));
+                at
+            }
+        };
 
         let d = &s.drive;
         let m = &s.motor;
@@ -259,7 +291,11 @@ impl System {
             VehicleModel::Longitudinal => longitudinal_vehicle(s, &mut states, &mut components)?,
             VehicleModel::Multibody => multibody_vehicle(s, &mut states, &mut components)?,
         };
-        let energy = EnergyTerm::ALL.map(|term| states.add(term.state_name(), "J", 1.0));
+        let energy: Vec<_> = EnergyTerm::ALL
+            .into_iter()
+            .filter(|&term| keeps_account(s, term))
+            .map(|term| (term, states.add(term.state_name(), "J", 1.0)))
+            .collect();
 
         let stretch = track.at(start);
         let mut graph = DependencyGraph::default();
@@ -280,7 +316,7 @@ impl System {
         let analytic = Self::analytic_entries(&components, &layout, &pattern)?;
         let contact = components.iter().find_map(|c| c.contact_watch(&layout));
         let probe = Probe {
-            armature: armature.map(|id| layout.index(id)),
+            armature: armature.map(|ids| ids.map(|id| layout.index(id))),
             speed: layout.index(speed),
             position: layout.index(position),
         };
@@ -332,6 +368,11 @@ impl System {
             analytic.add(i, j);
         }
         Ok(Some(analytic))
+    }
+
+    /// Whether the vehicle has motors (and so a circuit and a controller to drive them).
+    pub fn has_motors(&self) -> bool {
+        self.probe.armature.is_some()
     }
 
     /// The state layout.
@@ -410,8 +451,8 @@ impl System {
         for c in self.components.iter().rev() {
             c.backward(&view, ports, &mut derivatives, ledger);
         }
-        for (term, id) in EnergyTerm::ALL.iter().zip(self.energy) {
-            derivatives.set(id, ledger.rate(*term));
+        for &(term, id) in &self.energy {
+            derivatives.set(id, ledger.rate(term));
         }
         if self.last_evaluated.len() == y.len() {
             self.last_evaluated.copy_from_slice(y);
@@ -465,9 +506,12 @@ impl System {
             .sum()
     }
 
-    /// The value of an energy account in state `y`, J.
+    /// The value of an energy account in state `y`, J; zero for one the system does not keep.
     pub fn energy(&self, y: &[f64], term: EnergyTerm) -> f64 {
-        y[self.layout.index(self.energy[term as usize])]
+        self.energy
+            .iter()
+            .find(|(t, _)| *t == term)
+            .map_or(0.0, |&(_, id)| y[self.layout.index(id)])
     }
 
     /// Every output of the components after an evaluation at `y`, into `sink`.

@@ -192,15 +192,23 @@ impl Multibody {
         }
     }
 
-    /// Every declared state and its value at rest (the settled vehicle).
-    pub fn initial(&self) -> Vec<(StateId, f64)> {
-        let mut values = Vec::new();
-        for (slots, b) in self.slots.iter().zip(&self.rest.bodies) {
+    /// Every declared state and its value in the settled vehicle moving at speed v (m/s),
+    /// its wheelsets rolling at ω = v / r₀.
+    pub fn initial(&self, v: f64) -> Vec<(StateId, f64)> {
+        let mut values = vec![(self.speed, v)];
+        let rolling = v / self.vehicle.contact().centred_rolling_radius();
+        for ((slots, b), body) in self
+            .slots
+            .iter()
+            .zip(&self.rest.bodies)
+            .zip(self.vehicle.bodies())
+        {
             for &(k, q, u) in slots {
                 if let Some(q) = q {
                     values.push((q, b.q[k]));
                 }
-                values.push((u, b.u[k]));
+                let spin = body.kind == BodyKind::Wheelset && k == PITCH;
+                values.push((u, if spin { rolling } else { b.u[k] }));
             }
         }
         values
@@ -267,7 +275,8 @@ impl Component for Multibody {
             // The pull of the drawbar train.
             reads.push(Source::Port(PortKey::BodyLoad));
         }
-        for j in 0..self.wheelset_speeds.len() {
+        // Drive j turns wheelset j; a vehicle without motors has none.
+        for j in 0..self.vehicle.drives().len() {
             reads.push(Source::Port(PortKey::WheelsetDrive(j)));
         }
         graph.port(PortKey::BodyPosition, &[Source::State(self.position)]);
@@ -290,6 +299,8 @@ impl Component for Multibody {
             EnergyTerm::DampingLoss,
             EnergyTerm::RunningWork,
             EnergyTerm::GradientWork,
+            EnergyTerm::HoldingWork,
+            EnergyTerm::TrackWork,
         ] {
             graph.books(term, &reads);
         }
@@ -385,6 +396,8 @@ impl Component for Multibody {
             e.elements.iter().map(|l| l.dissipation).sum(),
         );
         ledger.book(EnergyTerm::RunningWork, resistance * v);
+        ledger.book(EnergyTerm::HoldingWork, e.holding_force * v);
+        ledger.book(EnergyTerm::TrackWork, e.track_power);
         let climbing: f64 = self
             .vehicle
             .bodies()

@@ -180,7 +180,8 @@ fn contact(s: &Scenario, m: &MultibodyVehicleData) -> Result<WheelRail, Multibod
 }
 
 /// Builds the multibody vehicle of a validated scenario; the wheelsets come front to back
-/// in the order of the longitudinal model's wheelsets (wheelset 1 leads).
+/// in the order of the longitudinal model's wheelsets (wheelset 1 leads). A vehicle held at
+/// speed (`vehicle.held_speed_kmh`) gets no drives and a prescribed speed.
 pub fn from_scenario(s: &Scenario) -> Result<MultibodyVehicle, MultibodyBuildError> {
     let m = s
         .vehicle
@@ -203,6 +204,9 @@ pub fn from_scenario(s: &Scenario) -> Result<MultibodyVehicle, MultibodyBuildErr
     )];
     let mut elements = Vec::new();
     let mut drives = Vec::new();
+    let mut wheelsets = 0;
+    // A vehicle held at speed has no motors: its wheelsets roll freely.
+    let powered = s.vehicle.held_speed_kmh.is_none();
     let half_pivot = 0.5 * m.pivot_distance_m;
     for (b, centre) in [half_pivot, -half_pivot].into_iter().enumerate() {
         let frame = bodies.len();
@@ -232,7 +236,7 @@ pub fn from_scenario(s: &Scenario) -> Result<MultibodyVehicle, MultibodyBuildErr
         elements.extend(bump_stop(m, b, frame, centre));
         for x in axle_positions(centre, per_bogie, m.bogie_wheelbase_m) {
             let w = bodies.len();
-            let number = drives.len() + 1;
+            let number = wheelsets + 1;
             bodies.push(rigid(
                 format!("wheelset {number}"),
                 BodyKind::Wheelset,
@@ -242,6 +246,10 @@ pub fn from_scenario(s: &Scenario) -> Result<MultibodyVehicle, MultibodyBuildErr
                 [x, 0.0, radius],
             ));
             elements.extend(pair(&format!("primary {number}"), frame, w, x, &m.primary));
+            wheelsets += 1;
+            if !powered {
+                continue;
+            }
             let towards_centre = if x > centre { -1.0 } else { 1.0 };
             drives.push(WheelsetDrive {
                 wheelset: w,
@@ -262,6 +270,6 @@ pub fn from_scenario(s: &Scenario) -> Result<MultibodyVehicle, MultibodyBuildErr
         contact(s, m)?,
         drives,
         coupler,
-        false,
+        !powered,
     )?)
 }

@@ -103,6 +103,12 @@ pub struct VehicleState {
 pub struct VehicleEvaluation {
     /// Reference acceleration v̇ (m/s²).
     pub acceleration: f64,
+    /// The force along the track that holds a vehicle at its prescribed speed, at the
+    /// carbody's centre (N); zero for a free vehicle.
+    pub holding_force: f64,
+    /// Power the rails put into the wheelsets by moving under them (irregularities):
+    /// Σ v (F_y y_r′ + F_z z_r′ + M_x φ_r′) (W).
+    pub track_power: f64,
     /// Per body: q̇ in `q`, u̇ in `u`.
     pub rates: Vec<BodyState>,
     /// Per wheelset (in the order of [`MultibodyVehicle::wheelsets`]): the rails' wrench.
@@ -308,13 +314,14 @@ impl MultibodyVehicle {
         self.add_suspensions(state, &points, out);
         self.add_contacts(state, &points, &motions, out);
         self.add_drives(loads, out);
-        out.acceleration = self.reference_acceleration(state, &motions, loads, out);
+        (out.acceleration, out.holding_force) =
+            self.reference_acceleration(state, &motions, loads, out);
         if let Some(c) = self.reference {
             let arm = self.coupler_point - self.bodies[c].centre;
             let pull = loads.coupler_pull + loads.trailing_mass * out.acceleration;
             let pull = Vector3::new(-pull, 0.0, 0.0);
             let (force, moment) = &mut out.wrenches[c];
-            *force += pull + Vector3::new(-loads.resistance, 0.0, 0.0);
+            *force += pull + Vector3::new(out.holding_force - loads.resistance, 0.0, 0.0);
             *moment += arm.cross(&pull);
         }
         let mut rates = std::mem::take(&mut out.rates);
@@ -339,25 +346,32 @@ impl MultibodyVehicle {
         )
     }
 
-    /// v̇ from the reference body's x-equation m (v̇ + a_t,x) = F_x − R − P − m_t v̇ (a_t,x
-    /// linear in v̇, P the coupler pull and m_t a lumped train); zero when the speed is
-    /// prescribed or there is no carbody.
+    /// v̇ and the holding force H from the reference body's x-equation
+    /// m (v̇ + a_t,x) = F_x − R − P − m_t v̇ + H (a_t,x linear in v̇, P the coupler pull, m_t a
+    /// lumped train): H = 0 for a free vehicle, v̇ = 0 for one held at speed; both zero
+    /// without a carbody.
     fn reference_acceleration(
         &self,
         state: &VehicleState,
         motions: &[FrameMotion],
         loads: &VehicleLoads,
         out: &VehicleEvaluation,
-    ) -> f64 {
-        let Some(c) = self.reference.filter(|_| !self.prescribed_speed) else {
-            return 0.0;
+    ) -> (f64, f64) {
+        let Some(c) = self.reference else {
+            return (0.0, 0.0);
         };
         let m = self.bodies[c].mass;
         let (rho, rho_dot) = self.centre(c, state);
         let rest = motions[c].transport_acceleration(&rho, &rho_dot, 0.0).x;
-        let per = motions[c].transport_per_acceleration(&rho).x;
         let force = out.wrenches[c].0.x - loads.resistance - loads.coupler_pull;
-        (force - m * rest) / (m * (1.0 + per) + loads.trailing_mass)
+        if self.prescribed_speed {
+            return (0.0, m * rest - force);
+        }
+        let per = motions[c].transport_per_acceleration(&rho).x;
+        (
+            (force - m * rest) / (m * (1.0 + per) + loads.trailing_mass),
+            0.0,
+        )
     }
 
     fn add_suspensions(
@@ -406,6 +420,7 @@ impl MultibodyVehicle {
     ) {
         out.contacts.clear();
         out.contact_torque.clear();
+        out.track_power = 0.0;
         for (j, &w) in self.wheelsets.iter().enumerate() {
             let b = &state.bodies[w];
             // Relative to the rails, which the irregularities displace from the frame.
@@ -432,6 +447,10 @@ impl MultibodyVehicle {
                     WheelsetWrench::default()
                 }
             };
+            out.track_power += v
+                * (wrench.force.y * rails.lateral_rate
+                    + wrench.force.z * rails.vertical_rate
+                    + wrench.moment.x * rails.roll_rate);
             let (force, moment) = &mut out.wrenches[w];
             *force += wrench.force;
             *moment += wrench.moment;

@@ -1,0 +1,83 @@
+//! The Manchester benchmark coach (a vehicle without motors) held at its speed: weight,
+//! symmetry and the energy balance with the holding force's and the rails' work.
+
+use tractive::scenario::Scenario;
+use tractive::sim::summary::Summary;
+use tractive::sim::{simulate, Simulation};
+use tractive::track::GRAVITY;
+
+/// The shipped coach scenario, run for `seconds`; on smooth rails when `smooth`.
+fn coach(seconds: f64, smooth: bool) -> Simulation {
+    let text = include_str!("../../../scenarios/coach_mbench_straight.toml");
+    let duration = format!("simulation.duration_s={seconds}");
+    let mut s = Scenario::from_sources(
+        Some(("coach_mbench_straight.toml".into(), text)),
+        &[duration],
+    )
+    .expect("valid");
+    if smooth {
+        s.track.irregularities = None;
+    }
+    simulate(&s, &mut |_| {}).expect("runs")
+}
+
+fn column(sim: &Simulation, name: &str) -> Vec<f64> {
+    sim.recording
+        .column(name)
+        .unwrap_or_else(|| panic!("signal {name}"))
+}
+
+#[test]
+fn held_on_smooth_straight_track_the_coach_carries_its_weight_evenly_and_stays_centred() {
+    let sim = coach(2.0, true);
+    assert!(sim.findings.problems.is_empty(), "{:?}", sim.findings);
+    // Carbody 32 t, two frames of 2.615 t, four wheelsets of 1.813 t [pub].
+    let weight = (32.0 + 2.0 * 2.615 + 4.0 * 1.813) * 1000.0 * GRAVITY;
+    let last = |name: &str| *column(&sim, name).last().unwrap();
+    let mut total = 0.0;
+    for j in 1..=4 {
+        let (left, right) = (last(&format!("Q_{j}L")), last(&format!("Q_{j}R")));
+        assert!(
+            (left - right).abs() < 1e-6 * left,
+            "wheelset {j}: {left} / {right}"
+        );
+        // Fore and aft alike: the holding force and the running resistance act together at
+        // the carbody's centre, so only the wheels' rolling loss pitches the coach.
+        assert!(
+            (left / (weight / 8.0) - 1.0).abs() < 1e-3,
+            "wheelset {j}: Q = {left:.1} N against W/8 = {:.1} N",
+            weight / 8.0
+        );
+        assert!(column(&sim, &format!("y_w{j}"))
+            .iter()
+            .all(|y| y.abs() < 1e-6));
+        total += left + right;
+    }
+    assert!(
+        (total / weight - 1.0).abs() < 1e-6,
+        "Σ Q = {total} N, W = {weight} N"
+    );
+    assert!(column(&sim, "speed")
+        .iter()
+        .all(|v| (v - 160.0).abs() < 1e-9));
+    let e = &sim.energy;
+    assert_eq!(e.from_line, 0.0);
+    assert!(e.holding_work > 0.0);
+    assert!(e.relative_residual().abs() < 1e-5, "{e:?}");
+}
+
+#[test]
+fn on_irregular_track_the_held_coach_balances_the_holding_and_the_rails_work() {
+    let sim = coach(2.0, false);
+    assert!(sim.findings.problems.is_empty(), "{:?}", sim.findings);
+    let e = &sim.energy;
+    // The rails moving under the wheels put in work the suspension dampers take out.
+    assert!(e.track_work.abs() > 1e-3 * e.holding_work, "{e:?}");
+    assert!(e.damping_losses > 0.0);
+    let lateral = column(&sim, "F_y1L");
+    assert!(lateral.iter().any(|f| f.abs() > 100.0), "no lateral force");
+    let summary = Summary::of("coach", 2.0, &sim);
+    assert_eq!(summary.top_speed_kmh, None);
+    assert_eq!(summary.peak_main_current_a, 0.0);
+    assert!(summary.energy_balance.holding_mj > 0.0);
+}
