@@ -176,6 +176,40 @@ fn replace_entries(staging: &Path, target: &Path, rename: &Rename<'_>) -> Result
     Err(Replacement::RolledBack(error))
 }
 
+/// Write the single file `path` whole or not at all: through `fill` into a fresh temporary
+/// directory beside it (removed on SIGINT or SIGTERM), then renamed over `path`; the parent
+/// directories of `path` are created if needed.
+pub fn replace_file<F>(path: &Path, fill: F) -> Result<(), CliError>
+where
+    F: FnOnce(&mut BufWriter<Checkpointed>) -> io::Result<()>,
+{
+    let fail = |e: io::Error| CliError::Failure(format!("{}: cannot write: {e}", path.display()));
+    let (Some(parent), Some(name)) = (path.parent(), path.file_name()) else {
+        return Err(fail(io::Error::other("not a file name")));
+    };
+    let parent = if parent.as_os_str().is_empty() {
+        Path::new(".")
+    } else {
+        parent
+    };
+    std::fs::create_dir_all(parent).map_err(fail)?;
+    let deferral = Deferral::begin();
+    let staging = tempfile::Builder::new()
+        .prefix(".tractive-")
+        .suffix(".part")
+        .tempdir_in(parent)
+        .map_err(fail)?;
+    deferral.remove_on_signal(staging.path());
+    let written = staging.path().join(name);
+    write_file(&written, fill).map_err(fail)?;
+    interrupt::checkpoint();
+    std::fs::rename(&written, path).map_err(fail)?;
+    // The temporary directory goes before signals act again.
+    drop(staging);
+    drop(deferral);
+    Ok(())
+}
+
 /// Write one file of a result through `fill`, buffered; a signal received meanwhile ends the
 /// program at the next buffer flush (removing the temporary result).
 pub fn write_file<F>(path: &Path, fill: F) -> io::Result<()>
@@ -232,6 +266,21 @@ mod tests {
             .collect();
         names.sort();
         names
+    }
+
+    #[test]
+    fn a_replaced_file_is_whole_and_no_temporary_directory_stays() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("new/report.html");
+        replace_file(&path, |w| w.write_all(b"first")).unwrap();
+        replace_file(&path, |w| w.write_all(b"second")).unwrap();
+        assert_eq!(read(path), "second");
+        assert_eq!(names(&dir.path().join("new")), ["report.html"]);
+        let failed = replace_file(&dir.path().join("new/other.html"), |_| {
+            Err(io::Error::other("no space"))
+        });
+        assert_eq!(failed.err().unwrap().exit_code(), 1);
+        assert_eq!(names(&dir.path().join("new")), ["report.html"]);
     }
 
     /// A previous result `a` (with a plot), and a file that is not part of it.

@@ -10,6 +10,7 @@ mod measured_csv;
 mod parquet_rows;
 mod plot;
 mod progress;
+mod report;
 mod stdout;
 mod table;
 
@@ -113,6 +114,18 @@ enum Command {
         /// No search table and no optimum on the terminal.
         #[arg(long)]
         quiet: bool,
+    },
+    /// Write one self-contained HTML page (readable offline) of a run or a study directory:
+    /// the summary, every figure inline, the resolved scenario, and the events or the study
+    /// table.
+    #[command(after_help = EXIT_CODES)]
+    Report {
+        /// A run directory (`tractive run --out DIR`) or a study directory (`tractive sweep
+        /// --out DIR`).
+        dir: PathBuf,
+        /// The HTML file to write [default: DIR/report.html].
+        #[arg(long)]
+        out: Option<PathBuf>,
     },
     /// Scenario files.
     Scenario {
@@ -249,6 +262,7 @@ fn main() -> ExitCode {
         Command::Optimise { study, out, quiet } => {
             commands::optimise::optimise(&study, &out, quiet)
         }
+        Command::Report { dir, out } => commands::report::report(&dir, out.as_deref()),
         Command::Scenario {
             action: ScenarioAction::Default,
         } => {

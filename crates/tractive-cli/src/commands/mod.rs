@@ -5,6 +5,7 @@ pub mod contact;
 pub mod measured;
 pub mod motor;
 pub mod optimise;
+pub mod report;
 pub mod run;
 pub mod signals;
 pub mod sweep;

@@ -54,7 +54,7 @@ pub fn write_heat_maps(
     };
     write_key_metrics(table, out_dir, "heatmap_", |heading, values| {
         StudyPlot::HeatMap {
-            title: format!("{heading} over {x_name} and {y_name}"),
+            title: heat_map_title(heading, x_name, y_name),
             axes: (x_name, y_name, heading),
             cells: Cells {
                 x: &x,
@@ -63,6 +63,12 @@ pub fn write_heat_maps(
             },
         }
     })
+}
+
+/// Title of the heat map of the metric headed `heading` over the varied parameters `x_name` and
+/// `y_name`.
+pub fn heat_map_title(heading: &str, x_name: &str, y_name: &str) -> String {
+    format!("{heading} over {x_name} and {y_name}")
 }
 
 /// The colour of fraction t ∈ [0, 1] of the value range: linear between the two anchors

@@ -25,11 +25,11 @@ use plotters::style::{register_font, FontStyle};
 
 pub use self::contact_spec::{CONTACT_GEOMETRY_FIGURES, CREEP_FIGURES};
 use self::figure::Figure;
-pub use self::heatmap::write_heat_maps;
+pub use self::heatmap::{heat_map_title, write_heat_maps};
 use self::output::{Drawing, Format, OutputFailure};
 pub use self::spec::FigureSpec;
 use self::spec::FIGURES;
-pub use self::sweep::write_sweep_figures;
+pub use self::sweep::{sweep_title, write_sweep_figures};
 pub use self::thinned::Thinned;
 use crate::table::SignalTable;
 
@@ -48,6 +48,14 @@ pub enum PlotError {
     /// Writing a figure file failed.
     #[error("{}: cannot write the figure: {source}", path.display())]
     Write { path: PathBuf, source: io::Error },
+}
+
+/// Title of the run figure written as `<stem>.svg` and `.png`, if `stem` is one of them.
+pub fn figure_title(stem: &str) -> Option<&'static str> {
+    FIGURES
+        .iter()
+        .find(|spec| spec.stem == stem)
+        .map(|spec| spec.title)
 }
 
 /// Registers the embedded DejaVu Sans (regular and bold) as the `sans-serif` family used for

@@ -51,10 +51,15 @@ pub fn write_sweep_figures(
         .get(1)
         .and_then(|d| column_text(table, &d.paths[0]).map(|text| (d.paths[0].as_str(), text)));
     write_key_metrics(table, out_dir, "", |heading, y| StudyPlot::Lines {
-        title: format!("{heading} against {x_name}"),
+        title: sweep_title(heading, x_name),
         axes: (x_name, heading),
         lines: lines(&x, &y, series.as_ref()),
     })
+}
+
+/// Title of the figure of the metric headed `heading` against the varied parameter `x_name`.
+pub fn sweep_title(heading: &str, x_name: &str) -> String {
+    format!("{heading} against {x_name}")
 }
 
 /// The cells of column `name` as text (the legend labels of the second parameter).
