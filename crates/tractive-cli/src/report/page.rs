@@ -13,6 +13,7 @@ th{background:#f0f0f0}
 td.number{text-align:right;font-variant-numeric:tabular-nums}
 tr.failed td{background:#fbe0e0;color:#8a0000;font-weight:bold}
 .scroll{overflow-x:auto}
+.tables{display:flex;flex-wrap:wrap;gap:0 2em;align-items:flex-start}
 .problems{border-left:4px solid #c00;padding:.2em 1em;background:#fff3f3}
 .warnings{border-left:4px solid #d80;padding:.2em 1em;background:#fff9ec}
 figure{margin:1em 0 2em}

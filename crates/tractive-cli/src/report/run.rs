@@ -88,16 +88,15 @@ fn summary_html(members: &[(String, Json)]) -> String {
     for (key, value) in members {
         match value {
             Json::List(items) => notes.push_str(&note(key, items)),
-            Json::Object(inner) => groups.push_str(&metric_table(
-                &format!("{} ({key})", label(key)),
-                unit(key),
-                inner,
-            )),
+            Json::Object(inner) => groups.push_str(&metric_table(key, inner)),
             Json::Text(_) if key == "scenario" => {}
-            value => rows.push_str(&metric_row(key, "", value)),
+            value => rows.push_str(&metric_row(key, key, "", value)),
         }
     }
-    format!("{notes}{}{groups}", table("Metrics", &rows))
+    format!(
+        "{notes}<div class=\"tables\">\n{}{groups}</div>\n",
+        table("Metrics", &rows)
+    )
 }
 
 /// The list `key` of the summary (e.g. `problems`) as a box of items, or a line saying it is
@@ -118,31 +117,32 @@ fn note(key: &str, items: &[Json]) -> String {
     html
 }
 
-/// A table of the metrics `members` of one group, captioned `caption`; a member whose name has
-/// no unit takes the group's `unit` (`time_at_position_s` holds seconds).
-fn metric_table(caption: &str, unit: &str, members: &[(String, Json)]) -> String {
+/// A table of the metrics `members` of the group `group`; a member whose name has no unit
+/// takes the group's (`time_at_position_s` holds seconds).
+fn metric_table(group: &str, members: &[(String, Json)]) -> String {
     let rows: String = members
         .iter()
-        .map(|(key, value)| metric_row(key, unit, value))
+        .map(|(key, value)| metric_row(key, &format!("{group}.{key}"), unit(group), value))
         .collect();
-    table(caption, &rows)
+    table(&label(group), &rows)
 }
 
 /// A table captioned `caption` with the metric columns and `rows`.
 fn table(caption: &str, rows: &str) -> String {
     format!(
         "<table>\n<caption>{}</caption>\n<thead><tr><th>Metric</th><th>Value</th>\
-         <th>Unit</th><th>In summary.json</th></tr></thead>\n<tbody>\n{rows}</tbody>\n</table>\n",
+         <th>Unit</th><th>Name</th></tr></thead>\n<tbody>\n{rows}</tbody>\n</table>\n",
         escape(caption)
     )
 }
 
-/// One metric as a table row: its name in words, value, unit (or `unit` when the name has none)
-/// and name as in the file.
-fn metric_row(key: &str, group_unit: &str, value: &Json) -> String {
-    let shown_unit = match unit(key) {
-        "" => group_unit,
-        own => own,
+/// One metric as a table row: its name `key` in words, value, unit (`group_unit` when the
+/// name has none; none for a value that is none) and `path`, its name as a study table has it.
+fn metric_row(key: &str, path: &str, group_unit: &str, value: &Json) -> String {
+    let shown_unit = match (value, unit(key)) {
+        (Json::Null, _) => "",
+        (_, "") => group_unit,
+        (_, own) => own,
     };
     let value_cell = match value {
         Json::Number(v) => format!("<td class=\"number\" title=\"{v}\">{}</td>", number(*v)),
@@ -152,7 +152,7 @@ fn metric_row(key: &str, group_unit: &str, value: &Json) -> String {
         "<tr><td>{}</td>{value_cell}<td>{}</td><td><code>{}</code></td></tr>\n",
         escape(&label(key)),
         escape(shown_unit),
-        escape(key)
+        escape(path)
     )
 }
 
@@ -211,9 +211,12 @@ mod tests {
             "<tr><td>Peak main current</td><td class=\"number\" title=\"445.147\">445.1</td>\
              <td>A</td><td><code>peak_main_current_a</code></td></tr>"
         ));
-        assert!(html.contains("<td>Time to 100 km/h</td><td>none</td><td>s</td>"));
-        assert!(html.contains("<caption>Time at position (time_at_position_s)</caption>"));
-        assert!(html.contains("<td>01</td><td class=\"number\" title=\"0.5\">0.5</td><td>s</td>"));
+        assert!(html.contains("<td>Time to 100 km/h</td><td>none</td><td></td>"));
+        assert!(html.contains("<caption>Time at position</caption>"));
+        assert!(html.contains(
+            "<td>01</td><td class=\"number\" title=\"0.5\">0.5</td><td>s</td>\
+             <td><code>time_at_position_s.01</code></td>"
+        ));
         assert!(!html.contains("<td>x</td>"));
     }
 }
