@@ -44,22 +44,25 @@ fn figure_stems(dir: &Path) -> BTreeSet<String> {
         .collect()
 }
 
-/// Every number of a summary with its dotted name, as a study table names it.
-fn leaves(prefix: &str, value: &serde_json::Value, out: &mut Vec<(String, f64)>) {
-    match value {
-        serde_json::Value::Object(members) => {
-            for (key, value) in members {
-                let path = if prefix.is_empty() {
-                    key.clone()
-                } else {
-                    format!("{prefix}.{key}")
-                };
-                leaves(&path, value, out);
-            }
-        }
-        serde_json::Value::Number(n) => out.push((prefix.to_string(), n.as_f64().unwrap())),
-        _ => {}
+/// Every number of a summary (its members and those of its groups, a level down) with its
+/// dotted name, as a study table names it.
+fn numbers(summary: &serde_json::Value) -> Vec<(String, f64)> {
+    let mut numbers = Vec::new();
+    for (key, value) in summary.as_object().unwrap() {
+        let members: Vec<(String, &serde_json::Value)> = match value.as_object() {
+            Some(group) => group
+                .iter()
+                .map(|(k, v)| (format!("{key}.{k}"), v))
+                .collect(),
+            None => vec![(key.clone(), value)],
+        };
+        numbers.extend(
+            members
+                .into_iter()
+                .filter_map(|(path, v)| Some((path, v.as_f64()?))),
+        );
     }
+    numbers
 }
 
 /// Asserts what every page must be: whole, with one image per figure file stem and no web
@@ -99,8 +102,7 @@ fn the_page_of_a_run_has_every_figure_every_summary_value_the_events_and_the_sce
 
     let summary: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(run.join("summary.json")).unwrap()).unwrap();
-    let mut numbers = Vec::new();
-    leaves("", &summary, &mut numbers);
+    let numbers = numbers(&summary);
     assert!(numbers.len() > 80, "{}", numbers.len());
     for (path, value) in numbers {
         let row = format!("title=\"{value}\"");
