@@ -124,7 +124,7 @@ enum Command {
         /// --out DIR`).
         dir: PathBuf,
         /// The HTML file to write [default: DIR/report.html].
-        #[arg(long)]
+        #[arg(long, value_name = "FILE")]
         out: Option<PathBuf>,
     },
     /// Scenario files.
