@@ -78,6 +78,8 @@ fn on_irregular_track_the_held_coach_balances_the_holding_and_the_rails_work() {
     assert!(lateral.iter().any(|f| f.abs() > 100.0), "no lateral force");
     let summary = Summary::of("coach", 2.0, &sim);
     assert_eq!(summary.top_speed_kmh, None);
+    assert_eq!(summary.time_to_40_kmh_s, None);
+    assert!(summary.time_at_position_s.is_empty());
     assert_eq!(summary.peak_main_current_a, 0.0);
     assert!(summary.energy_balance.holding_mj > 0.0);
 }

@@ -554,13 +554,20 @@ fn run_with<S: RowSink, V: Solver>(
     progress(run.t);
     let energy = run.energy(stored_at_start);
     run.findings.check_energy(&energy);
-    let tracked = run.system.tracked().with_peaks_of(&run.recorder.peaks);
+    let mut tracked = run.system.tracked().with_peaks_of(&run.recorder.peaks);
     run.findings
         .check_flange_climb(tracked.peak_flange_climb_ratio);
     let last_position = run.controller.table().last_position();
     let powered = run.system.has_motors();
+    let mut time_at_position_s = super::dwell::time_at_positions(&run.events, last_position, run.t);
+    if !powered {
+        // A vehicle held at speed neither accelerates nor has a controller.
+        tracked.milestones_s = [None; 4];
+        tracked.milestone_chainages_m = [None; 4];
+        time_at_position_s.clear();
+    }
     Ok(Simulation {
-        time_at_position_s: super::dwell::time_at_positions(&run.events, last_position, run.t),
+        time_at_position_s,
         balancing_speed_kmh: powered
             .then(|| super::running_limits::balancing_speed_kmh(scenario))
             .flatten(),
