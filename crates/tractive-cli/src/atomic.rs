@@ -27,6 +27,8 @@ const PREVIOUS: &str = ".previous";
 /// uncommitted removes everything written.
 pub struct ResultDir {
     target: PathBuf,
+    /// The option that named `target`, for messages.
+    option: &'static str,
     // Dropped in this order: the temporary directory is removed before signals act again.
     staging: TempDir,
     _deferral: Deferral,
@@ -36,9 +38,14 @@ impl ResultDir {
     /// A fresh temporary directory for the result meant for `target` (the `--out` directory);
     /// the parent directories of `target` are created if needed.
     pub fn create(target: &Path) -> Result<ResultDir, CliError> {
+        Self::create_for("--out", target)
+    }
+
+    /// Like [`ResultDir::create`], for the directory given by `option`, which messages name.
+    pub fn create_for(option: &'static str, target: &Path) -> Result<ResultDir, CliError> {
         let fail = |e: io::Error| {
             CliError::Failure(format!(
-                "--out {}: cannot write the results there: {e}",
+                "{option} {}: cannot write the results there: {e}",
                 target.display()
             ))
         };
@@ -68,6 +75,7 @@ impl ResultDir {
         deferral.remove_on_signal(staging.path());
         Ok(ResultDir {
             target: target.to_path_buf(),
+            option,
             staging,
             _deferral: deferral,
         })
@@ -84,7 +92,11 @@ impl ResultDir {
     pub fn commit(mut self) -> Result<(), CliError> {
         interrupt::checkpoint();
         let fail = |what: &str, e: io::Error| {
-            CliError::Failure(format!("--out {}: {what}: {e}", self.target.display()))
+            CliError::Failure(format!(
+                "{} {}: {what}: {e}",
+                self.option,
+                self.target.display()
+            ))
         };
         if !self.target.is_dir() {
             std::fs::rename(self.staging.path(), &self.target)

@@ -13,7 +13,7 @@ use super::PlotError;
 
 /// Size of a heat map in pixels, and the width of its colour bar.
 pub(super) const SIZE: (u32, u32) = (900, 600);
-const BAR_WIDTH: u32 = 130;
+pub(super) const BAR_WIDTH: u32 = 130;
 
 /// Anchors of the colour map from the lowest to the highest value (viridis, sampled).
 const ANCHORS: [(u8, u8, u8); 5] = [
@@ -67,7 +67,7 @@ pub fn write_heat_maps(
 
 /// The colour of fraction t ∈ [0, 1] of the value range: linear between the two anchors
 /// around it (t clamped).
-fn colour(t: f64) -> RGBColor {
+pub(super) fn colour(t: f64) -> RGBColor {
     let scaled = t.clamp(0.0, 1.0) * (ANCHORS.len() - 1) as f64;
     let k = (scaled.floor() as usize).min(ANCHORS.len() - 2);
     let f = scaled - k as f64;
@@ -139,12 +139,23 @@ pub(super) fn draw<DB: DrawingBackend>(
             Rectangle::new([(x0, y0), (x1, y1)], fill.filled())
         },
     ))?;
-    let mut bar = ChartBuilder::on(&bar_area)
+    colour_bar(&bar_area, value_caption, (v_lo, v_hi))?;
+    root.present()
+}
+
+/// Draws the colour bar of the values `v_lo` to `v_hi` onto `area`, captioned above.
+pub(super) fn colour_bar<DB: DrawingBackend>(
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    caption: &str,
+    (v_lo, v_hi): (f64, f64),
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let fraction = |v: f64| (v - v_lo) / (v_hi - v_lo);
+    let mut bar = ChartBuilder::on(area)
         .margin_top(60)
         .margin_bottom(65)
         .margin_right(10)
         .y_label_area_size(70)
-        .caption(value_caption, (FONT_FAMILY, 15))
+        .caption(caption, (FONT_FAMILY, 15))
         .build_cartesian_2d(0.0..1.0, v_lo..v_hi)?;
     bar.configure_mesh()
         .disable_mesh()
@@ -159,7 +170,7 @@ pub(super) fn draw<DB: DrawingBackend>(
             colour(fraction(v0 + 0.5 * step)).filled(),
         )
     }))?;
-    root.present()
+    Ok(())
 }
 
 #[cfg(test)]

@@ -10,6 +10,7 @@ mod figure;
 mod heatmap;
 mod legend;
 mod output;
+mod patch;
 mod range;
 mod spec;
 mod stroke;
@@ -27,6 +28,10 @@ pub use self::contact_spec::{CONTACT_GEOMETRY_FIGURES, CREEP_FIGURES};
 use self::figure::Figure;
 pub use self::heatmap::write_heat_maps;
 use self::output::{Drawing, Format, OutputFailure};
+pub use self::patch::{
+    write_patch_figures, Cell, PatchMark, PatchPlot, PlanMap, ProfileView, StickSlipMap,
+    StripTraction,
+};
 pub use self::spec::FigureSpec;
 use self::spec::FIGURES;
 pub use self::sweep::write_sweep_figures;

@@ -237,10 +237,37 @@ pub struct NonEllipticEvaluation {
     pub wrench: TrackWrench,
 }
 
+/// A semi-Hertzian patch as a creep law sees it: the reference kinematics, the strips in the
+/// reference contact frame (y from the deepest strip), their creepages and the equivalent
+/// ellipse carrying the normal force.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PatchStrips {
+    /// Kinematics at the reference contact point.
+    pub kinematics: ContactKinematics,
+    /// The strips; `lateral` is the contact-frame y from the deepest strip (m).
+    pub strips: Vec<PatchStrip>,
+    /// Creepages of each strip (-, -, 1/m).
+    pub creepages: Vec<Creepage>,
+    /// Equivalent ellipse (same area and width) carrying the normal force.
+    pub equivalent: ContactPatch,
+}
+
+impl PatchStrips {
+    /// The strips borrowed as a creep law takes them.
+    pub fn as_strip_patch(&self) -> StripPatch<'_> {
+        StripPatch {
+            strips: &self.strips,
+            creepages: &self.creepages,
+            equivalent: self.equivalent,
+        }
+    }
+}
+
 impl WheelsetContactModel<'_> {
-    /// Evaluates a semi-Hertzian patch: creepages per strip, then the law's
-    /// [`crate::contact::tangential::CreepForceLaw::strip_forces`] (N, N, N·m).
-    pub fn evaluate_non_elliptic(&self, patch: &WheelPatch) -> NonEllipticEvaluation {
+    /// The strips of a semi-Hertzian patch with their creepages: strip j gets the slip
+    /// w_j = w_ref + Ω × (P_j − P_ref) and ξ_j, η_j = w_j·x, w_j·y over its own V_ref,
+    /// φ_j = Ω·n_j/V_ref (-, -, 1/m).
+    pub fn patch_strips(&self, patch: &WheelPatch) -> PatchStrips {
         let kinematics = ContactKinematics::at(
             &patch.reference,
             &self.pose,
@@ -287,25 +314,34 @@ impl WheelsetContactModel<'_> {
             .unzip();
         let normal_force = patch.patch.normal_force;
         let (a, b) = patch.patch.equivalent_ellipse();
-        let strip_patch = StripPatch {
-            strips: &strips,
-            creepages: &creepages,
+        PatchStrips {
+            kinematics,
+            strips,
+            creepages,
             equivalent: ContactPatch { a, b, normal_force },
-        };
+        }
+    }
+
+    /// Evaluates a semi-Hertzian patch: creepages per strip ([`Self::patch_strips`]), then the
+    /// law's [`crate::contact::tangential::CreepForceLaw::strip_forces`] (N, N, N·m).
+    pub fn evaluate_non_elliptic(&self, patch: &WheelPatch) -> NonEllipticEvaluation {
+        let strips = self.patch_strips(patch);
         let creep_forces = self
             .law
-            .strip_forces(&strip_patch, kinematics.reference_speed);
+            .strip_forces(&strips.as_strip_patch(), strips.kinematics.reference_speed);
         let (fx, fy, mz) = (creep_forces.fx, creep_forces.fy, creep_forces.mz);
+        let frame = &strips.kinematics.frame;
+        let wrench = TrackWrench {
+            creep_force: frame.to_track(&Vector3::new(fx, fy, 0.0)),
+            force: frame.to_track(&Vector3::new(fx, fy, strips.equivalent.normal_force)),
+            moment: frame.to_track(&Vector3::new(0.0, 0.0, mz)),
+        };
         NonEllipticEvaluation {
-            kinematics,
-            normal_force,
-            equivalent: (a, b),
+            kinematics: strips.kinematics,
+            normal_force: strips.equivalent.normal_force,
+            equivalent: (strips.equivalent.a, strips.equivalent.b),
             creep_forces,
-            wrench: TrackWrench {
-                creep_force: frame.to_track(&Vector3::new(fx, fy, 0.0)),
-                force: frame.to_track(&Vector3::new(fx, fy, normal_force)),
-                moment: frame.to_track(&Vector3::new(0.0, 0.0, mz)),
-            },
+            wrench,
         }
     }
 }

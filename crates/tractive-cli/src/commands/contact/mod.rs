@@ -4,6 +4,7 @@
 mod creep;
 mod geometry;
 mod options;
+mod patch_plot;
 mod point;
 
 use clap::Subcommand;

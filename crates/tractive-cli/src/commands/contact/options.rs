@@ -344,6 +344,16 @@ pub enum BoundChoice {
     Parabolic,
 }
 
+impl BoundChoice {
+    /// The library's bound of this choice.
+    pub fn bound(self) -> TractionBound {
+        match self {
+            BoundChoice::Elliptic => TractionBound::Elliptic,
+            BoundChoice::Parabolic => TractionBound::Parabolic,
+        }
+    }
+}
+
 /// Parameters of the creep-force laws.
 #[derive(Args, Debug, Clone)]
 pub struct LawArgs {
@@ -373,10 +383,7 @@ impl LawArgs {
     /// Builds `model` with these parameters and `material` through the library's
     /// [`CreepLawChoice::validate`], naming the option whose value breaks a rule.
     pub fn law(&self, model: CreepModel, material: Material) -> Result<Law, CliError> {
-        let bound = match self.fastsim_bound {
-            BoundChoice::Elliptic => TractionBound::Elliptic,
-            BoundChoice::Parabolic => TractionBound::Parabolic,
-        };
+        let bound = self.fastsim_bound.bound();
         let choice = CreepLawChoice::named(model.name(), self.mu, self.fastsim_grid, bound)
             .ok_or_else(|| CliError::Input(format!("--creep {}: no such law", model.name())))?;
         let (law, mu) = choice.validate(material).map_err(|e| {

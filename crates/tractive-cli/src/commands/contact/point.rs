@@ -1,20 +1,28 @@
 //! `tractive contact point`: every contact patch of one wheelset state, as JSON or a table.
 
+use std::path::{Path, PathBuf};
+
 use clap::Args;
 use clap::ValueEnum;
 use tractive::contact::geometry::{GeometryError, WheelLoads};
 use tractive::contact::kinematics::WheelsetVelocity;
 use tractive::contact::limits;
-use tractive::contact::normal::choice::{NormalContactChoice, DEFAULT_SEMI_HERTZ_STRIPS};
+use tractive::contact::normal::choice::{
+    NormalContact, NormalContactChoice, DEFAULT_SEMI_HERTZ_STRIPS,
+};
 use tractive::contact::point::{
     point_report, ModelReport, PointError, PointQuery, PointReport, SemiHertzPatches, Support,
     SupportRequest,
 };
 use tractive::contact::report::{PatchReport, SemiHertzReport, Status};
+use tractive::contact::tangential::choice::FASTSIM_DEFAULT_MU;
+use tractive::contact::tangential::fastsim::Fastsim;
 
 use super::options::{
     finite, non_negative, positive, within, CreepModel, LawArgs, MaterialArgs, ProfileArgs,
 };
+use super::patch_plot::PlotInputs;
+use crate::atomic::ResultDir;
 use crate::error::CliError;
 use crate::stdout::{out, outln};
 
@@ -184,6 +192,18 @@ pub struct PointArgs {
     /// Print JSON instead of the table.
     #[arg(long)]
     pub json: bool,
+    /// Also write figures of every loaded patch into DIR (created if needed; existing files of
+    /// the same names are replaced, all at once), as SVG and PNG: per wheel `<side>_contact`
+    /// (wheel and rail in the track cross-section, lateral vs vertical mm, the contact points and
+    /// each patch's lateral extent marked), and per patch `<side>_<kind>[_<k>]_pressure` (plan
+    /// view x rolling direction, y lateral, mm, of p in MPa: Hertz's p₀√(1 − x²/a² − y²/b²) or
+    /// the semi-Hertzian strips', p_max marked), `_traction` (FASTSIM's |q| in MPa) and
+    /// `_stick_slip` (stick and slip elements, and |q| with its bound μp along the strip
+    /// through p_max). The traction is FASTSIM's whatever --creep is, with --mu (else the
+    /// law's μ0; 0.3 for kalker), --fastsim-grid and --fastsim-bound, strip by strip on
+    /// semi-Hertzian patches.
+    #[arg(long, value_name = "DIR")]
+    pub plot: Option<PathBuf>,
 }
 
 /// Converts a geometry failure for the state asked for into a command error naming the options
@@ -222,8 +242,21 @@ fn geometry_failure(e: GeometryError, args: &PointArgs) -> CliError {
     }
 }
 
+/// The directory of `--plot DIR` made ready to be written, before any work: an existing path
+/// that is not a directory, or one that cannot be written, is an input error naming it.
+fn plot_dir(dir: &Path) -> Result<ResultDir, CliError> {
+    if dir.exists() && !dir.is_dir() {
+        return Err(CliError::Input(format!(
+            "--plot {}: it is not a directory",
+            dir.display()
+        )));
+    }
+    ResultDir::create_for("--plot", dir).map_err(|e| CliError::Input(e.to_string()))
+}
+
 /// Runs `tractive contact point`.
 pub fn run(args: &PointArgs) -> Result<(), CliError> {
+    let plot = args.plot.as_deref().map(plot_dir).transpose()?;
     let profiles = args.profiles.load()?;
     let material = args.material.material();
     let law = args.law.law(args.creep, material)?;
@@ -298,12 +331,59 @@ pub fn run(args: &PointArgs) -> Result<(), CliError> {
         }
         PointError::SemiHertz(h) => CliError::Failure(format!("semi-Hertzian patch: {h}")),
     })?;
+    let written = match (plot, &args.plot) {
+        (Some(result_dir), Some(dir)) => {
+            let inputs = PlotInputs {
+                geometry: &geometry,
+                profiles: &profiles,
+                report: &report,
+                semi_hertz_strips: match normal {
+                    NormalContact::Hertz => None,
+                    NormalContact::SemiHertzian { strips } => Some(strips),
+                },
+                material,
+                velocity,
+                regularisation_speed: args.regularisation_speed_m_s,
+                fastsim: Fastsim {
+                    material,
+                    friction_coefficient: law.mu.unwrap_or(FASTSIM_DEFAULT_MU),
+                    grid_x: args.law.fastsim_grid.0,
+                    grid_y: args.law.fastsim_grid.1,
+                    bound: args.law.fastsim_bound.bound(),
+                },
+            };
+            let files = super::patch_plot::write(&inputs, result_dir.path())?;
+            result_dir.commit()?;
+            files
+                .iter()
+                .filter_map(|f| f.file_name().map(|name| dir.join(name)))
+                .collect()
+        }
+        _ => Vec::new(),
+    };
     if args.json {
         let text = serde_json::to_string_pretty(&report)
             .map_err(|e| CliError::Failure(format!("JSON output: {e}")))?;
         outln!("{text}")?;
     } else {
         out!("{}", table(&report))?;
+    }
+    if let Some(dir) = &args.plot {
+        let what = if written.is_empty() {
+            "no loaded patch: no figures"
+        } else {
+            "figures written"
+        };
+        let mut text = format!("{what} in {}:\n", dir.display());
+        for path in &written {
+            text.push_str(&format!("  {}\n", path.display()));
+        }
+        // Beside JSON on standard output, the list goes to standard error.
+        if args.json {
+            eprint!("{text}");
+        } else {
+            out!("{text}")?;
+        }
     }
     Ok(())
 }

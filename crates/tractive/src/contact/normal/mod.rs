@@ -1,10 +1,12 @@
 //! Normal wheel–rail contact: Hertz's elliptic contact, the semi-Hertzian (non-elliptic) patch
-//! by virtual penetration and the hysteresis-damped normal force.
+//! by virtual penetration, the pressure of either sampled on a grid and the hysteresis-damped
+//! normal force.
 
 pub mod choice;
 pub mod damping;
 pub mod elliptic;
 pub mod hertz;
+pub mod pressure_grid;
 pub mod semi_hertz;
 
 pub use hertz::{HertzEllipse, HertzError};

@@ -27,6 +27,7 @@
 //! to up to √2 (measured in `reference_checks`).
 
 use super::kalker::KalkerCoefficients;
+use super::traction_grid::{TractionElement, TractionGrid};
 use super::{ContactPatch, CreepForceLaw, CreepForces, Creepage, StripPatch};
 use crate::contact::normal::Material;
 
@@ -109,29 +110,158 @@ impl Flexibility {
     }
 }
 
-impl CreepForceLaw for Fastsim {
-    /// FASTSIM strip by strip on a non-elliptic patch (Kik & Piotrowski 2008): each strip keeps
-    /// its own creepages (ξ_j, η_j, φ_j), so the rigid slip along it is (ξ_j, η_j + φ_j x); one
-    /// flexibility L for the patch, Kalker's weighted mean of L1, L2, L3 of the equivalent
-    /// ellipse at the load-weighted mean creepage (L1 if that vanishes); the bound is μ p_j·shape(x/a_j), p_j the patch's strip pressure and the shape the bound's
-    /// along-strip one, scaled so the discrete pressure sums to N (N, N, N·m).
-    fn strip_forces(&self, patch: &StripPatch, _reference_speed: f64) -> CreepForces {
+/// One strip of a FASTSIM march: where it lies, its traction bound and the adhesion slopes of
+/// its traction.
+struct MarchStrip {
+    /// Contact-frame y of the strip centre (m).
+    lateral: f64,
+    /// Strip width (m).
+    width: f64,
+    /// Half-length a_j of the strip along x (m).
+    half_length: f64,
+    /// Traction bound μp at the strip centre x = 0 (Pa).
+    peak_bound: f64,
+    /// ∂q_x/∂x = ξ_j/L (Pa/m).
+    slope_x: f64,
+    /// ∂q_y/∂x at x = 0, η_j/L (Pa/m).
+    slope_y: f64,
+    /// Spin part of ∂q_y/∂x per metre of x, φ_j/L (Pa/m²).
+    spin: f64,
+}
+
+/// A FASTSIM problem set up: the normalised element positions along every strip with the
+/// bound's shape there, the element length in u = x/a_j and the strips.
+struct March {
+    shape: Vec<(f64, f64)>,
+    du: f64,
+    strips: Vec<MarchStrip>,
+}
+
+impl March {
+    /// Marches every strip from its leading edge x = a_j and hands each element to `visit`:
+    /// q grows by the rigid slip, Δq_x = (ξ_j/L)Δx, Δq_y = ((η_j + φ_j x̄)/L)Δx (Pa), and where
+    /// |q| > μp it is scaled back onto the bound (slip).
+    fn run(&self, mut visit: impl FnMut(TractionElement)) {
+        for strip in &self.strips {
+            let a = strip.half_length;
+            let (mut qx, mut qy) = (0.0_f64, 0.0_f64);
+            let mut x_prev = a;
+            for &(u, shape_u) in &self.shape {
+                let x = a * u;
+                let dx = x - x_prev;
+                qx += strip.slope_x * dx;
+                qy += (strip.slope_y + strip.spin * 0.5 * (x + x_prev)) * dx;
+                let bound = strip.peak_bound * shape_u;
+                let magnitude_sq = qx * qx + qy * qy;
+                let slipping = magnitude_sq > bound * bound;
+                if slipping {
+                    let shrink = bound / magnitude_sq.sqrt();
+                    qx *= shrink;
+                    qy *= shrink;
+                }
+                x_prev = x;
+                visit(TractionElement {
+                    x,
+                    y: strip.lateral,
+                    length: a * self.du,
+                    width: strip.width,
+                    bound,
+                    traction: (qx, qy),
+                    slipping,
+                });
+            }
+        }
+    }
+
+    /// The creep forces, the elements' contributions summed by the midpoint rule (N, N, N·m).
+    fn forces(&self) -> CreepForces {
+        let mut forces = CreepForces::default();
+        self.run(|element| {
+            let f = element.force();
+            forces.fx += f.fx;
+            forces.fy += f.fy;
+            forces.mz += f.mz;
+        });
+        forces
+    }
+
+    /// Every element of the march, with the friction coefficient `mu` (-).
+    fn grid(&self, mu: f64) -> TractionGrid {
+        let mut elements = Vec::with_capacity(self.shape.len() * self.strips.len());
+        self.run(|element| elements.push(element));
+        TractionGrid {
+            friction_coefficient: mu,
+            elements,
+        }
+    }
+}
+
+impl Fastsim {
+    /// The normalised element centres u_i = 1 − (i + ½)·2/n_x along a strip with the bound's
+    /// shape there, and the element length 2/n_x in u (-).
+    fn strip_shape(&self) -> (Vec<(f64, f64)>, f64) {
+        let nx = self.grid_x.max(1);
+        let du = 2.0 / nx as f64;
+        let shape = (0..nx)
+            .map(|i| {
+                let u = 1.0 - (i as f64 + 0.5) * du;
+                (u, self.bound.along_strip(u))
+            })
+            .collect();
+        (shape, du)
+    }
+
+    /// The march on the ellipse `patch` at `creepage` with the inverse flexibility `inv_l`
+    /// (Pa/m): `grid_y` strips, the bound's peak μ·p̂ with p̂ such that the discrete pressure
+    /// sums to N.
+    fn ellipse_march(&self, patch: &ContactPatch, creepage: &Creepage, inv_l: f64) -> March {
+        let (a, b) = (patch.a, patch.b);
+        let (xi, eta, phi) = (creepage.longitudinal, creepage.lateral, creepage.spin);
+        let (shape, du) = self.strip_shape();
+        let ny = self.grid_y.max(1);
+        let dv = 2.0 / ny as f64;
+        let v_at = |j: usize| -1.0 + (j as f64 + 0.5) * dv;
+        let bound = self.bound;
+        // Element area a√(1−v²)du · b dv; the discrete pressure integral is separable.
+        let sum_x: f64 = shape.iter().map(|&(_, s)| s * du).sum();
+        let sum_y: f64 = (0..ny)
+            .map(|j| {
+                let v = v_at(j);
+                bound.across_strips(v) * ((1.0 - v) * (1.0 + v)).sqrt() * dv
+            })
+            .sum();
+        let peak_bound = self.friction_coefficient * patch.normal_force / (a * b * sum_x * sum_y);
+        let strips = (0..ny)
+            .map(|j| {
+                let v = v_at(j);
+                let y = b * v;
+                MarchStrip {
+                    lateral: y,
+                    width: b * dv,
+                    half_length: a * ((1.0 - v) * (1.0 + v)).sqrt(),
+                    peak_bound: peak_bound * bound.across_strips(v),
+                    slope_x: (xi - phi * y) * inv_l,
+                    slope_y: eta * inv_l,
+                    spin: phi * inv_l,
+                }
+            })
+            .collect();
+        March { shape, du, strips }
+    }
+
+    /// The march strip by strip on a non-elliptic patch, `None` if it carries nothing; see
+    /// [`CreepForceLaw::strip_forces`].
+    fn strip_march(&self, patch: &StripPatch) -> Option<March> {
         let mu = self.friction_coefficient;
         let eq = &patch.equivalent;
         if !eq.is_loaded() || mu.is_nan() || mu <= 0.0 {
-            return CreepForces::default();
+            return None;
         }
         let flexibility = Flexibility::of(eq.a, eq.b, &self.material);
         let inv_l = flexibility
             .inverse(&patch.mean_creepage())
             .unwrap_or(1.0 / flexibility.l1);
-        let nx = self.grid_x.max(1);
-        let du = 2.0 / nx as f64;
-        let u_at = |i: usize| 1.0 - (i as f64 + 0.5) * du;
-        // The same normalised positions and bound shape on every strip.
-        let shape: Vec<(f64, f64)> = (0..nx)
-            .map(|i| (u_at(i), self.bound.along_strip(u_at(i))))
-            .collect();
+        let (shape, du) = self.strip_shape();
         let sum_x: f64 = shape.iter().map(|&(_, b)| b * du).sum();
         let weight: f64 = patch
             .strips
@@ -139,42 +269,60 @@ impl CreepForceLaw for Fastsim {
             .map(|s| s.width * s.half_length * s.peak_pressure)
             .sum();
         if !(weight > 0.0 && weight.is_finite()) {
-            return CreepForces::default();
+            return None;
         }
         let scale = mu * eq.normal_force / (sum_x * weight);
-        let mut forces = CreepForces::default();
-        for (strip, creepage) in patch.strips.iter().zip(patch.creepages) {
-            let (xi, eta, phi) = (creepage.longitudinal, creepage.lateral, creepage.spin);
-            let (a, y) = (strip.half_length, strip.lateral);
-            let strip_bound = scale * strip.peak_pressure;
-            let (mut px, mut py) = (0.0_f64, 0.0_f64);
-            let mut x_prev = a;
-            let (mut sum_px, mut sum_py, mut sum_moment) = (0.0, 0.0, 0.0);
-            let (slope_x, slope_y) = (xi * inv_l, eta * inv_l);
-            let spin = phi * inv_l;
-            for &(u, shape_u) in &shape {
-                let x = a * u;
-                let dx = x - x_prev;
-                px += slope_x * dx;
-                py += (slope_y + spin * 0.5 * (x + x_prev)) * dx;
-                let limit = strip_bound * shape_u;
-                let magnitude_sq = px * px + py * py;
-                if magnitude_sq > limit * limit {
-                    let shrink = limit / magnitude_sq.sqrt();
-                    px *= shrink;
-                    py *= shrink;
-                }
-                sum_px += px;
-                sum_py += py;
-                sum_moment += x * py - y * px;
-                x_prev = x;
-            }
-            let area = a * du * strip.width;
-            forces.fx += sum_px * area;
-            forces.fy += sum_py * area;
-            forces.mz += sum_moment * area;
+        let strips = patch
+            .strips
+            .iter()
+            .zip(patch.creepages)
+            .map(|(strip, c)| MarchStrip {
+                lateral: strip.lateral,
+                width: strip.width,
+                half_length: strip.half_length,
+                peak_bound: scale * strip.peak_pressure,
+                slope_x: c.longitudinal * inv_l,
+                slope_y: c.lateral * inv_l,
+                spin: c.spin * inv_l,
+            })
+            .collect();
+        Some(March { shape, du, strips })
+    }
+
+    /// FASTSIM's traction on every element of the ellipse `patch` at `creepage`, the same march
+    /// as [`CreepForceLaw::forces`] (with L1 for L without creepage); no elements when the patch
+    /// carries nothing. Summing [`TractionElement::force`] gives the forces (N, N, N·m).
+    pub fn traction_grid(&self, patch: &ContactPatch, creepage: &Creepage) -> TractionGrid {
+        let mu = self.friction_coefficient;
+        if !patch.is_loaded() || mu.is_nan() || mu <= 0.0 {
+            return TractionGrid::empty(mu);
         }
-        forces
+        let flexibility = Flexibility::of(patch.a, patch.b, &self.material);
+        let inv_l = flexibility
+            .inverse(creepage)
+            .unwrap_or(1.0 / flexibility.l1);
+        self.ellipse_march(patch, creepage, inv_l).grid(mu)
+    }
+
+    /// FASTSIM's traction on every element of the non-elliptic `patch`, strip by strip, the same
+    /// march as [`CreepForceLaw::strip_forces`]; no elements when the patch carries nothing.
+    pub fn strip_traction_grid(&self, patch: &StripPatch) -> TractionGrid {
+        let mu = self.friction_coefficient;
+        self.strip_march(patch)
+            .map_or_else(|| TractionGrid::empty(mu), |march| march.grid(mu))
+    }
+}
+
+impl CreepForceLaw for Fastsim {
+    /// FASTSIM strip by strip on a non-elliptic patch (Kik & Piotrowski 2008): each strip keeps
+    /// its own creepages (ξ_j, η_j, φ_j), so the rigid slip along it is (ξ_j, η_j + φ_j x); one
+    /// flexibility L for the patch, Kalker's weighted mean of L1, L2, L3 of the equivalent
+    /// ellipse at the load-weighted mean creepage (L1 if that vanishes); the bound is
+    /// μ p_j·shape(x/a_j), p_j the patch's strip pressure and the shape the bound's along-strip
+    /// one, scaled so the discrete pressure sums to N (N, N, N·m).
+    fn strip_forces(&self, patch: &StripPatch, _reference_speed: f64) -> CreepForces {
+        self.strip_march(patch)
+            .map_or_else(CreepForces::default, |march| march.forces())
     }
 
     /// Creep forces by Kalker's FASTSIM (Kalker 1982) (N, N, N·m); `reference_speed` is not used.
@@ -188,64 +336,11 @@ impl CreepForceLaw for Fastsim {
         if !patch.is_loaded() || mu.is_nan() || mu <= 0.0 {
             return CreepForces::default();
         }
-        let (a, b) = (patch.a, patch.b);
-        let (xi, eta, phi) = (creepage.longitudinal, creepage.lateral, creepage.spin);
-        let Some(inv_l) = Flexibility::of(a, b, &self.material).inverse(creepage) else {
+        let Some(inv_l) = Flexibility::of(patch.a, patch.b, &self.material).inverse(creepage)
+        else {
             return CreepForces::default();
         };
-
-        let nx = self.grid_x.max(1);
-        let ny = self.grid_y.max(1);
-        let du = 2.0 / nx as f64;
-        let dv = 2.0 / ny as f64;
-        let u_at = |i: usize| 1.0 - (i as f64 + 0.5) * du;
-        let v_at = |j: usize| -1.0 + (j as f64 + 0.5) * dv;
-        let bound = self.bound;
-
-        // Element area a√(1−v²)du · b dv; the discrete pressure integral is separable.
-        let sum_x: f64 = (0..nx).map(|i| bound.along_strip(u_at(i)) * du).sum();
-        let sum_y: f64 = (0..ny)
-            .map(|j| {
-                let v = v_at(j);
-                bound.across_strips(v) * ((1.0 - v) * (1.0 + v)).sqrt() * dv
-            })
-            .sum();
-        let peak_bound = mu * patch.normal_force / (a * b * sum_x * sum_y);
-
-        let mut forces = CreepForces::default();
-        for j in 0..ny {
-            let v = v_at(j);
-            let y = b * v;
-            let half_length = a * ((1.0 - v) * (1.0 + v)).sqrt();
-            let area = half_length * du * b * dv;
-            let strip_bound = peak_bound * bound.across_strips(v);
-            let slope_x = (xi - phi * y) * inv_l;
-            let (mut px, mut py) = (0.0_f64, 0.0_f64);
-            let mut x_prev = half_length;
-            let (mut sum_px, mut sum_py, mut sum_moment) = (0.0, 0.0, 0.0);
-            for i in 0..nx {
-                let u = u_at(i);
-                let x = half_length * u;
-                let dx = x - x_prev;
-                px += slope_x * dx;
-                py += (eta + phi * 0.5 * (x + x_prev)) * inv_l * dx;
-                let limit = strip_bound * bound.along_strip(u);
-                let magnitude_sq = px * px + py * py;
-                if magnitude_sq > limit * limit {
-                    let scale = limit / magnitude_sq.sqrt();
-                    px *= scale;
-                    py *= scale;
-                }
-                sum_px += px;
-                sum_py += py;
-                sum_moment += x * py - y * px;
-                x_prev = x;
-            }
-            forces.fx += sum_px * area;
-            forces.fy += sum_py * area;
-            forces.mz += sum_moment * area;
-        }
-        forces
+        self.ellipse_march(patch, creepage, inv_l).forces()
     }
 }
 
@@ -394,26 +489,12 @@ mod tests {
 
     #[test]
     fn strip_wise_on_an_ellipse_equals_fastsim_on_the_ellipse() {
-        use crate::contact::normal::semi_hertz::PatchStrip;
+        use crate::contact::normal::pressure_grid::ellipse_strips;
         let law = fastsim(TractionBound::Elliptic, 30);
         for g in [0.4, 1.0, 2.5] {
             let p = patch(g);
             // Other strips than the ellipse's 30: the two agree to their discretisation.
-            let ny = 45;
-            let dv = 2.0 / ny as f64;
-            let strips: Vec<PatchStrip> = (0..ny)
-                .map(|j| {
-                    let v = -1.0 + (j as f64 + 0.5) * dv;
-                    let root = ((1.0 - v) * (1.0 + v)).sqrt();
-                    PatchStrip {
-                        lateral: p.b * v,
-                        width: p.b * dv,
-                        half_length: p.a * root,
-                        peak_pressure: root,
-                        source: j,
-                    }
-                })
-                .collect();
+            let strips = ellipse_strips(p.a, p.b, 1.0, 45);
             for c in [
                 creep(1e-4, 0.0, 0.0),
                 creep(2e-3, 0.0, 0.0),
@@ -446,5 +527,81 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn the_traction_grid_sums_to_the_forces() {
+        use crate::contact::normal::pressure_grid::ellipse_strips;
+        let law = fastsim(TractionBound::Elliptic, 24);
+        let sum = |grid: &TractionGrid| {
+            grid.elements
+                .iter()
+                .map(TractionElement::force)
+                .fold(CreepForces::default(), |s, f| CreepForces {
+                    fx: s.fx + f.fx,
+                    fy: s.fy + f.fy,
+                    mz: s.mz + f.mz,
+                })
+        };
+        let close = |a: CreepForces, b: CreepForces| {
+            let scale = MU * Q;
+            (a.fx - b.fx).abs() < 1e-9 * scale
+                && (a.fy - b.fy).abs() < 1e-9 * scale
+                && (a.mz - b.mz).abs() < 1e-9 * scale * 1e-2
+        };
+        for g in [0.5, 1.7] {
+            let p = patch(g);
+            for c in [
+                creep(1e-4, 0.0, 0.0),
+                creep(-8e-4, 5e-4, 0.4),
+                creep(0.0, 0.0, 1.5),
+            ] {
+                let grid = law.traction_grid(&p, &c);
+                assert_eq!(grid.elements.len(), 24 * 24);
+                let (total, forces) = (sum(&grid), law.forces(&p, &c, 1.0));
+                assert!(close(total, forces), "{c:?}: {total:?} against {forces:?}");
+                assert!(forces.tangential_magnitude() > 0.0);
+                // Strip by strip on the ellipse cut into other strips.
+                let strips = ellipse_strips(p.a, p.b, 1.0, 31);
+                let creepages: Vec<Creepage> = strips
+                    .iter()
+                    .map(|s| creep(c.longitudinal - c.spin * s.lateral, c.lateral, c.spin))
+                    .collect();
+                let strip_patch = StripPatch {
+                    strips: &strips,
+                    creepages: &creepages,
+                    equivalent: p,
+                };
+                let grid = law.strip_traction_grid(&strip_patch);
+                assert_eq!(grid.elements.len(), 24 * 31);
+                let forces = law.strip_forces(&strip_patch, 1.0);
+                assert!(close(sum(&grid), forces), "strips {c:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn no_creepage_no_traction_and_full_slip_at_the_bound() {
+        let law = fastsim(TractionBound::Elliptic, 20);
+        let p = patch(0.8);
+        let rest = law.traction_grid(&p, &creep(0.0, 0.0, 0.0));
+        assert_eq!(rest.elements.len(), 400);
+        assert!(rest
+            .elements
+            .iter()
+            .all(|e| !e.slipping && e.magnitude() == 0.0 && e.bound > 0.0));
+        for c in [creep(0.5, 0.0, 0.0), creep(-0.3, 0.4, 2.0)] {
+            let grid = law.traction_grid(&p, &c);
+            assert!(!grid.elements.is_empty());
+            for e in &grid.elements {
+                assert!(e.slipping, "{c:?}: stick at {e:?}");
+                assert!((e.magnitude() / e.bound - 1.0).abs() < 1e-12, "{e:?}");
+            }
+        }
+        // A small creepage leaves the leading part in adhesion, the trailing edge slipping.
+        let partial = law.traction_grid(&p, &creep(3e-3, 0.0, 0.0));
+        let centre_strip: Vec<&TractionElement> = partial.elements[200..220].iter().collect();
+        assert!(!centre_strip[0].slipping && centre_strip[19].slipping);
+        assert_eq!(partial.friction_coefficient, MU);
     }
 }

@@ -25,6 +25,7 @@ pub mod kalker;
 pub mod polach;
 #[cfg(test)]
 mod reference_checks;
+pub mod traction_grid;
 
 pub use creepage::Creepage;
 
