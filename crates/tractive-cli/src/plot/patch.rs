@@ -151,15 +151,54 @@ impl Drawing for PatchPlot {
 
 /// Ranges centred on `x` and `y` (lo, hi), the shorter widened so that a unit spans as many
 /// pixels along both axes of a plotting area of `pixels` (w, h), with 8 % room around.
-fn equal_aspect(x: (f64, f64), y: (f64, f64), (w, h): (f64, f64)) -> (Range<f64>, Range<f64>) {
+fn equal_aspect(x: (f64, f64), y: (f64, f64), pixels: (f64, f64)) -> (Range<f64>, Range<f64>) {
+    let (x, y, _) = plan_ranges(x, y, pixels, 0.0);
+    (x, y)
+}
+
+/// Like [`equal_aspect`], but y is stretched when the data would fill less than `min_fill` of
+/// the height; returns the ranges and the stretch of y against x (1 when to scale).
+fn plan_ranges(
+    x: (f64, f64),
+    y: (f64, f64),
+    (w, h): (f64, f64),
+    min_fill: f64,
+) -> (Range<f64>, Range<f64>, f64) {
     let span = |(lo, hi): (f64, f64)| (hi - lo).max(1e-6);
     let per_pixel = 1.08 * (span(x) / w).max(span(y) / h);
-    let around = |(lo, hi): (f64, f64), pixels: f64| {
+    let per_pixel_y = per_pixel.min(span(y) / (min_fill * h)).max(1e-12);
+    let around = |(lo, hi): (f64, f64), per_pixel: f64, pixels: f64| {
         let (mid, half) = (0.5 * (lo + hi), 0.5 * per_pixel * pixels);
         mid - half..mid + half
     };
-    (around(x, w), around(y, h))
+    (
+        around(x, per_pixel, w),
+        around(y, per_pixel_y, h),
+        per_pixel / per_pixel_y,
+    )
 }
+
+/// A plan view's chart on `area`, y stretched for a slender patch: axes to scale unless the
+/// patch would fill less than [`MIN_FILL`] of the height, and then the y caption says so.
+fn plan_chart<'a, DB: DrawingBackend, T>(
+    area: &'a DrawingArea<DB, Shift>,
+    title: &str,
+    cells: &[Cell<T>],
+) -> Result<Chart<'a, DB>, DrawingAreaErrorKind<DB::ErrorType>> {
+    let (x, y) = cell_bounds(cells);
+    let (x, y, stretch) = plan_ranges(x, y, plotting_pixels(area), MIN_FILL);
+    let lateral = "y, lateral in the contact plane [mm]";
+    let y_caption = if stretch > 1.0 + 1e-9 {
+        format!("{lateral}, drawn ×{stretch:.1}")
+    } else {
+        lateral.to_string()
+    };
+    let captions = ("x, rolling direction [mm]", y_caption.as_str());
+    chart(area, (title, 20), (x, y), captions, false)
+}
+
+/// Least fraction of a plan view's height a patch fills; a more slender one is stretched.
+const MIN_FILL: f64 = 0.3;
 
 /// The pixel size of the plotting area [`chart`] leaves on `area`.
 fn plotting_pixels<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>) -> (f64, f64) {
@@ -195,7 +234,7 @@ fn draw_profiles<DB: DrawingBackend>(
     let y = bounds(marks.clone().map(|m| m.0));
     let z = bounds(marks.map(|m| m.1));
     // Room around the patches to see the shape of both profiles there.
-    let (y, z) = ((y.0 - 12.0, y.1 + 12.0), (z.0 - 6.0, z.1 + 10.0));
+    let (y, z) = ((y.0 - 20.0, y.1 + 20.0), (z.0 - 6.0, z.1 + 10.0));
     let ranges = equal_aspect(y, z, plotting_pixels(root));
     let captions = ("Track y, + to the left [mm]", "Track z, up [mm]");
     let mut chart = chart(root, (&view.title, 22), ranges.clone(), captions, true)?;
@@ -232,9 +271,7 @@ fn draw_map<DB: DrawingBackend>(
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     let (width, _) = root.dim_in_pixel();
     let (map_area, bar_area) = root.split_horizontally(width.saturating_sub(BAR_WIDTH));
-    let (x, y) = cell_bounds(&map.cells);
-    let ranges = equal_aspect(x, y, plotting_pixels(&map_area));
-    let mut chart = chart(&map_area, (&map.title, 20), ranges, PLAN_CAPTIONS, true)?;
+    let mut chart = plan_chart(&map_area, &map.title, &map.cells)?;
     let (v_lo, v_hi) = y_range(finite_bounds(map.cells.iter().map(|c| c.value)));
     let fraction = |v: f64| (v - v_lo) / (v_hi - v_lo);
     chart.draw_series(map.cells.iter().map(|c| {
@@ -276,21 +313,13 @@ fn line_sample(style: ShapeStyle) -> impl Fn((i32, i32)) -> PathElement<(i32, i3
     move |(x, y)| PathElement::new([(x, y), (x + 24, y)], style)
 }
 
-/// Axis captions of a plan view.
-const PLAN_CAPTIONS: (&str, &str) = (
-    "x, rolling direction [mm]",
-    "y, lateral in the contact plane [mm]",
-);
-
 /// Draws the stick and slip elements above and the strip's traction and bound below.
 fn draw_stick_slip<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     map: &StickSlipMap,
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     let (top, bottom) = root.split_vertically(STICK_SLIP_MAP);
-    let (x, y) = cell_bounds(&map.cells);
-    let ranges = equal_aspect(x, y, plotting_pixels(&top));
-    let mut upper = chart(&top, (&map.title, 20), ranges, PLAN_CAPTIONS, true)?;
+    let mut upper = plan_chart(&top, &map.title, &map.cells)?;
     for (slipping, colour, label) in [(false, STICK, "stick"), (true, SLIP, "slip")] {
         upper
             .draw_series(
@@ -350,5 +379,10 @@ mod tests {
         assert!((per_pixel(&x, 800.0) - per_pixel(&y, 400.0)).abs() < 1e-12);
         assert!(x.start < 0.0 && x.end > 10.0 && y.start < -1.0 && y.end > 1.0);
         assert!((0.5 * (y.start + y.end)).abs() < 1e-12);
+        // A slender patch is stretched to fill 30 % of the height, and says by how much.
+        let (x, y, stretch) = plan_ranges((0.0, 10.0), (-0.1, 0.1), (800.0, 400.0), 0.3);
+        assert!(((y.end - y.start) - 0.2 / 0.3).abs() < 1e-12);
+        let ratio = per_pixel(&x, 800.0) / per_pixel(&y, 400.0);
+        assert!((stretch - ratio).abs() < 1e-9 && stretch > 1.0);
     }
 }
