@@ -87,23 +87,20 @@ pub fn write(inputs: &PlotInputs<'_>, dir: &Path) -> Result<Vec<PathBuf>, CliErr
         None => None,
     };
     let mut figures = Vec::new();
-    for (index, side) in [Side::Left, Side::Right].into_iter().enumerate() {
+    let wheels = [
+        (Side::Left, &inputs.report.left),
+        (Side::Right, &inputs.report.right),
+    ];
+    for (index, (side, reports)) in wheels.into_iter().enumerate() {
         let patches: Vec<PlotPatch> = match &semi {
             Some(wheels) => wheels[index]
                 .iter()
                 .map(|p| semi_hertz_patch(inputs, &pose, p))
                 .collect(),
-            None => {
-                let reports = if index == 0 {
-                    &inputs.report.left
-                } else {
-                    &inputs.report.right
-                };
-                reports
-                    .iter()
-                    .filter_map(|p| hertz_patch(&inputs.fastsim, p))
-                    .collect()
-            }
+            None => reports
+                .iter()
+                .filter_map(|p| hertz_patch(&inputs.fastsim, p))
+                .collect(),
         };
         figures.extend(wheel_figures(inputs, &pose, side, &patches));
     }

@@ -376,6 +376,17 @@ mod tests {
         Creepage::new(xi, eta, phi)
     }
 
+    /// The creepages of each strip of a rigid patch at `c`: (ξ − φy_j, η, φ).
+    fn rigid_strip_creepages(
+        strips: &[crate::contact::normal::semi_hertz::PatchStrip],
+        c: &Creepage,
+    ) -> Vec<Creepage> {
+        strips
+            .iter()
+            .map(|s| creep(c.longitudinal - c.spin * s.lateral, c.lateral, c.spin))
+            .collect()
+    }
+
     #[test]
     fn equals_kalker_linear_at_small_creepage_on_20_by_20_grid() {
         let kalker = KalkerLinear {
@@ -504,10 +515,7 @@ mod tests {
                 creep(5e-4, -2e-4, 0.5),
                 creep(0.05, 0.0, 0.0),
             ] {
-                let creepages: Vec<Creepage> = strips
-                    .iter()
-                    .map(|s| creep(c.longitudinal - c.spin * s.lateral, c.lateral, c.spin))
-                    .collect();
+                let creepages = rigid_strip_creepages(&strips, &c);
                 let strip_patch = StripPatch {
                     strips: &strips,
                     creepages: &creepages,
@@ -563,10 +571,7 @@ mod tests {
                 assert!(forces.tangential_magnitude() > 0.0);
                 // Strip by strip on the ellipse cut into other strips.
                 let strips = ellipse_strips(p.a, p.b, 1.0, 31);
-                let creepages: Vec<Creepage> = strips
-                    .iter()
-                    .map(|s| creep(c.longitudinal - c.spin * s.lateral, c.lateral, c.spin))
-                    .collect();
+                let creepages = rigid_strip_creepages(&strips, &c);
                 let strip_patch = StripPatch {
                     strips: &strips,
                     creepages: &creepages,
