@@ -346,21 +346,17 @@ fn draw_stick_slip<DB: DrawingBackend>(
         captions,
         true,
     )?;
-    let curves: [(fn(&(f64, f64, f64)) -> f64, RGBColor, &str); 2] = [
-        (|p| p.2, RAIL, "traction bound μp"),
-        (|p| p.1, PATCH_COLOURS[0], "|q|"),
+    let along = |value: fn(&(f64, f64, f64)) -> f64| -> Vec<(f64, f64)> {
+        strip.points.iter().map(|p| (p.0, value(p))).collect()
+    };
+    let curves = [
+        (along(|p| p.2), RAIL, "traction bound μp"),
+        (along(|p| p.1), PATCH_COLOURS[0], "|q|"),
     ];
-    for (value, colour, label) in curves {
+    for (points, colour, label) in curves {
         let style = colour.stroke_width(2);
         lower
-            .draw_series([PathElement::new(
-                strip
-                    .points
-                    .iter()
-                    .map(|p| (p.0, value(p)))
-                    .collect::<Vec<_>>(),
-                style,
-            )])?
+            .draw_series([PathElement::new(points, style)])?
             .label(label)
             .legend(line_sample(style));
     }
