@@ -5,7 +5,10 @@
 //! traction. In adhesion the traction grows with the rigid slip, ∂p_x/∂x = (ξ − φy)/L,
 //! ∂p_y/∂x = (η + φx)/L; where |p| exceeds the traction bound μ·p_z it is scaled back onto the
 //! bound (slip). Tractions are evaluated at element centres (the adhesion values there are
-//! exact) and summed by the midpoint rule.
+//! exact) and summed by the midpoint rule. The forces and the element-by-element traction of
+//! [`Fastsim::traction_grid`] and [`Fastsim::strip_traction_grid`] ([`super::traction_grid`]:
+//! position, bound μp, q, stick or slip) come from the one march, so the elements sum to the
+//! forces.
 //!
 //! The flexibility L is Kalker's creepage-weighted mean of L1 = 8a/(3 C11 G),
 //! L2 = 8a/(3 C22 G), L3 = πa√(a/b)/(4 C23 G) \[pub\]:
