@@ -200,8 +200,8 @@ pub struct PointArgs {
     /// the semi-Hertzian strips', p_max marked), `_traction` (FASTSIM's |q| in MPa) and
     /// `_stick_slip` (stick and slip elements, and |q| with its bound μp along the strip
     /// through p_max). The traction is FASTSIM's whatever --creep is, with --mu (else the
-    /// law's μ0; 0.3 for kalker), --fastsim-grid and --fastsim-bound, strip by strip on
-    /// semi-Hertzian patches.
+    /// law's μ0, 0.3 for kalker), --fastsim-grid and --fastsim-bound, strip by strip on
+    /// semi-Hertzian patches. DIR a file or not writable: exit 2 before any work.
     #[arg(long, value_name = "DIR")]
     pub plot: Option<PathBuf>,
 }
@@ -256,7 +256,10 @@ fn plot_dir(dir: &Path) -> Result<ResultDir, CliError> {
 
 /// Runs `tractive contact point`.
 pub fn run(args: &PointArgs) -> Result<(), CliError> {
-    let plot = args.plot.as_deref().map(plot_dir).transpose()?;
+    let plot = match args.plot.as_deref() {
+        Some(dir) => Some((plot_dir(dir)?, dir)),
+        None => None,
+    };
     let profiles = args.profiles.load()?;
     let material = args.material.material();
     let law = args.law.law(args.creep, material)?;
@@ -331,8 +334,8 @@ pub fn run(args: &PointArgs) -> Result<(), CliError> {
         }
         PointError::SemiHertz(h) => CliError::Failure(format!("semi-Hertzian patch: {h}")),
     })?;
-    let written = match (plot, &args.plot) {
-        (Some(result_dir), Some(dir)) => {
+    let written = match plot {
+        Some((result_dir, dir)) => {
             let inputs = PlotInputs {
                 geometry: &geometry,
                 profiles: &profiles,
@@ -346,7 +349,7 @@ pub fn run(args: &PointArgs) -> Result<(), CliError> {
                 regularisation_speed: args.regularisation_speed_m_s,
                 fastsim: Fastsim {
                     material,
-                    friction_coefficient: law.mu.unwrap_or(FASTSIM_DEFAULT_MU),
+                    friction_coefficient: law.mu.or(args.law.mu).unwrap_or(FASTSIM_DEFAULT_MU),
                     grid_x: args.law.fastsim_grid.0,
                     grid_y: args.law.fastsim_grid.1,
                     bound: args.law.fastsim_bound.bound(),
@@ -359,7 +362,7 @@ pub fn run(args: &PointArgs) -> Result<(), CliError> {
                 .filter_map(|f| f.file_name().map(|name| dir.join(name)))
                 .collect()
         }
-        _ => Vec::new(),
+        None => Vec::new(),
     };
     if args.json {
         let text = serde_json::to_string_pretty(&report)
@@ -369,12 +372,11 @@ pub fn run(args: &PointArgs) -> Result<(), CliError> {
         out!("{}", table(&report))?;
     }
     if let Some(dir) = &args.plot {
-        let what = if written.is_empty() {
-            "no loaded patch: no figures"
+        let mut text = if written.is_empty() {
+            format!("no loaded patch, so no figures in {}\n", dir.display())
         } else {
-            "figures written"
+            format!("figures written in {}:\n", dir.display())
         };
-        let mut text = format!("{what} in {}:\n", dir.display());
         for path in &written {
             text.push_str(&format!("  {}\n", path.display()));
         }
