@@ -5,6 +5,7 @@ use std::path::{Path, PathBuf};
 
 use serde_json::json;
 use tractive::compare::{align, error_metrics, ErrorMetrics, SEARCH_FRACTION};
+pub use tractive::compare::{parse_mapping, Mapping};
 
 use crate::atomic::{write_file, ResultDir};
 use crate::commands::compare::{distinguishing_labels, read_run};
@@ -13,15 +14,6 @@ use crate::measured_csv::read_measured;
 use crate::stdout::outln;
 use crate::table::SignalTable;
 
-/// A simulated signal paired with a measured column by `--map SIM=MEASURED`.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Mapping {
-    /// Signal name in the run's time series, e.g. `I_t`.
-    pub simulated: String,
-    /// Column title in the measured file, e.g. `current_A`.
-    pub measured: String,
-}
-
 /// How the measured record is shifted in time onto the run.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Shift {
@@ -29,23 +21,6 @@ pub enum Shift {
     Auto,
     /// By this many seconds.
     Given(f64),
-}
-
-/// Reads `SIM=MEASURED` for `--map`.
-pub fn parse_mapping(text: &str) -> Result<Mapping, String> {
-    let (simulated, measured) = text
-        .split_once('=')
-        .ok_or_else(|| format!("`{text}` has no `=`: expected SIM=MEASURED, e.g. I_t=current_A"))?;
-    let (simulated, measured) = (simulated.trim(), measured.trim());
-    if simulated.is_empty() || measured.is_empty() {
-        return Err(format!(
-            "`{text}`: both names are needed: SIM=MEASURED, e.g. I_t=current_A"
-        ));
-    }
-    Ok(Mapping {
-        simulated: simulated.to_string(),
-        measured: measured.to_string(),
-    })
 }
 
 /// Reads `auto` or a finite number of seconds for `--shift`.

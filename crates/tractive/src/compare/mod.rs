@@ -8,8 +8,10 @@
 
 mod align;
 mod interpolate;
+mod mapping;
 mod metrics;
 
 pub use align::{align, Alignment, AlignmentError, SEARCH_FRACTION};
 pub use interpolate::{interpolate, resample};
+pub use mapping::{parse_mapping, Mapping};
 pub use metrics::{error_metrics, ErrorMetrics};

@@ -11,6 +11,8 @@
 //! also be cut into shares ([`Shard`]) or sent away case by case ([`ShippedCase`]), and the
 //! parts joined again into the same table ([`StudyTable::merge`]).
 
+mod base;
+pub mod calibrate;
 mod case;
 mod dimension;
 mod error;
@@ -37,6 +39,7 @@ pub use shipped::ShippedCase;
 pub use table::{Cell, ColumnKind, StudyTable};
 
 use crate::scenario::{name_with_overrides, Scenario, ScenarioError, SignalSet};
+use base::sets_signals;
 use file::StudyFile;
 use serde::Serialize;
 use std::path::{Path, PathBuf};
@@ -196,13 +199,6 @@ impl Study {
             .flat_map(|d| d.paths.iter().map(String::as_str))
             .collect()
     }
-}
-
-/// Whether an override sets `simulation.signals`.
-fn sets_signals(assignment: &str) -> bool {
-    assignment
-        .split_once('=')
-        .is_some_and(|(path, _)| path.trim() == "simulation.signals")
 }
 
 /// Turn what in a case's scenario error is a fault of the study file (an override path the

@@ -13,19 +13,20 @@
 mod file;
 pub mod search;
 
+use super::base::{bounds, scenario_number, Base, Report};
 use super::case::Case;
 use super::error::{StudyError, StudyIssue};
 use super::run::{CaseResult, CaseStatus};
 use super::table::{numeric_metrics, Cell};
 use super::Study;
 use crate::control::PositionTable;
-use crate::scenario::{name_with_overrides, Scenario, SignalSet};
+use crate::scenario::Scenario;
 use crate::sim::summary::{position_key, Summary};
 use file::{ConstraintEntry, OptimiseFile, ParameterEntry};
 use search::{Dimension, Outcome, Relation, SearchError, Searched, Sense, Settings};
 use serde::Serialize;
 use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use toml::Value;
 
 /// Runs a search may take unless `search.max_runs` says otherwise.
@@ -72,8 +73,8 @@ pub struct Constraint {
 pub struct Optimisation {
     /// The study file, as named in messages.
     pub origin: String,
-    /// The base scenario file and its text, `None` for the embedded default.
-    base: Option<(PathBuf, String)>,
+    /// The base scenario and `set`.
+    base: Base,
     /// Overrides applied to every run.
     pub set: Vec<String>,
     /// Whether an overload trip fails a run.
@@ -107,27 +108,9 @@ impl Optimisation {
     /// Check study text named `origin`, with a relative `base` taken from `dir`.
     pub fn from_text(origin: &str, text: &str, dir: &Path) -> Result<Optimisation, StudyError> {
         let file: OptimiseFile = super::file::parse(origin, text)?;
+        let base = Base::read(origin, dir, file.base.as_deref(), &file.set)?;
         let mut issues = Vec::new();
         let mut report = |path: String, message: String| issues.push(StudyIssue { path, message });
-        let base = match &file.base {
-            Some(b) => {
-                let path = dir.join(b);
-                match std::fs::read_to_string(&path) {
-                    Ok(text) => Some((path, text)),
-                    Err(e) => {
-                        report(
-                            "base".into(),
-                            format!("cannot read {}: {e}", path.display()),
-                        );
-                        return Err(StudyError {
-                            origin: origin.to_string(),
-                            issues,
-                        });
-                    }
-                }
-            }
-            None => None,
-        };
         let mut optimisation = Optimisation {
             origin: origin.to_string(),
             base,
@@ -148,13 +131,9 @@ impl Optimisation {
         let scenario = match optimisation.scenario(&[]) {
             Ok(scenario) => scenario,
             Err(e) => {
-                let place = if file.set.is_empty() { "base" } else { "set" };
-                for line in e.lines() {
-                    report(place.into(), line.to_string());
-                }
                 return Err(StudyError {
                     origin: origin.to_string(),
-                    issues,
+                    issues: optimisation.base.issues(&e),
                 });
             }
         };
@@ -273,29 +252,14 @@ impl Optimisation {
     /// The scenario of the base, the study's `set`, then `overrides`, as a run takes it (no
     /// time series unless `set` asks for one); the error as text.
     fn scenario(&self, overrides: &[String]) -> Result<Scenario, String> {
-        let all: Vec<String> = self.set.iter().chain(overrides).cloned().collect();
-        let source = self
-            .base
-            .as_ref()
-            .map(|(path, text)| (path.display().to_string(), text.as_str()));
-        let dir = self.base.as_ref().and_then(|(path, _)| path.parent());
-        let mut scenario =
-            Scenario::from_sources_in(dir, source, &all).map_err(|e| e.to_string())?;
-        scenario.name = name_with_overrides(&scenario.name, &all);
-        if !all.iter().any(|o| {
-            o.split_once('=')
-                .is_some_and(|(p, _)| p.trim() == "simulation.signals")
-        }) {
-            scenario.simulation.signals = SignalSet::SummaryOnly;
-        }
-        Ok(scenario)
+        self.base.summary_scenario(overrides)
     }
 
     /// Search: every run in order, the optimum among them (see [`search`]).
     pub fn run(&self) -> Result<Searched<Run>, SearchError> {
         let runner = Study {
             origin: self.origin.clone(),
-            base: self.base.as_ref().map(|(path, _)| path.clone()),
+            base: self.base.path(),
             set: self.set.clone(),
             dimensions: Vec::new(),
             fail_on_overload_trip: self.fail_on_overload_trip,
@@ -528,38 +492,9 @@ fn metric_names(scenario: &Scenario) -> Vec<String> {
         .collect()
 }
 
-/// The number at the dotted `path` of the scenario, if there is one.
-fn scenario_number(scenario: &Scenario, path: &str) -> Option<f64> {
-    let mut value = Value::try_from(scenario).ok()?;
-    for key in path.split('.') {
-        value = value.get(key)?.clone();
-    }
-    value
-        .as_float()
-        .or_else(|| value.as_integer().map(|i| i as f64))
-}
-
-/// Where an entry's problems go: the study path and the message.
-type Report<'a> = dyn FnMut(String, String) + 'a;
-
 /// A `[[parameter]]` checked.
 fn parameter(place: &str, entry: &ParameterEntry, report: &mut Report<'_>) -> Option<Parameter> {
-    let bounds = &entry.bounds;
-    if bounds.len() != 2 || bounds.iter().any(|b| !b.is_finite()) {
-        report(
-            format!("{place}.bounds"),
-            format!("must be two finite numbers [lo, hi], got {bounds:?}"),
-        );
-        return None;
-    }
-    let (lo, hi) = (bounds[0], bounds[1]);
-    if lo >= hi {
-        report(
-            format!("{place}.bounds"),
-            format!("lo must be below hi, got [{lo}, {hi}]"),
-        );
-        return None;
-    }
+    let (lo, hi) = bounds(place, &entry.bounds, report)?;
     if entry.integer && (lo.fract() != 0.0 || hi.fract() != 0.0) {
         report(
             format!("{place}.bounds"),
