@@ -114,6 +114,36 @@ enum Command {
         #[arg(long)]
         quiet: bool,
     },
+    /// Fit scenario values to a measured record by least squares (Levenberg–Marquardt); write
+    /// the fitted values with standard errors and correlations, the residuals and the
+    /// calibrated scenario.
+    ///
+    /// Residuals are simulated minus measured at the measured times (no time shift), each
+    /// signal divided by the RMS of its measured samples.
+    #[command(after_help = EXIT_CODES)]
+    Calibrate {
+        /// Study file (TOML): base scenario, `set`, `[[parameter]]` (path, bounds, start),
+        /// `map`, `time_column`, `[fit]` (see the README).
+        study: PathBuf,
+        /// Measured record (CSV with a header row): a time column and the columns the maps name.
+        #[arg(long)]
+        measured: PathBuf,
+        /// Pair a simulated signal with a measured column, e.g. --map I_t=current_A
+        /// (repeatable); replaces the study file's `map`.
+        #[arg(long = "map", value_name = "SIM=MEASURED",
+              value_parser = commands::measured::parse_mapping)]
+        maps: Vec<commands::measured::Mapping>,
+        /// Time column of the measured record, in seconds [default: the study's
+        /// `time_column`, else t_s].
+        #[arg(long)]
+        time_column: Option<String>,
+        /// Directory for calibration.json, residuals.csv and calibrated.toml.
+        #[arg(long, default_value = "calibration")]
+        out: PathBuf,
+        /// No table on the terminal.
+        #[arg(long)]
+        quiet: bool,
+    },
     /// Scenario files.
     Scenario {
         #[command(subcommand)]
@@ -249,6 +279,23 @@ fn main() -> ExitCode {
         Command::Optimise { study, out, quiet } => {
             commands::optimise::optimise(&study, &out, quiet)
         }
+        Command::Calibrate {
+            study,
+            measured,
+            maps,
+            time_column,
+            out,
+            quiet,
+        } => commands::calibrate::calibrate(
+            &study,
+            &commands::calibrate::Options {
+                measured: &measured,
+                maps: &maps,
+                time_column: time_column.as_deref(),
+                out: &out,
+                quiet,
+            },
+        ),
         Command::Scenario {
             action: ScenarioAction::Default,
         } => {

@@ -33,6 +33,8 @@ pub struct SignalFit {
     pub simulated: String,
     /// The measured column.
     pub measured: String,
+    /// The simulated signal's unit, which the measured column is taken to share.
+    pub unit: &'static str,
     /// The scale its residuals are divided by: the RMS of the measured samples.
     pub scale: f64,
     /// RMS of `simulated − measured` at the fit, in the signal's unit.
@@ -133,7 +135,8 @@ impl Calibration {
             .zip(&traces.measured)
             .zip(&traces.scales)
             .zip(&best.simulated)
-            .map(|(((map, measured), &scale), simulated)| {
+            .zip(&self.units)
+            .map(|((((map, measured), &scale), simulated), &unit)| {
                 let sum: f64 = simulated
                     .iter()
                     .zip(measured)
@@ -142,6 +145,7 @@ impl Calibration {
                 SignalFit {
                     simulated: map.simulated.clone(),
                     measured: map.measured.clone(),
+                    unit,
                     scale,
                     residual_rms: (sum / measured.len() as f64).sqrt(),
                     samples: measured.len(),

@@ -32,9 +32,12 @@ use toml::Value;
 /// Runs a fit may take unless `fit.max_runs` says otherwise.
 const DEFAULT_MAX_RUNS: usize = 200;
 
-/// Relative step `δ` of the forward differences unless `fit.relative_step` says otherwise:
-/// well above the solver's relative tolerance (1e-4 by default), whose noise it must outweigh.
-const DEFAULT_RELATIVE_STEP: f64 = 1e-2;
+/// Relative step `δ` of the forward differences unless `fit.relative_step` says otherwise.
+/// It must outweigh the noise of a run, about the solver's relative tolerance: 1e-4 suits
+/// `simulation.relative_tolerance = 1e-6` (as the ready study sets), where the start-up's
+/// least-squares valleys are followed to the same minimum from either side; a larger step
+/// (1e-2) makes the Jacobian too coarse for them and Levenberg–Marquardt stalls.
+const DEFAULT_RELATIVE_STEP: f64 = 1e-4;
 
 /// LM's relative tolerance on the cost and on the parameters unless `fit.tolerance` says
 /// otherwise.
@@ -82,6 +85,8 @@ pub struct Calibration {
     scenario: Scenario,
     /// The signal set that records every mapped signal, the smallest of `figures` and `all`.
     signals: SignalSet,
+    /// The unit of each mapped signal.
+    units: Vec<&'static str>,
 }
 
 /// Why a calibration cannot go on.
@@ -125,6 +130,7 @@ impl Calibration {
             },
             scenario,
             signals: SignalSet::Figures,
+            units: Vec::new(),
         };
         if file.parameter.is_empty() {
             report(
@@ -259,10 +265,6 @@ impl Calibration {
         let mut system = System::from_scenario(&self.scenario).map_err(|e| e.to_string())?;
         let figures = recorded_signals(&mut system, SignalSet::Figures);
         let all = recorded_signals(&mut system, SignalSet::All);
-        let names = |set: &[crate::sim::Signal]| -> Vec<String> {
-            set.iter().map(|s| s.name.clone()).collect()
-        };
-        let (figures, all) = (names(&figures), names(&all));
         for (i, map) in maps.iter().enumerate() {
             if map.simulated == "t" || maps[..i].iter().any(|m| m.simulated == map.simulated) {
                 return Err(format!(
@@ -270,14 +272,21 @@ impl Calibration {
                     map.simulated, map.measured, map.simulated
                 ));
             }
-            if !all.contains(&map.simulated) {
+            if !all.iter().any(|s| s.name == map.simulated) {
                 return Err(format!(
                     "{}={}: the scenario records no signal `{}` (see `tractive signals`)",
                     map.simulated, map.measured, map.simulated
                 ));
             }
         }
-        self.signals = if maps.iter().all(|m| figures.contains(&m.simulated)) {
+        self.units = maps
+            .iter()
+            .filter_map(|m| all.iter().find(|s| s.name == m.simulated).map(|s| s.unit))
+            .collect();
+        self.signals = if maps
+            .iter()
+            .all(|m| figures.iter().any(|s| s.name == m.simulated))
+        {
             SignalSet::Figures
         } else {
             SignalSet::All
