@@ -62,7 +62,10 @@ pub fn calibrate(study_path: &Path, options: &Options<'_>) -> Result<(), CliErro
     let result_dir = ResultDir::create(options.out)?;
     let dir = result_dir.path();
     write_text(&dir.join("calibration.json"), &(json + "\n"))?;
-    write_text(&dir.join("residuals.csv"), &residuals_csv(&fit, &traces.measured)?)?;
+    write_text(
+        &dir.join("residuals.csv"),
+        &residuals_csv(&fit, &traces.measured)?,
+    )?;
     write_text(&dir.join("calibrated.toml"), &calibrated)?;
     result_dir.commit()?;
 
