@@ -42,7 +42,8 @@ impl Traces {
                 time.len()
             ));
         }
-        if let Some(w) = time.windows(2).find(|w| !(w[1] > w[0])) {
+        let increasing = |w: &&[f64]| w[1].partial_cmp(&w[0]) == Some(std::cmp::Ordering::Greater);
+        if let Some(w) = time.windows(2).find(|w| !increasing(w)) {
             return Err(format!(
                 "measured time {} does not come after {}: the times must strictly increase",
                 w[1], w[0]
