@@ -187,6 +187,31 @@ where
     finish_file(writer)
 }
 
+/// Write `text` as one file of a result; a failure names the file.
+pub fn write_text(path: &Path, text: &str) -> Result<(), CliError> {
+    write_file(path, |w| w.write_all(text.as_bytes())).map_err(|e| {
+        let name = path.file_name().unwrap_or_default().to_string_lossy();
+        CliError::Failure(format!("cannot write {name}: {e}"))
+    })
+}
+
+/// The CSV text of a table with the titles `titles` and the rows `rows`; a failure names the
+/// file `name` it was meant for.
+pub fn csv_text<R, C>(name: &str, titles: &[String], rows: R) -> Result<String, CliError>
+where
+    R: IntoIterator<Item = C>,
+    C: IntoIterator<Item = String>,
+{
+    let fail = |e: &dyn std::fmt::Display| CliError::Failure(format!("{name}: {e}"));
+    let mut writer = csv::Writer::from_writer(Vec::new());
+    writer.write_record(titles).map_err(|e| fail(&e))?;
+    for row in rows {
+        writer.write_record(row).map_err(|e| fail(&e))?;
+    }
+    let bytes = writer.into_inner().map_err(|e| fail(&e))?;
+    String::from_utf8(bytes).map_err(|e| fail(&e))
+}
+
 /// A new file of a result, buffered, for a caller that writes it piece by piece; end it with
 /// [`finish_file`].
 pub fn create_file(path: &Path) -> io::Result<BufWriter<Checkpointed>> {

@@ -12,34 +12,36 @@ fn tractive(args: &[&str]) -> Output {
         .expect("the binary starts")
 }
 
-/// Ten seconds of the default start-up, finely sampled, with a tight solver.
+/// `tractive calibrate STUDY --measured MEASURED --out OUT` with the further arguments `more`.
+fn calibrate(study: &Path, measured: &Path, out: &Path, more: &[&str]) -> Output {
+    let mut args = vec![
+        "calibrate",
+        study.to_str().unwrap(),
+        "--measured",
+        measured.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ];
+    args.extend(more);
+    tractive(&args)
+}
+
+/// The ready study: the armature inductance and the running resistance's constant term fitted
+/// to 20 s of the default start-up.
+fn ready_study() -> std::path::PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../studies/calibrate_inductance.toml")
+}
+
+/// The ready study's `set`: 20 s of the default start-up, finely sampled, a tight solver.
 const SETTINGS: [&str; 3] = [
-    "simulation.duration_s=10",
+    "simulation.duration_s=20",
     "simulation.output_interval_s=0.01",
     "simulation.relative_tolerance=1e-6",
 ];
 
-/// The study fitted: the armature inductance and the running resistance's constant term.
-const STUDY: &str = r#"
-set = [
-    "simulation.duration_s=10",
-    "simulation.output_interval_s=0.01",
-    "simulation.relative_tolerance=1e-6",
-]
-
-[[parameter]]
-path = "motor.armature_inductance_h"
-bounds = [0.001, 0.02]
-start = 0.007
-
-[[parameter]]
-path = "train.resistance.a_n_per_t"
-bounds = [5.0, 60.0]
-start = 30.0
-"#;
-
 /// Writes `measured.csv` in `dir` (columns t_s, current_A, speed_kmh) from a run with an
-/// inductance of 5 mH and a = 25 N/t, plus a small pseudo-random noise.
+/// inductance of 5 mH and a = 25 N/t, plus a small pseudo-random noise; the `--map`s given to
+/// the fit are the study's own, so either source works.
 fn measured(dir: &Path) -> std::path::PathBuf {
     let run = dir.join("truth");
     let mut args = vec!["run", "--quiet", "--out", run.to_str().unwrap()];
@@ -85,21 +87,10 @@ fn measured(dir: &Path) -> std::path::PathBuf {
 fn a_fit_writes_its_results_and_a_calibrated_scenario_that_runs() {
     let dir = tempfile::tempdir().unwrap();
     let measured = measured(dir.path());
-    let study = dir.path().join("study.toml");
-    std::fs::write(&study, STUDY).unwrap();
+    let study = ready_study();
     let out = dir.path().join("calibration");
-    let o = tractive(&[
-        "calibrate",
-        study.to_str().unwrap(),
-        "--measured",
-        measured.to_str().unwrap(),
-        "--map",
-        "I_t=current_A",
-        "--map",
-        "speed=speed_kmh",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let maps = ["--map", "I_t=current_A", "--map", "speed=speed_kmh"];
+    let o = calibrate(&study, &measured, &out, &maps);
     let stderr = String::from_utf8_lossy(&o.stderr);
     assert!(o.status.success(), "{stderr}");
     let stdout = String::from_utf8_lossy(&o.stdout);
@@ -123,7 +114,7 @@ fn a_fit_writes_its_results_and_a_calibrated_scenario_that_runs() {
         "t [s],I_t_measured [A],I_t_simulated [A],I_t_residual [A],\
          speed_measured [km/h],speed_simulated [km/h],speed_residual [km/h]"
     );
-    assert_eq!(rows.count(), 1001);
+    assert_eq!(rows.count(), 2001);
 
     let calibrated = out.join("calibrated.toml");
     let scenario: toml::Table = std::fs::read_to_string(&calibrated)
@@ -154,14 +145,7 @@ fn a_record_without_a_mapped_column_is_refused_before_anything_runs() {
     let study =
         Path::new(env!("CARGO_MANIFEST_DIR")).join("../../studies/calibrate_inductance.toml");
     let out = dir.path().join("out");
-    let o = tractive(&[
-        "calibrate",
-        study.to_str().unwrap(),
-        "--measured",
-        measured.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let o = calibrate(&study, &measured, &out, &[]);
     assert_eq!(o.status.code(), Some(2));
     let stderr = String::from_utf8_lossy(&o.stderr);
     assert!(stderr.contains("no column `speed_kmh`"), "{stderr}");

@@ -2,13 +2,12 @@
 //! write the fitted values with their standard errors and correlations, the residuals and the
 //! calibrated scenario.
 
-use std::io::Write;
 use std::path::Path;
 
 use tractive::compare::Mapping;
 use tractive::study::calibrate::{Calibration, Fit, DEFAULT_TIME_COLUMN};
 
-use crate::atomic::{write_file, ResultDir};
+use crate::atomic::{csv_text, write_text, ResultDir};
 use crate::error::CliError;
 use crate::measured_csv::read_measured;
 use crate::stdout::{outln, print_columns};
@@ -82,34 +81,20 @@ pub fn calibrate(study_path: &Path, options: &Options<'_>) -> Result<(), CliErro
 /// `residuals.csv`: the time, then per signal its measured and simulated values and the
 /// residual `simulated − measured`, in the signal's unit.
 fn residuals_csv(fit: &Fit, measured: &[Vec<f64>]) -> Result<String, CliError> {
-    let fail = |e: csv::Error| CliError::Failure(format!("residuals.csv: {e}"));
-    let mut writer = csv::Writer::from_writer(Vec::new());
     let mut titles = vec!["t [s]".to_string()];
     for s in &fit.signals {
         for part in ["measured", "simulated", "residual"] {
             titles.push(format!("{}_{part} [{}]", s.simulated, s.unit));
         }
     }
-    writer.write_record(&titles).map_err(fail)?;
-    for (j, t) in fit.time.iter().enumerate() {
+    let rows = fit.time.iter().enumerate().map(|(j, t)| {
         let mut row = vec![t.to_string()];
         for (sim, meas) in fit.simulated.iter().zip(measured) {
             row.extend([meas[j], sim[j], sim[j] - meas[j]].map(|v| v.to_string()));
         }
-        writer.write_record(&row).map_err(fail)?;
-    }
-    let bytes = writer
-        .into_inner()
-        .map_err(|e| CliError::Failure(format!("residuals.csv: {e}")))?;
-    String::from_utf8(bytes).map_err(|e| CliError::Failure(format!("residuals.csv: {e}")))
-}
-
-/// Write `text` to `path` atomically.
-fn write_text(path: &Path, text: &str) -> Result<(), CliError> {
-    write_file(path, |w| w.write_all(text.as_bytes())).map_err(|e| {
-        let name = path.file_name().unwrap_or_default().to_string_lossy();
-        CliError::Failure(format!("cannot write {name}: {e}"))
-    })
+        row
+    });
+    csv_text("residuals.csv", &titles, rows)
 }
 
 /// The fitted values, their standard errors and correlations, and the residuals per signal.

@@ -1,10 +1,9 @@
 //! `tractive optimise`: search one to three scenario values for the best metric under
 //! constraints, and write the optimum, its constraint values and the path of the search.
 
-use crate::atomic::{write_file, ResultDir};
+use crate::atomic::{csv_text, write_text, ResultDir};
 use crate::error::CliError;
 use crate::stdout::{outln, print_columns};
-use std::io::Write;
 use std::path::Path;
 use tractive::study::{Cell, Optimisation};
 
@@ -17,7 +16,14 @@ pub fn optimise(study_path: &Path, out: &Path, quiet: bool) -> Result<(), CliErr
     let result_dir = ResultDir::create(out)?;
     let dir = result_dir.path();
     let (columns, rows) = study.path_table(&searched);
-    write_text(&dir.join("search.csv"), &csv_text(&columns, &rows)?)?;
+    write_text(
+        &dir.join("search.csv"),
+        &csv_text(
+            "search.csv",
+            &columns,
+            rows.iter().map(|row| row.iter().map(Cell::to_string)),
+        )?,
+    )?;
     let report = study.report(&searched);
     let json = serde_json::to_string_pretty(&report)
         .map_err(|e| CliError::Failure(format!("optimum.json: {e}")))?;
@@ -69,29 +75,6 @@ pub fn optimise(study_path: &Path, out: &Path, quiet: bool) -> Result<(), CliErr
         )?;
     }
     Ok(())
-}
-
-/// The path of the search as CSV.
-fn csv_text(columns: &[String], rows: &[Vec<Cell>]) -> Result<String, CliError> {
-    let fail = |e: csv::Error| CliError::Failure(format!("search.csv: {e}"));
-    let mut writer = csv::Writer::from_writer(Vec::new());
-    writer.write_record(columns).map_err(fail)?;
-    for row in rows {
-        writer
-            .write_record(row.iter().map(Cell::to_string))
-            .map_err(fail)?;
-    }
-    let bytes = writer
-        .into_inner()
-        .map_err(|e| CliError::Failure(format!("search.csv: {e}")))?;
-    String::from_utf8(bytes).map_err(|e| CliError::Failure(format!("search.csv: {e}")))
-}
-
-fn write_text(path: &Path, text: &str) -> Result<(), CliError> {
-    write_file(path, |w| w.write_all(text.as_bytes())).map_err(|e| {
-        let name = path.file_name().unwrap_or_default().to_string_lossy();
-        CliError::Failure(format!("cannot write {name}: {e}"))
-    })
 }
 
 /// The path of the search on the terminal, the error column left out.

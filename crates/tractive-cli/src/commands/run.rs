@@ -1,6 +1,6 @@
 //! `tractive run`: run a scenario and write its results.
 
-use crate::atomic::{write_file, ResultDir};
+use crate::atomic::{write_file, write_text, ResultDir};
 use crate::csv_rows::CsvRows;
 use crate::error::CliError;
 use crate::plot::Thinned;
@@ -243,13 +243,6 @@ fn events_csv<S>(sim: &Simulation<S>) -> String {
         ));
     }
     text
-}
-
-fn write_text(path: &Path, text: &str) -> Result<(), CliError> {
-    write_file(path, |w| w.write_all(text.as_bytes())).map_err(|e| {
-        let name = path.file_name().unwrap_or_default().to_string_lossy();
-        CliError::Failure(format!("cannot write {name}: {e}"))
-    })
 }
 
 fn print_summary(

@@ -1,7 +1,7 @@
 //! `tractive sweep`: run every case of a study (or one share of them, `--shard I/N`) and write
 //! the results table, each case's scenario and summary, the resolved study and the plots.
 
-use crate::atomic::{write_file, ResultDir};
+use crate::atomic::{csv_text, write_text, ResultDir};
 use crate::error::CliError;
 use crate::progress::CaseProgress;
 use crate::stdout::{outln, print_columns};
@@ -143,7 +143,7 @@ pub fn sweep(
 /// `study.csv` (and `study.parquet` in builds with Parquet support), `study.toml` and the
 /// plots of `table` into `dir`; the number of plot files.
 pub fn write_table(study: &Study, table: &StudyTable, dir: &Path) -> Result<usize, CliError> {
-    write_text(&dir.join("study.csv"), &csv_text(table)?)?;
+    write_text(&dir.join("study.csv"), &study_csv(table)?)?;
     #[cfg(feature = "parquet")]
     crate::parquet_rows::write_study(&dir.join("study.parquet"), table)
         .map_err(|e| CliError::Failure(format!("cannot write {e}")))?;
@@ -156,19 +156,9 @@ pub fn write_table(study: &Study, table: &StudyTable, dir: &Path) -> Result<usiz
 }
 
 /// The results table as CSV.
-fn csv_text(table: &StudyTable) -> Result<String, CliError> {
-    let fail = |e: csv::Error| CliError::Failure(format!("study.csv: {e}"));
-    let mut writer = csv::Writer::from_writer(Vec::new());
-    writer.write_record(&table.columns).map_err(fail)?;
-    for row in &table.rows {
-        writer
-            .write_record(row.iter().map(Cell::to_string))
-            .map_err(fail)?;
-    }
-    let bytes = writer
-        .into_inner()
-        .map_err(|e| CliError::Failure(format!("study.csv: {e}")))?;
-    String::from_utf8(bytes).map_err(|e| CliError::Failure(format!("study.csv: {e}")))
+fn study_csv(table: &StudyTable) -> Result<String, CliError> {
+    let rows = table.rows.iter().map(|row| row.iter().map(Cell::to_string));
+    csv_text("study.csv", &table.columns, rows)
 }
 
 /// `cases/NNNN/`: the resolved `scenario.toml`, the `summary.json`, and `error.txt` for a
@@ -191,13 +181,6 @@ fn write_cases(study: &Study, results: &[CaseResult], dir: &Path) -> Result<(), 
         }
     }
     Ok(())
-}
-
-fn write_text(path: &Path, text: &str) -> Result<(), CliError> {
-    write_file(path, |w| w.write_all(text.as_bytes())).map_err(|e| {
-        let name = path.file_name().unwrap_or_default().to_string_lossy();
-        CliError::Failure(format!("cannot write {name}: {e}"))
-    })
 }
 
 /// A short table: case, varied inputs, status and the key metrics.

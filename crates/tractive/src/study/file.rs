@@ -55,11 +55,21 @@ pub(super) struct VaryEntry {
 }
 
 /// Read the study file at `path`: its name as messages give it, and its text.
-pub(super) fn read(path: &Path) -> Result<(String, String), StudyError> {
+fn read(path: &Path) -> Result<(String, String), StudyError> {
     let origin = path.display().to_string();
     let text = std::fs::read_to_string(path)
         .map_err(|e| StudyError::single(&origin, "", format!("cannot read the study file: {e}")))?;
     Ok((origin, text))
+}
+
+/// Read the study file at `path` and check it with `from_text`, a relative `base` taken from
+/// the study file's directory.
+pub(super) fn load<T>(
+    path: &Path,
+    from_text: fn(&str, &str, &Path) -> Result<T, StudyError>,
+) -> Result<T, StudyError> {
+    let (origin, text) = read(path)?;
+    from_text(&origin, &text, path.parent().unwrap_or(Path::new("")))
 }
 
 /// Parse study text named `origin` as TOML into `T`, a problem named by its place in the file.

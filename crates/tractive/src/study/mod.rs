@@ -76,9 +76,7 @@ struct ResolvedStudy<'a> {
 impl Study {
     /// Read and check a study file; a relative `base` is taken from the study file's directory.
     pub fn load(path: &Path) -> Result<Study, StudyError> {
-        let (origin, text) = file::read(path)?;
-        let dir = path.parent().unwrap_or(Path::new(""));
-        Study::from_text(&origin, &text, dir)
+        file::load(path, Study::from_text)
     }
 
     /// Check study text named `origin`, with a relative `base` taken from `dir`.

@@ -103,8 +103,7 @@ pub enum CalibrationError {
 impl Calibration {
     /// Read and check a study file; a relative `base` is taken from the study file's directory.
     pub fn load(path: &Path) -> Result<Calibration, StudyError> {
-        let (origin, text) = super::file::read(path)?;
-        Calibration::from_text(&origin, &text, path.parent().unwrap_or(Path::new("")))
+        super::file::load(path, Calibration::from_text)
     }
 
     /// Check study text named `origin`, with a relative `base` taken from `dir`.

@@ -112,41 +112,35 @@ fn a_value_that_no_mapped_signal_depends_on_is_reported_unidentifiable() {
 
 #[test]
 fn bad_studies_are_refused_with_the_place_and_the_rule() {
-    let error = |text: &str| {
-        Calibration::from_text("bad.toml", text, Path::new(""))
+    // The error of a study mapping `map` with one parameter at `path` with `rest` of its keys.
+    let error = |map: &str, path: &str, rest: &str| {
+        let text = format!("map = [\"{map}\"]\n[[parameter]]\npath = \"{path}\"\n{rest}\n");
+        Calibration::from_text("bad.toml", &text, Path::new(""))
             .unwrap_err()
             .to_string()
     };
-    let unknown =
-        error("map = [\"I_t=a\"]\n[[parameter]]\npath = \"motor.no_such_h\"\nbounds = [0, 1]\n");
-    assert!(
-        unknown.contains("parameter[0].path: the scenario has no number at motor.no_such_h"),
-        "{unknown}"
-    );
-    let bounds = error(
-        "map = [\"I_t=a\"]\n[[parameter]]\npath = \"motor.armature_inductance_h\"\n\
-         bounds = [0.01, 0.001]\n",
-    );
-    assert!(
-        bounds.contains("parameter[0].bounds: lo must be below hi"),
-        "{bounds}"
-    );
-    let start = error(
-        "map = [\"I_t=a\"]\n[[parameter]]\npath = \"motor.armature_inductance_h\"\n\
-         bounds = [0.001, 0.01]\nstart = 0.02\n",
-    );
-    assert!(
-        start.contains("parameter[0].start: start 0.02 does not lie strictly within the bounds"),
-        "{start}"
-    );
-    let signal = error(
-        "map = [\"I_nope=a\"]\n[[parameter]]\npath = \"motor.armature_inductance_h\"\n\
-         bounds = [0.001, 0.01]\n",
-    );
-    assert!(
-        signal.contains("map: I_nope=a: the scenario records no signal `I_nope`"),
-        "{signal}"
-    );
+    let inductance = "motor.armature_inductance_h";
+    let cases = [
+        (
+            error("I_t=a", "motor.no_such_h", "bounds = [0, 1]"),
+            "parameter[0].path: the scenario has no number at motor.no_such_h",
+        ),
+        (
+            error("I_t=a", inductance, "bounds = [0.01, 0.001]"),
+            "parameter[0].bounds: lo must be below hi",
+        ),
+        (
+            error("I_t=a", inductance, "bounds = [0.001, 0.01]\nstart = 0.02"),
+            "parameter[0].start: start 0.02 does not lie strictly within the bounds",
+        ),
+        (
+            error("I_nope=a", inductance, "bounds = [0.001, 0.01]"),
+            "map: I_nope=a: the scenario records no signal `I_nope`",
+        ),
+    ];
+    for (message, expected) in cases {
+        assert!(message.contains(expected), "{message}");
+    }
 }
 
 #[test]

@@ -101,8 +101,7 @@ pub struct Run {
 impl Optimisation {
     /// Read and check a study file; a relative `base` is taken from the study file's directory.
     pub fn load(path: &Path) -> Result<Optimisation, StudyError> {
-        let (origin, text) = super::file::read(path)?;
-        Optimisation::from_text(&origin, &text, path.parent().unwrap_or(Path::new("")))
+        super::file::load(path, Optimisation::from_text)
     }
 
     /// Check study text named `origin`, with a relative `base` taken from `dir`.
