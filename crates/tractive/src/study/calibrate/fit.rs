@@ -1,9 +1,13 @@
 //! The fit: Levenberg–Marquardt (the `levenberg-marquardt` crate, MINPACK's trust-region
 //! method with its diagonal scaling) on the scaled residuals of [`super::Traces`], then the
 //! statistics of [`super::statistics`] at the best point any run reached.
+//!
+//! A parameter the Jacobian at the start already shows unidentifiable (by the rule of
+//! [`super::statistics`]) is held at its start during the search: a column of zeros stalls
+//! LM's trust region. The statistics at the fit judge every parameter again.
 
 use super::problem::{Interval, Problem};
-use super::statistics::statistics;
+use super::statistics::{identifiable, statistics};
 use super::{Calibration, CalibrationError, Traces};
 use levenberg_marquardt::LevenbergMarquardt;
 use nalgebra::DVector;
@@ -85,7 +89,7 @@ impl Calibration {
             .collect();
         let start: Vec<f64> = self.parameters.iter().map(|p| p.start).collect();
         let run = |values: &[f64]| self.run(traces, values);
-        let problem = Problem::new(
+        let mut problem = Problem::new(
             &start,
             bounds,
             traces,
@@ -93,23 +97,37 @@ impl Calibration {
             self.settings.relative_step,
             self.settings.max_runs,
         );
-        let (mut problem, report) = LevenbergMarquardt::new()
-            .with_ftol(self.settings.tolerance)
-            .with_xtol(self.settings.tolerance)
-            .with_patience(self.settings.max_runs)
-            .minimize(problem);
-        let stop = problem.stop.lock().ok().and_then(|s| s.clone());
-        let stopped = match stop {
-            Some(reason) => reason,
-            None => format!("{:?}", report.termination),
+        let every: Vec<usize> = (0..start.len()).collect();
+        let widths: Vec<f64> = self.parameters.iter().map(|p| p.hi - p.lo).collect();
+        let first = problem.jacobian_at(&DVector::from_column_slice(&start), &every);
+        let stop = |problem: &Problem<'_>| problem.stop.lock().ok().and_then(|s| s.clone());
+        let failed = |why: Option<String>| {
+            CalibrationError::Run(format!("{}: {}", self.origin, why.unwrap_or_default()))
         };
-        let failed = || CalibrationError::Run(format!("{}: {stopped}", self.origin));
-        let best = problem.best().ok_or_else(failed)?;
+        let first = first.ok_or_else(|| failed(stop(&problem)))?;
+        let held: Vec<usize> = identifiable(&first, &widths)
+            .iter()
+            .enumerate()
+            .filter_map(|(j, &seen)| (!seen).then_some(j))
+            .collect();
+        problem.hold(&held);
+        let mut stopped = "no parameter to move: every one is unidentifiable at the start".into();
+        if problem.has_free() {
+            let report;
+            (problem, report) = LevenbergMarquardt::new()
+                .with_ftol(self.settings.tolerance)
+                .with_xtol(self.settings.tolerance)
+                .with_patience(self.settings.max_runs)
+                .minimize(problem);
+            stopped = stop(&problem).unwrap_or_else(|| format!("{:?}", report.termination));
+        }
+        let best = problem
+            .best()
+            .ok_or_else(|| failed(Some(stopped.clone())))?;
         problem.finish_search();
         let jacobian = problem
-            .jacobian_at(&DVector::from_column_slice(&best.params))
-            .ok_or_else(failed)?;
-        let widths: Vec<f64> = self.parameters.iter().map(|p| p.hi - p.lo).collect();
+            .jacobian_at(&DVector::from_column_slice(&best.params), &every)
+            .ok_or_else(|| failed(stop(&problem)))?;
         let stats = statistics(&jacobian, &best.residuals, &widths);
         let parameters: Vec<FittedParameter> = self
             .parameters

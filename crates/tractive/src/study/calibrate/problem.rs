@@ -6,7 +6,8 @@
 //! every run lies within the bounds and LM never pushes against one; its Jacobian is the
 //! parameters' times `dp/du = (hi − lo) cos(u)/2`. A start on a bound would have `dp/du = 0`:
 //! starts lie strictly within the bounds. Every run is remembered by its parameters, so the
-//! point LM returns to, and the base point of each Jacobian, cost no second run.
+//! point LM returns to, and the base point of each Jacobian, cost no second run. Parameters can
+//! be held at their start ([`Problem::hold`]): LM then moves only the others.
 
 use super::traces::Traces;
 use levenberg_marquardt::LeastSquaresProblem;
@@ -27,7 +28,7 @@ pub(super) type RunResult = Result<Vec<Vec<f64>>, String>;
 /// What the problem remembers of one run.
 #[derive(Debug, Clone)]
 pub(super) struct Evaluation {
-    /// The clamped parameters.
+    /// The parameters.
     pub params: Vec<f64>,
     /// The scaled residuals.
     pub residuals: DVector<f64>,
@@ -39,8 +40,14 @@ pub(super) struct Evaluation {
 
 /// The problem: where LM is, the runs so far, the first failure.
 pub(super) struct Problem<'a> {
-    /// The current unbounded variables.
+    /// The current unbounded variables of the free parameters.
     u: DVector<f64>,
+    /// The variables of the start.
+    u_start: DVector<f64>,
+    /// Every parameter's start.
+    start: Vec<f64>,
+    /// The parameters LM moves, by index; the others stay at their start.
+    free: Vec<usize>,
     bounds: Vec<Interval>,
     traces: &'a Traces,
     /// One run of the scenario at the given parameters.
@@ -67,13 +74,11 @@ impl<'a> Problem<'a> {
         step: f64,
         budget: usize,
     ) -> Problem<'a> {
-        let u = start.iter().zip(&bounds).map(|(&p, b)| {
-            (2.0 * (p - b.lo) / (b.hi - b.lo) - 1.0)
-                .clamp(-1.0, 1.0)
-                .asin()
-        });
-        Problem {
-            u: DVector::from_iterator(start.len(), u),
+        let mut problem = Problem {
+            u: DVector::zeros(0),
+            u_start: DVector::zeros(0),
+            start: start.to_vec(),
+            free: Vec::new(),
             bounds,
             traces,
             run,
@@ -82,7 +87,30 @@ impl<'a> Problem<'a> {
             searching: true,
             evaluations: Mutex::new(Vec::new()),
             stop: Mutex::new(None),
-        }
+        };
+        problem.hold(&[]);
+        problem
+    }
+
+    /// Hold the parameters `held` at their start and let LM move the others from theirs,
+    /// `u_j = asin(2 (p_j − lo_j)/(hi_j − lo_j) − 1)`.
+    pub fn hold(&mut self, held: &[usize]) {
+        self.free = (0..self.start.len())
+            .filter(|j| !held.contains(j))
+            .collect();
+        let u = self.free.iter().map(|&j| {
+            let b = self.bounds[j];
+            (2.0 * (self.start[j] - b.lo) / (b.hi - b.lo) - 1.0)
+                .clamp(-1.0, 1.0)
+                .asin()
+        });
+        self.u = DVector::from_iterator(self.free.len(), u);
+        self.u_start = self.u.clone();
+    }
+
+    /// Whether LM has any parameter to move.
+    pub fn has_free(&self) -> bool {
+        !self.free.is_empty()
     }
 
     /// End the search: runs asked for from now on are made whatever the budget.
@@ -90,11 +118,18 @@ impl<'a> Problem<'a> {
         self.searching = false;
     }
 
-    /// The evaluation with the smallest `Σ r²`.
+    /// The evaluation with the smallest `Σ r²` among those with every held parameter at its
+    /// start.
     pub fn best(&self) -> Option<Evaluation> {
         let evaluations = self.evaluations.lock().ok()?;
+        let held = |e: &&Evaluation| {
+            (0..self.start.len())
+                .filter(|j| !self.free.contains(j))
+                .all(|j| e.params[j] == self.start[j])
+        };
         evaluations
             .iter()
+            .filter(held)
             .min_by(|a, b| a.ssr.total_cmp(&b.ssr))
             .cloned()
     }
@@ -104,14 +139,19 @@ impl<'a> Problem<'a> {
         self.evaluations.lock().map_or(0, |e| e.len())
     }
 
-    /// The parameters of the variables `u`, `p_j = lo_j + (hi_j − lo_j)(1 + sin u_j)/2`.
+    /// Every parameter at the variables `u` of the free ones,
+    /// `p_j = lo_j + (hi_j − lo_j)(1 + sin u_j)/2`, the held ones at their start (and a free one
+    /// at its start's variable exactly at its start, despite rounding in `sin(asin(…))`).
     fn parameters(&self, u: &DVector<f64>) -> DVector<f64> {
-        DVector::from_iterator(
-            u.len(),
-            u.iter()
-                .zip(&self.bounds)
-                .map(|(&u, b)| (b.lo + (b.hi - b.lo) * (1.0 + u.sin()) / 2.0).clamp(b.lo, b.hi)),
-        )
+        let mut p = DVector::from_column_slice(&self.start);
+        for ((&j, &u), &u_start) in self.free.iter().zip(u.iter()).zip(self.u_start.iter()) {
+            if u == u_start {
+                continue;
+            }
+            let b = self.bounds[j];
+            p[j] = (b.lo + (b.hi - b.lo) * (1.0 + u.sin()) / 2.0).clamp(b.lo, b.hi);
+        }
+        p
     }
 
     /// Record why the search stops, keeping the first reason.
@@ -165,12 +205,13 @@ impl<'a> Problem<'a> {
         found
     }
 
-    /// Forward-difference Jacobian with respect to the parameters at `p`:
+    /// Forward-difference Jacobian with respect to the parameters `columns` at `p`:
     /// `J_ij = (r_i(p + h_j e_j) − r_i(p)) / h_j` with `h_j = δ · max(|p_j|, 0.01 (hi_j − lo_j))`,
     /// taken backwards (`−h_j`) where `p_j + h_j` would pass `hi_j`.
-    pub fn jacobian_at(&self, p: &DVector<f64>) -> Option<DMatrix<f64>> {
+    pub fn jacobian_at(&self, p: &DVector<f64>, columns: &[usize]) -> Option<DMatrix<f64>> {
         let mut points = vec![p.as_slice().to_vec()];
-        for (j, b) in self.bounds.iter().enumerate() {
+        for &j in columns {
+            let b = self.bounds[j];
             let h = self.step * p[j].abs().max(0.01 * (b.hi - b.lo));
             let mut shifted = p.as_slice().to_vec();
             shifted[j] = if p[j] + h > b.hi { p[j] - h } else { p[j] + h };
@@ -178,11 +219,11 @@ impl<'a> Problem<'a> {
         }
         let residuals = self.evaluate_all(&points);
         let base = residuals[0].as_ref()?;
-        let mut jacobian = DMatrix::zeros(base.len(), p.len());
-        for j in 0..p.len() {
-            let shifted = residuals[j + 1].as_ref()?;
-            let h = points[j + 1][j] - p[j];
-            jacobian.set_column(j, &((shifted - base) / h));
+        let mut jacobian = DMatrix::zeros(base.len(), columns.len());
+        for (c, &j) in columns.iter().enumerate() {
+            let shifted = residuals[c + 1].as_ref()?;
+            let h = points[c + 1][j] - p[j];
+            jacobian.set_column(c, &((shifted - base) / h));
         }
         Some(jacobian)
     }
@@ -210,12 +251,13 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Problem<'_> {
     }
 
     /// The Jacobian with respect to the variables, `∂r/∂u_j = ∂r/∂p_j · (hi_j − lo_j) cos(u_j)/2`:
-    /// one run per parameter.
+    /// one run per free parameter.
     fn jacobian(&self) -> Option<DMatrix<f64>> {
-        let mut jacobian = self.jacobian_at(&self.parameters(&self.u))?;
-        for (j, b) in self.bounds.iter().enumerate() {
-            let mut column = jacobian.column_mut(j);
-            column *= (b.hi - b.lo) * self.u[j].cos() / 2.0;
+        let mut jacobian = self.jacobian_at(&self.parameters(&self.u), &self.free)?;
+        for (c, &j) in self.free.iter().enumerate() {
+            let b = self.bounds[j];
+            let mut column = jacobian.column_mut(c);
+            column *= (b.hi - b.lo) * self.u[c].cos() / 2.0;
         }
         Some(jacobian)
     }

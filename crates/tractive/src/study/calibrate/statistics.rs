@@ -74,7 +74,7 @@ pub fn statistics(jacobian: &DMatrix<f64>, residuals: &DVector<f64>, widths: &[f
 }
 
 /// Per parameter, whether the data identify it, by the rule of the module documentation.
-fn identifiable(jacobian: &DMatrix<f64>, widths: &[f64]) -> Vec<bool> {
+pub(super) fn identifiable(jacobian: &DMatrix<f64>, widths: &[f64]) -> Vec<bool> {
     let n = jacobian.ncols();
     let sizes: Vec<f64> = (0..n)
         .map(|j| jacobian.column(j).norm() * widths[j])
