@@ -5,6 +5,7 @@
 use std::path::Path;
 use std::process::{Command, Output};
 
+/// Run the binary with `args`.
 fn tractive(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_tractive"))
         .args(args)
