@@ -34,7 +34,10 @@ pub fn calibrate(study_path: &Path, options: &Options<'_>) -> Result<(), CliErro
     if !options.maps.is_empty() || calibration.maps.is_empty() {
         calibration
             .set_maps(options.maps.to_vec())
-            .map_err(|e| CliError::Input(format!("--map {e}")))?;
+            .map_err(|e| match options.maps {
+                [] => CliError::Input(format!("{}: {e}", study_path.display())),
+                _ => CliError::Input(format!("--map {e}")),
+            })?;
     }
     let time_column = options
         .time_column
