@@ -82,6 +82,9 @@ fn calibration_recovers_the_true_values_within_three_standard_errors() {
     for (p, truth) in fit.parameters.iter().zip(TRUTH) {
         let (value, se) = (p.value.unwrap(), p.standard_error.unwrap());
         assert!(se.is_finite() && se > 0.0, "{p:?}");
+        // The record determines both values (about 10 % and 0.2 % here): an error that is a
+        // large share of the value would make the next check empty.
+        assert!(se < 0.2 * truth, "{p:?}");
         assert!(
             (value - truth).abs() <= 3.0 * se,
             "{}: {value} ± {se}, truth {truth}",
