@@ -83,3 +83,51 @@ fn on_irregular_track_the_held_coach_balances_the_holding_and_the_rails_work() {
     assert_eq!(summary.peak_main_current_a, 0.0);
     assert!(summary.energy_balance.holding_mj > 0.0);
 }
+
+#[test]
+fn pressed_past_its_flange_in_a_tight_curve_the_coach_stops_and_names_the_cause() {
+    // R300 with 100 mm of cant at 80 km/h: 0.99 m/s² uncompensated, the leading wheelsets on
+    // their flanges and beyond the fold of the rigid contact of S1002 on UIC60 1:40.
+    let text = include_str!("../../../scenarios/coach_mbench_straight.toml");
+    let vehicle = &text[..text.find("[[track.segments]]").expect("a track")];
+    let curve = "\
+[[track.segments]]
+length_m = 50.0
+gradient_permille = 0.0
+[[track.segments]]
+length_m = 40.0
+gradient_permille = 0.0
+transition = \"clothoid\"
+[[track.segments]]
+length_m = 1000.0
+gradient_permille = 0.0
+curve_radius_m = 300.0
+curve_hand = \"left\"
+cant_mm = 100.0
+";
+    let set = [
+        "vehicle.held_speed_kmh=80".to_string(),
+        "simulation.duration_s=12".to_string(),
+    ];
+    let s = Scenario::from_sources(
+        Some(("r300.toml".into(), &format!("{vehicle}{curve}"))),
+        &set,
+    )
+    .expect("valid");
+    let sim = simulate(&s, &mut |_| {}).expect("runs");
+    assert!(sim.end_time < 12.0, "ran to {} s", sim.end_time);
+    let problem = sim.findings.problems.join("; ");
+    assert!(
+        problem.contains("pressed past its flange contact"),
+        "{problem}"
+    );
+    assert!(
+        problem.contains("rigid contact of this wheel and rail folds"),
+        "{problem}"
+    );
+    // It stopped at the fold, not at the table's edge ±10 mm.
+    let worst = (1..=4)
+        .flat_map(|j| column(&sim, &format!("y_w{j}")))
+        .fold(0.0, |m: f64, y| m.max(y.abs()));
+    assert!((5.5..7.0).contains(&worst), "largest |y| {worst} mm");
+}

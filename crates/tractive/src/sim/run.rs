@@ -325,17 +325,29 @@ impl<S: RowSink> Runner<S> {
     }
 
     /// The track points ahead of the vehicle.
-    /// A wheelset reached the edge of its contact table: the run stops there, and says why.
+    /// A wheelset reached the bound of the lateral range its contact carries: the run stops
+    /// there, and says why.
     fn derailed(&mut self, watch: &ContactWatch) {
-        let (_, wheelset) = watch.margin(&self.y);
+        let (_, bound) = watch.margin(&self.y);
         let x = self.system.probe().measure(&self.y).position;
-        self.findings.problems.push(format!(
-            "wheelset {wheelset} reached the edge of its contact table ({:.1} mm from its \
-             rails' centre) at t = {:.2} s, chainage {x:.1} m: flange climbing or derailment; \
-             the run stopped there, and its results end at that point",
-            watch.half_range() * 1e3,
-            self.t
-        ));
+        let (wheelset, at_mm) = (bound.wheelset, bound.lateral.abs() * 1e3);
+        let when = format!("at t = {:.2} s, chainage {x:.1} m", self.t);
+        self.findings.problems.push(if bound.fold {
+            format!(
+                "wheelset {wheelset} pressed past its flange contact to {at_mm:.2} mm from its \
+                 rails' centre {when}: there the rigid contact of this wheel and rail folds \
+                 (the only pose without overlap has the wheelset lifted onto its flange), which \
+                 the contact table cannot carry; the run stopped there, and its results end at \
+                 that point (the curve is too tight or the speed too high for the model on \
+                 these profiles)"
+            )
+        } else {
+            format!(
+                "wheelset {wheelset} reached the edge of its contact table ({at_mm:.1} mm from \
+                 its rails' centre) {when}: flange climbing or derailment; the run stopped \
+                 there, and its results end at that point"
+            )
+        });
     }
 
     fn track_watch(&self) -> Vec<TrackWatch> {

@@ -70,6 +70,11 @@ impl TableSample {
     }
 }
 
+/// Steepest rise of the rigid pose's height (the axle centre's) with the lateral displacement
+/// that rolling contact can give (-): a flange at γ lifts its wheel by tan γ and the axle centre
+/// by half that, 1.4 at 70° and 1.9 at 75°; 5 is well beyond any flange.
+pub const FOLD_SLOPE: f64 = 5.0;
+
 /// Rigid-contact table over a uniform grid of lateral displacements at one yaw angle. Between grid
 /// points every quantity is interpolated linearly, so a jump of the contact (tread to flange)
 /// is resolved to one grid step.
@@ -166,6 +171,28 @@ impl ContactTable {
     /// All contact points found at each grid sample (including non-touching local minima).
     pub fn contacts(&self) -> &[WheelsetContacts] {
         &self.contacts
+    }
+
+    /// The lateral displacements (m) nearest the centre on each side (below, above) at which the
+    /// rigid contact folds: the height of the rigid pose rises between two grid points by more
+    /// than [`FOLD_SLOPE`] times their spacing, as when the wheel's only overlap-free pose past
+    /// a flange contact has the wheelset lifted onto its flange. Each is the outer grid point of
+    /// the first such step from the centre; `None` on a side without a fold.
+    pub fn folds(&self) -> (Option<f64>, Option<f64>) {
+        let jumps = |a: &TableSample, b: &TableSample| {
+            (b.vertical - a.vertical).abs() > FOLD_SLOPE * (b.lateral - a.lateral).abs()
+        };
+        let s = &self.samples;
+        let above = s
+            .windows(2)
+            .find(|w| w[0].lateral >= 0.0 && jumps(&w[0], &w[1]))
+            .map(|w| w[1].lateral);
+        let below = s
+            .windows(2)
+            .rev()
+            .find(|w| w[1].lateral <= 0.0 && jumps(&w[1], &w[0]))
+            .map(|w| w[0].lateral);
+        (below, above)
     }
 
     /// The interpolated sample at lateral displacement `y` (m), `None` outside the range.

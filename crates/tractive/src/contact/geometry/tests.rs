@@ -396,3 +396,48 @@ fn an_inclined_rail_file_gives_the_contacts_of_the_upright_rail_inclined_by_the_
     }
     assert!(flange > 5, "flange contact at {flange} positions only");
 }
+
+#[test]
+fn the_rigid_contact_of_s1002_on_uic60_folds_at_the_flange_and_a_cone_does_not() {
+    let (w, r) = s1002_uic60();
+    let t = ContactTable::build(
+        &w,
+        &r,
+        &TrackGauge::default(),
+        &WheelsetDims::default(),
+        -0.01,
+        0.01,
+        5e-5,
+    )
+    .unwrap();
+    let (Some(below), Some(above)) = t.folds() else {
+        panic!("no fold on one side: {:?}", t.folds());
+    };
+    // The wheelset is lifted onto its flange within one step: its height jumps by millimetres.
+    assert!((0.005..0.007).contains(&above), "fold at {above}");
+    assert!((below + above).abs() < 1e-9, "folds at {below} and {above}");
+    let at = |y: f64| t.at(y).unwrap().vertical;
+    assert!(at(above) - at(above - 5e-5) > FOLD_SLOPE * 5e-5);
+    // The coach's smaller wheels (r₀ = 0.46 m) rise steeply over a few steps instead of one.
+    let small = WheelsetDims {
+        nominal_rolling_radius: 0.46,
+        ..WheelsetDims::default()
+    };
+    let t = ContactTable::build(&w, &r, &TrackGauge::default(), &small, -0.01, 0.01, 5e-5).unwrap();
+    let (_, Some(above)) = t.folds() else {
+        panic!("no fold with r₀ = 0.46 m: {:?}", t.folds());
+    };
+    assert!((0.005..0.007).contains(&above), "fold at {above}");
+    let (w, r, track) = cone_on_circle(0.05, 0.3);
+    let cone = ContactTable::build(
+        &w,
+        &r,
+        &track,
+        &WheelsetDims::default(),
+        -0.004,
+        0.004,
+        1e-4,
+    )
+    .unwrap();
+    assert_eq!(cone.folds(), (None, None));
+}

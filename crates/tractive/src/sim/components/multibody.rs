@@ -36,42 +36,75 @@ const UNITS: [(&str, &str); 6] = [
     ("rad", "rad/s"),
 ];
 
-/// Where each wheelset sits against the lateral range of its contact table, for the run's
+/// Where each wheelset sits against the lateral range its contact can carry, for the run's
 /// derailment event: margin = min over wheelsets of the distance from y − y_rails to the
-/// table's edge (m).
+/// range's bound (m). The bound is the table's edge or, nearer the centre, a fold of the
+/// rigid contact ([`crate::contact::geometry::ContactTable::folds`]).
 #[derive(Debug, Clone)]
 pub struct ContactWatch {
     /// State-vector index of the reference chainage.
     position: usize,
     /// Per wheelset: state-vector index of its lateral displacement and its nominal x (m).
     lateral: Vec<(usize, f64)>,
-    /// Lateral range of the contact table relative to the rails (m).
+    /// Lateral range relative to the rails (m).
     range: (f64, f64),
+    /// Whether the lower and the upper bound of `range` is a fold (else the table's edge).
+    folds: [bool; 2],
     track: Rc<TrackGeometry>,
 }
 
+/// Where a wheelset reached the bound of its range.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RangeBound {
+    /// Wheelset number (from 1).
+    pub wheelset: usize,
+    /// The bound, relative to the rails' centre (m).
+    pub lateral: f64,
+    /// Whether it is a fold of the rigid contact (else the table's edge).
+    pub fold: bool,
+}
+
 impl ContactWatch {
-    /// The smallest distance of any wheelset from the edge of its contact table (m; negative
-    /// beyond it) and that wheelset's number (from 1).
-    pub fn margin(&self, y: &[f64]) -> (f64, usize) {
+    /// The smallest distance of any wheelset from the bound of its range (m; negative beyond
+    /// it) and where that wheelset's nearest bound is.
+    pub fn margin(&self, y: &[f64]) -> (f64, RangeBound) {
         let s = y[self.position];
-        let mut worst = (f64::INFINITY, 0);
+        let mut worst = (
+            f64::INFINITY,
+            RangeBound {
+                wheelset: 0,
+                lateral: 0.0,
+                fold: false,
+            },
+        );
         for (j, &(index, x)) in self.lateral.iter().enumerate() {
             let rails = TrackLine::at(self.track.as_ref(), s + x)
                 .irregularity
                 .lateral;
             let relative = y[index] - rails;
-            let margin = (self.range.1 - relative).min(relative - self.range.0);
+            let (above, below) = (self.range.1 - relative, relative - self.range.0);
+            let (margin, side) = if above < below {
+                (above, 1)
+            } else {
+                (below, 0)
+            };
             if margin < worst.0 {
-                worst = (margin, j + 1);
+                let lateral = if side == 1 {
+                    self.range.1
+                } else {
+                    self.range.0
+                };
+                worst = (
+                    margin,
+                    RangeBound {
+                        wheelset: j + 1,
+                        lateral,
+                        fold: self.folds[side],
+                    },
+                );
             }
         }
         worst
-    }
-
-    /// Half the width of the table's range (m).
-    pub fn half_range(&self) -> f64 {
-        0.5 * (self.range.1 - self.range.0)
     }
 }
 
@@ -184,10 +217,18 @@ impl Multibody {
                 Some((layout.index((*q)?), self.vehicle.bodies()[w].centre.x))
             })
             .collect();
+        let contact = self.vehicle.contact();
+        let (lo, hi) = contact.table().range();
+        // The online search measures each pose itself; the table's points fold.
+        let (below, above) = match contact.searches_online() {
+            true => (None, None),
+            false => contact.table().folds(),
+        };
         ContactWatch {
             position: layout.index(self.position),
             lateral,
-            range: self.vehicle.contact().table().range(),
+            range: (below.unwrap_or(lo), above.unwrap_or(hi)),
+            folds: [below.is_some(), above.is_some()],
             track: Rc::clone(&self.track),
         }
     }
