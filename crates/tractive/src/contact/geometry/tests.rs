@@ -12,6 +12,22 @@ fn s1002_uic60() -> (Profile, Profile) {
     )
 }
 
+/// The rigid-contact table of S1002 on UIC60 1:40, standard gauge, over ±`half_range` every
+/// `step` (m).
+fn s1002_table(dims: &WheelsetDims, half_range: f64, step: f64) -> ContactTable {
+    let (w, r) = s1002_uic60();
+    ContactTable::build(
+        &w,
+        &r,
+        &TrackGauge::default(),
+        dims,
+        -half_range,
+        half_range,
+        step,
+    )
+    .unwrap()
+}
+
 /// The built-in UIC60 head already inclined, as a measured rail file holds it: its exact points,
 /// every 0.02 mm along the curve (the steep gauge face stays resolved), turned by 1:40 about the
 /// rail's own origin, top towards the gauge side, and splined as a point profile.
@@ -85,17 +101,7 @@ fn centred_wheelset_contacts_mirror_each_other() {
 
 #[test]
 fn rolling_radius_difference_is_odd_grows_and_jumps_to_the_flange() {
-    let (w, r) = s1002_uic60();
-    let t = ContactTable::build(
-        &w,
-        &r,
-        &TrackGauge::default(),
-        &WheelsetDims::default(),
-        -0.008,
-        0.008,
-        1e-4,
-    )
-    .unwrap();
+    let t = s1002_table(&WheelsetDims::default(), 0.008, 1e-4);
     assert_eq!(t.rolling_radius_difference(0.0), Some(0.0));
     for i in 1..=80 {
         let y = i as f64 * 1e-4;
@@ -399,17 +405,7 @@ fn an_inclined_rail_file_gives_the_contacts_of_the_upright_rail_inclined_by_the_
 
 #[test]
 fn the_rigid_contact_of_s1002_on_uic60_folds_at_the_flange_and_a_cone_does_not() {
-    let (w, r) = s1002_uic60();
-    let t = ContactTable::build(
-        &w,
-        &r,
-        &TrackGauge::default(),
-        &WheelsetDims::default(),
-        -0.01,
-        0.01,
-        5e-5,
-    )
-    .unwrap();
+    let t = s1002_table(&WheelsetDims::default(), 0.01, 5e-5);
     let (Some(below), Some(above)) = t.folds() else {
         panic!("no fold on one side: {:?}", t.folds());
     };
@@ -423,7 +419,7 @@ fn the_rigid_contact_of_s1002_on_uic60_folds_at_the_flange_and_a_cone_does_not()
         nominal_rolling_radius: 0.46,
         ..WheelsetDims::default()
     };
-    let t = ContactTable::build(&w, &r, &TrackGauge::default(), &small, -0.01, 0.01, 5e-5).unwrap();
+    let t = s1002_table(&small, 0.01, 5e-5);
     let (_, Some(above)) = t.folds() else {
         panic!("no fold with r₀ = 0.46 m: {:?}", t.folds());
     };
