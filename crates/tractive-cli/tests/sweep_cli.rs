@@ -263,6 +263,28 @@ fn a_sweep_stopped_by_sigint_resumes_where_it_stopped() {
 }
 
 #[test]
+fn a_study_plots_and_tabulates_the_metrics_it_names() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = sweep(
+        dir.path(),
+        "set = [\"simulation.duration_s=30\"]\nmetrics = [\"time_to_40_kmh_s\", \"rms_main_current_a\"]\n\
+         [[vary]]\npath = \"drive.gear_ratio\"\nvalues = [4.0, 5.0]\n",
+        "2",
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let plots = dir.path().join("out/plots");
+    for metric in ["time_to_40_kmh_s", "rms_main_current_a"] {
+        assert!(plots.join(format!("{metric}.svg")).is_file(), "{metric}");
+    }
+    assert!(!plots.join("time_to_80_kmh_s.svg").exists());
+    let resolved = std::fs::read_to_string(dir.path().join("out/study.toml")).unwrap();
+    assert!(
+        resolved.contains("metrics = [\"time_to_40_kmh_s\", \"rms_main_current_a\"]"),
+        "{resolved}"
+    );
+}
+
+#[test]
 fn two_varied_parameters_get_a_heat_map_of_each_key_metric() {
     let dir = tempfile::tempdir().unwrap();
     let o = sweep(

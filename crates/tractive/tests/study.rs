@@ -129,6 +129,25 @@ fn every_problem_of_a_study_file_is_named_with_its_place() {
     );
     let mixed = issues("[[vary]]\npath = \"train.mass_t\"\nvalues = [1]\nsteps = 3\n");
     assert!(mixed[0].starts_with("vary[0]: give one of"), "{mixed:?}");
+    let metric = issues("metrics = [\"time_to_100_kmh_s\", \"peak_curent_a\"]\n");
+    assert_eq!(metric.len(), 1, "{metric:?}");
+    assert!(
+        metric[0].starts_with("metrics[1]: \"peak_curent_a\" is not a summary metric"),
+        "{metric:?}"
+    );
+}
+
+#[test]
+fn a_study_shows_the_metrics_it_names_or_the_four_key_ones() {
+    let chosen = study("metrics = [\"time_to_100_kmh_s\", \"rms_main_current_a\"]\n").unwrap();
+    assert_eq!(chosen.metrics, ["time_to_100_kmh_s", "rms_main_current_a"]);
+    // The resolved study keeps them.
+    assert_eq!(
+        study(&chosen.resolved_toml()).unwrap().metrics,
+        chosen.metrics
+    );
+    let default = study("").unwrap();
+    assert_eq!(default.metrics, tractive::study::DEFAULT_METRICS);
 }
 
 #[test]

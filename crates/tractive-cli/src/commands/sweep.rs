@@ -15,13 +15,22 @@ use tractive::study::{CaseResult, CaseStatus, Cell, Shard, Study, StudyTable};
 /// The journal of finished cases inside `--out`, for `--resume`.
 pub const JOURNAL: &str = ".sweep-journal";
 
-/// The metrics of the end-of-sweep table and the plots: column and heading.
-pub const KEY_METRICS: [(&str, &str); 4] = [
+/// Short headings of the default metrics (`tractive::study::DEFAULT_METRICS`).
+const HEADINGS: [(&str, &str); 4] = [
     ("time_to_80_kmh_s", "to 80 km/h [s]"),
     ("peak_main_current_a", "peak I [A]"),
     ("energy_from_line_mj", "E line [MJ]"),
     ("final_speed_kmh", "v end [km/h]"),
 ];
+
+/// The heading of `metric` in tables and plots: a short one for the default metrics, else its
+/// name.
+pub fn heading(metric: &str) -> &str {
+    HEADINGS
+        .iter()
+        .find(|(name, _)| *name == metric)
+        .map_or(metric, |(_, heading)| heading)
+}
 
 /// Check the study, run its cases (those of `shard` only, a spec `I/N`, when given) on `jobs`
 /// threads (0: every core) and write the results.
@@ -183,22 +192,14 @@ fn write_cases(study: &Study, results: &[CaseResult], dir: &Path) -> Result<(), 
     Ok(())
 }
 
-/// A short table: case, varied inputs, status and the key metrics.
+/// A short table: case, varied inputs, status and the study's metrics.
 pub fn print_table(study: &Study, table: &StudyTable) -> Result<(), CliError> {
     let varied = study.varied_paths();
     let mut wanted: Vec<&str> = vec!["case"];
     wanted.extend(&varied);
     wanted.push("status");
-    wanted.extend(KEY_METRICS.iter().map(|(name, _)| *name));
-    let headings: Vec<&str> = wanted
-        .iter()
-        .map(|name| {
-            KEY_METRICS
-                .iter()
-                .find(|(metric, _)| metric == name)
-                .map_or(*name, |(_, heading)| *heading)
-        })
-        .collect();
+    wanted.extend(study.metrics.iter().map(String::as_str));
+    let headings: Vec<&str> = wanted.iter().map(|name| heading(name)).collect();
     let indices: Vec<Option<usize>> = wanted
         .iter()
         .map(|name| table.columns.iter().position(|c| c == name))

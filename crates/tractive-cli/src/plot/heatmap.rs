@@ -8,7 +8,7 @@ use tractive::study::{Study, StudyTable};
 
 use super::draw::FONT_FAMILY;
 use super::range::{finite_bounds, y_range};
-use super::study::{chart, write_key_metrics, StudyPlot};
+use super::study::{chart, write_metrics, StudyPlot};
 use super::PlotError;
 
 /// Size of a heat map in pixels, and the width of its colour bar.
@@ -52,8 +52,12 @@ pub fn write_heat_maps(
     let (Some(x), Some(y)) = (numeric(x_name), numeric(y_name)) else {
         return Ok(Vec::new());
     };
-    write_key_metrics(table, out_dir, "heatmap_", |heading, values| {
-        StudyPlot::HeatMap {
+    write_metrics(
+        table,
+        &study.metrics,
+        out_dir,
+        "heatmap_",
+        |heading, values| StudyPlot::HeatMap {
             title: heat_map_title(heading, x_name, y_name),
             axes: (x_name, y_name, heading),
             cells: Cells {
@@ -61,8 +65,8 @@ pub fn write_heat_maps(
                 y: &y,
                 values,
             },
-        }
-    })
+        },
+    )
 }
 
 /// Title of the heat map of the metric headed `heading` over the varied parameters `x_name` and

@@ -12,7 +12,7 @@ use tractive::study::StudyTable;
 use super::draw::FONT_FAMILY;
 use super::output::{Drawing, Format};
 use super::{heatmap, prepare, sweep, write_drawing, PlotError};
-use crate::commands::sweep::KEY_METRICS;
+use crate::commands::sweep::heading;
 
 /// A study chart with f64 axes.
 pub(super) type Chart<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
@@ -57,21 +57,27 @@ impl Drawing for StudyPlot<'_> {
     }
 }
 
-/// Write `<prefix><metric>.svg` and `.png` of `plot`'s figure of each key metric into `out_dir`.
-pub(super) fn write_key_metrics<'a>(
+/// Write `<prefix><metric>.svg` and `.png` of `plot`'s figure of each of `metrics` into
+/// `out_dir`.
+pub(super) fn write_metrics<'a>(
     table: &StudyTable,
+    metrics: &'a [String],
     out_dir: &Path,
     prefix: &str,
-    plot: impl Fn(&'static str, Vec<Option<f64>>) -> StudyPlot<'a>,
+    plot: impl Fn(&'a str, Vec<Option<f64>>) -> StudyPlot<'a>,
 ) -> Result<Vec<PathBuf>, PlotError> {
     prepare(out_dir)?;
     let mut written = Vec::new();
-    for (metric, heading) in KEY_METRICS {
+    for metric in metrics {
         let Some(values) = table.numbers(metric) else {
             continue;
         };
         let stem = format!("{prefix}{metric}");
-        written.extend(write_drawing(&plot(heading, values), out_dir, &stem)?);
+        written.extend(write_drawing(
+            &plot(heading(metric), values),
+            out_dir,
+            &stem,
+        )?);
     }
     Ok(written)
 }

@@ -9,7 +9,7 @@ use tractive::study::{Study, StudyTable};
 
 use super::draw::FONT_FAMILY;
 use super::range::{finite_bounds, x_range, y_range};
-use super::study::{chart, write_key_metrics, StudyPlot};
+use super::study::{chart, write_metrics, StudyPlot};
 use super::PlotError;
 
 /// Size of a study figure in pixels.
@@ -50,10 +50,12 @@ pub fn write_sweep_figures(
         .dimensions
         .get(1)
         .and_then(|d| column_text(table, &d.paths[0]).map(|text| (d.paths[0].as_str(), text)));
-    write_key_metrics(table, out_dir, "", |heading, y| StudyPlot::Lines {
-        title: sweep_title(heading, x_name),
-        axes: (x_name, heading),
-        lines: lines(&x, &y, series.as_ref()),
+    write_metrics(table, &study.metrics, out_dir, "", |heading, y| {
+        StudyPlot::Lines {
+            title: sweep_title(heading, x_name),
+            axes: (x_name, heading),
+            lines: lines(&x, &y, series.as_ref()),
+        }
     })
 }
 

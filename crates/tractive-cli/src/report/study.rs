@@ -7,11 +7,12 @@ use super::numbers::{cell, number};
 use super::page::{escape, preformatted, Page};
 use super::read_text;
 use super::table::Csv;
-use crate::commands::sweep::KEY_METRICS;
+use crate::commands::sweep::heading;
 use crate::error::CliError;
 use crate::plot::{heat_map_title, sweep_title};
 use std::path::Path;
 use tractive::study::CaseStatus;
+use tractive::study::DEFAULT_METRICS;
 
 /// The results table of a study and where its columns are.
 struct Results {
@@ -101,10 +102,7 @@ fn caption(stem: &str, varied: &[String]) -> String {
         Some(metric) => (true, metric),
         None => (false, stem),
     };
-    let heading = KEY_METRICS
-        .iter()
-        .find(|(name, _)| *name == metric)
-        .map_or(metric, |(_, heading)| heading);
+    let heading = heading(metric);
     match varied {
         [x, y, ..] if heat_map => heat_map_title(heading, x, y),
         [x, ..] => sweep_title(heading, x),
@@ -134,7 +132,8 @@ fn summary_html(results: &Results, base: &str) -> String {
          <th>Metric</th><th>Lowest</th><th>in case</th><th>Highest</th><th>in case</th>\
          </tr></thead>\n<tbody>\n",
     );
-    for (metric, heading) in KEY_METRICS {
+    for metric in DEFAULT_METRICS {
+        let heading = heading(metric);
         let Some(column) = results.csv.column(metric) else {
             continue;
         };

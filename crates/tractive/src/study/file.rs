@@ -25,6 +25,9 @@ pub(super) struct StudyFile {
     /// Count a case whose overload relay tripped as failed.
     #[serde(default)]
     pub fail_on_overload_trip: bool,
+    /// The summary metrics the table and the plots show; the four key ones when absent.
+    #[serde(default)]
+    pub metrics: Vec<String>,
 }
 
 /// One `[[vary]]` entry, every form's keys optional: which form it is follows from the keys

@@ -28,6 +28,7 @@ impl Study {
             set: Vec::new(),
             dimensions: Vec::new(),
             fail_on_overload_trip: false,
+            metrics: super::DEFAULT_METRICS.map(String::from).to_vec(),
             cases,
         }
     }

@@ -57,9 +57,20 @@ pub struct Study {
     pub dimensions: Vec<Dimension>,
     /// Whether an overload trip fails a case.
     pub fail_on_overload_trip: bool,
+    /// The summary metrics the table and the plots show, in order.
+    pub metrics: Vec<String>,
     /// The cases, in grid order.
     pub cases: Vec<Case>,
 }
+
+/// The metrics a study shows unless its file names others: the time to 80 km/h, the peak main
+/// current, the energy from the line and the final speed.
+pub const DEFAULT_METRICS: [&str; 4] = [
+    "time_to_80_kmh_s",
+    "peak_main_current_a",
+    "energy_from_line_mj",
+    "final_speed_kmh",
+];
 
 /// The study as resolved, for `study.toml` beside the results: the base as an absolute path and
 /// every dimension as paired lists of its values (random samples drawn), so that loading it
@@ -70,7 +81,24 @@ struct ResolvedStudy<'a> {
     base: Option<String>,
     set: &'a [String],
     fail_on_overload_trip: bool,
+    metrics: &'a [String],
     vary: &'a [Dimension],
+}
+
+/// Each of `metrics` must be a summary metric of a run of `scenario` (a column of the table).
+fn check_metrics(metrics: &[String], scenario: &Scenario, issues: &mut Vec<StudyIssue>) {
+    let known = table::metric_names(scenario);
+    for (i, metric) in metrics.iter().enumerate() {
+        if !known.contains(metric) {
+            issues.push(StudyIssue {
+                path: format!("metrics[{i}]"),
+                message: format!(
+                    "\"{metric}\" is not a summary metric (a numeric column of study.csv, e.g. \
+                     time_to_100_kmh_s, rms_main_current_a, energy_per_tonne_km_wh)"
+                ),
+            });
+        }
+    }
 }
 
 impl Study {
@@ -109,13 +137,16 @@ impl Study {
             let source = base.as_ref().zip(base_text.as_deref());
             let source = source.map(|(path, text)| (path.display().to_string(), text));
             let base_dir = base.as_deref().and_then(Path::parent);
-            if let Err(e) = Scenario::from_sources_in(base_dir, source, &file.set) {
-                let place = if file.set.is_empty() { "base" } else { "set" };
-                for line in e.to_string().lines() {
-                    issues.push(StudyIssue {
-                        path: place.into(),
-                        message: line.to_string(),
-                    });
+            match Scenario::from_sources_in(base_dir, source, &file.set) {
+                Ok(scenario) => check_metrics(&file.metrics, &scenario, &mut issues),
+                Err(e) => {
+                    let place = if file.set.is_empty() { "base" } else { "set" };
+                    for line in e.to_string().lines() {
+                        issues.push(StudyIssue {
+                            path: place.into(),
+                            message: line.to_string(),
+                        });
+                    }
                 }
             }
         }
@@ -169,6 +200,11 @@ impl Study {
             set: file.set,
             dimensions,
             fail_on_overload_trip: file.fail_on_overload_trip,
+            metrics: if file.metrics.is_empty() {
+                DEFAULT_METRICS.map(String::from).to_vec()
+            } else {
+                file.metrics
+            },
             cases,
         })
     }
@@ -185,6 +221,7 @@ impl Study {
             base,
             set: &self.set,
             fail_on_overload_trip: self.fail_on_overload_trip,
+            metrics: &self.metrics,
             vary: &self.dimensions,
         };
         toml::to_string(&resolved).unwrap_or_else(|e| format!("# could not serialise: {e}\n"))

@@ -52,6 +52,7 @@ impl ShippedCase {
             set: Vec::new(),
             dimensions: Vec::new(),
             fail_on_overload_trip: self.fail_on_overload_trip,
+            metrics: super::DEFAULT_METRICS.map(String::from).to_vec(),
             cases: vec![Case {
                 number: self.number,
                 inputs: Vec::new(),

@@ -4,7 +4,9 @@
 
 use super::run::CaseResult;
 use super::Study;
-use crate::sim::summary::Summary;
+use crate::control::PositionTable;
+use crate::scenario::Scenario;
+use crate::sim::summary::{position_key, Summary};
 use std::collections::HashMap;
 use std::fmt;
 use toml::Value;
@@ -136,6 +138,19 @@ pub(super) fn input_cell(value: &Value) -> Cell {
         Value::String(text) => Cell::Text(text.clone()),
         other => Cell::Text(other.to_string()),
     }
+}
+
+/// Every metric name a run of `scenario` has in the study table.
+pub(crate) fn metric_names(scenario: &Scenario) -> Vec<String> {
+    let last = PositionTable::from_scenario(&scenario.circuit).last_position() as usize;
+    let summary = Summary {
+        time_at_position_s: (0..=last).map(|p| (position_key(p, last), 0.0)).collect(),
+        ..Summary::default()
+    };
+    numeric_metrics(&summary)
+        .into_iter()
+        .map(|(name, _)| name)
+        .collect()
 }
 
 /// Every numeric field of a summary, nested ones by dotted name, in alphabetical order; a metric

@@ -6,7 +6,7 @@
 //! optionally the measured file's `time_column` and `[fit]` settings (`max_runs`,
 //! `relative_step`, `tolerance`). [`Calibration::load`] checks everything before any run;
 //! [`Traces`] holds the measured samples and defines the residuals; [`Calibration::fit`] runs
-//! Levenberg–Marquardt ([`fit`]) and [`statistics`] says what the fit identifies.
+//! Levenberg–Marquardt (module `fit`) and [`statistics`] says what the fit identifies.
 
 mod file;
 mod fit;

@@ -17,11 +17,10 @@ use super::base::{bounds, scenario_number, Base, Report};
 use super::case::Case;
 use super::error::{StudyError, StudyIssue};
 use super::run::{CaseResult, CaseStatus};
-use super::table::{numeric_metrics, Cell};
+use super::table::{metric_names, numeric_metrics, Cell};
 use super::Study;
-use crate::control::PositionTable;
 use crate::scenario::Scenario;
-use crate::sim::summary::{position_key, Summary};
+use crate::sim::summary::Summary;
 use file::{ConstraintEntry, OptimiseFile, ParameterEntry};
 use search::{Dimension, Outcome, Relation, SearchError, Searched, Sense, Settings};
 use serde::Serialize;
@@ -262,6 +261,7 @@ impl Optimisation {
             set: self.set.clone(),
             dimensions: Vec::new(),
             fail_on_overload_trip: self.fail_on_overload_trip,
+            metrics: super::DEFAULT_METRICS.map(String::from).to_vec(),
             cases: Vec::new(),
         };
         let mut number = 0;
@@ -476,19 +476,6 @@ fn number_text(value: f64, integer: bool) -> String {
     } else {
         Value::Float(value).to_string()
     }
-}
-
-/// Every metric name a run of `scenario` has in the study table.
-fn metric_names(scenario: &Scenario) -> Vec<String> {
-    let last = PositionTable::from_scenario(&scenario.circuit).last_position() as usize;
-    let summary = Summary {
-        time_at_position_s: (0..=last).map(|p| (position_key(p, last), 0.0)).collect(),
-        ..Summary::default()
-    };
-    numeric_metrics(&summary)
-        .into_iter()
-        .map(|(name, _)| name)
-        .collect()
 }
 
 /// A `[[parameter]]` checked.
