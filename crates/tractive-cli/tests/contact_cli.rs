@@ -932,3 +932,18 @@ fn a_geometry_range_beyond_the_flange_names_the_range_options() {
     );
     assert!(!out.exists(), "nothing is written");
 }
+
+#[test]
+fn a_wheelset_whose_flange_has_climbed_is_named_as_such() {
+    let on_rails = point(&["--y-mm", "3"]);
+    assert_eq!(on_rails["flange_climbed"], serde_json::json!([]));
+    let climbed = point(&["--y-mm", "12"]);
+    let climbs = climbed["flange_climbed"].as_array().expect("a list");
+    assert_eq!(climbs.len(), 1, "{climbed}");
+    assert_eq!(climbs[0]["side"], "left");
+    assert!(num(&climbs[0], "wheel_profile_y_m") < num(&climbs[0], "crest_wheel_profile_y_m"));
+    let table = tractive(&["contact", "point", "--y-mm", "12"]);
+    assert!(table.status.success());
+    let text = String::from_utf8_lossy(&table.stdout);
+    assert!(text.contains("FLANGE CLIMBED: the left wheel"), "{text}");
+}

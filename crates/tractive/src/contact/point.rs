@@ -6,8 +6,8 @@
 use serde::Serialize;
 
 use super::geometry::{
-    ContactGeometry, ContactPoint, GeometryError, WheelContacts, WheelLoads, WheelsetPose,
-    LOAD_TOLERANCE,
+    ContactGeometry, ContactPoint, FlangeCrest, GeometryError, WheelContacts, WheelLoads,
+    WheelsetPose, LOAD_TOLERANCE,
 };
 use super::kinematics::WheelsetVelocity;
 use super::non_elliptic::{
@@ -18,7 +18,7 @@ use super::normal::choice::NormalContact;
 use super::normal::semi_hertz::SemiHertzError;
 use super::normal::Material;
 use super::patch::{PatchLoad, WheelsetContactModel};
-use super::report::{PatchReport, SemiHertzReport, Vec3};
+use super::report::{PatchReport, SemiHertzReport, Status, Vec3};
 use super::tangential::CreepForceLaw;
 
 /// How the vertical position was found.
@@ -89,6 +89,37 @@ pub struct PointReport {
     pub semi_hertzian: Option<SemiHertzPatches>,
     /// Sum of all contact forces on the wheelset in track axes (N).
     pub total_force_n: Vec3,
+    /// Wheels whose flange has climbed its rail: a loaded contact past the flange's steepest
+    /// point (empty while the wheelset is on its rails).
+    pub flange_climbed: Vec<FlangeClimb>,
+}
+
+/// A wheel that touches its rail past the steepest point of its flange: beyond Nadal's angle
+/// the contact angle falls again and the flange rides up, the wheelset derails.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FlangeClimb {
+    /// `left` or `right`.
+    pub side: &'static str,
+    /// Wheel profile y of the contact (m).
+    pub wheel_profile_y_m: f64,
+    /// Wheel profile y of the flange's steepest point (m).
+    pub crest_wheel_profile_y_m: f64,
+    /// The flank angle there (rad).
+    pub crest_angle_rad: f64,
+}
+
+/// The loaded contacts of `patches` past the flange `crest`.
+fn climbed(patches: &[PatchReport], crest: &FlangeCrest) -> Vec<FlangeClimb> {
+    patches
+        .iter()
+        .filter(|p| p.status == Status::Contact && crest.passed_by(p.wheel_profile_y_m))
+        .map(|p| FlangeClimb {
+            side: p.side,
+            wheel_profile_y_m: p.wheel_profile_y_m,
+            crest_wheel_profile_y_m: crest.wheel_y,
+            crest_angle_rad: crest.angle,
+        })
+        .collect()
 }
 
 /// The semi-Hertzian patches of both wheels.
@@ -323,6 +354,9 @@ pub fn point_report(q: &PointQuery<'_>) -> Result<PointReport, PointError> {
         }
     }
 
+    let flange_climbed = geometry.flange_crest().map_or_else(Vec::new, |crest| {
+        [climbed(&left, &crest), climbed(&right, &crest)].concat()
+    });
     Ok(PointReport {
         wheelset: WheelsetReport {
             lateral_m: pose.lateral,
@@ -338,6 +372,7 @@ pub fn point_report(q: &PointQuery<'_>) -> Result<PointReport, PointError> {
         model: q.model.clone(),
         left,
         right,
+        flange_climbed,
         semi_hertzian,
         total_force_n: total,
     })

@@ -118,6 +118,9 @@ origin on the track centre line in the top-of-rail plane):
     reference_wheel_profile_y_m, contact_angle_rad, creepage   at the reference point
     contact_plane, track   creep forces and the whole force, as for a point
   total_force_n: sum of the contact forces on the wheelset, track axes.
+  flange_climbed: the wheels touching their rail past the steepest point of their flange
+    (side, wheel_profile_y_m, crest_wheel_profile_y_m, crest_angle_rad): derailed; empty
+    while the wheelset is on its rails.
 A non-Hertzian patch (a relative curvature <= 0) gets no ellipse and no forces, never an
 approximation; with --load-kn the vertical equilibrium then fails with a message.";
 
@@ -568,6 +571,17 @@ fn table(r: &PointReport) -> String {
         t[1] * 1e-3,
         t[2] * 1e-3
     ));
+    for climb in &r.flange_climbed {
+        out.push_str(&format!(
+            "FLANGE CLIMBED: the {} wheel touches its rail at wheel profile y {:.3} mm, past \
+             the steepest point of its flange ({:.3} mm, {:.1}°): there the contact angle falls \
+             again, the flange rides up the rail and the wheelset derails\n",
+            climb.side,
+            climb.wheel_profile_y_m * 1e3,
+            climb.crest_wheel_profile_y_m * 1e3,
+            climb.crest_angle_rad.to_degrees()
+        ));
+    }
     out
 }
 

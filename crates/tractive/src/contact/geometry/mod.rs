@@ -39,7 +39,7 @@ pub use contact_point::{
 pub use equilibrium::{Equilibrium, WheelLoads, BALANCE_STEP, LOAD_TOLERANCE};
 pub use layout::{GeometryError, RailPlacement};
 pub use rigid::RIGID_TOLERANCE;
-pub use search::{search, ContactGeometry, SeparationSample, COARSE_STEP, REPORT_GAP};
+pub use search::{search, ContactGeometry, FlangeCrest, SeparationSample, COARSE_STEP, REPORT_GAP};
 pub use table::{ContactTable, TableSample, FOLD_SLOPE};
 pub use yaw_table::YawContactTable;
 

@@ -37,6 +37,27 @@ const MAX_WALK: f64 = 20.0;
 /// Coarse candidates examined per wheel.
 const MAX_CANDIDATES: usize = 4;
 
+/// Sampling step of the wheel profile in the search for its flange crest (m).
+const CREST_STEP: f64 = 1e-5;
+
+/// The steepest point of a wheel's flange flank.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FlangeCrest {
+    /// Its wheel profile y (m; negative, towards the track centre).
+    pub wheel_y: f64,
+    /// Its flank angle from the horizontal (rad).
+    pub angle: f64,
+    /// Wheel profile y of the flange tip, the largest radius (m).
+    pub tip_y: f64,
+}
+
+impl FlangeCrest {
+    /// Whether a contact at wheel profile y `wheel_y` lies past the crest, towards the tip.
+    pub fn passed_by(&self, wheel_y: f64) -> bool {
+        wheel_y < self.wheel_y
+    }
+}
+
 /// The undeformed wheel–rail separation at one wheel profile station.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SeparationSample {
@@ -152,6 +173,35 @@ impl<'a> ContactGeometry<'a> {
             rail_range: self.rail_range,
             rail_lateral: self.rail_lateral,
         }
+    }
+
+    /// The steepest point of the wheel's flange flank (the far end of its steepest stretch),
+    /// between the tread (y = 0) and the flange tip (the largest radius, towards the track
+    /// centre): past it the flange's contact angle falls again and nothing holds the flange
+    /// from riding up its rail. `None` for a wheel without a flange steeper than
+    /// [`FLANGE_CONTACT_ANGLE`].
+    pub fn flange_crest(&self) -> Option<FlangeCrest> {
+        let (w_lo, _) = self.wheel.y_range();
+        let stations = ((0.0 - w_lo) / CREST_STEP) as usize;
+        let at = |i: usize| -(i as f64) * CREST_STEP;
+        let tip = (0..=stations).max_by(|&a, &b| {
+            self.wheel
+                .sample(at(a))
+                .z
+                .total_cmp(&self.wheel.sample(at(b)).z)
+        })?;
+        let steep = |i: usize| self.wheel.sample(at(i)).slope.abs();
+        let steepest = (0..tip).map(steep).fold(0.0, f64::max);
+        // The far end of the steepest stretch (a straight flank is steepest all along).
+        let crest = (0..tip)
+            .rev()
+            .find(|&i| steep(i) >= steepest * (1.0 - 1e-9))?;
+        let slope = self.wheel.sample(at(crest)).slope;
+        (slope.abs() > FLANGE_CONTACT_ANGLE.tan()).then(|| FlangeCrest {
+            wheel_y: at(crest),
+            angle: slope.abs().atan(),
+            tip_y: at(tip),
+        })
     }
 
     /// The left rail's placement (the right one is its mirror image).

@@ -437,3 +437,19 @@ fn the_rigid_contact_of_s1002_on_uic60_folds_at_the_flange_and_a_cone_does_not()
     .unwrap();
     assert_eq!(cone.folds(), (None, None));
 }
+
+#[test]
+fn the_s1002_flange_crest_is_the_far_end_of_its_70_degree_flank() {
+    let (w, r) = s1002_uic60();
+    let g = ContactGeometry::new(&w, &r, &TrackGauge::default(), &WheelsetDims::default()).unwrap();
+    let crest = g.flange_crest().expect("a flange");
+    // Section E of the S1002 definition [pub]: z = −93.576667419 − 2.747477419·y from y =
+    // −38.426669071 to −39.764473993 mm, atan(2.747477419) = 70.0°; the tip, 28 mm, at −55 mm.
+    assert!((crest.angle.to_degrees() - 2.747477419f64.atan().to_degrees()).abs() < 0.01);
+    assert!((crest.wheel_y + 0.039764473993).abs() < 2e-5, "{crest:?}");
+    assert!((crest.tip_y + 0.055).abs() < 2e-5, "{crest:?}");
+    assert!(crest.passed_by(-0.040) && !crest.passed_by(-0.039));
+    let (w, r, track) = cone_on_circle(0.05, 0.3);
+    let cone = ContactGeometry::new(&w, &r, &track, &WheelsetDims::default()).unwrap();
+    assert_eq!(cone.flange_crest(), None);
+}
