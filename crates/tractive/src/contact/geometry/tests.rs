@@ -73,6 +73,21 @@ fn cone_on_circle(gamma: f64, radius: f64) -> (Profile, Profile, TrackGauge) {
     )
 }
 
+/// The rigid-contact table of `cone_on_circle(gamma, radius)` over ±4 mm every 0.1 mm.
+fn cone_table(gamma: f64, radius: f64) -> ContactTable {
+    let (w, r, track) = cone_on_circle(gamma, radius);
+    ContactTable::build(
+        &w,
+        &r,
+        &track,
+        &WheelsetDims::default(),
+        -0.004,
+        0.004,
+        1e-4,
+    )
+    .unwrap()
+}
+
 #[test]
 fn centred_wheelset_contacts_mirror_each_other() {
     let (w, r) = s1002_uic60();
@@ -216,17 +231,7 @@ fn klingel_conical_wheelset_conicity_and_wavelength() {
     // Δr = 2γy·(e + γR)/(e − γr₀) (the roll moves the contacts by r₀φ on the wheels and Rφ on
     // the rails); Klingel's linear theory is its γ → 0 limit.
     for (gamma, radius) in [(0.05, 0.3), (0.02, 0.05), (0.01, 0.3)] {
-        let (w, r, track) = cone_on_circle(gamma, radius);
-        let t = ContactTable::build(
-            &w,
-            &r,
-            &track,
-            &WheelsetDims::default(),
-            -0.004,
-            0.004,
-            1e-4,
-        )
-        .unwrap();
+        let t = cone_table(gamma, radius);
         let (e, r0) = t.centred_contact().unwrap();
         let want = gamma * (e + gamma * radius) / (e - gamma * r0);
         let ge = t.equivalent_conicity(0.003).unwrap();
@@ -424,18 +429,7 @@ fn the_rigid_contact_of_s1002_on_uic60_folds_at_the_flange_and_a_cone_does_not()
         panic!("no fold with r₀ = 0.46 m: {:?}", t.folds());
     };
     assert!((0.005..0.007).contains(&above), "fold at {above}");
-    let (w, r, track) = cone_on_circle(0.05, 0.3);
-    let cone = ContactTable::build(
-        &w,
-        &r,
-        &track,
-        &WheelsetDims::default(),
-        -0.004,
-        0.004,
-        1e-4,
-    )
-    .unwrap();
-    assert_eq!(cone.folds(), (None, None));
+    assert_eq!(cone_table(0.05, 0.3).folds(), (None, None));
 }
 
 #[test]
