@@ -233,23 +233,23 @@ impl Multibody {
         }
     }
 
-    /// Every declared state and its value in the settled vehicle moving at speed v (m/s),
-    /// its wheelsets rolling at ω = v / r₀.
+    /// Every declared state and its value: the settled vehicle's coordinates, and the
+    /// velocities of [`MultibodyVehicle::nominal_state`] at speed v (m/s), the wheelsets
+    /// rolling, every body else at rest in its frame.
     pub fn initial(&self, v: f64) -> Vec<(StateId, f64)> {
         let mut values = vec![(self.speed, v)];
-        let rolling = v / self.vehicle.contact().centred_rolling_radius();
-        for ((slots, b), body) in self
+        let rolling = self.vehicle.nominal_state(self.rest.s, v);
+        for ((slots, b), nominal) in self
             .slots
             .iter()
             .zip(&self.rest.bodies)
-            .zip(self.vehicle.bodies())
+            .zip(&rolling.bodies)
         {
             for &(k, q, u) in slots {
                 if let Some(q) = q {
                     values.push((q, b.q[k]));
                 }
-                let spin = body.kind == BodyKind::Wheelset && k == PITCH;
-                values.push((u, if spin { rolling } else { b.u[k] }));
+                values.push((u, nominal.u[k]));
             }
         }
         values
