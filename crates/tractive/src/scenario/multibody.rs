@@ -157,4 +157,47 @@ pub struct MultibodyVehicleData {
     /// Contact points from the table or searched online.
     #[serde(default)]
     pub contact_search: ContactSearch,
+    /// Further suspension elements between named bodies (yaw dampers, extra springs).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub elements: Vec<ElementData>,
+}
+
+impl MultibodyVehicleData {
+    /// Names of the bodies of a two-bogie vehicle with `wheelsets` wheelsets, in their order:
+    /// "carbody", then "bogie 1" and its wheelsets, then "bogie 2" and its; the wheelsets are
+    /// numbered from 1 front to back.
+    pub fn body_names(wheelsets: usize) -> Vec<String> {
+        let per_bogie = wheelsets / 2;
+        let mut names = vec!["carbody".to_string()];
+        for b in 0..2 {
+            names.push(format!("bogie {}", b + 1));
+            names.extend((1..=per_bogie).map(|k| format!("wheelset {}", b * per_bogie + k)));
+        }
+        names
+    }
+}
+
+/// A suspension element between two named bodies, acting at one point: springs and dampers
+/// along the track directions (x, y, z of the first body's frame) and about them. Its force
+/// on the second body is −K d − C ḋ, d the second body's displacement at the point relative
+/// to the first's; at rest it carries its share of the static load (a preload).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ElementData {
+    /// Name, for messages.
+    pub name: String,
+    /// The two bodies it joins, by name (see [`MultibodyVehicleData::body_names`]).
+    pub between: [String; 2],
+    /// Attachment point, vehicle axes: x forward from the vehicle centre, y left, z above
+    /// the rail.
+    pub point_m: [f64; 3],
+    #[serde(default)]
+    pub stiffness_n_per_m: [f64; 3],
+    #[serde(default)]
+    pub damping_n_s_per_m: [f64; 3],
+    /// About x (roll), y (pitch), z (yaw).
+    #[serde(default)]
+    pub rotational_stiffness_nm_per_rad: [f64; 3],
+    #[serde(default)]
+    pub rotational_damping_nm_s_per_rad: [f64; 3],
 }

@@ -34,6 +34,16 @@ pub enum MultibodyBuildError {
     /// A profile could not be made.
     #[error("vehicle.multibody: the wheel profile cannot be made: {0}")]
     Profile(#[from] crate::contact::profile::ProfileError),
+    /// An element of `vehicle.multibody.elements` names a body the vehicle does not have.
+    #[error(
+        "vehicle.multibody.elements[{index}].between: \"{name}\" is not a body of this vehicle"
+    )]
+    UnknownBody {
+        /// Index of the element in the list.
+        index: usize,
+        /// The name it gives.
+        name: String,
+    },
 }
 
 /// A body of `mass_t` (plus `extra_kg`) and inertias at `centre` (vehicle axes).
@@ -138,6 +148,43 @@ fn bump_stop(m: &MultibodyVehicleData, b: usize, frame: usize, x: f64) -> Option
             .collect(),
     });
     Some(e)
+}
+
+/// The elements of `vehicle.multibody.elements`, their bodies found by name among `bodies`.
+fn listed_elements(
+    m: &MultibodyVehicleData,
+    bodies: &[RigidBody],
+) -> Result<Vec<Suspension>, MultibodyBuildError> {
+    let index_of = |index: usize, name: &str| {
+        bodies
+            .iter()
+            .position(|b| b.name == name)
+            .ok_or_else(|| MultibodyBuildError::UnknownBody {
+                index,
+                name: name.to_string(),
+            })
+    };
+    m.elements
+        .iter()
+        .enumerate()
+        .map(|(index, e)| {
+            let [x, y, z] = e.point_m;
+            let spring = SpringDamper {
+                lateral_semi_spacing_m: 0.0,
+                height_m: z,
+                stiffness_n_per_m: e.stiffness_n_per_m,
+                damping_n_s_per_m: e.damping_n_s_per_m,
+            };
+            let (a, b) = (
+                index_of(index, &e.between[0])?,
+                index_of(index, &e.between[1])?,
+            );
+            let mut element = element(e.name.clone(), a, b, x, y, &spring);
+            element.rotational_stiffness = Vector3::from(e.rotational_stiffness_nm_per_rad);
+            element.rotational_damping = Vector3::from(e.rotational_damping_nm_s_per_rad);
+            Ok(element)
+        })
+        .collect()
 }
 
 /// Longitudinal positions of the wheelsets of a bogie centred at `centre` (m), front first.
@@ -263,6 +310,7 @@ pub fn from_scenario(s: &Scenario) -> Result<MultibodyVehicle, MultibodyBuildErr
             });
         }
     }
+    elements.extend(listed_elements(m, &bodies)?);
     let coupler = Vector3::new(-m.coupler_distance_m, 0.0, m.coupler_height_m);
     Ok(MultibodyVehicle::new(
         bodies,
@@ -272,4 +320,116 @@ pub fn from_scenario(s: &Scenario) -> Result<MultibodyVehicle, MultibodyBuildErr
         coupler,
         !powered,
     )?)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scenario::ElementData;
+    use crate::vehicle::multibody::{
+        settle, StraightTrack, VehicleEvaluation, VehicleLoads, VehicleState,
+    };
+
+    fn multibody_scenario() -> Scenario {
+        let text = "[vehicle]\nmodel = \"multibody\"\n";
+        Scenario::from_sources(Some(("test".into(), text)), &[]).unwrap()
+    }
+
+    /// The secondary springs of both bogies as listed elements of `stiffness` per side.
+    fn secondary_as_elements(m: &MultibodyVehicleData, stiffness: [f64; 3]) -> Vec<ElementData> {
+        let mut listed = Vec::new();
+        for (b, x) in [(1, 0.5), (2, -0.5)] {
+            for side in [1.0, -1.0] {
+                listed.push(ElementData {
+                    name: format!("extra secondary {b} {side}"),
+                    between: ["carbody".into(), format!("bogie {b}")],
+                    point_m: [
+                        x * m.pivot_distance_m,
+                        side * m.secondary.lateral_semi_spacing_m,
+                        m.secondary.height_m,
+                    ],
+                    stiffness_n_per_m: stiffness,
+                    damping_n_s_per_m: [0.0; 3],
+                    rotational_stiffness_nm_per_rad: [0.0; 3],
+                    rotational_damping_nm_s_per_rad: [0.0; 3],
+                })
+            }
+        }
+        listed
+    }
+
+    /// Body accelerations of `vehicle` settled at rest, then displaced by `shift`.
+    fn accelerations(s: &Scenario, shift: impl Fn(&mut VehicleState)) -> Vec<[f64; 6]> {
+        let mut vehicle = from_scenario(s).unwrap();
+        let mut state = settle(&mut vehicle, &StraightTrack, 0.0).unwrap();
+        shift(&mut state);
+        let zeros = vec![0.0; vehicle.drives().len()];
+        let loads = VehicleLoads {
+            drive_torque: &zeros,
+            drive_inertia: &zeros,
+            ..VehicleLoads::default()
+        };
+        let mut out = VehicleEvaluation::default();
+        vehicle.evaluate(&StraightTrack, &state, &loads, &mut out);
+        out.rates.iter().map(|r| r.u).collect()
+    }
+
+    #[test]
+    fn the_bodies_carry_the_names_the_scenario_lists() {
+        let s = multibody_scenario();
+        let vehicle = from_scenario(&s).unwrap();
+        let built: Vec<&str> = vehicle.bodies().iter().map(|b| b.name.as_str()).collect();
+        assert_eq!(
+            built,
+            MultibodyVehicleData::body_names(s.locomotive.wheelsets)
+        );
+    }
+
+    #[test]
+    fn a_listed_element_is_a_spring_in_parallel_with_the_sections_own() {
+        // Secondary springs of k per side plus listed elements of k at the same points are
+        // the vehicle with secondary springs of 2k: at rest and displaced, the same forces.
+        let mut listed = multibody_scenario();
+        let m = listed.vehicle.multibody.as_mut().unwrap();
+        let k = m.secondary.stiffness_n_per_m;
+        m.elements = secondary_as_elements(m, k);
+        let mut doubled = multibody_scenario();
+        let d = doubled.vehicle.multibody.as_mut().unwrap();
+        d.secondary.stiffness_n_per_m = k.map(|k| 2.0 * k);
+        let shift = |state: &mut VehicleState| {
+            state.bodies[0].q[1] += 4e-3;
+            state.bodies[0].q[3] += 2e-3;
+            state.bodies[1].q[5] += 1e-3;
+        };
+        let (a, b) = (
+            accelerations(&listed, shift),
+            accelerations(&doubled, shift),
+        );
+        let scale = a.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
+        assert!(scale > 1e-2, "the shift moves the bodies: {scale}");
+        for (i, (x, y)) in a.iter().zip(&b).enumerate() {
+            for k in 0..6 {
+                assert!(
+                    (x[k] - y[k]).abs() <= 1e-9 * scale,
+                    "body {i} coordinate {k}: {} and {}",
+                    x[k],
+                    y[k]
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn an_element_naming_a_missing_body_is_an_error_not_a_panic() {
+        let mut s = multibody_scenario();
+        let m = s.vehicle.multibody.as_mut().unwrap();
+        let mut listed = secondary_as_elements(m, [0.0, 0.0, 1.0e5]);
+        listed[2].between[1] = "bogie 3".into();
+        m.elements = listed;
+        let message = from_scenario(&s).unwrap_err().to_string();
+        assert_eq!(
+            message,
+            "vehicle.multibody.elements[2].between: \"bogie 3\" is not a body of this vehicle"
+        );
+    }
 }

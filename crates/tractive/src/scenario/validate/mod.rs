@@ -6,6 +6,8 @@
 //! as written. Where the contact models have a limit of the same quantity, it is theirs
 //! ([`crate::contact::limits`]).
 
+mod multibody;
+
 use super::{ControlMode, Scenario, ScenarioIssue};
 use crate::contact::limits::{Limit, WHEEL_LOAD, WHEEL_RADIUS};
 
@@ -527,7 +529,7 @@ pub(super) fn check(s: &Scenario) -> Vec<ScenarioIssue> {
     }
 
     check_control(&mut c, s);
-    check_multibody(&mut c, s);
+    multibody::check(&mut c, s);
 
     let d = &s.drive;
     c.positive_within("drive.gear_ratio", d.gear_ratio, 1.0, &GEAR_RATIO);
@@ -1062,175 +1064,6 @@ fn check_control(c: &mut Checker, s: &Scenario) {
     }
 }
 
-/// The multibody vehicle's data, read only with `vehicle.model = "multibody"`.
-fn check_multibody(c: &mut Checker, s: &Scenario) {
-    if s.vehicle.model != super::VehicleModel::Multibody {
-        if let Some(v) = s.vehicle.held_speed_kmh {
-            c.fail(
-                "vehicle.held_speed_kmh",
-                "needs vehicle.model = \"multibody\" (the longitudinal model has its motors)",
-                v,
-            );
-        }
-        return;
-    }
-    if let Some(v) = s.vehicle.held_speed_kmh {
-        if c.finite("vehicle.held_speed_kmh", v) && !(v > 0.0 && v <= 500.0) {
-            c.fail(
-                "vehicle.held_speed_kmh",
-                "must be > 0 and at most 500 km/h",
-                v,
-            );
-        }
-    }
-    let Some(m) = &s.vehicle.multibody else {
-        c.fail(
-            "vehicle.multibody",
-            "is needed with vehicle.model = \"multibody\"",
-            "none",
-        );
-        return;
-    };
-    if s.adhesion.model != super::AdhesionModel::Polach {
-        c.fail(
-            "adhesion.model",
-            "must be \"polach\" with the multibody vehicle (its wheels creep)",
-            "ideal",
-        );
-    }
-    let p = "vehicle.multibody";
-    let bodies = [
-        (
-            "carbody",
-            m.carbody.mass_t,
-            m.carbody.inertia_kgm2,
-            Some(m.carbody.cog_height_m),
-        ),
-        (
-            "bogie_frame",
-            m.bogie_frame.mass_t,
-            m.bogie_frame.inertia_kgm2,
-            Some(m.bogie_frame.cog_height_m),
-        ),
-        ("wheelset", m.wheelset.mass_t, m.wheelset.inertia_kgm2, None),
-    ];
-    for (name, mass, inertia, height) in bodies {
-        c.positive(&format!("{p}.{name}.mass_t"), mass);
-        for (i, v) in inertia.iter().enumerate() {
-            c.positive(&format!("{p}.{name}.inertia_kgm2[{i}]"), *v);
-        }
-        if let Some(h) = height {
-            c.positive(&format!("{p}.{name}.cog_height_m"), h);
-        }
-    }
-    c.non_negative(&format!("{p}.motor_mass_t"), m.motor_mass_t);
-    if m.motor_mounting == super::MountingChoice::Nose {
-        c.positive(&format!("{p}.nose_arm_m"), m.nose_arm_m);
-    }
-    c.positive(&format!("{p}.bogie_wheelbase_m"), m.bogie_wheelbase_m);
-    c.positive(&format!("{p}.coupler_height_m"), m.coupler_height_m);
-    c.non_negative(&format!("{p}.coupler_distance_m"), m.coupler_distance_m);
-    if c.finite(&format!("{p}.pivot_distance_m"), m.pivot_distance_m)
-        && m.pivot_distance_m <= m.bogie_wheelbase_m
-    {
-        c.fail(
-            &format!("{p}.pivot_distance_m"),
-            "must exceed the bogie wheelbase (the bogies would overlap)",
-            m.pivot_distance_m,
-        );
-    }
-    for (name, spring) in [("primary", &m.primary), ("secondary", &m.secondary)] {
-        c.positive(
-            &format!("{p}.{name}.lateral_semi_spacing_m"),
-            spring.lateral_semi_spacing_m,
-        );
-        c.non_negative(&format!("{p}.{name}.height_m"), spring.height_m);
-        for (i, v) in spring.stiffness_n_per_m.iter().enumerate() {
-            c.non_negative(&format!("{p}.{name}.stiffness_n_per_m[{i}]"), *v);
-        }
-        for (i, v) in spring.damping_n_s_per_m.iter().enumerate() {
-            c.non_negative(&format!("{p}.{name}.damping_n_s_per_m[{i}]"), *v);
-        }
-    }
-    c.non_negative(
-        &format!("{p}.traction_link.height_m"),
-        m.traction_link.height_m,
-    );
-    let link = m.traction_link.stiffness_n_per_m;
-    if c.finite(&format!("{p}.traction_link.stiffness_n_per_m"), link)
-        && !(link > 0.0 || (link == 0.0 && m.secondary.stiffness_n_per_m[0] > 0.0))
-    {
-        c.fail(
-            &format!("{p}.traction_link.stiffness_n_per_m"),
-            "must be > 0, or 0 when the secondary springs hold the bogie longitudinally \
-             (secondary.stiffness_n_per_m[0] > 0)",
-            link,
-        );
-    }
-    if let Some(r) = &m.bogie_restraint {
-        for (i, v) in r.stiffness_nm_per_rad.iter().enumerate() {
-            c.non_negative(
-                &format!("{p}.bogie_restraint.stiffness_nm_per_rad[{i}]"),
-                *v,
-            );
-        }
-        for (i, v) in r.damping_nm_s_per_rad.iter().enumerate() {
-            c.non_negative(
-                &format!("{p}.bogie_restraint.damping_nm_s_per_rad[{i}]"),
-                *v,
-            );
-        }
-    }
-    if let Some(stop) = &m.lateral_bump_stop {
-        let q = format!("{p}.lateral_bump_stop");
-        c.non_negative(&format!("{q}.height_m"), stop.height_m);
-        c.non_negative(&format!("{q}.free_play_mm"), stop.free_play_mm);
-        if stop.curve_mm_n.is_empty() {
-            c.fail(
-                &format!("{q}.curve_mm_n"),
-                "needs at least one (deflection mm, force N) point",
-                0.0,
-            );
-        }
-        let mut previous = [stop.free_play_mm, 0.0];
-        for (i, point) in stop.curve_mm_n.iter().enumerate() {
-            for (k, what) in [(0, "deflection"), (1, "force")] {
-                if c.finite(&format!("{q}.curve_mm_n[{i}][{k}]"), point[k])
-                    && point[k] <= previous[k]
-                {
-                    c.fail(
-                        &format!("{q}.curve_mm_n[{i}][{k}]"),
-                        &format!("the {what} must increase from point to point (and the first deflection exceed the free play)"),
-                        point[k],
-                    );
-                }
-            }
-            previous = *point;
-        }
-    }
-    c.positive(&format!("{p}.contact_range_mm"), m.contact_range_mm);
-    if c.finite(&format!("{p}.contact_step_mm"), m.contact_step_mm)
-        && !(m.contact_step_mm > 0.0 && m.contact_range_mm / m.contact_step_mm <= 2000.0)
-    {
-        c.fail(
-            &format!("{p}.contact_step_mm"),
-            "must be > 0 and give at most 2000 steps over the range",
-            m.contact_step_mm,
-        );
-    }
-    let wheelsets = s.locomotive.wheelsets as f64;
-    let total = m.carbody.mass_t
-        + 2.0 * m.bogie_frame.mass_t
-        + wheelsets * (m.wheelset.mass_t + m.motor_mass_t);
-    if total.is_finite() && (total / s.locomotive.mass_t - 1.0).abs() > 0.01 {
-        c.fail(
-            "locomotive.mass_t",
-            &format!("must equal the multibody vehicle's mass within 1 % (carbody + 2 bogie frames + wheelsets and motors = {total:.2} t)"),
-            s.locomotive.mass_t,
-        );
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use crate::scenario::{Scenario, ScenarioError};
@@ -1258,6 +1091,33 @@ mod tests {
             issues_of("[vehicle]\nmodel = \"multibody\"\nheld_speed_kmh = 120.0\n"),
             ""
         );
+    }
+
+    #[test]
+    fn a_listed_element_must_join_two_bodies_of_the_vehicle_with_something() {
+        let issues = issues_of(
+            "[vehicle]\nmodel = \"multibody\"\n\
+             [[vehicle.multibody.elements]]\nname = \"yaw damper\"\n\
+             between = [\"carbody\", \"bogie 3\"]\npoint_m = [4.3, 1.2, 0.8]\n\
+             damping_n_s_per_m = [-1.0, 0.0, 0.0]\n\
+             [[vehicle.multibody.elements]]\nname = \"nothing\"\n\
+             between = [\"bogie 1\", \"bogie 1\"]\npoint_m = [0.0, 0.0, 0.5]\n\
+             [[vehicle.multibody.elements]]\nname = \"axle pitch\"\n\
+             between = [\"bogie 1\", \"wheelset 2\"]\npoint_m = [0.0, 0.0, 0.5]\n\
+             rotational_stiffness_nm_per_rad = [0.0, 1.0e5, 0.0]\n",
+        );
+        for expected in [
+            "vehicle.multibody.elements[0].between[1]: must name a body of the vehicle \
+             (carbody, bogie 1, wheelset 1, wheelset 2, bogie 2, wheelset 3, wheelset 4), \
+             got \"bogie 3\"",
+            "vehicle.multibody.elements[0].damping_n_s_per_m[0]: must be >= 0, got -1",
+            "vehicle.multibody.elements[1].between: must name two different bodies",
+            "vehicle.multibody.elements[1]: must have a stiffness or a damping",
+            "vehicle.multibody.elements[2].rotational_stiffness_nm_per_rad[1]: must be 0 on a \
+             wheelset",
+        ] {
+            assert!(issues.contains(expected), "{expected}\nnot in\n{issues}");
+        }
     }
 
     #[test]
