@@ -3,7 +3,7 @@
 
 use std::sync::OnceLock;
 
-use tractive::scenario::{Scenario, VehicleModel};
+use tractive::scenario::{MountingChoice, Scenario, VehicleModel};
 use tractive::sim::{simulate, Simulation};
 use tractive::track::GRAVITY;
 
@@ -95,8 +95,23 @@ fn the_leading_axle_of_each_bogie_unloads_under_traction() {
 
 #[test]
 fn in_a_steady_pull_the_axle_loads_balance_the_pitch_moments() {
-    let (multibody, _) = runs();
-    let s = scenario();
+    axle_loads_balance_the_pitch_moments(&runs().0, &scenario());
+}
+
+#[test]
+fn with_frame_mounted_motors_the_axle_loads_balance_the_pitch_moments() {
+    // The whole motor rides on the frame and its reaction goes into the frame alone: the
+    // bodies' masses and heights change, the balance of the whole vehicle must still hold.
+    let mut s = scenario();
+    let m = s.vehicle.multibody.as_mut().unwrap();
+    m.motor_mounting = MountingChoice::Frame;
+    let run = simulate(&s, &mut |_| {}).expect("runs");
+    axle_loads_balance_the_pitch_moments(&run, &s);
+}
+
+/// In the steady pull after the last notch, the moments of the axle loads about the rail
+/// plane balance those of the weights, the pull, the resistance and the inertia, within 2 %.
+fn axle_loads_balance_the_pitch_moments(multibody: &Simulation, s: &Scenario) {
     let m = s.vehicle.multibody.as_ref().unwrap();
     let (half_pivot, half_base) = (0.5 * m.pivot_distance_m, 0.5 * m.bogie_wheelbase_m);
     let axles = [
@@ -107,11 +122,15 @@ fn in_a_steady_pull_the_axle_loads_balance_the_pitch_moments() {
     ];
     let radius = s.locomotive.wheel_diameter_m / 2.0;
     let motor = 1000.0 * m.motor_mass_t;
+    let motor_on_frame = match m.motor_mounting {
+        MountingChoice::Nose => 0.5 * motor,
+        MountingChoice::Frame => motor,
+    };
     let (frame_mass, wheelset_mass) = (
-        1000.0 * m.bogie_frame.mass_t + motor,
-        1000.0 * m.wheelset.mass_t + 0.5 * motor,
+        1000.0 * m.bogie_frame.mass_t + 2.0 * motor_on_frame,
+        1000.0 * m.wheelset.mass_t + motor - motor_on_frame,
     );
-    // Σ m h of the bodies: carbody, two frames with half of each motor, four wheelsets with the other half.
+    // Σ m h of the bodies: carbody, two frames and four wheelsets, each with its share of the motors.
     let heights = 1000.0 * m.carbody.mass_t * m.carbody.cog_height_m
         + 2.0 * frame_mass * m.bogie_frame.cog_height_m
         + 4.0 * wheelset_mass * radius;
