@@ -485,11 +485,6 @@ mod tests {
             fx.abs() < 0.01 * MU * e.normal_force,
             "linear net Fx {fx} N"
         );
-        // The two Hertz ellipses at the same ω do not cancel (+45 N).
-        assert!(
-            hertz_net.abs() > 0.01 * MU * 10e3,
-            "the Hertz pair nets {hertz_net} N"
-        );
     }
 
     #[test]

@@ -295,10 +295,10 @@ pub enum CreepModel {
     /// Kalker's linear theory (no saturation: valid for small creepages only). Closest in the
     /// linear limit (it is the exact theory's limit), 17 % high at υ = 0.2, 3 × μN at υ = 1.
     Kalker,
-    /// Kalker's FASTSIM strip method with Coulomb friction μ. Pure longitudinal or lateral
-    /// creepage: within +3.3/−6.4 % of the exact solution at every υ (0.0 % at full slip), as
-    /// close as Polach with k_A = k_S = 1. Combined ξ and η: up to 29 % low in the linear limit,
-    /// 12–18 % in partial slip (its single flexibility overweights combined creepage).
+    /// Kalker's FASTSIM strip method with Coulomb friction μ, three flexibilities in adhesion.
+    /// Longitudinal, lateral or combined creepage: within +3.3/−6.4 % of the exact solution at
+    /// every υ (0.0 % at full slip), as close as Polach with k_A = k_S = 1; lateral creepage
+    /// with spin: within ±4.2 %, where Polach is up to 2.3 times too large.
     Fastsim,
 }
 

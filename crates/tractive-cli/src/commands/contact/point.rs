@@ -173,9 +173,10 @@ pub struct PointArgs {
     pub regularisation_speed_m_s: f64,
     /// Creep-force law. Closest to the exact solution (Kalker's complete theory on a 20 × 20 grid,
     /// Hertz ellipse, constant μ, normalised creepage υ = G ab C11|ξ|/(3μN), full slip from
-    /// υ ≈ 1): kalker in the linear limit only; fastsim on pure longitudinal or
-    /// lateral creepage (within 6.4 % at any creepage), but up to 29 % low on combined creepage;
-    /// the polach sets are softer by design (30 % dry, 47 % wet below it at small creepage). The
+    /// υ ≈ 1): kalker in the linear limit only; fastsim everywhere (within 6.4 % at any
+    /// creepage, longitudinal, lateral, combined or lateral with spin); Polach's spin part is up
+    /// to 2.3 times too large in partial and full slip; the polach sets are softer by design
+    /// (30 % dry, 47 % wet below it at small creepage). The
     /// figures per law are listed with the values (`--help`) and in the README.
     #[arg(long, value_enum, default_value = "polach-dry")]
     pub creep: CreepModel,

@@ -2,21 +2,25 @@
 //!
 //! The ellipse is cut into `grid_y` strips parallel to the rolling direction, each divided into
 //! `grid_x` elements of equal length; material enters at the leading edge x = a(y) free of
-//! traction. In adhesion the traction grows with the rigid slip, ∂p_x/∂x = (ξ − φy)/L,
-//! ∂p_y/∂x = (η + φx)/L; where |p| exceeds the traction bound μ·p_z it is scaled back onto the
-//! bound (slip). Tractions are evaluated at element centres (the adhesion values there are
-//! exact) and summed by the midpoint rule. The forces and the element-by-element traction of
-//! [`Fastsim::traction_grid`] and [`Fastsim::strip_traction_grid`] ([`super::traction_grid`]:
-//! position, bound μp, q, stick or slip) come from the one march, so the elements sum to the
-//! forces.
+//! traction. In adhesion the traction grows with the rigid slip through Kalker's three
+//! flexibilities L1 = 8a/(3 C11 G), L2 = 8a/(3 C22 G), L3 = πa√(a/b)/(4 C23 G) \[pub\]:
+//! ∂q_x/∂x = ξ/L1 − φy/L3, ∂q_y/∂x = η/L2 + φx/L3, so that any combination of creepages
+//! reproduces Kalker's linear theory (C11, C22, C23, and C33, which is derived from L3) for
+//! small creepage. Where |q| would exceed the traction bound μ·p_z the element slips: it
+//! marches from the element before with one flexibility for all creepages,
+//! L = (ξ²L1 + η²L2 + c²φ²L3)/(ξ² + η² + c²φ²), c = √(ab), and is scaled back onto the bound,
+//! so that in the slip zone the surface compliance is isotropic, the radial scaling is
+//! Coulomb's law and full sliding opposes the rigid slip. Tractions are evaluated at element
+//! centres (the adhesion values there are exact) and summed by the midpoint rule. The forces
+//! and the element-by-element traction of [`Fastsim::traction_grid`] and
+//! [`Fastsim::strip_traction_grid`] ([`super::traction_grid`]: position, bound μp, q, stick
+//! or slip) come from the one march, so the elements sum to the forces.
 //!
-//! The flexibility L is Kalker's creepage-weighted mean of L1 = 8a/(3 C11 G),
-//! L2 = 8a/(3 C22 G), L3 = πa√(a/b)/(4 C23 G) \[pub\]:
-//! L = (|ξ|L1 + |η|L2 + c|φ|L3)/√(ξ² + η² + c²φ²), c = √(ab) (Kalker 1982). A single L makes
-//! the surface compliance isotropic, so the radial scaling onto the bound is exactly Coulomb's
-//! law and full sliding opposes the rigid slip; pure ξ, η or φ reproduce Kalker's linear C11,
-//! C22 and C23 (and C33, which is derived from L3) for small creepage, combinations only
-//! approximately (the usual FASTSIM approximation).
+//! Kalker's (1982) FASTSIM uses one flexibility everywhere, his mean
+//! L = (|ξ|L1 + |η|L2 + c|φ|L3)/√(ξ² + η² + c²φ²). Its weights sum to up to √2, and against
+//! the exact reference it was 25–29 % low for combined ξ and η and up to 28 % low for η with
+//! spin in the linear limit; with the squared weights alone (no split between adhesion and
+//! slip) η with spin was up to 36 % high in the linear limit. The split removes both.
 //!
 //! The pressure p_z is either Hertz's elliptic or the parabolic one of the simplified theory,
 //! both separable on this grid; its peak is normalised so that the discrete pressure sums to
@@ -25,9 +29,8 @@
 //! elliptic bound is the usual advice [pub: CONTACT guide].
 //!
 //! Against the exact reference ([`super::exact`], 20 × 20, a/b 0.2–5) the elliptic-bound force
-//! is within +3.3/−6.4 % for pure longitudinal or lateral creepage at any creepage, but up to
-//! 29 % low for combined ξ and η in the linear limit: the weights |ξ|/s, |η|/s of the mean L sum
-//! to up to √2 (measured in `reference_checks`).
+//! is within +3.3/−6.4 % for longitudinal, lateral or combined creepage and within ±4.2 % for
+//! lateral creepage with spin, at any creepage (measured in `reference_checks`).
 
 use super::kalker::KalkerCoefficients;
 use super::traction_grid::{TractionElement, TractionGrid};
@@ -79,7 +82,7 @@ pub struct Fastsim {
     pub bound: TractionBound,
 }
 
-/// Kalker's flexibilities of an ellipse (m/Pa) and the spin length c = √(ab) (m).
+/// Kalker's flexibilities of an ellipse (m/Pa, m/Pa, 1/Pa).
 struct Flexibility {
     l1: f64,
     l2: f64,
@@ -100,15 +103,30 @@ impl Flexibility {
         }
     }
 
-    /// 1/L with L = (|ξ|L1 + |η|L2 + c|φ|L3)/√(ξ² + η² + c²φ²) (Pa/m); `None` without creepage.
-    fn inverse(&self, creepage: &Creepage) -> Option<f64> {
-        let (xi, eta, phi) = (creepage.longitudinal, creepage.lateral, creepage.spin);
-        let weight = xi.hypot(eta).hypot(self.c_spin * phi);
-        if weight == 0.0 || weight.is_nan() {
-            return None;
+    /// 1/L of the one flexibility of the slip zone at creepage (ξ, η, φ),
+    /// L = (ξ²L1 + η²L2 + c²φ²L3)/(ξ² + η² + c²φ²), c = √(ab); 1/L1 without creepage (Pa/m).
+    fn sliding_inverse(&self, creepage: &Creepage) -> f64 {
+        let (xi, eta, spin) = (
+            creepage.longitudinal,
+            creepage.lateral,
+            self.c_spin * creepage.spin,
+        );
+        let weight = xi * xi + eta * eta + spin * spin;
+        let flexibility = xi * xi * self.l1 + eta * eta * self.l2 + spin * spin * self.l3;
+        if weight > 0.0 && flexibility.is_finite() {
+            weight / flexibility
+        } else {
+            1.0 / self.l1
         }
-        Some(
-            weight / (xi.abs() * self.l1 + eta.abs() * self.l2 + self.c_spin * phi.abs() * self.l3),
+    }
+
+    /// The adhesion slopes of the traction at creepage (ξ, η, φ): ∂q_x/∂x = ξ/L1 − φy/L3,
+    /// ∂q_y/∂x = η/L2 + φx/L3, as (ξ/L1, η/L2, φ/L3) (Pa/m, Pa/m, Pa/m²).
+    fn slopes(&self, creepage: &Creepage) -> (f64, f64, f64) {
+        (
+            creepage.longitudinal / self.l1,
+            creepage.lateral / self.l2,
+            creepage.spin / self.l3,
         )
     }
 }
@@ -124,12 +142,15 @@ struct MarchStrip {
     half_length: f64,
     /// Traction bound μp at the strip centre x = 0 (Pa).
     peak_bound: f64,
-    /// ∂q_x/∂x = ξ_j/L (Pa/m).
+    /// ∂q_x/∂x = ξ_j/L1 − φ_j y_j/L3 (Pa/m).
     slope_x: f64,
-    /// ∂q_y/∂x at x = 0, η_j/L (Pa/m).
+    /// ∂q_y/∂x at x = 0, η_j/L2 (Pa/m).
     slope_y: f64,
-    /// Spin part of ∂q_y/∂x per metre of x, φ_j/L (Pa/m²).
+    /// Spin part of ∂q_y/∂x per metre of x, φ_j/L3 (Pa/m²).
     spin: f64,
+    /// The same three slopes with one flexibility L for all creepages, as the slip zone
+    /// marches (Pa/m, Pa/m, Pa/m²).
+    sliding: (f64, f64, f64),
 }
 
 /// A FASTSIM problem set up: the normalised element positions along every strip with the
@@ -142,7 +163,8 @@ struct March {
 
 impl March {
     /// Marches every strip from its leading edge x = a_j and hands each element to `visit`:
-    /// q grows by the rigid slip, Δq_x = (ξ_j/L)Δx, Δq_y = ((η_j + φ_j x̄)/L)Δx (Pa), and where
+    /// q grows by the rigid slip, Δq_x = (ξ_j/L1 − φ_j y_j/L3)Δx, Δq_y = (η_j/L2 + φ_j x̄/L3)Δx
+    /// (Pa), and where
     /// |q| > μp it is scaled back onto the bound (slip).
     fn run(&self, mut visit: impl FnMut(TractionElement)) {
         for strip in &self.strips {
@@ -152,15 +174,20 @@ impl March {
             for &(u, shape_u) in &self.shape {
                 let x = a * u;
                 let dx = x - x_prev;
+                let (px, py) = (qx, qy);
                 qx += strip.slope_x * dx;
                 qy += (strip.slope_y + strip.spin * 0.5 * (x + x_prev)) * dx;
                 let bound = strip.peak_bound * shape_u;
-                let magnitude_sq = qx * qx + qy * qy;
-                let slipping = magnitude_sq > bound * bound;
+                let slipping = qx * qx + qy * qy > bound * bound;
                 if slipping {
-                    let shrink = bound / magnitude_sq.sqrt();
-                    qx *= shrink;
-                    qy *= shrink;
+                    let (sx, sy, s_spin) = strip.sliding;
+                    qx = px + sx * dx;
+                    qy = py + (sy + s_spin * 0.5 * (x + x_prev)) * dx;
+                    let magnitude = qx.hypot(qy);
+                    if magnitude > bound {
+                        qx *= bound / magnitude;
+                        qy *= bound / magnitude;
+                    }
                 }
                 x_prev = x;
                 visit(TractionElement {
@@ -214,12 +241,18 @@ impl Fastsim {
         (shape, du)
     }
 
-    /// The march on the ellipse `patch` at `creepage` with the inverse flexibility `inv_l`
-    /// (Pa/m): `grid_y` strips, the bound's peak μ·p̂ with p̂ such that the discrete pressure
-    /// sums to N.
-    fn ellipse_march(&self, patch: &ContactPatch, creepage: &Creepage, inv_l: f64) -> March {
+    /// The march on the ellipse `patch` at `creepage`: `grid_y` strips, the bound's peak μ·p̂
+    /// with p̂ such that the discrete pressure sums to N.
+    fn ellipse_march(&self, patch: &ContactPatch, creepage: &Creepage) -> March {
         let (a, b) = (patch.a, patch.b);
-        let (xi, eta, phi) = (creepage.longitudinal, creepage.lateral, creepage.spin);
+        let flexibility = Flexibility::of(a, b, &self.material);
+        let (xi, eta, phi) = flexibility.slopes(creepage);
+        let inv_l = flexibility.sliding_inverse(creepage);
+        let (s_xi, s_eta, s_phi) = (
+            creepage.longitudinal * inv_l,
+            creepage.lateral * inv_l,
+            creepage.spin * inv_l,
+        );
         let (shape, du) = self.strip_shape();
         let ny = self.grid_y.max(1);
         let dv = 2.0 / ny as f64;
@@ -243,9 +276,10 @@ impl Fastsim {
                     width: b * dv,
                     half_length: a * ((1.0 - v) * (1.0 + v)).sqrt(),
                     peak_bound: peak_bound * bound.across_strips(v),
-                    slope_x: (xi - phi * y) * inv_l,
-                    slope_y: eta * inv_l,
-                    spin: phi * inv_l,
+                    slope_x: xi - phi * y,
+                    slope_y: eta,
+                    spin: phi,
+                    sliding: (s_xi - s_phi * y, s_eta, s_phi),
                 }
             })
             .collect();
@@ -261,9 +295,8 @@ impl Fastsim {
             return None;
         }
         let flexibility = Flexibility::of(eq.a, eq.b, &self.material);
-        let inv_l = flexibility
-            .inverse(&patch.mean_creepage())
-            .unwrap_or(1.0 / flexibility.l1);
+        // One slip-zone flexibility for the patch, at its load-weighted mean creepage.
+        let inv_l = flexibility.sliding_inverse(&patch.mean_creepage());
         let (shape, du) = self.strip_shape();
         let sum_x: f64 = shape.iter().map(|&(_, b)| b * du).sum();
         let weight: f64 = patch
@@ -275,18 +308,32 @@ impl Fastsim {
             return None;
         }
         let scale = mu * eq.normal_force / (sum_x * weight);
+        // About the load centre ȳ a strip's ξ_j holds the patch's rigid spin −φ̄(y_j − ȳ), which
+        // adheres through L3 as on an ellipse; the rest of ξ_j (its rolling radius) through L1.
+        let mean = patch.mean_creepage();
+        let centre = patch
+            .strips
+            .iter()
+            .map(|s| s.width * s.half_length * s.peak_pressure * s.lateral)
+            .sum::<f64>()
+            / weight;
         let strips = patch
             .strips
             .iter()
             .zip(patch.creepages)
-            .map(|(strip, c)| MarchStrip {
-                lateral: strip.lateral,
-                width: strip.width,
-                half_length: strip.half_length,
-                peak_bound: scale * strip.peak_pressure,
-                slope_x: c.longitudinal * inv_l,
-                slope_y: c.lateral * inv_l,
-                spin: c.spin * inv_l,
+            .map(|(strip, c)| {
+                let (slope_x, slope_y, spin) = flexibility.slopes(c);
+                let offset = mean.spin * (strip.lateral - centre);
+                MarchStrip {
+                    lateral: strip.lateral,
+                    width: strip.width,
+                    half_length: strip.half_length,
+                    peak_bound: scale * strip.peak_pressure,
+                    slope_x: slope_x + offset * (1.0 / flexibility.l1 - 1.0 / flexibility.l3),
+                    slope_y,
+                    spin,
+                    sliding: (c.longitudinal * inv_l, c.lateral * inv_l, c.spin * inv_l),
+                }
             })
             .collect();
         Some(March { shape, du, strips })
@@ -300,11 +347,7 @@ impl Fastsim {
         if !patch.is_loaded() || mu.is_nan() || mu <= 0.0 {
             return TractionGrid::empty(mu);
         }
-        let flexibility = Flexibility::of(patch.a, patch.b, &self.material);
-        let inv_l = flexibility
-            .inverse(creepage)
-            .unwrap_or(1.0 / flexibility.l1);
-        self.ellipse_march(patch, creepage, inv_l).grid(mu)
+        self.ellipse_march(patch, creepage).grid(mu)
     }
 
     /// FASTSIM's traction on every element of the non-elliptic `patch`, strip by strip, the same
@@ -318,9 +361,9 @@ impl Fastsim {
 
 impl CreepForceLaw for Fastsim {
     /// FASTSIM strip by strip on a non-elliptic patch (Kik & Piotrowski 2008): each strip keeps
-    /// its own creepages (ξ_j, η_j, φ_j), so the rigid slip along it is (ξ_j, η_j + φ_j x); one
-    /// flexibility L for the patch, Kalker's weighted mean of L1, L2, L3 of the equivalent
-    /// ellipse at the load-weighted mean creepage (L1 if that vanishes); the bound is
+    /// its own creepages (ξ_j, η_j, φ_j), so the rigid slip along it is (ξ_j, η_j + φ_j x); the
+    /// flexibilities L1, L2, L3 are those of the equivalent ellipse, the slip zone's one L at
+    /// the load-weighted mean creepage; the bound is
     /// μ p_j·shape(x/a_j), p_j the patch's strip pressure and the shape the bound's along-strip
     /// one, scaled so the discrete pressure sums to N (N, N, N·m).
     fn strip_forces(&self, patch: &StripPatch, _reference_speed: f64) -> CreepForces {
@@ -339,11 +382,7 @@ impl CreepForceLaw for Fastsim {
         if !patch.is_loaded() || mu.is_nan() || mu <= 0.0 {
             return CreepForces::default();
         }
-        let Some(inv_l) = Flexibility::of(patch.a, patch.b, &self.material).inverse(creepage)
-        else {
-            return CreepForces::default();
-        };
-        self.ellipse_march(patch, creepage, inv_l).forces()
+        self.ellipse_march(patch, creepage).forces()
     }
 }
 

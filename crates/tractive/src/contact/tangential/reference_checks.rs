@@ -11,11 +11,15 @@
 //!   edge that the exact solution has already lost. The reference's own grid error is about 1 %
 //!   there (a/b = 1, 20 × 20 → 40 × 40: |F| −1.4 % at υ = 0.2, −0.4 % at υ = 0.7, FASTSIM then
 //!   +4.6 % and −5.8 %), so the bound asserted is 7 %.
-//! - combined ξ, η (0.6, 0.8 of υ): FASTSIM −25…−29 % in the linear limit, −12 % at υ = 0.7,
-//!   −6 % at υ = 1. The cause is FASTSIM's single flexibility, Kalker's mean
-//!   L = (|ξ|L1 + |η|L2)/√(ξ² + η²): its weights |ξ|/s, |η|/s sum to more than 1 (√2 at ξ = η),
-//!   so L is up to √2 too large for combined creepage and the adhesion forces too small by the
-//!   same factor. Polach, which combines C11 ξ and C22 η as a vector, stays within 6.3 %.
+//! - combined ξ, η (0.6, 0.8 of υ): as for pure creepage, FASTSIM −0.4…+3.3 % at υ ≤ 0.2,
+//!   −2.3…−6.3 % at υ = 0.4–0.7, −2.8 % at υ = 1; Polach within 0.5 points of it. With one
+//!   flexibility for adhesion, Kalker's (1982) mean L = (|ξ|L1 + |η|L2)/√(ξ² + η²), FASTSIM was
+//!   −25…−29 % in the linear limit: the weights sum to up to √2 (see [`super::fastsim`]).
+//! - lateral creepage with spin (0.8 and 0.6 of υ's linear lateral force): FASTSIM −4.0…+4.2 %
+//!   at every υ and a/b. Polach is +9 % (a/b 0.2) to −0.6 % (a/b 5) in the linear limit and up
+//!   to +128 % (a/b 0.2), +42 % (a/b 1), +15 % (a/b 5) at υ = 3: its spin part, added to the
+//!   translational force, saturates more slowly than the exact solution, whose tractions turn
+//!   with the spin and partly cancel.
 
 use super::exact::ExactTangential;
 use super::fastsim::{Fastsim, TractionBound};
@@ -35,6 +39,8 @@ enum Direction {
     Longitudinal,
     Lateral,
     Combined,
+    /// Lateral creepage and spin, giving 0.8 and 0.6 of υ's linear lateral force.
+    LateralSpin,
 }
 
 /// Relative deviations of the laws' |F| from the reference at one υ.
@@ -84,6 +90,11 @@ fn deviations(a_over_b: f64, direction: Direction, grid: usize) -> Vec<Deviation
                 Direction::Longitudinal => Creepage::new(k / c.c11, 0.0, 0.0),
                 Direction::Lateral => Creepage::new(0.0, -k / c.c22, 0.0),
                 Direction::Combined => Creepage::new(-0.6 * k / c.c11, 0.8 * k / c.c22, 0.0),
+                Direction::LateralSpin => Creepage::new(
+                    0.0,
+                    0.8 * k / c.c22,
+                    0.6 * k / (c.c23 * (patch.a * patch.b).sqrt()),
+                ),
             };
             let exact = reference
                 .solve(&patch, &creepage)
@@ -104,48 +115,50 @@ fn deviations(a_over_b: f64, direction: Direction, grid: usize) -> Vec<Deviation
         .collect()
 }
 
-/// Asserts FASTSIM within `fastsim` (a function of υ) and Polach within 7 % for every a/b.
-fn check(direction: Direction, fastsim: impl Fn(f64) -> (f64, f64)) {
+/// Asserts FASTSIM within `fastsim` (a function of υ) for every a/b, and Polach within 7 %
+/// where `polach` is set.
+fn check(direction: Direction, fastsim: impl Fn(f64) -> (f64, f64), polach: bool) {
     for a_over_b in AXIS_RATIOS {
         for d in deviations(a_over_b, direction, 20) {
             let (low, high) = fastsim(d.upsilon);
             let at = format!("{direction:?} a/b {a_over_b} υ {}", d.upsilon);
             assert!(d.fastsim > low && d.fastsim < high, "FASTSIM {at}: {d:?}");
-            assert!(d.polach.abs() < 0.07, "Polach {at}: {d:?}");
+            assert!(!polach || d.polach.abs() < 0.07, "Polach {at}: {d:?}");
         }
+    }
+}
+
+/// FASTSIM's band about the reference at υ: within 3 % from full slip on (and not above it by
+/// more than 1 %), within 7 % below.
+fn fastsim_band(upsilon: f64) -> (f64, f64) {
+    if upsilon >= 1.0 {
+        (-0.03, 0.01)
+    } else {
+        (-0.07, 0.07)
     }
 }
 
 #[test]
 fn fastsim_and_polach_follow_the_reference_in_longitudinal_creepage() {
-    check(Direction::Longitudinal, |upsilon| {
-        if upsilon >= 1.0 {
-            (-0.03, 0.01)
-        } else {
-            (-0.07, 0.07)
-        }
-    });
+    check(Direction::Longitudinal, fastsim_band, true);
 }
 
 #[test]
 fn fastsim_and_polach_follow_the_reference_in_lateral_creepage() {
-    check(Direction::Lateral, |upsilon| {
-        if upsilon >= 1.0 {
-            (-0.03, 0.01)
-        } else {
-            (-0.07, 0.07)
-        }
-    });
+    check(Direction::Lateral, fastsim_band, true);
 }
 
 #[test]
-fn fastsim_is_low_in_combined_creepage_by_its_flexibility_mean() {
-    // Up to 1/1.4 of the force in the linear limit (see module docs), converging at full slip.
-    check(Direction::Combined, |upsilon| match upsilon {
-        u if u < 0.5 => (-0.30, -0.15),
-        u if u < 2.0 => (-0.15, -0.01),
-        _ => (-0.01, 0.0),
-    });
+fn fastsim_and_polach_follow_the_reference_in_combined_creepage() {
+    // With one flexibility, Kalker's (1982) mean L = (|ξ|L1 + |η|L2)/√(ξ² + η²), FASTSIM was
+    // 25–29 % low here in the linear limit.
+    check(Direction::Combined, fastsim_band, true);
+}
+
+#[test]
+fn fastsim_follows_the_reference_in_lateral_creepage_with_spin() {
+    // Polach's spin part is not close here (up to +128 % at a/b 0.2; module docs).
+    check(Direction::LateralSpin, |_| (-0.05, 0.05), false);
 }
 
 /// Prints the deviation table (`cargo test -p tractive --release --lib reference_checks -- --ignored --nocapture`;
@@ -161,6 +174,7 @@ fn print_deviation_table() {
         Direction::Longitudinal,
         Direction::Lateral,
         Direction::Combined,
+        Direction::LateralSpin,
     ] {
         for a_over_b in [0.2, 0.5, 1.0, 2.0, 5.0] {
             for d in deviations(a_over_b, direction, grid) {
