@@ -3,7 +3,7 @@
 
 use nalgebra::{DMatrix, Vector3};
 
-use super::body::{BodyKind, BodyState, RigidBody, PITCH, ROLL, Y, Z};
+use super::body::{BodyKind, BodyState, RigidBody, PITCH, ROLL, Y, YAW, Z};
 use super::statics::settle;
 use super::suspension::Suspension;
 use super::track_frame::{SteadyCurve, StraightTrack, TrackLine};
@@ -20,9 +20,15 @@ use crate::sim::solver::{
 };
 use crate::track::GRAVITY;
 
-/// S1002 on UIC60 1:40, standard gauge, the given nominal radius, Polach dry; the points
-/// from the table, or searched online.
-fn contact_searched(nominal_radius: f64, online: bool) -> WheelRail {
+/// Polach's law with the dry set.
+const POLACH_DRY: CreepLawChoice = CreepLawChoice::Polach(PolachChoice {
+    rail: PolachSet::Dry,
+    friction_coefficient: None,
+});
+
+/// S1002 on UIC60 1:40, standard gauge, the given nominal radius, creep law `law`; the
+/// points from the table, or searched online.
+fn contact_searched(nominal_radius: f64, online: bool, law: CreepLawChoice) -> WheelRail {
     let wheel = s1002::wheel(&S1002Params::default()).unwrap();
     let rail = uic60::rail();
     let dims = WheelsetDims {
@@ -31,10 +37,6 @@ fn contact_searched(nominal_radius: f64, online: bool) -> WheelRail {
     };
     let geometry = ContactGeometry::new(&wheel, &rail, &TrackGauge::default(), &dims).unwrap();
     let table = ContactTable::from_geometry(&geometry, -0.008, 0.008, 5e-5).unwrap();
-    let law = CreepLawChoice::Polach(PolachChoice {
-        rail: PolachSet::Dry,
-        friction_coefficient: None,
-    });
     let contact = WheelRail::new(table, nominal_radius, Material::steel(), law, 0.01).unwrap();
     if online {
         contact.with_online_search(geometry.into_owned())
@@ -43,9 +45,9 @@ fn contact_searched(nominal_radius: f64, online: bool) -> WheelRail {
     }
 }
 
-/// S1002 on UIC60 1:40 from the table.
+/// S1002 on UIC60 1:40 from the table, Polach dry.
 fn contact(nominal_radius: f64) -> WheelRail {
-    contact_searched(nominal_radius, false)
+    contact_searched(nominal_radius, false, POLACH_DRY)
 }
 
 fn body(name: &str, kind: BodyKind, mass: f64, inertia: [f64; 3], centre: [f64; 3]) -> RigidBody {
@@ -81,6 +83,19 @@ fn element(
     }
 }
 
+/// A left and a right element joining `a` to `b` at (x, ±1.0 m, height), named `name`
+/// followed by the side's sign.
+fn sides(
+    name: &str,
+    a: usize,
+    b: usize,
+    [x, height]: [f64; 2],
+    k: [f64; 3],
+    c: [f64; 3],
+) -> [Suspension; 2] {
+    [1.0, -1.0].map(|side| element(format!("{name}{side}"), a, b, [x, side, height], k, c))
+}
+
 /// The EU07 estimate of vehicle.md \[est\], carbody centre of gravity `offset` ahead of centre.
 fn eu07(offset: f64) -> MultibodyVehicle {
     let (half_pivot, half_base, r0) = (8.55 / 2.0, 3.05 / 2.0, 0.625);
@@ -102,16 +117,14 @@ fn eu07(offset: f64) -> MultibodyVehicle {
             [4_000.0, 10_000.0, 14_000.0],
             [xf, 0.0, 0.7],
         ));
-        for side in [1.0, -1.0] {
-            elements.push(element(
-                format!("secondary{f}{side}"),
-                0,
-                frame,
-                [xf, side * 1.0, 0.9],
-                [0.0, 0.25e6, 0.9e6],
-                [0.0, 30e3, 40e3],
-            ));
-        }
+        elements.extend(sides(
+            &format!("secondary{f}"),
+            0,
+            frame,
+            [xf, 0.9],
+            [0.0, 0.25e6, 0.9e6],
+            [0.0, 30e3, 40e3],
+        ));
         elements.push(element(
             format!("traction link{f}"),
             0,
@@ -129,16 +142,14 @@ fn eu07(offset: f64) -> MultibodyVehicle {
                 [1_200.0, 230.0, 1_200.0],
                 [xw, 0.0, r0],
             ));
-            for side in [1.0, -1.0] {
-                elements.push(element(
-                    format!("primary{w}{side}"),
-                    frame,
-                    w,
-                    [xw, side * 1.0, r0],
-                    [10e6, 5e6, 1.2e6],
-                    [0.0, 0.0, 20e3],
-                ));
-            }
+            elements.extend(sides(
+                &format!("primary{w}"),
+                frame,
+                w,
+                [xw, r0],
+                [10e6, 5e6, 1.2e6],
+                [0.0, 0.0, 20e3],
+            ));
         }
     }
     let drives = (0..4)
@@ -339,16 +350,7 @@ fn wheelset(restraint: Option<[f64; 2]>) -> MultibodyVehicle {
             [1.0; 3],
             [0.0, 0.0, r0],
         ));
-        for side in [1.0, -1.0] {
-            elements.push(element(
-                format!("primary{side}"),
-                1,
-                0,
-                [0.0, side, r0],
-                [kx, ky, 0.0],
-                [0.0; 3],
-            ));
-        }
+        elements.extend(sides("primary", 1, 0, [0.0, r0], [kx, ky, 0.0], [0.0; 3]));
     }
     MultibodyVehicle::new(
         bodies,
@@ -433,89 +435,238 @@ fn jacobian(system: &mut Packed, y: &[f64]) -> DMatrix<f64> {
     jac
 }
 
-/// The restrained wheelsets settled on their rails, offset by `lateral` (m), rolling at v (m/s).
-fn rolling_restrained(vehicle: &mut MultibodyVehicle, lateral: f64, v: f64) -> VehicleState {
-    let mut state = settle(vehicle, &StraightTrack, 0.0).unwrap();
-    state.v = v;
-    for &w in vehicle.wheelsets() {
-        state.bodies[w].q[Y] += lateral;
-        state.bodies[w].u[PITCH] = v / vehicle.contact().centred_rolling_radius();
+/// A vehicle restrained to guided bodies, and its state at rest on straight track.
+struct Restrained {
+    vehicle: MultibodyVehicle,
+    rest: VehicleState,
+}
+
+impl Restrained {
+    /// `vehicle` in its static equilibrium.
+    fn settled(mut vehicle: MultibodyVehicle) -> Self {
+        let rest = settle(&mut vehicle, &StraightTrack, 0.0).unwrap();
+        Self { vehicle, rest }
     }
-    state
-}
 
-/// Largest real part of the oscillatory eigenvalues of the restrained wheelset at speed v.
-fn hunting_growth(vehicle: &mut MultibodyVehicle, v: f64) -> f64 {
-    let state = rolling_restrained(vehicle, 0.0, v);
-    let mut system = Packed::new(vehicle, &StraightTrack);
-    let y = system.pack(&state);
-    let jac = jacobian(&mut system, &y);
-    jac.complex_eigenvalues()
-        .iter()
-        .filter(|l| l.im.abs() > 1.0 && l.im.abs() < 200.0)
-        .map(|l| l.re)
-        .fold(f64::NEG_INFINITY, f64::max)
-}
-
-/// Growth of the lateral amplitude over `distance` (m) of a run at v from a 10 µm offset
-/// (small enough to stay within one step of the contact table, where the run is linear): the
-/// ratio of the largest |y| in the last quarter to that in the first quarter.
-fn simulated_growth(vehicle: &mut MultibodyVehicle, v: f64, distance: f64) -> f64 {
-    let state = rolling_restrained(vehicle, 1e-5, v);
-    let mut system = Packed::new(vehicle, &StraightTrack);
-    let mut y = system.pack(&state);
-    let options = SolverOptions {
-        relative_tolerance: 1e-8,
-        absolute_tolerance: 1e-13,
-        ..SolverOptions::default()
-    };
-    let mut solver = Integrator::new(y.len(), options).unwrap();
-    let lateral = system.index_of(vehicle.wheelsets()[0], Y);
-    let (mut t, steps) = (0.0, 400);
-    let dt = distance / v / steps as f64;
-    let (mut first, mut last) = (0.0f64, 0.0f64);
-    for i in 0..steps {
-        let stop = t + dt;
-        advance(&mut solver, &mut system, &mut t, &mut y, stop);
-        if i < steps / 4 {
-            first = first.max(y[lateral].abs());
-        } else if i >= 3 * steps / 4 {
-            last = last.max(y[lateral].abs());
+    /// The vehicle at rest with its wheelsets offset by `lateral` (m), rolling at v (m/s).
+    fn rolling(&self, lateral: f64, v: f64) -> VehicleState {
+        let mut state = self.rest.clone();
+        state.v = v;
+        for &w in self.vehicle.wheelsets() {
+            state.bodies[w].q[Y] += lateral;
+            state.bodies[w].u[PITCH] = v / self.vehicle.contact().centred_rolling_radius();
         }
+        state
     }
-    last / first
+
+    /// The eigenvalues of the lateral motion (y, roll and yaw of every body) of the vehicle
+    /// rolling centred at v on straight track. Left and right alike, the lateral and the
+    /// vertical–longitudinal motions do not couple to first order, so these are the
+    /// eigenvalues of the Jacobian's lateral block; a lightly damped longitudinal mode (a
+    /// bogie surging on its secondary springs) does not get mistaken for hunting.
+    fn lateral_eigenvalues(&self, v: f64) -> Vec<nalgebra::Complex<f64>> {
+        let mut system = Packed::new(&self.vehicle, &StraightTrack);
+        let y = system.pack(&self.rolling(0.0, v));
+        let jac = jacobian(&mut system, &y);
+        let lateral: Vec<usize> = (system.slots.iter().enumerate())
+            .filter(|(_, slot)| [Y, ROLL, YAW].contains(&slot.1))
+            .map(|(j, _)| 2 + j)
+            .collect();
+        let block = jac.select_rows(&lateral).select_columns(&lateral);
+        block.complex_eigenvalues().iter().copied().collect()
+    }
+
+    /// Largest real part of the oscillatory lateral eigenvalues (1 to 200 rad/s) at speed v:
+    /// the growth rate of the hunting (1/s).
+    fn hunting_growth(&self, v: f64) -> f64 {
+        self.lateral_eigenvalues(v)
+            .iter()
+            .filter(|l| l.im.abs() > 1.0 && l.im.abs() < 200.0)
+            .map(|l| l.re)
+            .fold(f64::NEG_INFINITY, f64::max)
+    }
+
+    /// Growth of the leading wheelset's lateral amplitude over `distance` (m) of a run at v
+    /// from a 10 µm offset (small enough to stay within one step of the contact table, where
+    /// the run is linear): the ratio of the largest |y| in the last quarter to that in the
+    /// first quarter.
+    fn simulated_growth(&self, v: f64, distance: f64) -> f64 {
+        let mut system = Packed::new(&self.vehicle, &StraightTrack);
+        let mut y = system.pack(&self.rolling(1e-5, v));
+        let options = SolverOptions {
+            relative_tolerance: 1e-8,
+            absolute_tolerance: 1e-13,
+            ..SolverOptions::default()
+        };
+        let mut solver = Integrator::new(y.len(), options).unwrap();
+        let lateral = system.index_of(self.vehicle.wheelsets()[0], Y);
+        let (mut t, steps) = (0.0, 400);
+        let dt = distance / v / steps as f64;
+        let (mut first, mut last) = (0.0f64, 0.0f64);
+        for i in 0..steps {
+            let stop = t + dt;
+            advance(&mut solver, &mut system, &mut t, &mut y, stop);
+            if i < steps / 4 {
+                first = first.max(y[lateral].abs());
+            } else if i >= 3 * steps / 4 {
+                last = last.max(y[lateral].abs());
+            }
+        }
+        last / first
+    }
+
+    /// The linearised critical speed (m/s), checked by nonlinear runs over `distance` (m) 5 %
+    /// below it (the hunting decays) and 5 % above it (it grows); with the two growth ratios.
+    fn hunts_above_its_linearised_critical_speed(&self, distance: f64) -> (f64, f64, f64) {
+        // The linearised critical speed by bisection on the sign of the hunting mode's real part.
+        let (mut lo, mut hi) = (5.0, 200.0);
+        assert!(self.hunting_growth(lo) < 0.0 && self.hunting_growth(hi) > 0.0);
+        while hi - lo > 0.2 {
+            let mid = 0.5 * (lo + hi);
+            if self.hunting_growth(mid) > 0.0 {
+                hi = mid
+            } else {
+                lo = mid
+            }
+        }
+        let critical = 0.5 * (lo + hi);
+        // The nonlinear run decays 5 % below it and grows 5 % above it.
+        let below = self.simulated_growth(0.95 * critical, distance);
+        let above = self.simulated_growth(1.05 * critical, distance);
+        assert!(
+            below < 1.0 && above > 1.0,
+            "critical {critical:.1} m/s: growth {below:.3} below, {above:.3} above"
+        );
+        (critical, below, above)
+    }
 }
 
 #[test]
 fn a_restrained_wheelset_hunts_above_the_critical_speed_of_its_linearised_equations() {
-    let critical = hunts_above_its_linearised_critical_speed(wheelset(Some([0.5e6, 0.25e6])));
+    let wheelset = Restrained::settled(wheelset(Some([0.5e6, 0.25e6])));
+    let (critical, ..) = wheelset.hunts_above_its_linearised_critical_speed(300.0);
     assert!((critical - 44.0).abs() < 2.0, "{critical:.1} m/s");
 }
 
-/// The linearised critical speed of `vehicle` (m/s), checked by nonlinear runs 5 % below it
-/// (the hunting decays) and 5 % above it (it grows).
-fn hunts_above_its_linearised_critical_speed(mut vehicle: MultibodyVehicle) -> f64 {
-    // The linearised critical speed by bisection on the sign of the hunting mode's real part.
-    let (mut lo, mut hi) = (5.0, 200.0);
-    assert!(hunting_growth(&mut vehicle, lo) < 0.0 && hunting_growth(&mut vehicle, hi) > 0.0);
-    while hi - lo > 0.2 {
-        let mid = 0.5 * (lo + hi);
-        if hunting_growth(&mut vehicle, mid) > 0.0 {
-            hi = mid
-        } else {
-            lo = mid
-        }
+/// Half the Manchester benchmark carbody (kg), the load one bogie carries \[pub\].
+const HALF_CARBODY: f64 = 16_000.0;
+
+/// One bogie of the Manchester benchmark coach \[pub\]: its frame (2615 kg plus `ballast`)
+/// on two wheelsets at ±1.28 m by the primary springs, and by the secondary springs (their
+/// vertical stiffness scaled by `vertical`) to a guided body, the carbody moving at its
+/// constant speed; the wheels' creep law `law`.
+fn benchmark_bogie(ballast: f64, vertical: f64, law: CreepLawChoice) -> MultibodyVehicle {
+    let r0 = 0.46;
+    let mut bodies = vec![
+        body("carbody", BodyKind::Guided, 1.0, [1.0; 3], [0.0, 0.0, 1.8]),
+        body(
+            "frame",
+            BodyKind::Frame,
+            2_615.0 + ballast,
+            [1_722.0, 1_476.0, 3_067.0],
+            [0.0, 0.0, 0.6],
+        ),
+    ];
+    let mut elements = Vec::from(sides(
+        "secondary",
+        0,
+        1,
+        [0.0, 0.8275],
+        [160e3, 160e3, vertical * 430e3],
+        [0.0, 32e3, 20e3],
+    ));
+    for x in [1.28, -1.28] {
+        let w = bodies.len();
+        bodies.push(body(
+            &format!("wheelset{w}"),
+            BodyKind::Wheelset,
+            1_813.0,
+            [1_120.0, 112.0, 1_120.0],
+            [x, 0.0, r0],
+        ));
+        elements.extend(sides(
+            &format!("primary{w}"),
+            1,
+            w,
+            [x, r0],
+            [31.391e6, 3.884e6, 1.22e6],
+            [0.0, 0.0, 4e3],
+        ));
     }
-    let critical = 0.5 * (lo + hi);
-    // The nonlinear run decays 5 % below it and grows 5 % above it.
-    let distance = 300.0;
-    let below = simulated_growth(&mut vehicle, 0.95 * critical, distance);
-    let above = simulated_growth(&mut vehicle, 1.05 * critical, distance);
-    assert!(
-        below < 1.0 && above > 1.0,
-        "critical {critical:.1} m/s: growth {below:.3} below, {above:.3} above"
-    );
-    critical
+    MultibodyVehicle::new(
+        bodies,
+        elements,
+        contact_searched(r0, false, law),
+        Vec::new(),
+        Vector3::zeros(),
+        true,
+    )
+    .unwrap()
+}
+
+/// The benchmark bogie at rest carrying half the carbody on its secondary springs, as in the
+/// coach (a guided body is fixed: settled as it is, the secondary springs would hold the frame
+/// up and the wheels carry only the bogie). It is settled with that half on its frame and
+/// the secondary springs soft vertically, so that the primary springs and the wheels take
+/// it; then the frame has its own mass, and the secondary springs their stiffness and a
+/// preload that pushes the carried weight down onto the frame.
+fn loaded_bogie(law: CreepLawChoice) -> Restrained {
+    let mut ballasted = benchmark_bogie(HALF_CARBODY, 0.0, law);
+    let rest = settle(&mut ballasted, &StraightTrack, 0.0).unwrap();
+    let own = benchmark_bogie(0.0, 1.0, law);
+    let elements = ballasted
+        .suspensions()
+        .iter()
+        .zip(own.suspensions())
+        .map(|(settled, e)| {
+            let mut e = e.clone();
+            e.preload = settled.preload;
+            e.moment_preload = settled.moment_preload;
+            if e.body_a == 0 {
+                e.preload.z -= 0.5 * HALF_CARBODY * GRAVITY;
+            }
+            e
+        })
+        .collect();
+    let vehicle = MultibodyVehicle::new(
+        own.bodies().to_vec(),
+        elements,
+        own.contact().clone(),
+        Vec::new(),
+        Vector3::zeros(),
+        true,
+    )
+    .unwrap();
+    Restrained { vehicle, rest }
+}
+
+#[test]
+fn a_bogie_restrained_to_its_carbody_hunts_above_the_critical_speed_of_its_linearised_equations() {
+    // Kalker's linear law, not Polach's: Polach's force has the magnitude of
+    // (C11 ξ, C22 η) along the direction of (ξ, η), so at zero creepage (a wheelset rolling
+    // centred) it has no derivative. The Jacobian takes its partial derivatives along ξ and
+    // η alone, while in hunting both creepages act together and meet a different stiffness:
+    // with Polach dry the Jacobian puts this bogie's critical speed at 78 m/s, and a run at
+    // 82 m/s decays.
+    let bogie = loaded_bogie(CreepLawChoice::KalkerLinear);
+    // At rest the bogie is in equilibrium, each wheel carrying an eighth of the coach.
+    let mut system = Packed::new(&bogie.vehicle, &StraightTrack);
+    let y = system.pack(&bogie.rest);
+    let mut dy = vec![0.0; y.len()];
+    system.rhs(0.0, &y, &mut dy);
+    let worst = dy.iter().fold(0.0f64, |m, a| m.max(a.abs()));
+    assert!(worst < 1e-6, "acceleration at rest {worst}");
+    let wheel = (HALF_CARBODY + 2_615.0 + 2.0 * 1_813.0) * GRAVITY / 4.0;
+    for c in &system.out.contacts {
+        let q = c.wheels[0].force.z;
+        assert!(
+            (q / wheel - 1.0).abs() < 1e-6,
+            "Q = {q:.0} N, not {wheel:.0} N"
+        );
+    }
+    let (critical, below, above) = bogie.hunts_above_its_linearised_critical_speed(200.0);
+    println!("bogie: critical {critical:.2} m/s, growth {below:.3} below, {above:.3} above");
+    assert!((critical - 95.9).abs() < 1.0, "{critical:.1} m/s");
 }
 
 /// Σ of the rails' lateral forces on every wheel after `seconds` at speed v in `curve`, and
@@ -577,8 +728,8 @@ fn the_online_search_agrees_with_the_table_where_each_wheel_has_one_tread_point(
     // Poses 0.1 mm below the rigid contact of the table, lateral −4…4 mm, yaw 0 and ±3 mrad:
     // the table linearises the penetration about its rigid pose at zero yaw, the search
     // measures it at the pose itself; they differ by second-order terms.
-    let table = contact_searched(0.625, false);
-    let online = contact_searched(0.625, true);
+    let table = contact_searched(0.625, false, POLACH_DRY);
+    let online = contact_searched(0.625, true, POLACH_DRY);
     let velocity = crate::contact::kinematics::WheelsetVelocity {
         forward: 20.0,
         rolling: 20.0 / 0.625,
