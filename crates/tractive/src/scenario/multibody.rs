@@ -157,6 +157,10 @@ pub struct MultibodyVehicleData {
     /// Contact points from the table or searched online.
     #[serde(default)]
     pub contact_search: ContactSearch,
+    /// Yaw angles of a contact table over yaw as well as lateral position (increasing, at
+    /// least two); empty: the table at zero yaw, yaw entering the creepages only.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub contact_table_yaws_mrad: Vec<f64>,
     /// Further suspension elements between named bodies (yaw dampers, extra springs).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub elements: Vec<ElementData>,

@@ -43,6 +43,20 @@ impl YawContactTable {
         &self.yaws
     }
 
+    /// The tables, one per yaw angle of [`YawContactTable::yaws`].
+    pub fn slices(&self) -> &[ContactTable] {
+        &self.slices
+    }
+
+    /// The folds of the rigid contact nearest the centre on each side over every slice (see
+    /// [`ContactTable::folds`]): the innermost below and above (m).
+    pub fn folds(&self) -> (Option<f64>, Option<f64>) {
+        let folds: Vec<_> = self.slices.iter().map(ContactTable::folds).collect();
+        let below = folds.iter().filter_map(|f| f.0).reduce(f64::max);
+        let above = folds.iter().filter_map(|f| f.1).reduce(f64::min);
+        (below, above)
+    }
+
     /// The sample at lateral displacement y (m) and yaw ψ (rad), bilinear between the grid
     /// points; `None` outside the lateral range or the yaw range.
     pub fn at(&self, y: f64, yaw: f64) -> Option<TableSample> {

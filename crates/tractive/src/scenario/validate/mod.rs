@@ -1121,6 +1121,25 @@ mod tests {
     }
 
     #[test]
+    fn the_yaws_of_a_contact_table_increase_within_50_mrad_with_the_table() {
+        let issues = issues_of(
+            "[vehicle]\nmodel = \"multibody\"\n[vehicle.multibody]\n\
+             contact_search = \"online\"\ncontact_table_yaws_mrad = [0.0, -4.0, 80.0]\n",
+        );
+        for expected in [
+            "vehicle.multibody.contact_table_yaws_mrad: is used with contact_search = \"table\" only",
+            "vehicle.multibody.contact_table_yaws_mrad[1]: must exceed the angle before it",
+            "vehicle.multibody.contact_table_yaws_mrad[2]: must be within ±50 mrad, got 80",
+        ] {
+            assert!(issues.contains(expected), "{expected}\nnot in\n{issues}");
+        }
+        let single = issues_of(
+            "[vehicle]\nmodel = \"multibody\"\n[vehicle.multibody]\ncontact_table_yaws_mrad = [2.0]\n",
+        );
+        assert!(single.contains("needs at least two yaw angles"), "{single}");
+    }
+
+    #[test]
     fn a_bogie_held_by_neither_traction_link_nor_secondary_springs_is_refused() {
         let loose = "[vehicle]\nmodel = \"multibody\"\n\
                      [vehicle.multibody.traction_link]\nstiffness_n_per_m = 0.0\n";

@@ -150,6 +150,7 @@ pub(super) fn check(c: &mut Checker, s: &Scenario) {
         }
     }
     check_elements(c, m, s.locomotive.wheelsets);
+    check_table_yaws(c, m);
     c.positive(&format!("{p}.contact_range_mm"), m.contact_range_mm);
     if c.finite(&format!("{p}.contact_step_mm"), m.contact_step_mm)
         && !(m.contact_step_mm > 0.0 && m.contact_range_mm / m.contact_step_mm <= 2000.0)
@@ -234,6 +235,42 @@ fn check_elements(c: &mut Checker, m: &MultibodyVehicleData, wheelsets: usize) {
                     values[1],
                 );
             }
+        }
+    }
+}
+
+/// Largest yaw of a contact table (mrad): a wheelset in a 150 m curve yaws about 10 mrad.
+const MAX_TABLE_YAW_MRAD: f64 = 50.0;
+
+/// The yaw angles of a contact table over yaw: at least two, increasing, within ±50 mrad,
+/// with the table (not the online search).
+fn check_table_yaws(c: &mut Checker, m: &MultibodyVehicleData) {
+    let yaws = &m.contact_table_yaws_mrad;
+    if yaws.is_empty() {
+        return;
+    }
+    let p = "vehicle.multibody.contact_table_yaws_mrad";
+    if m.contact_search != crate::scenario::ContactSearch::Table {
+        c.fail(
+            p,
+            "is used with contact_search = \"table\" only (the online search takes each pose's yaw itself)",
+            format!("{} angles", yaws.len()),
+        );
+    }
+    if yaws.len() < 2 {
+        c.fail(p, "needs at least two yaw angles", format!("{yaws:?}"));
+    }
+    for (i, &yaw) in yaws.iter().enumerate() {
+        let path = format!("{p}[{i}]");
+        if c.finite(&path, yaw) && yaw.abs() > MAX_TABLE_YAW_MRAD {
+            c.fail(&path, "must be within ±50 mrad", yaw);
+        }
+        if i > 0 && yaw <= yaws[i - 1] {
+            c.fail(
+                &path,
+                "must exceed the angle before it (increasing yaw)",
+                yaw,
+            );
         }
     }
 }

@@ -222,7 +222,7 @@ impl Multibody {
         // The online search measures each pose itself; the table's points fold.
         let (below, above) = match contact.searches_online() {
             true => (None, None),
-            false => contact.table().folds(),
+            false => contact.folds(),
         };
         ContactWatch {
             position: layout.index(self.position),

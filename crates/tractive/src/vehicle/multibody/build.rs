@@ -8,7 +8,7 @@ use super::bump_stop::BumpStop;
 use super::suspension::Suspension;
 use super::vehicle::{MotorMounting, MultibodyVehicle, VehicleError, WheelsetDrive};
 use super::wheel_rail::WheelRail;
-use crate::contact::geometry::{ContactGeometry, ContactTable, GeometryError};
+use crate::contact::geometry::{ContactGeometry, ContactTable, GeometryError, YawContactTable};
 use crate::contact::normal::Material;
 use crate::contact::profile::{s1002, uic60, S1002Params, TrackGauge, WheelsetDims};
 use crate::contact::tangential::choice::{CreepLawChoice, CreepLawError};
@@ -199,8 +199,8 @@ fn axle_positions(centre: f64, per_bogie: usize, wheelbase: f64) -> Vec<f64> {
 }
 
 /// The contact of the scenario's wheelsets: S1002 on UIC60 1:40, standard gauge, the
-/// locomotive's wheel radius, the adhesion section's Polach law, points from the table or
-/// searched online.
+/// locomotive's wheel radius, the adhesion section's Polach law, points from the table (over
+/// yaw too, with `contact_table_yaws_mrad`) or searched online.
 fn contact(s: &Scenario, m: &MultibodyVehicleData) -> Result<WheelRail, MultibodyBuildError> {
     let radius = s.locomotive.wheel_diameter_m / 2.0;
     let wheel = s1002::wheel(&S1002Params::default())?;
@@ -221,7 +221,13 @@ fn contact(s: &Scenario, m: &MultibodyVehicleData) -> Result<WheelRail, Multibod
         s.adhesion.regularisation_speed_m_s,
     )?;
     Ok(match m.contact_search {
-        ContactSearch::Table => contact,
+        ContactSearch::Table if m.contact_table_yaws_mrad.is_empty() => contact,
+        ContactSearch::Table => {
+            let yaws: Vec<f64> = m.contact_table_yaws_mrad.iter().map(|y| y * 1e-3).collect();
+            let step = m.contact_step_mm * 1e-3;
+            let tables = YawContactTable::from_geometry(&geometry, &yaws, -range, range, step)?;
+            contact.with_yaw_table(tables)
+        }
         ContactSearch::Online => contact.with_online_search(geometry.into_owned()),
     })
 }

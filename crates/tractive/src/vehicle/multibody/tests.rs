@@ -10,8 +10,8 @@ use super::track_frame::{SteadyCurve, StraightTrack, TrackLine};
 use super::vehicle::{
     MotorMounting, MultibodyVehicle, VehicleEvaluation, VehicleLoads, VehicleState, WheelsetDrive,
 };
-use super::wheel_rail::WheelRail;
-use crate::contact::geometry::{ContactGeometry, ContactTable};
+use super::wheel_rail::{WheelRail, WheelsetWrench};
+use crate::contact::geometry::{ContactGeometry, ContactTable, YawContactTable};
 use crate::contact::normal::Material;
 use crate::contact::profile::{s1002, uic60, S1002Params, TrackGauge, WheelsetDims};
 use crate::contact::tangential::choice::{CreepLawChoice, PolachChoice, PolachSet};
@@ -29,17 +29,11 @@ const POLACH_DRY: CreepLawChoice = CreepLawChoice::Polach(PolachChoice {
 /// S1002 on UIC60 1:40, standard gauge, the given nominal radius, creep law `law`; the
 /// points from the table, or searched online.
 fn contact_searched(nominal_radius: f64, online: bool, law: CreepLawChoice) -> WheelRail {
-    let wheel = s1002::wheel(&S1002Params::default()).unwrap();
-    let rail = uic60::rail();
-    let dims = WheelsetDims {
-        nominal_rolling_radius: nominal_radius,
-        ..WheelsetDims::default()
-    };
-    let geometry = ContactGeometry::new(&wheel, &rail, &TrackGauge::default(), &dims).unwrap();
+    let geometry = placed_profiles(nominal_radius);
     let table = ContactTable::from_geometry(&geometry, -0.008, 0.008, 5e-5).unwrap();
     let contact = WheelRail::new(table, nominal_radius, Material::steel(), law, 0.01).unwrap();
     if online {
-        contact.with_online_search(geometry.into_owned())
+        contact.with_online_search(geometry)
     } else {
         contact
     }
@@ -800,4 +794,73 @@ fn the_flange_climb_ratio_is_y_over_q_over_nadals_limit() {
         ..wheel(-0.5 * q)
     };
     assert_eq!(contact.flange_climb_ratio(&tread, 0), 0.0);
+}
+
+/// S1002 on UIC60 1:40, standard gauge, the given nominal radius, placed for searches.
+fn placed_profiles(nominal_radius: f64) -> ContactGeometry<'static> {
+    let wheel = s1002::wheel(&S1002Params::default()).unwrap();
+    let rail = uic60::rail();
+    let dims = WheelsetDims {
+        nominal_rolling_radius: nominal_radius,
+        ..WheelsetDims::default()
+    };
+    ContactGeometry::new(&wheel, &rail, &TrackGauge::default(), &dims)
+        .unwrap()
+        .into_owned()
+}
+
+#[test]
+fn a_table_over_yaw_follows_the_online_search_at_a_yawed_pose() {
+    // Poses 0.1 mm below the rigid contact, lateral −4…4 mm, yaw ±3 and ±6 mrad, one tread
+    // point per wheel: the yaw moves the contact points forward and back; the zero-yaw table
+    // keeps them in the axle plane, the table over yaw takes them from the rigid contact at
+    // that yaw.
+    let flat = contact(0.625);
+    let yaws = [-0.008, -0.004, 0.0, 0.004, 0.008];
+    let tables =
+        YawContactTable::from_geometry(&placed_profiles(0.625), &yaws, -0.008, 0.008, 5e-5)
+            .unwrap();
+    let over_yaw = contact(0.625).with_yaw_table(tables.clone());
+    let online = contact_searched(0.625, true, POLACH_DRY);
+    let velocity = crate::contact::kinematics::WheelsetVelocity {
+        forward: 20.0,
+        rolling: 20.0 / 0.625,
+        lateral: 0.01,
+        ..Default::default()
+    };
+    let (mut worst_flat, mut worst_yaw, mut compared) = (0.0f64, 0.0f64, 0);
+    for i in 0..=16 {
+        let lateral = -0.004 + i as f64 * 0.0005;
+        for yaw in [-0.006, -0.003, 0.003, 0.006] {
+            let rigid = tables.at(lateral, yaw).unwrap();
+            let pose = crate::contact::geometry::WheelsetPose {
+                lateral,
+                vertical: rigid.vertical - 1e-4,
+                roll: rigid.roll,
+                yaw,
+            };
+            let reference = online.wrench(&pose, &velocity).unwrap();
+            if reference.wheels.iter().any(|w| w.patches != 1) {
+                continue;
+            }
+            compared += 1;
+            let scale = reference.wheels[0].normal_force + reference.wheels[1].normal_force;
+            // Force over ΣN, moment over ΣN times 1 m.
+            let off = |w: &WheelsetWrench| {
+                ((w.force - reference.force).norm() / scale)
+                    .max((w.moment - reference.moment).norm() / scale)
+            };
+            worst_flat = worst_flat.max(off(&flat.wrench(&pose, &velocity).unwrap()));
+            worst_yaw = worst_yaw.max(off(&over_yaw.wrench(&pose, &velocity).unwrap()));
+        }
+    }
+    println!("{compared} poses: zero-yaw table {worst_flat:.2e}, table over yaw {worst_yaw:.2e}");
+    assert!(compared > 30, "{compared} poses with one point per wheel");
+    // Measured: 9.6e-4 against 1.2e-2 (the zero-yaw table's normal forces are off by up to
+    // 2 %: it linearises the penetration about the rigid pose at zero yaw).
+    assert!(worst_yaw < 2e-3, "table over yaw off by {worst_yaw:.2e}");
+    assert!(
+        worst_flat > 5e-3,
+        "zero-yaw table off by only {worst_flat:.2e}"
+    );
 }

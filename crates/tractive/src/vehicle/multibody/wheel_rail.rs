@@ -11,6 +11,11 @@
 //! wheelset (`contact::kinematics`), and the wrench about the wheelset centre
 //! F = Σ F_k, M = Σ (P_k − C) × F_k + M_z,k n_k.
 //!
+//! With a table over yaw too ([`WheelRail::with_yaw_table`]) the sample is interpolated
+//! bilinearly in the wheelset's lateral position and yaw relative to the rails (a yaw beyond
+//! the table's range takes its outermost slice), so that the yaw moves the contact points
+//! forward and back and changes their angles and radii as the rigid contact at that yaw does.
+//!
 //! With the online search ([`WheelRail::with_online_search`]) the table only bounds the
 //! lateral range: every local minimum of the wheel–rail distance at the wheelset's own pose
 //! (lateral, vertical, roll and yaw) is a contact point with the penetration δ the search
@@ -23,7 +28,7 @@ use nalgebra::Vector3;
 
 use crate::contact::geometry::{
     ContactGeometry, ContactPoint, ContactTable, PatchKind, Side, TableSample, WheelContacts,
-    WheelsetPose, FLANGE_CONTACT_ANGLE,
+    WheelsetPose, YawContactTable, FLANGE_CONTACT_ANGLE,
 };
 use crate::contact::kinematics::{axle_direction, wheelset_centre, WheelsetVelocity};
 use crate::contact::normal::Material;
@@ -35,6 +40,8 @@ use crate::contact::tangential::{friction_power, CreepForceLaw, Creepage};
 #[derive(Clone)]
 pub struct WheelRail {
     table: ContactTable,
+    /// Tables at several yaw angles, interpolated in yaw, when the contact points follow it.
+    yaw_table: Option<Rc<YawContactTable>>,
     /// The profiles placed for a search at every evaluation, when the contact is searched online.
     online: Option<Rc<ContactGeometry<'static>>>,
     nominal_radius: f64,
@@ -135,6 +142,7 @@ impl WheelRail {
             .filter(|&limit| limit > 0.0);
         Ok(Self {
             table,
+            yaw_table: None,
             online: None,
             nominal_radius,
             material,
@@ -143,6 +151,45 @@ impl WheelRail {
             nadal_limit,
             regularisation_speed,
         })
+    }
+
+    /// The same contact, its points from `tables` at the wheelset's yaw (built from the same
+    /// profiles over the same lateral range as the zero-yaw table).
+    pub fn with_yaw_table(self, tables: YawContactTable) -> Self {
+        Self {
+            yaw_table: Some(Rc::new(tables)),
+            ..self
+        }
+    }
+
+    /// The lateral displacements at which the rigid contact folds nearest the centre, below
+    /// and above (m), over every yaw of the table ([`ContactTable::folds`]).
+    pub fn folds(&self) -> (Option<f64>, Option<f64>) {
+        match &self.yaw_table {
+            Some(tables) => tables.folds(),
+            None => self.table.folds(),
+        }
+    }
+
+    /// The table's sample at `pose`: at its lateral position and, with a yaw table, its yaw.
+    fn sample(&self, pose: &WheelsetPose) -> Option<TableSample> {
+        match &self.yaw_table {
+            None => self.table.at(pose.lateral),
+            Some(tables) => {
+                let yaws = tables.yaws();
+                let yaw = pose.yaw.clamp(yaws[0], yaws[yaws.len() - 1]);
+                let mut sample = tables.at(pose.lateral, yaw)?;
+                // The table holds each point's track x; the wheel takes its lead ahead of the
+                // axle plane, which its own yaw turns (x = −sin ψ cos φ · along the axle).
+                let (s_roll, c_roll) = sample.roll.sin_cos();
+                for k in 0..2 {
+                    let reach = sample.contact_y[k] - pose.lateral;
+                    let along = (reach - sample.rolling_radius[k] * s_roll) / c_roll;
+                    sample.contact_x[k] += yaw.sin() * c_roll * along;
+                }
+                Some(sample)
+            }
+        }
     }
 
     /// The same contact, its points searched online at every evaluation in `geometry` (the
@@ -215,7 +262,7 @@ impl WheelRail {
         pose: &WheelsetPose,
         velocity: &WheelsetVelocity,
     ) -> Result<WheelsetWrench, ContactLoss> {
-        let sample = self.table.at(pose.lateral).ok_or_else(|| {
+        let sample = self.sample(pose).ok_or_else(|| {
             let (lo, hi) = self.table.range();
             ContactLoss::BeyondTable {
                 lateral_mm: pose.lateral * 1e3,
