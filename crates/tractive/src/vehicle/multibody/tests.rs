@@ -717,6 +717,16 @@ fn in_a_steady_curve_the_rails_carry_the_uncompensated_lateral_acceleration() {
     );
 }
 
+/// A 0.625 m wheelset rolling at 20 m/s and drifting sideways at 1 cm/s.
+fn drifting_at_20_m_s() -> crate::contact::kinematics::WheelsetVelocity {
+    crate::contact::kinematics::WheelsetVelocity {
+        forward: 20.0,
+        rolling: 20.0 / 0.625,
+        lateral: 0.01,
+        ..Default::default()
+    }
+}
+
 #[test]
 fn the_online_search_agrees_with_the_table_where_each_wheel_has_one_tread_point() {
     // Poses 0.1 mm below the rigid contact of the table, lateral −4…4 mm, yaw 0 and ±3 mrad:
@@ -724,12 +734,7 @@ fn the_online_search_agrees_with_the_table_where_each_wheel_has_one_tread_point(
     // measures it at the pose itself; they differ by second-order terms.
     let table = contact_searched(0.625, false, POLACH_DRY);
     let online = contact_searched(0.625, true, POLACH_DRY);
-    let velocity = crate::contact::kinematics::WheelsetVelocity {
-        forward: 20.0,
-        rolling: 20.0 / 0.625,
-        lateral: 0.01,
-        ..Default::default()
-    };
+    let velocity = drifting_at_20_m_s();
     let mut compared = 0;
     for i in 0..=16 {
         let lateral = -0.004 + i as f64 * 0.0005;
@@ -822,12 +827,7 @@ fn a_table_over_yaw_follows_the_online_search_at_a_yawed_pose() {
             .unwrap();
     let over_yaw = contact(0.625).with_yaw_table(tables.clone());
     let online = contact_searched(0.625, true, POLACH_DRY);
-    let velocity = crate::contact::kinematics::WheelsetVelocity {
-        forward: 20.0,
-        rolling: 20.0 / 0.625,
-        lateral: 0.01,
-        ..Default::default()
-    };
+    let velocity = drifting_at_20_m_s();
     let (mut worst_flat, mut worst_yaw, mut compared) = (0.0f64, 0.0f64, 0);
     for i in 0..=16 {
         let lateral = -0.004 + i as f64 * 0.0005;
