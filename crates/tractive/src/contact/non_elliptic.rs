@@ -88,6 +88,24 @@ impl WheelPatch {
         }
     }
 
+    /// The normal force strip by strip, each strip's N_j = w_j p_j πa_j/2 along its own rail
+    /// normal n_j = (0, ∓sin γ_j, cos γ_j) at its own wheel point P_j: Σ N_j n_j and
+    /// Σ (P_j − C) × N_j n_j about `centre`, track axes (N, N·m). Across a conformal patch the
+    /// contact angle turns, so this differs from N along the reference normal.
+    pub fn normal_wrench(&self, centre: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+        let sign = self.reference.side.sign();
+        let (mut force, mut moment) = (Vector3::zeros(), Vector3::zeros());
+        for s in &self.patch.strips {
+            let sample = &self.samples[s.source];
+            let n = s.width * s.peak_pressure * 0.5 * std::f64::consts::PI * s.half_length;
+            let (sin, cos) = sample.contact_angle.sin_cos();
+            let f = Vector3::new(0.0, -sign * sin, cos) * n;
+            force += f;
+            moment += (Vector3::from(sample.position) - centre).cross(&f);
+        }
+        (force, moment)
+    }
+
     /// Wheel profile y of the deepest strip (m).
     pub fn deepest_wheel_y(&self) -> f64 {
         self.patch

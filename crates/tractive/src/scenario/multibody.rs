@@ -157,6 +157,10 @@ pub struct MultibodyVehicleData {
     /// Contact points from the table or searched online.
     #[serde(default)]
     pub contact_search: ContactSearch,
+    /// Normal contact of the online search's points: a Hertz ellipse at each span's deepest
+    /// point, or a semi-Hertzian patch over each span (online search only).
+    #[serde(default)]
+    pub contact_normal: crate::contact::normal::choice::NormalContactChoice,
     /// Yaw angles of a contact table over yaw as well as lateral position (increasing, at
     /// least two); empty: the table at zero yaw, yaw entering the creepages only.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]

@@ -1121,7 +1121,7 @@ mod tests {
     }
 
     #[test]
-    fn the_yaws_of_a_contact_table_increase_within_50_mrad_with_the_table() {
+    fn contact_table_yaws_and_the_semi_hertzian_normal_keep_their_rules() {
         let issues = issues_of(
             "[vehicle]\nmodel = \"multibody\"\n[vehicle.multibody]\n\
              contact_search = \"online\"\ncontact_table_yaws_mrad = [0.0, -4.0, 80.0]\n",
@@ -1133,6 +1133,15 @@ mod tests {
         ] {
             assert!(issues.contains(expected), "{expected}\nnot in\n{issues}");
         }
+        let table_semi = issues_of(
+            "[vehicle]\nmodel = \"multibody\"\n[vehicle.multibody]\ncontact_normal = \"semi_hertzian\"\n",
+        );
+        assert!(
+            table_semi.contains(
+                "vehicle.multibody.contact_normal: \"semi_hertzian\" needs contact_search = \"online\""
+            ),
+            "{table_semi}"
+        );
         let single = issues_of(
             "[vehicle]\nmodel = \"multibody\"\n[vehicle.multibody]\ncontact_table_yaws_mrad = [2.0]\n",
         );

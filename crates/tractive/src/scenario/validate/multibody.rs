@@ -151,6 +151,15 @@ pub(super) fn check(c: &mut Checker, s: &Scenario) {
     }
     check_elements(c, m, s.locomotive.wheelsets);
     check_table_yaws(c, m);
+    if m.contact_normal != crate::contact::normal::choice::NormalContactChoice::Hertz
+        && m.contact_search != crate::scenario::ContactSearch::Online
+    {
+        c.fail(
+            "vehicle.multibody.contact_normal",
+            "\"semi_hertzian\" needs contact_search = \"online\" (the table's points are Hertzian)",
+            "\"semi_hertzian\"",
+        );
+    }
     c.positive(&format!("{p}.contact_range_mm"), m.contact_range_mm);
     if c.finite(&format!("{p}.contact_step_mm"), m.contact_step_mm)
         && !(m.contact_step_mm > 0.0 && m.contact_range_mm / m.contact_step_mm <= 2000.0)

@@ -9,6 +9,7 @@ use super::suspension::Suspension;
 use super::vehicle::{MotorMounting, MultibodyVehicle, VehicleError, WheelsetDrive};
 use super::wheel_rail::WheelRail;
 use crate::contact::geometry::{ContactGeometry, ContactTable, GeometryError, YawContactTable};
+use crate::contact::normal::choice::{NormalContactChoice, DEFAULT_SEMI_HERTZ_STRIPS};
 use crate::contact::normal::Material;
 use crate::contact::profile::{s1002, uic60, S1002Params, TrackGauge, WheelsetDims};
 use crate::contact::tangential::choice::{CreepLawChoice, CreepLawError};
@@ -228,7 +229,15 @@ fn contact(s: &Scenario, m: &MultibodyVehicleData) -> Result<WheelRail, Multibod
             let tables = YawContactTable::from_geometry(&geometry, &yaws, -range, range, step)?;
             contact.with_yaw_table(tables)
         }
-        ContactSearch::Online => contact.with_online_search(geometry.into_owned()),
+        ContactSearch::Online => {
+            let contact = contact.with_online_search(geometry.into_owned());
+            match m.contact_normal {
+                NormalContactChoice::Hertz => contact,
+                NormalContactChoice::SemiHertzian => {
+                    contact.with_semi_hertzian_patches(DEFAULT_SEMI_HERTZ_STRIPS)
+                }
+            }
+        }
     })
 }
 

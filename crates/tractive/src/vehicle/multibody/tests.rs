@@ -864,3 +864,78 @@ fn a_table_over_yaw_follows_the_online_search_at_a_yawed_pose() {
         "zero-yaw table off by only {worst_flat:.2e}"
     );
 }
+
+#[test]
+fn semi_hertzian_patches_jump_less_than_one_hertz_point_on_a_conformal_tread() {
+    // Poses 0.1 mm below the rigid contact, lateral −2…2 mm every 10 µm: near the centre the
+    // S1002 overlaps the UIC60 over some 12 mm, where one Hertz ellipse at the search's
+    // deepest point jumps as that point moves between distance minima (by 73 kN, 33 %, at
+    // y = ±0.21 mm). The semi-Hertzian patch over the span jumps there too, by 7 %: its peak
+    // pressure comes from the displacement condition at the deepest strip, which moves from
+    // one lobe of the overlap to the other (measured, not yet cured).
+    let table = contact(0.625);
+    let hertz = contact_searched(0.625, true, POLACH_DRY);
+    let semi = contact_searched(0.625, true, POLACH_DRY).with_semi_hertzian_patches(100);
+    let velocity = drifting_at_20_m_s();
+    let (mut jump_hertz, mut jump_semi) = (0.0f64, 0.0f64);
+    let mut last: Option<(f64, f64)> = None;
+    for i in 0..=400 {
+        let lateral = -0.002 + i as f64 * 1e-5;
+        let rigid = table.table().at(lateral).unwrap();
+        let pose = crate::contact::geometry::WheelsetPose {
+            lateral,
+            vertical: rigid.vertical - 1e-4,
+            roll: rigid.roll,
+            yaw: 0.0,
+        };
+        let h = hertz.wrench(&pose, &velocity).unwrap().force.z;
+        let s = semi.wrench(&pose, &velocity).unwrap().force.z;
+        if let Some((h0, s0)) = last {
+            jump_hertz = jump_hertz.max((h - h0).abs() / h);
+            jump_semi = jump_semi.max((s - s0).abs() / s);
+        }
+        last = Some((h, s));
+    }
+    println!(
+        "largest step of ΣF_z over 10 µm: Hertz {jump_hertz:.2e}, semi-Hertzian {jump_semi:.2e}"
+    );
+    assert!(jump_hertz > 0.2, "{jump_hertz}");
+    assert!(
+        jump_semi < 0.1 && jump_semi < 0.25 * jump_hertz,
+        "{jump_semi}"
+    );
+}
+
+#[test]
+fn off_the_centre_semi_hertzian_patches_give_the_hertz_forces_of_their_tread_points() {
+    // Poses 0.1 mm below the rigid contact at 3 to 6 mm from the centre, one tread point per
+    // wheel whose overlap is nearly Hertzian: the strip-wise normal forces along their own
+    // normals and the creep forces agree with one Hertz ellipse within 1.5 % of the wheel loads
+    // (measured 1.0 %; near the centre, conformal, they differ by 9 %).
+    let table = contact(0.625);
+    let hertz = contact_searched(0.625, true, POLACH_DRY);
+    let semi = contact_searched(0.625, true, POLACH_DRY).with_semi_hertzian_patches(100);
+    let velocity = drifting_at_20_m_s();
+    for lateral in [-0.004, -0.003, 0.003, 0.004, 0.006] {
+        let rigid = table.table().at(lateral).unwrap();
+        let pose = crate::contact::geometry::WheelsetPose {
+            lateral,
+            vertical: rigid.vertical - 1e-4,
+            roll: rigid.roll,
+            yaw: 0.0,
+        };
+        let (h, s) = (
+            hertz.wrench(&pose, &velocity).unwrap(),
+            semi.wrench(&pose, &velocity).unwrap(),
+        );
+        let load = h.wheels[0].normal_force + h.wheels[1].normal_force;
+        let off = (s.force - h.force).norm() / load;
+        assert!(
+            off < 0.015,
+            "y {lateral}: {:?} against {:?}",
+            s.force,
+            h.force
+        );
+        assert!(s.wheels.iter().all(|w| w.patches == 1), "{:?}", s.wheels);
+    }
+}

@@ -20,7 +20,12 @@
 //! lateral range: every local minimum of the wheel–rail distance at the wheelset's own pose
 //! (lateral, vertical, roll and yaw) is a contact point with the penetration δ the search
 //! measures along its common normal, so a wheel touching on tread and flange at once carries
-//! two patches, each with its own Hertz force and creep forces.
+//! two patches, each with its own Hertz force and creep forces. With the semi-Hertzian
+//! normal contact ([`WheelRail::with_semi_hertzian_patches`]) each rigid-overlap span of the
+//! search is one non-elliptic patch ([`crate::contact::non_elliptic`]) instead: its normal
+//! force strip by strip, each strip's along its own normal at its own point, so a conformal
+//! tread carries its load over its whole width with the contact angle turning across it; its
+//! creep forces from the law's strip forces at the reference point.
 
 use std::rc::Rc;
 
@@ -31,6 +36,7 @@ use crate::contact::geometry::{
     WheelsetPose, YawContactTable, FLANGE_CONTACT_ANGLE,
 };
 use crate::contact::kinematics::{axle_direction, wheelset_centre, WheelsetVelocity};
+use crate::contact::non_elliptic::wheel_patches;
 use crate::contact::normal::Material;
 use crate::contact::patch::{PatchLoad, WheelsetContactModel};
 use crate::contact::tangential::choice::{CreepLawChoice, CreepLawError};
@@ -44,6 +50,8 @@ pub struct WheelRail {
     yaw_table: Option<Rc<YawContactTable>>,
     /// The profiles placed for a search at every evaluation, when the contact is searched online.
     online: Option<Rc<ContactGeometry<'static>>>,
+    /// With the online search: semi-Hertzian patches of this many strips per span, not Hertz.
+    semi_hertz_strips: Option<usize>,
     nominal_radius: f64,
     material: Material,
     choice: CreepLawChoice,
@@ -123,6 +131,9 @@ pub enum ContactLoss {
         /// Half-range of the table (mm).
         range_mm: f64,
     },
+    /// A semi-Hertzian patch could not be computed at the wheelset's pose.
+    #[error("the semi-Hertzian patch of a wheel could not be computed at the wheelset's pose")]
+    Patch,
 }
 
 impl WheelRail {
@@ -144,6 +155,7 @@ impl WheelRail {
             table,
             yaw_table: None,
             online: None,
+            semi_hertz_strips: None,
             nominal_radius,
             material,
             choice,
@@ -197,6 +209,16 @@ impl WheelRail {
     pub fn with_online_search(self, geometry: ContactGeometry<'static>) -> Self {
         Self {
             online: Some(Rc::new(geometry)),
+            ..self
+        }
+    }
+
+    /// The same contact with semi-Hertzian patches of `strips` strips per rigid-overlap span
+    /// instead of a Hertz ellipse per point (the points searched online: call after
+    /// [`WheelRail::with_online_search`]; without it the table's points stay Hertzian).
+    pub fn with_semi_hertzian_patches(self, strips: usize) -> Self {
+        Self {
+            semi_hertz_strips: Some(strips),
             ..self
         }
     }
@@ -292,9 +314,15 @@ impl WheelRail {
                     } else {
                         &contacts.right
                     };
-                    let spans = deepest_per_span(geometry, pose, side, points);
-                    let on_wheel: Vec<_> = spans.iter().map(on_the_wheel).collect();
-                    self.wheel_force(&model, on_wheel.iter(), centre)
+                    match self.semi_hertz_strips {
+                        Some(strips) => self
+                            .semi_hertzian_wheel(&model, geometry, side, points, strips, centre)?,
+                        None => {
+                            let spans = deepest_per_span(geometry, pose, side, points);
+                            let on_wheel: Vec<_> = spans.iter().map(on_the_wheel).collect();
+                            self.wheel_force(&model, on_wheel.iter(), centre)
+                        }
+                    }
                 }
             };
             wrench.force += wheel.force;
@@ -351,6 +379,64 @@ impl WheelRail {
             }
         }
         (wheel, moment)
+    }
+
+    /// One wheel's contact from the semi-Hertzian patches over the spans of its search
+    /// `points`: each patch's strip-wise normal force ([`WheelPatch::normal_wrench`]) and its
+    /// creep forces at its reference point; the most loaded patch's geometry, equivalent
+    /// ellipse and reference creepages.
+    fn semi_hertzian_wheel(
+        &self,
+        model: &WheelsetContactModel<'_>,
+        geometry: &ContactGeometry<'_>,
+        side: Side,
+        points: &WheelContacts,
+        strips: usize,
+        centre: Vector3<f64>,
+    ) -> Result<(WheelForce, Vector3<f64>), ContactLoss> {
+        let patches = wheel_patches(geometry, &model.pose, side, points, strips, &self.material)
+            .map_err(|_| ContactLoss::Patch)?;
+        let mut wheel = WheelForce::default();
+        let mut moment = Vector3::zeros();
+        let mut lead = f64::NEG_INFINITY;
+        for patch in &patches {
+            let evaluation = model.evaluate_non_elliptic(patch);
+            let normal_force = evaluation.normal_force;
+            if !(normal_force > 0.0) {
+                continue;
+            }
+            let (normal, normal_moment) = patch.normal_wrench(&centre);
+            let creep = evaluation.wrench.creep_force;
+            let arm = Vector3::from(patch.reference.position) - centre;
+            wheel.patches += 1;
+            wheel.normal_force += normal_force;
+            if patch.reference.kind == PatchKind::Flange {
+                wheel.flange_normal_force += normal_force;
+            }
+            wheel.force += normal + creep;
+            moment += normal_moment + arm.cross(&creep) + evaluation.wrench.moment;
+            wheel.friction_power += friction_power(
+                &evaluation.creep_forces,
+                &evaluation.kinematics.creepage,
+                evaluation.kinematics.reference_speed,
+            );
+            if normal_force > lead {
+                lead = normal_force;
+                let point = &patch.reference;
+                wheel.penetration = patch
+                    .patch
+                    .strips
+                    .get(patch.patch.deepest)
+                    .map_or(point.penetration, |s| -patch.samples[s.source].separation);
+                wheel.contact_angle = point.contact_angle;
+                wheel.rolling_radius = patch.rolling_radius();
+                wheel.wheel_y = patch.deepest_wheel_y();
+                wheel.rail_y = point.rail_y;
+                wheel.semi_axes = [evaluation.equivalent.0, evaluation.equivalent.1];
+                wheel.creepage = evaluation.kinematics.creepage;
+            }
+        }
+        Ok((wheel, moment))
     }
 
     /// Hertz's N = K_H δ^(3/2) of the point (N; zero for a gap or a non-Hertzian point).
