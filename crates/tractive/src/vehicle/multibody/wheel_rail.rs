@@ -402,7 +402,7 @@ impl WheelRail {
         for patch in &patches {
             let evaluation = model.evaluate_non_elliptic(patch);
             let normal_force = evaluation.normal_force;
-            if !(normal_force > 0.0) {
+            if normal_force.is_nan() || normal_force <= 0.0 {
                 continue;
             }
             let (normal, normal_moment) = patch.normal_wrench(&centre);
