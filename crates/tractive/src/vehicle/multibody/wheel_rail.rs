@@ -382,9 +382,11 @@ impl WheelRail {
     }
 
     /// One wheel's contact from the semi-Hertzian patches over the spans of its search
-    /// `points`: each patch's strip-wise normal force ([`WheelPatch::normal_wrench`]) and its
-    /// creep forces at its reference point; the most loaded patch's geometry, equivalent
-    /// ellipse and reference creepages.
+    /// `points`: each patch's strip-wise normal force ([`crate::contact::non_elliptic::WheelPatch::normal_wrench`]) and its
+    /// creep forces at its reference point; the most loaded patch's contact angle and
+    /// penetration at its deepest strip, its load-weighted rolling radius, equivalent ellipse
+    /// and reference creepages. A patch is a flange patch when its deepest strip's contact
+    /// angle is a flange's.
     fn semi_hertzian_wheel(
         &self,
         model: &WheelsetContactModel<'_>,
@@ -410,7 +412,15 @@ impl WheelRail {
             let arm = Vector3::from(patch.reference.position) - centre;
             wheel.patches += 1;
             wheel.normal_force += normal_force;
-            if patch.reference.kind == PatchKind::Flange {
+            // A flange patch is one whose deepest strip leans as steeply as a flange contact.
+            let deepest_angle = patch
+                .patch
+                .strips
+                .get(patch.patch.deepest)
+                .map_or(patch.reference.contact_angle, |s| {
+                    patch.samples[s.source].contact_angle
+                });
+            if deepest_angle.abs() >= FLANGE_CONTACT_ANGLE {
                 wheel.flange_normal_force += normal_force;
             }
             wheel.force += normal + creep;
@@ -428,7 +438,7 @@ impl WheelRail {
                     .strips
                     .get(patch.patch.deepest)
                     .map_or(point.penetration, |s| -patch.samples[s.source].separation);
-                wheel.contact_angle = point.contact_angle;
+                wheel.contact_angle = deepest_angle;
                 wheel.rolling_radius = patch.rolling_radius();
                 wheel.wheel_y = patch.deepest_wheel_y();
                 wheel.rail_y = point.rail_y;
