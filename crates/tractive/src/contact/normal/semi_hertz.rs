@@ -34,7 +34,12 @@
 //! 5. **Pressure.** p(x, η) = p₀√(g(x, η)/g_max), i.e. p = p₀√(g(η)/g_max)·√(1 − x²/a(η)²),
 //!    Hertz's distribution when h is quadratic (Kik & Piotrowski's form).
 //! 6. **Peak pressure** from Boussinesq's displacement at the deepest point (0, η₀): the total
-//!    normal displacement of both bodies there equals the interpenetration δ (Kik & Piotrowski),
+//!    normal displacement of both bodies there equals the interpenetration δ (Kik & Piotrowski);
+//!    where another lobe's crest comes within 5 % of the deepest virtual depth, the condition is
+//!    taken at the crests, weighted by how far each is above 0.95 of the deepest (ours, so that
+//!    p₀ does not jump when the deepest point moves between the lobes of a conformal overlap:
+//!    the S1002 on UIC60 1:40 near the centre jumped by 7 % of its normal force at 10 µm of
+//!    lateral motion, 0.8 % with it);
 //!    δ = (1/(πE*)) ∫∫ p/r dA with 1/E* = 2(1 − ν²)/E. The x-integral of each strip is closed,
 //!    ∫ √(1 − x²/a²)/√(x² + d²) dx = 2√(a² + d²)(K(k) − E(k))/a with k′ = d/√(a² + d²); the
 //!    logarithmic singularity of the deepest strip is integrated over its width,
@@ -245,8 +250,31 @@ struct SpanFit {
     eps_y: f64,
 }
 
+/// Lobes within this fraction of the deepest share the displacement condition (-).
+const LOBE_BLEND: f64 = 0.05;
+
+/// The compression integral of `run` where the displacement condition holds: at its deepest
+/// strip, or, where other lobes (local maxima of the virtual depth `g`) come within
+/// [`LOBE_BLEND`] of it, the mean over those lobes' crests weighted by g_i − (1 − LOBE_BLEND)·g_max,
+/// so that the peak pressure does not jump when the deepest point moves from one lobe of a
+/// conformal overlap to another.
+fn lobe_compression(run: &[PatchStrip], g: &[f64], g_max: f64) -> f64 {
+    let floor = (1.0 - LOBE_BLEND) * g_max;
+    let (mut sum, mut weights) = (0.0, 0.0);
+    for i in 0..g.len() {
+        let crest = (i == 0 || g[i] >= g[i - 1]) && (i + 1 == g.len() || g[i] > g[i + 1]);
+        let weight = g[i] - floor;
+        if crest && weight > 0.0 {
+            sum += weight * compression(run, i);
+            weights += weight;
+        }
+    }
+    sum / weights
+}
+
 /// The contiguous runs of g = h − level > 0 in `strips` (offset `start` in the input) as
-/// patches, each with p₀ from Boussinesq's condition at its deepest strip; `edges` the span's.
+/// patches, each with p₀ from Boussinesq's condition at its deepest strip (blended over lobes
+/// of nearly equal depth, [`lobe_compression`]); `edges` the span's.
 fn runs(
     strips: &[SeparationStrip],
     start: usize,
@@ -302,7 +330,7 @@ fn runs(
             edge(k - 1, (k < strips.len()).then_some(k), edges.1),
         );
         let approach = g_max + level;
-        let p0 = PI * e_star * approach / compression(&run, deepest);
+        let p0 = PI * e_star * approach / lobe_compression(&run, &virtual_depth, g_max);
         let mut normal_force = 0.0;
         for s in run.iter_mut() {
             s.peak_pressure *= p0;

@@ -866,13 +866,13 @@ fn a_table_over_yaw_follows_the_online_search_at_a_yawed_pose() {
 }
 
 #[test]
-fn semi_hertzian_patches_jump_less_than_one_hertz_point_on_a_conformal_tread() {
+fn semi_hertzian_patches_carry_a_conformal_tread_without_the_jumps_of_one_hertz_point() {
     // Poses 0.1 mm below the rigid contact, lateral −2…2 mm every 10 µm: near the centre the
     // S1002 overlaps the UIC60 over some 12 mm, where one Hertz ellipse at the search's
     // deepest point jumps as that point moves between distance minima (by 73 kN, 33 %, at
-    // y = ±0.21 mm). The semi-Hertzian patch over the span jumps there too, by 7 %: its peak
-    // pressure comes from the displacement condition at the deepest strip, which moves from
-    // one lobe of the overlap to the other (measured, not yet cured).
+    // y = ±0.21 mm). The semi-Hertzian patch over the span follows the pose within its strip
+    // discretisation (0.8 % measured); with its displacement condition at the deepest strip
+    // alone it jumped by 7 % there, where the deepest strip moves between the overlap's lobes.
     let table = contact(0.625);
     let hertz = contact_searched(0.625, true, POLACH_DRY);
     let semi = contact_searched(0.625, true, POLACH_DRY).with_semi_hertzian_patches(100);
