@@ -717,6 +717,18 @@ fn in_a_steady_curve_the_rails_carry_the_uncompensated_lateral_acceleration() {
     );
 }
 
+/// The pose at lateral `lateral` and yaw `yaw`, 0.1 mm below the rigid contact of `table`'s
+/// zero-yaw table.
+fn pressed_in(table: &WheelRail, lateral: f64, yaw: f64) -> crate::contact::geometry::WheelsetPose {
+    let rigid = table.table().at(lateral).unwrap();
+    crate::contact::geometry::WheelsetPose {
+        lateral,
+        vertical: rigid.vertical - 1e-4,
+        roll: rigid.roll,
+        yaw,
+    }
+}
+
 /// A 0.625 m wheelset rolling at 20 m/s and drifting sideways at 1 cm/s.
 fn drifting_at_20_m_s() -> crate::contact::kinematics::WheelsetVelocity {
     crate::contact::kinematics::WheelsetVelocity {
@@ -738,14 +750,8 @@ fn the_online_search_agrees_with_the_table_where_each_wheel_has_one_tread_point(
     let mut compared = 0;
     for i in 0..=16 {
         let lateral = -0.004 + i as f64 * 0.0005;
-        let rigid = table.table().at(lateral).unwrap();
         for yaw in [-0.003, 0.0, 0.003] {
-            let pose = crate::contact::geometry::WheelsetPose {
-                lateral,
-                vertical: rigid.vertical - 1e-4,
-                roll: rigid.roll,
-                yaw,
-            };
+            let pose = pressed_in(&table, lateral, yaw);
             let (a, b) = (
                 table.wrench(&pose, &velocity).unwrap(),
                 online.wrench(&pose, &velocity).unwrap(),
@@ -881,13 +887,7 @@ fn semi_hertzian_patches_carry_a_conformal_tread_without_the_jumps_of_one_hertz_
     let mut last: Option<(f64, f64)> = None;
     for i in 0..=400 {
         let lateral = -0.002 + i as f64 * 1e-5;
-        let rigid = table.table().at(lateral).unwrap();
-        let pose = crate::contact::geometry::WheelsetPose {
-            lateral,
-            vertical: rigid.vertical - 1e-4,
-            roll: rigid.roll,
-            yaw: 0.0,
-        };
+        let pose = pressed_in(&table, lateral, 0.0);
         let h = hertz.wrench(&pose, &velocity).unwrap().force.z;
         let s = semi.wrench(&pose, &velocity).unwrap().force.z;
         if let Some((h0, s0)) = last {
@@ -900,10 +900,7 @@ fn semi_hertzian_patches_carry_a_conformal_tread_without_the_jumps_of_one_hertz_
         "largest step of ΣF_z over 10 µm: Hertz {jump_hertz:.2e}, semi-Hertzian {jump_semi:.2e}"
     );
     assert!(jump_hertz > 0.2, "{jump_hertz}");
-    assert!(
-        jump_semi < 0.1 && jump_semi < 0.25 * jump_hertz,
-        "{jump_semi}"
-    );
+    assert!(jump_semi < 0.02, "{jump_semi}");
 }
 
 #[test]
@@ -917,13 +914,7 @@ fn off_the_centre_semi_hertzian_patches_give_the_hertz_forces_of_their_tread_poi
     let semi = contact_searched(0.625, true, POLACH_DRY).with_semi_hertzian_patches(100);
     let velocity = drifting_at_20_m_s();
     for lateral in [-0.004, -0.003, 0.003, 0.004, 0.006] {
-        let rigid = table.table().at(lateral).unwrap();
-        let pose = crate::contact::geometry::WheelsetPose {
-            lateral,
-            vertical: rigid.vertical - 1e-4,
-            roll: rigid.roll,
-            yaw: 0.0,
-        };
+        let pose = pressed_in(&table, lateral, 0.0);
         let (h, s) = (
             hertz.wrench(&pose, &velocity).unwrap(),
             semi.wrench(&pose, &velocity).unwrap(),
