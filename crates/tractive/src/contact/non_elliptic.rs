@@ -108,10 +108,14 @@ impl WheelPatch {
 
     /// Wheel profile y of the deepest strip (m).
     pub fn deepest_wheel_y(&self) -> f64 {
-        self.patch
-            .strips
-            .get(self.patch.deepest)
-            .map_or(self.reference.wheel_y, |s| self.samples[s.source].wheel_y)
+        self.deepest_sample()
+            .map_or(self.reference.wheel_y, |s| s.wheel_y)
+    }
+
+    /// The separation sample of the deepest strip, `None` for a patch without strips.
+    pub fn deepest_sample(&self) -> Option<&SeparationSample> {
+        let strip = self.patch.strips.get(self.patch.deepest)?;
+        self.samples.get(strip.source)
     }
 }
 

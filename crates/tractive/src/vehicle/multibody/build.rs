@@ -76,21 +76,41 @@ fn body(name: String, kind: BodyKind, data: &BodyData, extra_kg: f64, x: f64) ->
     )
 }
 
-/// An element of `spring` named `name` joining `a` to `b` at the point (x, y, spring height).
-fn element(name: String, a: usize, b: usize, x: f64, y: f64, spring: &SpringDamper) -> Suspension {
+/// An element named `name` joining `a` to `b` at `point` (vehicle axes) with springs of
+/// `stiffness` and dampers of `damping` along x, y, z, nothing else.
+fn element_at(
+    name: String,
+    a: usize,
+    b: usize,
+    point: [f64; 3],
+    stiffness: [f64; 3],
+    damping: [f64; 3],
+) -> Suspension {
     Suspension {
         name,
         body_a: a,
         body_b: b,
-        point: Vector3::new(x, y, spring.height_m),
-        stiffness: Vector3::from(spring.stiffness_n_per_m),
-        damping: Vector3::from(spring.damping_n_s_per_m),
+        point: Vector3::from(point),
+        stiffness: Vector3::from(stiffness),
+        damping: Vector3::from(damping),
         rotational_stiffness: Vector3::zeros(),
         rotational_damping: Vector3::zeros(),
         bump_stop: None,
         preload: Vector3::zeros(),
         moment_preload: Vector3::zeros(),
     }
+}
+
+/// An element of `spring` named `name` joining `a` to `b` at the point (x, y, spring height).
+fn element(name: String, a: usize, b: usize, x: f64, y: f64, spring: &SpringDamper) -> Suspension {
+    element_at(
+        name,
+        a,
+        b,
+        [x, y, spring.height_m],
+        spring.stiffness_n_per_m,
+        spring.damping_n_s_per_m,
+    )
 }
 
 /// A left and a right element of `spring` joining `a` to `b` at x.
@@ -104,20 +124,9 @@ fn pair(name: &str, a: usize, b: usize, x: f64, spring: &SpringDamper) -> [Suspe
 /// The turning restraint of bogie `b` (frame body `frame`, centred at x) against the carbody.
 fn bogie_restraint(m: &MultibodyVehicleData, b: usize, frame: usize, x: f64) -> Option<Suspension> {
     let r = m.bogie_restraint.as_ref()?;
-    let none = SpringDamper {
-        lateral_semi_spacing_m: 0.0,
-        height_m: m.secondary.height_m,
-        stiffness_n_per_m: [0.0; 3],
-        damping_n_s_per_m: [0.0; 3],
-    };
-    let mut e = element(
-        format!("bogie restraint {}", b + 1),
-        0,
-        frame,
-        x,
-        0.0,
-        &none,
-    );
+    let point = [x, 0.0, m.secondary.height_m];
+    let name = format!("bogie restraint {}", b + 1);
+    let mut e = element_at(name, 0, frame, point, [0.0; 3], [0.0; 3]);
     e.rotational_stiffness = Vector3::from(r.stiffness_nm_per_rad);
     e.rotational_damping = Vector3::from(r.damping_nm_s_per_rad);
     Some(e)
@@ -126,20 +135,9 @@ fn bogie_restraint(m: &MultibodyVehicleData, b: usize, frame: usize, x: f64) -> 
 /// The lateral bump stop of bogie `b` (frame body `frame`, centred at x) against the carbody.
 fn bump_stop(m: &MultibodyVehicleData, b: usize, frame: usize, x: f64) -> Option<Suspension> {
     let stop = m.lateral_bump_stop.as_ref()?;
-    let none = SpringDamper {
-        lateral_semi_spacing_m: 0.0,
-        height_m: stop.height_m,
-        stiffness_n_per_m: [0.0; 3],
-        damping_n_s_per_m: [0.0; 3],
-    };
-    let mut e = element(
-        format!("lateral bump stop {}", b + 1),
-        0,
-        frame,
-        x,
-        0.0,
-        &none,
-    );
+    let point = [x, 0.0, stop.height_m];
+    let name = format!("lateral bump stop {}", b + 1);
+    let mut e = element_at(name, 0, frame, point, [0.0; 3], [0.0; 3]);
     e.bump_stop = Some(BumpStop {
         clearance: stop.free_play_mm * 1e-3,
         curve: stop
@@ -169,18 +167,13 @@ fn listed_elements(
         .iter()
         .enumerate()
         .map(|(index, e)| {
-            let [x, y, z] = e.point_m;
-            let spring = SpringDamper {
-                lateral_semi_spacing_m: 0.0,
-                height_m: z,
-                stiffness_n_per_m: e.stiffness_n_per_m,
-                damping_n_s_per_m: e.damping_n_s_per_m,
-            };
             let (a, b) = (
                 index_of(index, &e.between[0])?,
                 index_of(index, &e.between[1])?,
             );
-            let mut element = element(e.name.clone(), a, b, x, y, &spring);
+            let name = e.name.clone();
+            let (k, c) = (e.stiffness_n_per_m, e.damping_n_s_per_m);
+            let mut element = element_at(name, a, b, e.point_m, k, c);
             element.rotational_stiffness = Vector3::from(e.rotational_stiffness_nm_per_rad);
             element.rotational_damping = Vector3::from(e.rotational_damping_nm_s_per_rad);
             Ok(element)
@@ -286,14 +279,10 @@ pub fn from_scenario(s: &Scenario) -> Result<MultibodyVehicle, MultibodyBuildErr
             centre,
             &m.secondary,
         ));
-        let link = SpringDamper {
-            lateral_semi_spacing_m: 0.0,
-            height_m: m.traction_link.height_m,
-            stiffness_n_per_m: [m.traction_link.stiffness_n_per_m, 0.0, 0.0],
-            damping_n_s_per_m: [0.0; 3],
-        };
+        let link = [m.traction_link.stiffness_n_per_m, 0.0, 0.0];
+        let point = [centre, 0.0, m.traction_link.height_m];
         let name = format!("traction link {}", b + 1);
-        elements.push(element(name, 0, frame, centre, 0.0, &link));
+        elements.push(element_at(name, 0, frame, point, link, [0.0; 3]));
         elements.extend(bogie_restraint(m, b, frame, centre));
         elements.extend(bump_stop(m, b, frame, centre));
         for x in axle_positions(centre, per_bogie, m.bogie_wheelbase_m) {

@@ -413,13 +413,8 @@ impl WheelRail {
             wheel.patches += 1;
             wheel.normal_force += normal_force;
             // A flange patch is one whose deepest strip leans as steeply as a flange contact.
-            let deepest_angle = patch
-                .patch
-                .strips
-                .get(patch.patch.deepest)
-                .map_or(patch.reference.contact_angle, |s| {
-                    patch.samples[s.source].contact_angle
-                });
+            let deepest = patch.deepest_sample();
+            let deepest_angle = deepest.map_or(patch.reference.contact_angle, |s| s.contact_angle);
             if deepest_angle.abs() >= FLANGE_CONTACT_ANGLE {
                 wheel.flange_normal_force += normal_force;
             }
@@ -433,11 +428,7 @@ impl WheelRail {
             if normal_force > lead {
                 lead = normal_force;
                 let point = &patch.reference;
-                wheel.penetration = patch
-                    .patch
-                    .strips
-                    .get(patch.patch.deepest)
-                    .map_or(point.penetration, |s| -patch.samples[s.source].separation);
+                wheel.penetration = deepest.map_or(point.penetration, |s| -s.separation);
                 wheel.contact_angle = deepest_angle;
                 wheel.rolling_radius = patch.rolling_radius();
                 wheel.wheel_y = patch.deepest_wheel_y();
