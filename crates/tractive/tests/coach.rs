@@ -86,8 +86,9 @@ fn on_irregular_track_the_held_coach_balances_the_holding_and_the_rails_work() {
 
 #[test]
 fn pressed_past_its_flange_in_a_tight_curve_the_coach_stops_and_names_the_cause() {
-    // R300 with 100 mm of cant at 80 km/h: 0.99 m/s² uncompensated, the leading wheelsets on
-    // their flanges and beyond the fold of the rigid contact of S1002 on UIC60 1:40.
+    // R300 with 100 mm of cant at 110 km/h: 2.1 m/s² uncompensated, the leading wheelsets
+    // pressed beyond the fold of the rigid contact of S1002 on UIC60 1:40 (6.30 mm for the
+    // coach's wheels). At 80 km/h (0.99 m/s²) they run on their flange roots at 6.26 mm.
     let text = include_str!("../../../scenarios/coach_mbench_straight.toml");
     let vehicle = &text[..text.find("[[track.segments]]").expect("a track")];
     let curve = "\
@@ -106,7 +107,7 @@ curve_hand = \"left\"
 cant_mm = 100.0
 ";
     let set = [
-        "vehicle.held_speed_kmh=80".to_string(),
+        "vehicle.held_speed_kmh=110".to_string(),
         "simulation.duration_s=12".to_string(),
     ];
     let s = Scenario::from_sources(

@@ -20,7 +20,7 @@ use crate::sim::states::{Derivatives, StateDeclarations, StateId, StateLayout, S
 use crate::track::geometry::TrackGeometry;
 use crate::track::GRAVITY;
 use crate::train::RunningResistance;
-use crate::vehicle::multibody::body::{BodyKind, PITCH, X, Y, Z};
+use crate::vehicle::multibody::body::{BodyKind, PITCH, X, Y};
 use crate::vehicle::multibody::track_frame::TrackLine;
 use crate::vehicle::multibody::{MultibodyVehicle, VehicleEvaluation, VehicleLoads, VehicleState};
 
@@ -277,35 +277,16 @@ impl Multibody {
         }
     }
 
-    /// Σ m_i (v + ẋ_i)(v̇ + ẍ_i) + m ẏÿ + m żz̈ + Σ I θ̇θ̈ (W): the rate of the bodies'
-    /// kinetic energy, with the gravity and spring potential rates.
+    /// The rate of the bodies' kinetic and gravitational energy (see
+    /// `MultibodyVehicle::body_energy_rate`) and of the springs' potential (W).
     fn storage_rate(&self) -> f64 {
-        let (v, v_dot) = (self.state.v, self.evaluation.acceleration);
-        let mut rate = 0.0;
-        for ((body, b), r) in self
-            .vehicle
-            .bodies()
-            .iter()
-            .zip(&self.state.bodies)
-            .zip(&self.evaluation.rates)
-        {
-            if body.kind == BodyKind::Guided {
-                continue;
-            }
-            let m = body.mass;
-            rate += m * (v + b.u[X]) * (v_dot + r.u[X]);
-            rate += m * (b.u[1] * r.u[1] + b.u[Z] * r.u[Z]);
-            rate += m * GRAVITY * b.u[Z];
-            for (k, inertia) in (3..6).zip(body.inertia.iter()) {
-                rate += inertia * b.u[k] * r.u[k];
-            }
-        }
-        rate + self
-            .evaluation
-            .elements
-            .iter()
-            .map(|e| e.storage_rate)
-            .sum::<f64>()
+        self.vehicle.body_energy_rate(&self.state, &self.evaluation)
+            + self
+                .evaluation
+                .elements
+                .iter()
+                .map(|e| e.storage_rate)
+                .sum::<f64>()
     }
 }
 
@@ -454,32 +435,8 @@ impl Component for Multibody {
 
     fn stored_energy(&self, _ctx: &Context, y: &StateView, _ports: &Ports) -> f64 {
         let v = y.get(self.speed);
-        let mut energy = 0.5 * self.lumped.map_or(0.0, |t| t.inertial_mass) * v * v;
-        for ((body, slots), rest) in self
-            .vehicle
-            .bodies()
-            .iter()
-            .zip(&self.slots)
-            .zip(&self.rest.bodies)
-        {
-            if body.kind == BodyKind::Guided {
-                continue;
-            }
-            let mut q = rest.q;
-            let mut u = [0.0; 6];
-            for &(k, qs, us) in slots {
-                if let Some(qs) = qs {
-                    q[k] = y.get(qs);
-                }
-                u[k] = y.get(us);
-            }
-            let m = body.mass;
-            energy += 0.5 * m * ((v + u[X]).powi(2) + u[1] * u[1] + u[Z] * u[Z]);
-            energy += m * GRAVITY * q[Z];
-            for (k, inertia) in (3..6).zip(body.inertia.iter()) {
-                energy += 0.5 * inertia * u[k] * u[k];
-            }
-        }
+        let energy = 0.5 * self.lumped.map_or(0.0, |t| t.inertial_mass) * v * v
+            + self.vehicle.body_energy(&self.state, &self.evaluation);
         energy
             + self
                 .vehicle

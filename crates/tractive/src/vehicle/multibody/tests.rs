@@ -3,7 +3,7 @@
 
 use nalgebra::{DMatrix, Vector3};
 
-use super::body::{BodyKind, BodyState, RigidBody, PITCH, ROLL, Y, YAW, Z};
+use super::body::{BodyKind, BodyState, RigidBody, PITCH, ROLL, X, Y, YAW, Z};
 use super::statics::settle;
 use super::suspension::Suspension;
 use super::track_frame::{SteadyCurve, StraightTrack, TrackLine};
@@ -11,7 +11,8 @@ use super::vehicle::{
     MotorMounting, MultibodyVehicle, VehicleEvaluation, VehicleLoads, VehicleState, WheelsetDrive,
 };
 use super::wheel_rail::{WheelRail, WheelsetWrench};
-use crate::contact::geometry::{ContactGeometry, ContactTable, YawContactTable};
+use crate::contact::geometry::{ContactGeometry, ContactTable, WheelsetPose, YawContactTable};
+use crate::contact::kinematics::axle_direction;
 use crate::contact::normal::Material;
 use crate::contact::profile::{s1002, uic60, S1002Params, TrackGauge, WheelsetDims};
 use crate::contact::tangential::choice::{CreepLawChoice, PolachChoice, PolachSet};
@@ -929,4 +930,72 @@ fn off_the_centre_semi_hertzian_patches_give_the_hertz_forces_of_their_tread_poi
         );
         assert!(s.wheels.iter().all(|w| w.patches == 1), "{:?}", s.wheels);
     }
+}
+
+#[test]
+fn in_a_steady_curve_the_rails_do_on_each_wheelset_the_work_its_creep_dissipates() {
+    // R = 1000 m without cant at 60 km/h: the leading wheelsets run out to the flange root
+    // and yaw. The rails, fixed in space, do on a wheelset the work F·v_C + M·Ω of their
+    // wrench about its centre C (Ω = ω a + φ̇ e_x + (ψ̇ + κv) e_z, a the yawed and rolled
+    // axle), and that must be minus the friction power of its contacts: the normal forces do
+    // no work (a yawed wheel touches ahead of its axle plane) and the spin takes the torque
+    // about its axle.
+    let curve = SteadyCurve {
+        curvature: 1.0 / 1000.0,
+        cant_angle: 0.0,
+    };
+    let v = 60.0 / 3.6;
+    let mut vehicle = eu07(0.0);
+    vehicle.hold_speed();
+    let mut state = settle(&mut vehicle, &curve, 0.0).unwrap();
+    state.v = v;
+    for &w in vehicle.wheelsets() {
+        state.bodies[w].u[PITCH] = v / vehicle.contact().centred_rolling_radius();
+    }
+    let mut system = Packed::new(&vehicle, &curve);
+    let mut y = system.pack(&state);
+    let mut solver = Integrator::new(y.len(), SolverOptions::default()).unwrap();
+    let mut t = 0.0;
+    advance(&mut solver, &mut system, &mut t, &mut y, 4.0);
+    let mut dy = vec![0.0; y.len()];
+    system.rhs(t, &y, &mut dy);
+    let state = system.unpack(&y);
+    let mut flanging = 0;
+    for (j, &w) in vehicle.wheelsets().iter().enumerate() {
+        let b = &state.bodies[w];
+        let c = &system.out.contacts[j];
+        let velocity = Vector3::new(
+            v * (1.0 - curve.curvature * b.q[Y]) + b.u[X],
+            b.u[Y],
+            b.u[Z],
+        );
+        let axle = axle_direction(&WheelsetPose {
+            lateral: 0.0,
+            vertical: 0.0,
+            roll: b.q[ROLL],
+            yaw: b.q[YAW],
+        });
+        let omega =
+            axle * b.u[PITCH] + Vector3::new(b.u[ROLL], 0.0, b.u[YAW] + curve.curvature * v);
+        let work = c.force.dot(&velocity) + c.moment.dot(&omega);
+        let friction: f64 = c.wheels.iter().map(|w| w.friction_power).sum();
+        println!(
+            "wheelset {}: y {:.2} mm, yaw {:.3} mrad, roll {:.3} mrad: rails' work {work:.1} W, \
+             friction {friction:.1} W",
+            j + 1,
+            b.q[Y] * 1e3,
+            b.q[YAW] * 1e3,
+            b.q[ROLL] * 1e3
+        );
+        if c.wheels.iter().any(|w| w.contact_angle.abs() > 0.2) {
+            flanging += 1;
+        }
+        assert!(friction > 100.0, "wheelset {}: {friction} W", j + 1);
+        assert!(
+            (work + friction).abs() < 2e-3 * friction,
+            "wheelset {}: the rails do {work:.1} W, the contacts dissipate {friction:.1} W",
+            j + 1
+        );
+    }
+    assert!(flanging >= 1, "no wheel at its flange root");
 }

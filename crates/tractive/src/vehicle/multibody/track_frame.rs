@@ -146,16 +146,17 @@ impl RelativeFrame {
 /// What a frame moving along the track at speed v adds to the bodies that ride in it.
 ///
 /// The frame turns at ω_f = v τ with τ = (φ_t′, κ sin φ_t, κ cos φ_t) (frame axes), so its
-/// angular acceleration is α_f = v̇ τ + v² κ′ (0, sin φ_t, cos φ_t) (the cant's second
-/// derivative, non-zero only at the ends of linear ramps, is left out), and its origin
-/// accelerates at a_O = (v̇, v² κ cos φ_t, −v² κ sin φ_t).
+/// angular acceleration is α_f = v̇ τ + v² (κ′ (0, sin φ_t, cos φ_t) + κ φ_t′ (0, cos φ_t,
+/// −sin φ_t)) (the cant's second derivative, non-zero only at the ends of linear ramps, is
+/// left out), and its origin accelerates at a_O = (v̇, v² κ cos φ_t, −v² κ sin φ_t).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FrameMotion {
     /// Turning rate per unit speed τ (rad/m).
     turn: Vector3<f64>,
     /// Angular velocity ω_f = v τ (rad/s).
     pub angular_velocity: Vector3<f64>,
-    /// The part of α_f independent of v̇, v² κ′ (0, sin φ_t, cos φ_t) (rad/s²).
+    /// The part of α_f independent of v̇, v² (κ′ (0, sin φ_t, cos φ_t) + κ φ_t′ (0, cos φ_t,
+    /// −sin φ_t)) (rad/s²).
     steady_angular_acceleration: Vector3<f64>,
     /// The part of a_O independent of v̇, (0, v² κ cos φ_t, −v² κ sin φ_t) (m/s²).
     steady_origin_acceleration: Vector3<f64>,
@@ -173,7 +174,9 @@ impl FrameMotion {
         FrameMotion {
             turn,
             angular_velocity: turn * v,
-            steady_angular_acceleration: Vector3::new(0.0, s, c) * (v * v * point.curvature_rate),
+            steady_angular_acceleration: (Vector3::new(0.0, s, c) * point.curvature_rate
+                + Vector3::new(0.0, c, -s) * (k * point.cant_rate))
+                * (v * v),
             steady_origin_acceleration: Vector3::new(0.0, v * v * k * c, -v * v * k * s),
             gravity: Vector3::new(-point.gradient, -s, -c) * GRAVITY,
         }

@@ -9,7 +9,8 @@ use super::suspension::{Attachment, ElementLoad, Suspension};
 use super::track_frame::{FrameMotion, FramePoint, RelativeFrame, TrackLine};
 use super::wheel_rail::{ContactLoss, WheelRail, WheelsetWrench};
 use crate::contact::geometry::WheelsetPose;
-use crate::contact::kinematics::WheelsetVelocity;
+use crate::contact::kinematics::{axle_direction, WheelsetVelocity};
+use crate::track::GRAVITY;
 
 /// How a motor's reaction reaches the bogie frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -346,6 +347,94 @@ impl MultibodyVehicle {
         )
     }
 
+    /// Kinetic and gravitational energy of the bodies in `state`, on the frames of the
+    /// evaluation `out` at that state: Σ ½ m |v e_x + ω_f × ρ + ρ̇|² + ½ Σ_k I_k (ω_f,k + θ̇_k)²
+    /// (a wheelset's spin without ω_f,y, as its equation has no α_f,y) + m g (sin φ_t ρ_y +
+    /// cos φ_t ρ_z), ρ the centre in its frame; the gradient's share is the gradient work
+    /// (J).
+    pub fn body_energy(&self, state: &VehicleState, out: &VehicleEvaluation) -> f64 {
+        self.free_bodies(out)
+            .map(|(i, motion, point)| {
+                let body = &self.bodies[i];
+                let (rho, rho_dot) = self.centre(i, state);
+                let absolute = self.absolute_velocity(state.v, motion, &rho, &rho_dot);
+                let spin = self.absolute_rates(i, state, motion);
+                let (s, c) = point.cant_angle.sin_cos();
+                0.5 * body.mass * absolute.norm_squared()
+                    + 0.5 * body.inertia.component_mul(&spin).dot(&spin)
+                    + body.mass * GRAVITY * (s * rho.y + c * rho.z)
+            })
+            .sum()
+    }
+
+    /// The rate of [`Self::body_energy`] from the accelerations of `out`: Σ m v_a·(v̇ e_x +
+    /// α_f × ρ + ω_f × ρ̇ + ρ̈) + Σ_k I_k (ω_f,k + θ̇_k)(α_f,k + θ̈_k) + m g (φ̇_t (cos φ_t ρ_y −
+    /// sin φ_t ρ_z) + sin φ_t ρ̇_y + cos φ_t ρ̇_z), φ̇_t = φ_t′ v (W).
+    pub fn body_energy_rate(&self, state: &VehicleState, out: &VehicleEvaluation) -> f64 {
+        let (v, v_dot) = (state.v, out.acceleration);
+        self.free_bodies(out)
+            .map(|(i, motion, point)| {
+                let body = &self.bodies[i];
+                let b = &state.bodies[i];
+                let r = &out.rates[i];
+                let (rho, rho_dot) = self.centre(i, state);
+                let absolute = self.absolute_velocity(v, motion, &rho, &rho_dot);
+                let alpha = motion.angular_acceleration(v_dot);
+                let relative_acceleration = Vector3::new(r.u[X], r.u[Y], r.u[Z]);
+                let acceleration = Vector3::new(v_dot, 0.0, 0.0)
+                    + alpha.cross(&rho)
+                    + motion.angular_velocity.cross(&rho_dot)
+                    + relative_acceleration;
+                let spin = self.absolute_rates(i, state, motion);
+                let mut spin_rate = alpha + Vector3::new(r.u[ROLL], r.u[PITCH], r.u[YAW]);
+                if body.kind == BodyKind::Wheelset {
+                    spin_rate.y = r.u[PITCH];
+                }
+                let (s, c) = point.cant_angle.sin_cos();
+                let cant_rate = point.cant_rate * v;
+                let climb = cant_rate * (c * rho.y - s * rho.z) + s * b.u[Y] + c * b.u[Z];
+                body.mass * absolute.dot(&acceleration)
+                    + body.inertia.component_mul(&spin).dot(&spin_rate)
+                    + body.mass * GRAVITY * climb
+            })
+            .sum()
+    }
+
+    /// The bodies with coordinates of their own, with their frames' motion and track point.
+    fn free_bodies<'a>(
+        &'a self,
+        out: &'a VehicleEvaluation,
+    ) -> impl Iterator<Item = (usize, &'a FrameMotion, &'a FramePoint)> + 'a {
+        out.motions
+            .iter()
+            .zip(&out.frames)
+            .enumerate()
+            .filter(|(i, _)| self.bodies[*i].kind != BodyKind::Guided)
+            .map(|(i, (motion, point))| (i, motion, point))
+    }
+
+    /// Velocity of a centre at ρ moving at ρ̇ in a frame whose origin runs at v along x:
+    /// v e_x + ω_f × ρ + ρ̇ (frame axes, m/s).
+    fn absolute_velocity(
+        &self,
+        v: f64,
+        motion: &FrameMotion,
+        rho: &Vector3<f64>,
+        rho_dot: &Vector3<f64>,
+    ) -> Vector3<f64> {
+        Vector3::new(v, 0.0, 0.0) + motion.angular_velocity.cross(rho) + rho_dot
+    }
+
+    /// Angular velocity of body i, ω_f + (φ̇, θ̇, ψ̇), a wheelset's spin without ω_f,y (rad/s).
+    fn absolute_rates(&self, i: usize, state: &VehicleState, motion: &FrameMotion) -> Vector3<f64> {
+        let b = &state.bodies[i];
+        let mut rates = motion.angular_velocity + Vector3::new(b.u[ROLL], b.u[PITCH], b.u[YAW]);
+        if self.bodies[i].kind == BodyKind::Wheelset {
+            rates.y = b.u[PITCH];
+        }
+        rates
+    }
+
     /// v̇ and the holding force H from the reference body's x-equation
     /// m (v̇ + a_t,x) = F_x − R − P − m_t v̇ + H (a_t,x linear in v̇, P the coupler pull, m_t a
     /// lumped train): H = 0 for a free vehicle, v̇ = 0 for one held at speed; both zero
@@ -454,7 +543,10 @@ impl MultibodyVehicle {
             let (force, moment) = &mut out.wrenches[w];
             *force += wrench.force;
             *moment += wrench.moment;
-            out.contact_torque.push(wrench.moment.y);
+            // The spin turns about the axle, so the rails' torque on it is M·a, whose power
+            // M·a ω is the one the contact's slip velocities take from the spin.
+            out.contact_torque
+                .push(wrench.moment.dot(&axle_direction(&pose)));
             out.contacts.push(wrench);
         }
     }
@@ -524,7 +616,8 @@ impl MultibodyVehicle {
                 let spin = b.u[PITCH];
                 let yaw_rate = b.u[YAW] + motion.angular_velocity.z;
                 rates.u[ROLL] = (moment.x + inertia.y * spin * yaw_rate) / inertia.x - alpha.x;
-                rates.u[YAW] = (moment.z - inertia.y * spin * b.u[ROLL]) / inertia.z - alpha.z;
+                let roll_rate = b.u[ROLL] + motion.angular_velocity.x;
+                rates.u[YAW] = (moment.z - inertia.y * spin * roll_rate) / inertia.z - alpha.z;
                 rates.u[PITCH] = (torque + out.contact_torque[j]) / (inertia.y + attached);
             }
             _ => {

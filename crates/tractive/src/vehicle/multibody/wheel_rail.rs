@@ -186,7 +186,21 @@ impl WheelRail {
     /// The table's sample at `pose`: at its lateral position and, with a yaw table, its yaw.
     fn sample(&self, pose: &WheelsetPose) -> Option<TableSample> {
         match &self.yaw_table {
-            None => self.table.at(pose.lateral),
+            None => {
+                let mut sample = self.table.at(pose.lateral)?;
+                // The zero-yaw table's points lie in the axle plane; a yawed wheel touches
+                // where its surface normal has no x part, as the rail's has none: ahead of
+                // that plane by the lead x_c = a_x r n_y / n_z (a_x = −sin ψ cos φ the
+                // axle's x part, n_y, n_z the rail normal's), so that the wheel's material
+                // velocity there has no normal part and the normal force does no work.
+                let a_x = -pose.yaw.sin() * pose.roll.cos();
+                for (k, side) in [Side::Left, Side::Right].into_iter().enumerate() {
+                    let lean = -side.sign() * sample.contact_angle[k].sin();
+                    sample.contact_x[k] =
+                        a_x * sample.rolling_radius[k] * lean / sample.contact_angle[k].cos();
+                }
+                Some(sample)
+            }
             Some(tables) => {
                 let yaws = tables.yaws();
                 let yaw = pose.yaw.clamp(yaws[0], yaws[yaws.len() - 1]);
