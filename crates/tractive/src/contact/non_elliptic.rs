@@ -374,7 +374,9 @@ mod tests {
     use crate::contact::geometry::WheelLoads;
     use crate::contact::kinematics::WheelsetVelocity;
     use crate::contact::normal::HertzEllipse;
+    use crate::contact::patch::PatchLoad;
     use crate::contact::profile::{s1002, uic60, Profile, S1002Params, TrackGauge, WheelsetDims};
+    use crate::contact::tangential::exact::ExactTangential;
     use crate::contact::tangential::fastsim::{Fastsim, TractionBound};
 
     const MU: f64 = 0.3;
@@ -447,8 +449,9 @@ mod tests {
         // Pure rolling of the patch: ω = V/r with r its load-weighted rolling radius. In the
         // linear limit (no saturation, μ = 10) the strips' opposite longitudinal forces cancel
         // to 1e-4 of μN; at μ = 0.3 the lightly loaded strips of the shallow lobe and the neck
-        // slide partly and the net is 2.6 % of μN (FASTSIM's partial slip), above the 1 % that
-        // issue 8 asks of an exact solver.
+        // slide partly and the net is 2.2 % of μN (FASTSIM's partial slip), above the 1 % that
+        // issue 8 asks; the exact reference nets +1.25 % here (see
+        // fastsim_strips_on_the_combined_patch_against_the_exact_reference).
         let (w, r) = profiles();
         let g =
             ContactGeometry::new(&w, &r, &TrackGauge::default(), &WheelsetDims::default()).unwrap();
@@ -585,5 +588,191 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// The combined left patch of the centred wheelset carrying 10 kN (semi-Hertzian balance).
+    fn centred_patch(g: &ContactGeometry) -> (WheelsetPose, WheelPatch) {
+        let (pose, [mut found, _]) = semi_loaded(g, 0.0);
+        assert_eq!(found.len(), 1, "{found:?}");
+        (pose, found.remove(0))
+    }
+
+    /// Exact forces on the combined patch rolling freely on `rolling`, on a `grid` (x, y) grid.
+    fn exact_on_patch(
+        pose: WheelsetPose,
+        p: &WheelPatch,
+        rolling: f64,
+        grid: (usize, usize),
+    ) -> CreepForces {
+        let strips = model(pose, rolling).patch_strips(p);
+        ExactTangential::new(Material::steel(), MU, grid.0, grid.1)
+            .solve_strips(&strips.as_strip_patch())
+            .unwrap()
+            .forces
+    }
+
+    /// FASTSIM strip by strip on the combined patch rolling freely on `rolling`.
+    fn fastsim_on_patch(pose: WheelsetPose, p: &WheelPatch, rolling: f64) -> CreepForces {
+        model(pose, rolling).evaluate_non_elliptic(p).creep_forces
+    }
+
+    /// Net Fx of the Hertz contacts at the Hertz balance, rolling on `rolling`: FASTSIM, and
+    /// exact on a `grid` × `grid` ellipse, with their normal forces.
+    fn hertz_net(g: &ContactGeometry, rolling: f64, grid: usize) -> (f64, f64, Vec<f64>) {
+        let (pose, contacts) = loaded(g, 0.0);
+        let exact = ExactTangential::new(Material::steel(), MU, grid, grid);
+        let (mut fastsim, mut reference, mut loads) = (0.0, 0.0, Vec::new());
+        for c in contacts.iter() {
+            let e = model(pose, rolling).evaluate(c, None);
+            if let PatchLoad::Loaded(l) = e.load {
+                fastsim += l.creep_forces.fx;
+                let ellipse = ContactPatch::from_ellipse(&l.ellipse, l.normal_force);
+                reference += exact
+                    .solve(&ellipse, &e.kinematics.creepage)
+                    .unwrap()
+                    .forces
+                    .fx;
+                loads.push(l.normal_force);
+            }
+        }
+        (fastsim, reference, loads)
+    }
+
+    /// Radius of free rolling at which `net(r)` vanishes, by the secant method from `r1`, `r2`
+    /// to |net| < `tolerance` (m).
+    fn free_rolling_radius(
+        mut net: impl FnMut(f64) -> f64,
+        (mut r1, mut r2): (f64, f64),
+        tolerance: f64,
+    ) -> f64 {
+        let (mut f1, mut f2) = (net(r1), net(r2));
+        for _ in 0..8 {
+            if f2.abs() < tolerance {
+                break;
+            }
+            let r = r2 - f2 * (r2 - r1) / (f2 - f1);
+            (r1, f1) = (r2, f2);
+            (r2, f2) = (r, net(r));
+        }
+        r2
+    }
+
+    #[test]
+    fn fastsim_strips_on_the_combined_patch_against_the_exact_reference() {
+        // The centred two-point wheel rolling on its load-weighted radius, exact on 12 × (one
+        // column per strip). Measured (exact_net_force_on_the_combined_patch_table): exact Fx
+        // +33.4 N on this grid, +37.4 to +38.1 N (1.24–1.27 % of μN) on 24–48 × 84 and
+        // 32 × 168, so this grid is 0.16 % of μN low; FASTSIM −65.2 N, below the exact by
+        // 3.28 % of μN here and 3.44 % converged. Fy: FASTSIM 265.0 N, exact 214.6 N here,
+        // 216.9–218.0 N converged (FASTSIM 22–23.5 % high: the spin of the wide patch).
+        let (w, r) = profiles();
+        let g =
+            ContactGeometry::new(&w, &r, &TrackGauge::default(), &WheelsetDims::default()).unwrap();
+        let (pose, p) = centred_patch(&g);
+        let rolling = p.rolling_radius();
+        let mu_n = MU * p.patch.normal_force;
+        let fastsim = fastsim_on_patch(pose, &p, rolling);
+        let exact = exact_on_patch(pose, &p, rolling, (12, p.patch.strips.len()));
+        // Even the exact solution nets more than issue 8's 1 % of μN at this radius.
+        let net = exact.fx / mu_n;
+        assert!(
+            net > 0.010 && net < 0.014,
+            "exact net Fx {:.3} % of μN",
+            100.0 * net
+        );
+        // FASTSIM's strips against it: 3.3–3.45 % of μN apart, grid error 0.16 %.
+        let gap = (fastsim.fx - exact.fx) / mu_n;
+        assert!(
+            gap.abs() < 0.036,
+            "FASTSIM {} N against exact {} N: {:.3} % of μN",
+            fastsim.fx,
+            exact.fx,
+            100.0 * gap
+        );
+        let lateral = fastsim.fy / exact.fy - 1.0;
+        assert!(
+            lateral.abs() < 0.25,
+            "Fy: FASTSIM {} N against exact {} N",
+            fastsim.fy,
+            exact.fy
+        );
+    }
+
+    /// Measurement of issue 8's check on the combined patch: exact against FASTSIM against two
+    /// Hertz ellipses, rolling on the patch's load-weighted radius and on r0, with a grid
+    /// study (δx = 2a_max/n_x; one grid column per strip, or two), and the radii of free
+    /// rolling where the exact and FASTSIM net Fx vanish. About three minutes in release;
+    /// `cargo test -p tractive --release --lib exact_net -- --ignored --nocapture`. Measured
+    /// once also on finer grids: load-weighted 48 × 84 Fx +38.06 N, 32 × 168 +37.19 N; r0
+    /// 48 × 84 … N, 32 × 168 … N.
+    #[test]
+    #[ignore]
+    fn exact_net_force_on_the_combined_patch_table() {
+        let (w, r) = profiles();
+        let g =
+            ContactGeometry::new(&w, &r, &TrackGauge::default(), &WheelsetDims::default()).unwrap();
+        let (pose, p) = centred_patch(&g);
+        let weighted = p.rolling_radius();
+        let r0 = WheelsetDims::default().nominal_rolling_radius;
+        let n = p.patch.normal_force;
+        let columns = p.patch.strips.len();
+        eprintln!(
+            "N {n:.1} N, μN {:.1} N, a_max {:.3} mm, width {:.2} mm, {columns} strips, r_w {:.4} mm, r0 {:.4} mm",
+            MU * n,
+            p.patch.max_half_length() * 1e3,
+            (p.patch.extent.1 - p.patch.extent.0) * 1e3,
+            weighted * 1e3,
+            r0 * 1e3
+        );
+        for (name, rolling) in [("load-weighted", weighted), ("nominal r0", r0)] {
+            let f = fastsim_on_patch(pose, &p, rolling);
+            eprintln!(
+                "{name}: FASTSIM strips Fx {:+.2} N ({:+.3} % μN) Fy {:+.2} N",
+                f.fx,
+                100.0 * f.fx / (MU * n),
+                f.fy
+            );
+            for grid in [(12, columns), (24, columns), (32, columns)] {
+                let t = std::time::Instant::now();
+                let e = exact_on_patch(pose, &p, rolling, grid);
+                eprintln!(
+                    "{name}: exact {:>2} × {:>3}: Fx {:+.2} N ({:+.3} % μN) Fy {:+.2} N Mz {:+.4} N·m ({:.1} s)",
+                    grid.0,
+                    grid.1,
+                    e.fx,
+                    100.0 * e.fx / (MU * n),
+                    e.fy,
+                    e.mz,
+                    t.elapsed().as_secs_f64()
+                );
+            }
+            for grid in [10, 20] {
+                let (fastsim, exact, loads) = hertz_net(&g, rolling, grid);
+                eprintln!(
+                    "{name}: two Hertz ellipses ({loads:.0?} N): FASTSIM Fx {fastsim:+.2} N, exact {grid} × {grid} Fx {exact:+.2} N"
+                );
+            }
+        }
+        let exact_free = free_rolling_radius(
+            |rolling| exact_on_patch(pose, &p, rolling, (24, columns)).fx,
+            (weighted, r0),
+            0.3,
+        );
+        let fastsim_free = free_rolling_radius(
+            |rolling| fastsim_on_patch(pose, &p, rolling).fx,
+            (weighted, r0),
+            1e-3,
+        );
+        let at = exact_on_patch(pose, &p, exact_free, (24, columns));
+        eprintln!(
+            "free rolling: exact (24 × {columns}) r {:.4} mm (r_w {:+.2} µm), Fx {:+.2} N, Fy {:+.2} N; \
+             FASTSIM r {:.4} mm (r_w {:+.2} µm)",
+            exact_free * 1e3,
+            (exact_free - weighted) * 1e6,
+            at.fx,
+            at.fy,
+            fastsim_free * 1e3,
+            (fastsim_free - weighted) * 1e6
+        );
     }
 }

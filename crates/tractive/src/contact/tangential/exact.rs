@@ -1,11 +1,12 @@
 //! Exact reference for tangential contact: Kalker's complete theory of steady rolling on a
-//! discretised Hertzian ellipse (Kalker 1990, "Three-dimensional elastic bodies in rolling
-//! contact"; the principle of Kalker's and Vollebregt's program CONTACT, as its documentation
-//! describes it).
+//! discretised patch, a Hertz ellipse or a non-elliptic (semi-Hertzian) patch (Kalker 1990,
+//! "Three-dimensional elastic bodies in rolling contact"; the principle of Kalker's and
+//! Vollebregt's program CONTACT, as its documentation describes it).
 //!
 //! # Problem
 //! Two quasi-identical elastic half-spaces (shear modulus G, Poisson ratio ν from [`Material`])
-//! touch on the ellipse x²/a² + y²/b² ≤ 1 with Hertz's pressure p(x, y). Because the bodies are
+//! touch where the normal pressure p(x, y) is positive (Hertz's ellipse x²/a² + y²/b² ≤ 1, or a
+//! semi-Hertzian patch). Because the bodies are
 //! quasi-identical, the tangential problem does not disturb the normal one. With τ the traction of
 //! the rail on the wheel and u = u_wheel − u_rail the displacement difference, material passes
 //! through the patch from the leading edge x = a towards −x at speed V, so in the contact frame the
@@ -13,13 +14,24 @@
 //!
 //! s = w − ∂u/∂x,   w = (ξ − φy, η + φx),
 //!
+//! with one creepage (ξ, η, φ) on an ellipse; on a wide patch whose rolling radius varies
+//! across y each point has its own, w_I = (ξ_I − φ_I y_I, η_I + φ_I x_I).
+//!
 //! subject to Coulomb's law with the bound g = μp:
 //! |τ| < g ⇒ s = 0 (stick), |τ| = g ⇒ τ = −g s/|s| (slip).
 //!
 //! # Discretisation
-//! The rectangle [−a, a] × [−b, b] is cut into `grid_x` × `grid_y` equal elements; an element
-//! whose centre lies inside the ellipse is in contact, with the Hertz pressure at its centre,
-//! scaled so that the discrete pressures carry exactly N. Tractions are constant per element.
+//! The patch lies on a rectangular grid of equal δx × δy elements ([`GridPatch`]), each with its
+//! own pressure (0 out of contact) and creepage; tractions are constant per element. Two grids
+//! are built here. [`GridPatch::ellipse`]: [−a, a] × [−b, b] cut into `grid_x` × `grid_y`
+//! elements, an element whose centre lies inside the ellipse in contact with the Hertz pressure
+//! at its centre. [`GridPatch::strips`]: a semi-Hertzian patch (strips of width w_k at y_k with
+//! p = p_k√(1 − x²/a_k²) on |x| < a_k and creepage (ξ_k, η_k, φ_k), as
+//! [`crate::contact::normal::semi_hertz`] and FASTSIM's strip march describe them) over
+//! [−a_max, a_max] × its lateral extent, each grid column taking the strip nearest its centre;
+//! with one column per strip the grid columns are FASTSIM's strips, and the neck (strips of
+//! small a_k) is resolved where δx/2 < a_k. Both scale the pressures so that the discrete
+//! pressures carry exactly N.
 //! The displacement at the centre x_I of element I is u_I = Σ_J A_IJ τ_J, with A the surface
 //! displacement of both half-spaces under a uniformly loaded rectangle (Cerruti's point-force
 //! solution, Johnson 1985 ch. 3, integrated; doubled for two bodies loaded oppositely):
@@ -52,7 +64,7 @@
 //! and measured to diverge: Gauss–Seidel on the steady equations directly, whose matrix B is
 //! neither symmetric nor diagonally dominant, and steps cut short at one to four sweeps.)
 
-use super::{ContactPatch, CreepForces, Creepage};
+use super::{ContactPatch, CreepForces, Creepage, StripPatch};
 use crate::contact::normal::Material;
 use std::f64::consts::PI;
 
@@ -92,16 +104,16 @@ pub enum ExactError {
     },
 }
 
-/// Kalker's exact steady-rolling solver on a Hertzian ellipse (see module docs).
+/// Kalker's exact steady-rolling solver on a discretised patch (see module docs).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ExactTangential {
     /// Material of wheel and rail (quasi-identical bodies).
     pub material: Material,
     /// Coulomb friction coefficient μ (-).
     pub friction_coefficient: f64,
-    /// Elements along the rolling direction x over [−a, a].
+    /// Elements along the rolling direction x over the patch length ([−a, a], [−a_max, a_max]).
     pub grid_x: usize,
-    /// Elements across y over [−b, b].
+    /// Elements across y over the patch width ([−b, b], the strips' extent).
     pub grid_y: usize,
     /// Convergence tolerance on the traction change from one rolling step to the next, relative to μ p_max (-).
     pub tolerance: f64,
@@ -221,6 +233,157 @@ struct Element {
     rigid_slip: (f64, f64),
 }
 
+/// A patch on a rectangular grid of equal δx × δy elements, each with its own normal pressure
+/// and creepage: the general input of [`ExactTangential::solve_grid`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct GridPatch {
+    /// x of the grid's leading edge; row i has its centre at x_i = x_lead − (i + ½)δx (m).
+    pub leading_x: f64,
+    /// y of the grid's lower edge; column j has its centre at y_j = y_low + (j + ½)δy (m).
+    pub lower_y: f64,
+    /// Element length δx along the rolling direction (m).
+    pub element_length: f64,
+    /// Element width δy across it (m).
+    pub element_width: f64,
+    /// Rows along x.
+    pub grid_x: usize,
+    /// Columns along y.
+    pub grid_y: usize,
+    /// Normal pressure of element (i, j) at index i·grid_y + j, 0 out of contact (Pa).
+    pub pressure: Vec<f64>,
+    /// Creepage (ξ_I, η_I, φ_I) of each element, indexed as `pressure`; its rigid slip is
+    /// w_I = (ξ_I − φ_I y_I, η_I + φ_I x_I) (-, -, 1/m).
+    pub creepage: Vec<Creepage>,
+}
+
+/// Rejects a grid with no element, or more than [`MAX_GRID`], along one direction.
+fn check_grid_size(grid_x: usize, grid_y: usize) -> Result<(), ExactError> {
+    let allowed = 1..=MAX_GRID;
+    if allowed.contains(&grid_x) && allowed.contains(&grid_y) {
+        Ok(())
+    } else {
+        Err(ExactError::GridSize { grid_x, grid_y })
+    }
+}
+
+/// The first failed check of `(name, value, passes, rule)`, as an input error.
+fn first_failure(checks: &[(&'static str, f64, bool, &'static str)]) -> Result<(), ExactError> {
+    match checks.iter().find(|c| !c.2) {
+        Some(&(name, value, _, rule)) => Err(ExactError::Input { name, value, rule }),
+        None => Ok(()),
+    }
+}
+
+const POSITIVE: &str = "must be positive and finite";
+
+impl GridPatch {
+    /// Centre (x_i, y_j) = (x_lead − (i + ½)δx, y_low + (j + ½)δy) of element (i, j) (m).
+    pub fn centre(&self, i: usize, j: usize) -> (f64, f64) {
+        (
+            self.leading_x - (i as f64 + 0.5) * self.element_length,
+            self.lower_y + (j as f64 + 0.5) * self.element_width,
+        )
+    }
+
+    /// Normal force carried by the grid, N = Σ p_I δx δy (N).
+    pub fn normal_force(&self) -> f64 {
+        self.pressure.iter().sum::<f64>() * self.element_length * self.element_width
+    }
+
+    /// Multiplies every pressure so that the grid carries `normal_force` exactly (N); an
+    /// unloaded grid stays unloaded.
+    fn carry(&mut self, normal_force: f64) {
+        let carried = self.normal_force();
+        if carried > 0.0 {
+            let scale = normal_force / carried;
+            self.pressure.iter_mut().for_each(|p| *p *= scale);
+        }
+    }
+
+    /// Hertz's pressure p ∝ √(1 − x²/a² − y²/b²) at the element centres of a `grid_x` × `grid_y`
+    /// grid over [−a, a] × [−b, b], scaled to carry N exactly, one creepage everywhere (Pa).
+    pub fn ellipse(
+        patch: &ContactPatch,
+        creepage: &Creepage,
+        grid_x: usize,
+        grid_y: usize,
+    ) -> Self {
+        let (a, b) = (patch.a, patch.b);
+        let mut grid = Self {
+            leading_x: a,
+            lower_y: -b,
+            element_length: 2.0 * a / grid_x as f64,
+            element_width: 2.0 * b / grid_y as f64,
+            grid_x,
+            grid_y,
+            pressure: Vec::with_capacity(grid_x * grid_y),
+            creepage: vec![*creepage; grid_x * grid_y],
+        };
+        for i in 0..grid_x {
+            for j in 0..grid_y {
+                let (x, y) = grid.centre(i, j);
+                let r = 1.0 - (x / a).powi(2) - (y / b).powi(2);
+                grid.pressure.push(r.max(0.0).sqrt());
+            }
+        }
+        grid.carry(patch.normal_force);
+        grid
+    }
+
+    /// A semi-Hertzian patch on a `grid_x` × `grid_y` grid over [−a_max, a_max] × the strips'
+    /// lateral extent: element (i, j) takes strip k nearest y_j, pressure
+    /// p_k√(1 − x_i²/a_k²) on |x_i| < a_k scaled to carry N exactly, creepage
+    /// (ξ_k + φ_k y_k, η_k, φ_k) so that its rigid slip is (ξ_k − φ_k(y_j − y_k), η_k + φ_k x_i)
+    /// (Pa, -, -, 1/m); `None` without a loaded strip.
+    pub fn strips(patch: &StripPatch, grid_x: usize, grid_y: usize) -> Option<Self> {
+        let loaded = || {
+            patch
+                .strips
+                .iter()
+                .zip(patch.creepages)
+                .filter(|(s, _)| s.half_length > 0.0 && s.peak_pressure > 0.0 && s.width > 0.0)
+        };
+        let a_max = loaded().map(|(s, _)| s.half_length).fold(0.0, f64::max);
+        let (low, high) = loaded().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), (s, _)| {
+            (
+                lo.min(s.lateral - 0.5 * s.width),
+                hi.max(s.lateral + 0.5 * s.width),
+            )
+        });
+        if !(a_max > 0.0 && high > low) {
+            return None;
+        }
+        let mut grid = Self {
+            leading_x: a_max,
+            lower_y: low,
+            element_length: 2.0 * a_max / grid_x as f64,
+            element_width: (high - low) / grid_y as f64,
+            grid_x,
+            grid_y,
+            pressure: vec![0.0; grid_x * grid_y],
+            creepage: vec![Creepage::default(); grid_x * grid_y],
+        };
+        for j in 0..grid_y {
+            let y = grid.centre(0, j).1;
+            let nearest = loaded()
+                .min_by(|(s, _), (t, _)| (s.lateral - y).abs().total_cmp(&(t.lateral - y).abs()));
+            let Some((strip, c)) = nearest else {
+                continue;
+            };
+            let creepage =
+                Creepage::new(c.longitudinal + c.spin * strip.lateral, c.lateral, c.spin);
+            for i in 0..grid_x {
+                let u = grid.centre(i, j).0 / strip.half_length;
+                let k = i * grid_y + j;
+                grid.pressure[k] = strip.peak_pressure * ((1.0 - u) * (1.0 + u)).max(0.0).sqrt();
+                grid.creepage[k] = creepage;
+            }
+        }
+        grid.carry(patch.equivalent.normal_force);
+        Some(grid)
+    }
+}
+
 /// Traction of one element with the others held: stick if −D⁻¹r fits the bound, else Coulomb slip (Pa).
 fn local_traction(r: (f64, f64), d: (f64, f64), bound: f64) -> (f64, f64) {
     let stick = (-r.0 / d.0, -r.1 / d.1);
@@ -263,36 +426,20 @@ impl ExactTangential {
         }
     }
 
-    /// Checks the settings and the patch before solving.
-    fn check(&self, patch: &ContactPatch, creepage: &Creepage) -> Result<(), ExactError> {
-        let allowed = 1..=MAX_GRID;
-        if !(allowed.contains(&self.grid_x) && allowed.contains(&self.grid_y)) {
-            return Err(ExactError::GridSize {
-                grid_x: self.grid_x,
-                grid_y: self.grid_y,
-            });
-        }
-        let positive = "must be positive and finite";
-        let checks: [(&'static str, f64, bool, &'static str); 10] = [
-            ("a", patch.a, patch.a > 0.0 && patch.a.is_finite(), positive),
-            ("b", patch.b, patch.b > 0.0 && patch.b.is_finite(), positive),
-            (
-                "normal_force",
-                patch.normal_force,
-                patch.normal_force > 0.0 && patch.normal_force.is_finite(),
-                positive,
-            ),
+    /// Checks the solver's own settings: friction, material and tolerance.
+    fn check_settings(&self) -> Result<(), ExactError> {
+        first_failure(&[
             (
                 "friction_coefficient",
                 self.friction_coefficient,
                 self.friction_coefficient > 0.0 && self.friction_coefficient.is_finite(),
-                positive,
+                POSITIVE,
             ),
             (
                 "shear_modulus",
                 self.material.shear_modulus,
                 self.material.shear_modulus > 0.0 && self.material.shear_modulus.is_finite(),
-                positive,
+                POSITIVE,
             ),
             (
                 "poisson_ratio",
@@ -304,75 +451,141 @@ impl ExactTangential {
                 "tolerance",
                 self.tolerance,
                 self.tolerance > 0.0 && self.tolerance.is_finite(),
-                positive,
+                POSITIVE,
             ),
-            (
-                "longitudinal creepage",
-                creepage.longitudinal,
-                creepage.longitudinal.is_finite(),
-                "must be finite",
-            ),
-            (
-                "lateral creepage",
-                creepage.lateral,
-                creepage.lateral.is_finite(),
-                "must be finite",
-            ),
-            (
-                "spin creepage",
-                creepage.spin,
-                creepage.spin.is_finite(),
-                "must be finite",
-            ),
-        ];
-        match checks.iter().find(|c| !c.2) {
-            Some(&(name, value, _, rule)) => Err(ExactError::Input { name, value, rule }),
-            None => Ok(()),
-        }
+        ])
     }
 
-    /// Elements in contact with Hertz's pressure p0√(1 − x²/a² − y²/b²) scaled to carry N exactly (Pa).
-    fn elements(&self, patch: &ContactPatch, creepage: &Creepage) -> Vec<Element> {
-        let (nx, ny) = (self.grid_x, self.grid_y);
-        let (a, b) = (patch.a, patch.b);
-        let (dx, dy) = (2.0 * a / nx as f64, 2.0 * b / ny as f64);
-        let (xi, eta, phi) = (creepage.longitudinal, creepage.lateral, creepage.spin);
-        let mut elements = Vec::new();
-        for i in 0..nx {
-            let x = a - (i as f64 + 0.5) * dx;
-            for j in 0..ny {
-                let y = -b + (j as f64 + 0.5) * dy;
-                let r = 1.0 - (x / a).powi(2) - (y / b).powi(2);
-                if r > 0.0 {
-                    elements.push(Element {
-                        index: (i, j),
-                        x,
-                        y,
-                        bound: r.sqrt(),
-                        rigid_slip: (xi - phi * y, eta + phi * x),
-                    });
-                }
-            }
-        }
-        let shape_sum: f64 = elements.iter().map(|e| e.bound).sum();
-        let scale = self.friction_coefficient * patch.normal_force / (shape_sum * dx * dy);
-        for e in &mut elements {
-            e.bound *= scale;
-        }
-        elements
+    /// Checks a grid patch: its size, element dimensions, pressures (≥ 0, some > 0) and creepages.
+    fn check_grid(&self, grid: &GridPatch) -> Result<(), ExactError> {
+        check_grid_size(grid.grid_x, grid.grid_y)?;
+        let (dx, dy) = (grid.element_length, grid.element_width);
+        let count = (grid.grid_x * grid.grid_y) as f64;
+        let bad_pressure = grid
+            .pressure
+            .iter()
+            .copied()
+            .find(|p| !(p.is_finite() && *p >= 0.0));
+        let bad_creepage = grid
+            .creepage
+            .iter()
+            .flat_map(|c| [c.longitudinal, c.lateral, c.spin])
+            .find(|v| !v.is_finite());
+        first_failure(&[
+            ("element_length", dx, dx > 0.0 && dx.is_finite(), POSITIVE),
+            ("element_width", dy, dy > 0.0 && dy.is_finite(), POSITIVE),
+            (
+                "leading_x",
+                grid.leading_x,
+                grid.leading_x.is_finite(),
+                "must be finite",
+            ),
+            (
+                "lower_y",
+                grid.lower_y,
+                grid.lower_y.is_finite(),
+                "must be finite",
+            ),
+            (
+                "pressure count",
+                grid.pressure.len() as f64,
+                grid.pressure.len() as f64 == count,
+                "must equal grid_x · grid_y",
+            ),
+            (
+                "creepage count",
+                grid.creepage.len() as f64,
+                grid.creepage.len() as f64 == count,
+                "must equal grid_x · grid_y",
+            ),
+            (
+                "pressure",
+                bad_pressure.unwrap_or(0.0),
+                bad_pressure.is_none(),
+                "must be finite and non-negative",
+            ),
+            (
+                "creepage",
+                bad_creepage.unwrap_or(0.0),
+                bad_creepage.is_none(),
+                "must be finite",
+            ),
+            (
+                "normal_force",
+                grid.normal_force(),
+                grid.normal_force() > 0.0,
+                "some element must be in contact",
+            ),
+        ])
     }
 
-    /// Steady rolling forces of the rail on the wheel by Kalker's exact theory (module docs) (N, N, N·m).
+    /// Steady rolling forces on the Hertz ellipse `patch` at one `creepage`: the solver's
+    /// `grid_x` × `grid_y` [`GridPatch::ellipse`] through [`Self::solve_grid`] (N, N, N·m).
     pub fn solve(
         &self,
         patch: &ContactPatch,
         creepage: &Creepage,
     ) -> Result<ExactSolution, ExactError> {
-        self.check(patch, creepage)?;
-        let (nx, ny) = (self.grid_x, self.grid_y);
+        check_grid_size(self.grid_x, self.grid_y)?;
+        first_failure(&[
+            ("a", patch.a, patch.a > 0.0 && patch.a.is_finite(), POSITIVE),
+            ("b", patch.b, patch.b > 0.0 && patch.b.is_finite(), POSITIVE),
+            (
+                "normal_force",
+                patch.normal_force,
+                patch.normal_force > 0.0 && patch.normal_force.is_finite(),
+                POSITIVE,
+            ),
+        ])?;
+        self.check_settings()?;
         // Never empty: the element nearest the centre lies within half an element of it.
-        let elements = self.elements(patch, creepage);
-        let (dx, dy) = (2.0 * patch.a / nx as f64, 2.0 * patch.b / ny as f64);
+        self.solve_grid(&GridPatch::ellipse(
+            patch,
+            creepage,
+            self.grid_x,
+            self.grid_y,
+        ))
+    }
+
+    /// Steady rolling forces on a semi-Hertzian patch given strip by strip: the solver's
+    /// `grid_x` × `grid_y` [`GridPatch::strips`] through [`Self::solve_grid`] (N, N, N·m).
+    pub fn solve_strips(&self, patch: &StripPatch) -> Result<ExactSolution, ExactError> {
+        check_grid_size(self.grid_x, self.grid_y)?;
+        let n = patch.equivalent.normal_force;
+        first_failure(&[("normal_force", n, n > 0.0 && n.is_finite(), POSITIVE)])?;
+        let grid = GridPatch::strips(patch, self.grid_x, self.grid_y).ok_or(ExactError::Input {
+            name: "strips",
+            value: patch.strips.len() as f64,
+            rule: "some strip must carry pressure over a positive length and width",
+        })?;
+        self.solve_grid(&grid)
+    }
+
+    /// Steady rolling forces of the rail on the wheel by Kalker's exact theory on any grid
+    /// patch (module docs), F = Σ τ_I δxδy, M_z = Σ (x_I τ_y − y_I τ_x) δxδy (N, N, N·m).
+    pub fn solve_grid(&self, grid: &GridPatch) -> Result<ExactSolution, ExactError> {
+        self.check_settings()?;
+        self.check_grid(grid)?;
+        let (nx, ny) = (grid.grid_x, grid.grid_y);
+        let (dx, dy) = (grid.element_length, grid.element_width);
+        let mu = self.friction_coefficient;
+        let mut elements = Vec::new();
+        for i in 0..nx {
+            for j in 0..ny {
+                let k = i * ny + j;
+                if grid.pressure[k] > 0.0 {
+                    let (x, y) = grid.centre(i, j);
+                    let c = &grid.creepage[k];
+                    elements.push(Element {
+                        index: (i, j),
+                        x,
+                        y,
+                        bound: mu * grid.pressure[k],
+                        rigid_slip: (c.longitudinal - c.spin * y, c.lateral + c.spin * x),
+                    });
+                }
+            }
+        }
         let influence = InfluenceTable::new(nx, ny, dx, dy, &self.material);
         let own = influence.between((0, 0), (0, 0), 0);
         let d = (own.xx / dx, own.yy / dx);
@@ -474,6 +687,7 @@ impl ExactTangential {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::contact::normal::semi_hertz::PatchStrip;
     use crate::contact::tangential::kalker::KalkerCoefficients;
 
     const MU: f64 = 0.3;
@@ -631,6 +845,82 @@ mod tests {
         let rho = f64::hypot(x, y);
         let point = d * d / (PI * m.shear_modulus) * (0.72 / rho + 0.28 * x * x / rho.powi(3));
         assert!((c.xx / point - 1.0).abs() < 1e-5, "{} {point}", c.xx);
+    }
+
+    /// The Hertz ellipse of `p` cut into `columns` strips of width 2b/columns, strip j with
+    /// half-length a√(1 − v²), peak pressure ∝ √(1 − v²) and the creepage of its centre y_j,
+    /// (ξ − φy_j, η, φ), as a semi-Hertzian patch gives them.
+    fn ellipse_strips(
+        p: &ContactPatch,
+        c: &Creepage,
+        columns: usize,
+    ) -> (Vec<PatchStrip>, Vec<Creepage>) {
+        let dy = 2.0 * p.b / columns as f64;
+        (0..columns)
+            .map(|j| {
+                let y = -p.b + (j as f64 + 0.5) * dy;
+                let root = (1.0 - (y / p.b).powi(2)).sqrt();
+                let strip = PatchStrip {
+                    lateral: y,
+                    width: dy,
+                    half_length: p.a * root,
+                    peak_pressure: 1e9 * root,
+                    source: j,
+                };
+                let creepage = Creepage::new(c.longitudinal - c.spin * y, c.lateral, c.spin);
+                (strip, creepage)
+            })
+            .unzip()
+    }
+
+    #[test]
+    fn strips_of_a_hertz_ellipse_reproduce_the_elliptic_solve() {
+        // One grid column per strip (odd, so the centre strip has the full length 2a): the
+        // strip path builds the same elements, pressures and rigid slips as the ellipse, so
+        // the forces agree to rounding, in partial slip with spin as in the linear limit.
+        for (a_over_b, creepage) in [
+            (0.5, Creepage::new(4e-4, -3e-4, 0.8)),
+            (2.0, Creepage::new(-2e-5, 1e-5, -0.1)),
+        ] {
+            let p = patch(a_over_b);
+            let (strips, creepages) = ellipse_strips(&p, &creepage, 13);
+            let strip_patch = StripPatch {
+                strips: &strips,
+                creepages: &creepages,
+                equivalent: p,
+            };
+            let s = ExactTangential::new(Material::steel(), MU, 16, 13);
+            let ellipse = s.solve(&p, &creepage).unwrap();
+            let general = s.solve_strips(&strip_patch).unwrap();
+            let grid = GridPatch::strips(&strip_patch, 16, 13).unwrap();
+            assert!((grid.normal_force() / Q - 1.0).abs() < 1e-12);
+            assert_eq!(ellipse.contact_elements, general.contact_elements);
+            assert_eq!(ellipse.slip_elements, general.slip_elements);
+            let (f, g) = (ellipse.forces, general.forces);
+            assert!(f.tangential_magnitude() > 0.05 * MU * Q, "{f:?}");
+            for (got, want, scale) in [(g.fx, f.fx, Q), (g.fy, f.fy, Q), (g.mz, f.mz, Q * p.a)] {
+                assert!(
+                    (got - want).abs() < 1e-9 * MU * scale,
+                    "a/b {a_over_b}: {g:?} against {f:?}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn a_strip_patch_without_load_is_a_named_error() {
+        let p = patch(1.0);
+        let c = Creepage::new(1e-4, 0.0, 0.0);
+        let (mut strips, creepages) = ellipse_strips(&p, &c, 5);
+        strips.iter_mut().for_each(|s| s.peak_pressure = 0.0);
+        let e = solver(5)
+            .solve_strips(&StripPatch {
+                strips: &strips,
+                creepages: &creepages,
+                equivalent: p,
+            })
+            .unwrap_err();
+        assert!(matches!(e, ExactError::Input { name: "strips", .. }), "{e}");
     }
 
     #[test]
