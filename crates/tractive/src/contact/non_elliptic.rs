@@ -701,10 +701,13 @@ mod tests {
     /// Measurement of issue 8's check on the combined patch: exact against FASTSIM against two
     /// Hertz ellipses, rolling on the patch's load-weighted radius and on r0, with a grid
     /// study (δx = 2a_max/n_x; one grid column per strip, or two), and the radii of free
-    /// rolling where the exact and FASTSIM net Fx vanish. About three minutes in release;
+    /// rolling where the exact and FASTSIM net Fx vanish. Three to six minutes in release;
     /// `cargo test -p tractive --release --lib exact_net -- --ignored --nocapture`. Measured
-    /// once also on finer grids: load-weighted 48 × 84 Fx +38.06 N, 32 × 168 +37.19 N; r0
-    /// 48 × 84 … N, 32 × 168 … N.
+    /// (Fx, N): load-weighted FASTSIM −65.2, exact 12/24/32/48 × 84 +33.4/+37.5/+37.4/+38.1,
+    /// 32 × 168 +37.2, Hertz ellipses FASTSIM −23.9, exact 20 × 20 +3.2; r0 FASTSIM −466.8,
+    /// exact −312.2/−300.6/−299.1/−296.1, 32 × 168 −299.6, Hertz FASTSIM −343.6, exact −314.0;
+    /// exact free rolling at r_w + 5.4 µm, FASTSIM's at r_w − 7.7 µm. Halving the columns
+    /// (32 × 42, every other strip) moves Fx by 20 N: the grid needs a column per strip.
     #[test]
     #[ignore]
     fn exact_net_force_on_the_combined_patch_table() {

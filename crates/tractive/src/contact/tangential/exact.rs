@@ -6,8 +6,8 @@
 //! # Problem
 //! Two quasi-identical elastic half-spaces (shear modulus G, Poisson ratio ν from [`Material`])
 //! touch where the normal pressure p(x, y) is positive (Hertz's ellipse x²/a² + y²/b² ≤ 1, or a
-//! semi-Hertzian patch). Because the bodies are
-//! quasi-identical, the tangential problem does not disturb the normal one. With τ the traction of
+//! semi-Hertzian patch). Because the bodies are quasi-identical, the tangential problem does
+//! not disturb the normal one. With τ the traction of
 //! the rail on the wheel and u = u_wheel − u_rail the displacement difference, material passes
 //! through the patch from the leading edge x = a towards −x at speed V, so in the contact frame the
 //! relative slip velocity over V is (Kalker 1990, in the conventions of [`super`]):
@@ -32,6 +32,7 @@
 //! with one column per strip the grid columns are FASTSIM's strips, and the neck (strips of
 //! small a_k) is resolved where δx/2 < a_k. Both scale the pressures so that the discrete
 //! pressures carry exactly N.
+//!
 //! The displacement at the centre x_I of element I is u_I = Σ_J A_IJ τ_J, with A the surface
 //! displacement of both half-spaces under a uniformly loaded rectangle (Cerruti's point-force
 //! solution, Johnson 1985 ch. 3, integrated; doubled for two bodies loaded oppositely):
@@ -274,6 +275,7 @@ fn first_failure(checks: &[(&'static str, f64, bool, &'static str)]) -> Result<(
     }
 }
 
+/// The rule a positive, finite input breaks.
 const POSITIVE: &str = "must be positive and finite";
 
 impl GridPatch {
@@ -290,8 +292,8 @@ impl GridPatch {
         self.pressure.iter().sum::<f64>() * self.element_length * self.element_width
     }
 
-    /// Multiplies every pressure so that the grid carries `normal_force` exactly (N); an
-    /// unloaded grid stays unloaded.
+    /// Scales the pressures, p_I ← p_I N/(Σ p_J δxδy), so the grid carries N = `normal_force`
+    /// exactly (Pa); an unloaded grid stays unloaded.
     fn carry(&mut self, normal_force: f64) {
         let carried = self.normal_force();
         if carried > 0.0 {
