@@ -20,6 +20,20 @@
 //!   to +128 % (a/b 0.2), +42 % (a/b 1), +15 % (a/b 5) at υ = 3: its spin part, added to the
 //!   translational force, saturates more slowly than the exact solution, whose tractions turn
 //!   with the spin and partly cancel.
+//!
+//! The partial-slip deficit is FASTSIM's model, not its grid (`print_grid_convergence`, pure ξ
+//! or η, a/b 0.2, 1, 5): FASTSIM 20 × 20 and 160 × 160 differ by at most 0.2 % of |F| with
+//! either bound, while at υ = 0.7 the elliptic bound stays −5.2 … −6.2 % below the 40 × 40
+//! reference and the parabolic one, −2.3 … −3.3 % there, is −3.9 … −6.1 % low at υ = 0.4. The
+//! simplified theory's local compliance lets the adhesion traction grow linearly from the
+//! leading edge while the elliptic bound grows as the root of the distance, so a stick zone of
+//! relative length 1/(1 + k²), k = ξa_j/(L1 μp_j) on a strip of half-length a_j and peak bound
+//! μp_j, survives any creepage: at υ = 0.7 a quarter of FASTSIM's elements stick against a
+//! twentieth of the reference's, at υ = 0.85 a fifth against none (`print_stick_areas`).
+//! Kalker's strip theory (each strip Carter's two-dimensional half-space solution, scaled to
+//! C11), the base of FaStrip (Sichani, Enblom & Berg 2016), gives 0.503, 0.820, 0.996 of μN at
+//! υ = 0.2, 0.4, 0.7 by quadrature, within 1.6 % of the 40 × 40 reference for every a/b in pure
+//! creepage.
 
 use super::exact::ExactTangential;
 use super::fastsim::{Fastsim, TractionBound};
@@ -188,5 +202,108 @@ fn print_deviation_table() {
                 );
             }
         }
+    }
+}
+
+/// Grid convergence of FASTSIM (n × n, n 20–160, and 20 × n, n × 20) and of the reference
+/// (20, 30, 40), pure ξ and η, υ 0.2–1, both bounds; |F|/(μN) printed.
+#[test]
+#[ignore]
+fn print_grid_convergence() {
+    let steel = Material::steel();
+    for a_over_b in AXIS_RATIOS {
+        let b = 5.0e-3 / a_over_b.sqrt();
+        let patch = ContactPatch {
+            a: a_over_b * b,
+            b,
+            normal_force: Q,
+        };
+        let c = KalkerCoefficients::at(a_over_b, steel.poisson_ratio);
+        for lateral in [false, true] {
+            for upsilon in [0.2, 0.4, 0.7, 1.0] {
+                let k = 3.0 * MU * Q * upsilon / (steel.shear_modulus * patch.a * patch.b);
+                let creepage = if lateral {
+                    Creepage::new(0.0, -k / c.c22, 0.0)
+                } else {
+                    Creepage::new(k / c.c11, 0.0, 0.0)
+                };
+                let norm = |f: super::CreepForces| f.tangential_magnitude() / (MU * Q);
+                let mut line = format!(
+                    "{a_over_b}\t{}\t{upsilon}",
+                    if lateral { "eta" } else { "xi" }
+                );
+                for g in [20, 30, 40] {
+                    let r = ExactTangential::new(steel, MU, g, g)
+                        .solve(&patch, &creepage)
+                        .unwrap();
+                    line += &format!("\tE{g} {:.4}", norm(r.forces));
+                }
+                for bound in [TractionBound::Elliptic, TractionBound::Parabolic] {
+                    for (nx, ny) in [
+                        (20, 20),
+                        (40, 40),
+                        (80, 80),
+                        (160, 160),
+                        (160, 20),
+                        (20, 160),
+                    ] {
+                        let law = Fastsim {
+                            material: steel,
+                            friction_coefficient: MU,
+                            grid_x: nx,
+                            grid_y: ny,
+                            bound,
+                        };
+                        let tag = if bound == TractionBound::Elliptic {
+                            "e"
+                        } else {
+                            "p"
+                        };
+                        line += &format!(
+                            "\t{tag}{nx}x{ny} {:.4}",
+                            norm(law.forces(&patch, &creepage, 0.0))
+                        );
+                    }
+                }
+                println!("{line}");
+            }
+        }
+    }
+}
+
+/// Stick area of the reference (20, 30) and of FASTSIM (20 × 20, elliptic) in pure ξ on a
+/// circle, as the fraction of elements in stick, υ 0.4–1.
+#[test]
+#[ignore]
+fn print_stick_areas() {
+    let steel = Material::steel();
+    let patch = ContactPatch {
+        a: 5.0e-3,
+        b: 5.0e-3,
+        normal_force: Q,
+    };
+    let c = KalkerCoefficients::at(1.0, steel.poisson_ratio);
+    let law = Fastsim {
+        material: steel,
+        friction_coefficient: MU,
+        grid_x: 20,
+        grid_y: 20,
+        bound: TractionBound::Elliptic,
+    };
+    for upsilon in [0.4, 0.7, 0.85, 1.0] {
+        let k = 3.0 * MU * Q * upsilon / (steel.shear_modulus * patch.a * patch.b);
+        let creepage = Creepage::new(k / c.c11, 0.0, 0.0);
+        let mut line = format!("υ {upsilon}");
+        for g in [20, 30] {
+            let r = ExactTangential::new(steel, MU, g, g)
+                .solve(&patch, &creepage)
+                .unwrap();
+            let stick = r.contact_elements - r.slip_elements;
+            line += &format!("\texact {g}: {stick}/{}", r.contact_elements);
+        }
+        let grid = law.traction_grid(&patch, &creepage);
+        let stick = grid.elements.iter().filter(|e| !e.slipping).count();
+        line += &format!("\tFASTSIM 20: {stick}/{}", grid.elements.len());
+        println!("{line}");
     }
 }
