@@ -224,6 +224,50 @@ fn through_a_canted_curve_the_leading_wheelset_runs_out_and_comes_back() {
 }
 
 #[test]
+fn held_at_speed_into_a_canted_curve_the_holding_work_pays_for_the_creep_and_the_resistance() {
+    // At 60 km/h through a 40 m clothoid with its cant ramp into R1000 with 60 mm of cant, the
+    // only energy put in is the holding force's, a few hundred kJ over 8 s; it goes to running
+    // resistance and to creep (some 5 kW in the curve, the leading wheelsets on their flange
+    // roots). The balance closes to 5e-4 of it: the normal forces do no work on the yawed
+    // wheelsets, the spin takes the rails' torque about the axle, and the energy is counted in
+    // absolute velocities. (Before those three it was 2.8e-2.)
+    let text = "\
+name = \"EU07 held at 60 km/h into a canted curve\"
+[simulation]
+duration_s = 8.0
+[vehicle]
+model = \"multibody\"
+held_speed_kmh = 60.0
+[[track.segments]]
+length_m = 20.0
+gradient_permille = 0.0
+[[track.segments]]
+length_m = 40.0
+gradient_permille = 0.0
+transition = \"clothoid\"
+[[track.segments]]
+length_m = 800.0
+gradient_permille = 0.0
+curve_radius_m = 1000.0
+curve_hand = \"left\"
+cant_mm = 60.0
+";
+    let sim = ready(text, "held_curve.toml");
+    let e = &sim.energy;
+    assert!(e.creep_losses > 1e4, "{e:?}");
+    assert!(
+        e.relative_residual().abs() < 1e-3,
+        "residual {:.2e}: {e:?}",
+        e.relative_residual()
+    );
+    assert!(
+        sim.findings.problems.is_empty(),
+        "{:?}",
+        sim.findings.problems
+    );
+}
+
+#[test]
 fn on_irregular_track_the_wheelsets_follow_the_rails_and_the_energy_balance_holds() {
     let sim = ready(
         include_str!("../../../scenarios/eu07_3d_irregular.toml"),
