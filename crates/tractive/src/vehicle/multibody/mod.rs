@@ -23,14 +23,24 @@
 //! the small rotations and left out), except for a wheelset, which spins at ω about its axle:
 //!
 //! ```text
-//! I_x (φ̈ + α_f,x) = M_x + I_y ω Ω_z,   I_z (ψ̈ + α_f,z) = M_z − I_y ω φ̇,
-//! (I_y + J_drive) ω̇ = T_drive + M_contact,y,
+//! I_x (φ̈ + α_f,x) = M_x + I_y ω Ω_z,   I_z (ψ̈ + α_f,z) = M_z − I_y ω Ω_x,
+//! (I_y + J_drive) ω̇ = T_drive + M_contact·a,
 //! ```
 //!
-//! Ω_z = ψ̇ + ω_f,z its yaw rate; the axleboxes' moments about the axle go into the bearings,
-//! not into the spin. The reference acceleration v̇ is the x-equation of the carbody (a_O,x =
+//! Ω_z = ψ̇ + ω_f,z and Ω_x = φ̇ + ω_f,x its absolute yaw and roll rates (so the gyroscopic
+//! pair does no work), a = (−sin ψ cos φ, cos ψ cos φ, sin φ) its axle: the spin takes the
+//! rails' moment about the axle, whose power M·a ω is the one the contact's slip velocities
+//! draw from it. The axleboxes' moments about the axle go into the bearings, not into the
+//! spin. The reference acceleration v̇ is the x-equation of the carbody (a_O,x =
 //! v̇), or zero when the speed is prescribed; every other body's x-equation then gives its
 //! ẍ relative to the moving frame.
+//!
+//! # Energy
+//! The bodies' kinetic energy is counted in absolute velocities, ½ m |v e_x + ω_f × ρ + ρ̇|² +
+//! ½ Σ_k I_k (ω_f,k + θ̇_k)² (a wheelset's spin without ω_f,y, which its equation leaves out),
+//! their gravitational energy as m g (sin φ_t ρ_y + cos φ_t ρ_z) in the rolled frame (the
+//! gradient's share is booked as gradient work), so that the frames' turning and rolling
+//! exchange no energy with the bodies unaccounted.
 //!
 //! # Forces
 //! Gravity in each frame; the suspension elements ([`suspension`]) between pairs of bodies,
@@ -46,8 +56,9 @@
 //! load it carries (the P-δ effect of a secondary spring sheared by the tractive effort); its
 //! work then differs from the spring's energy change by terms of second order in the
 //! rotations. The contact geometry comes from a rigid-contact table
-//! over the wheelset's lateral position at zero yaw (yaw enters the creepages, not the contact
-//! points). Frames relative to each other are taken to first order in their relative angle
+//! over the wheelset's lateral position at zero yaw; a yawed wheel's point moves ahead of its
+//! axle plane by the first-order lead x_c = a_x r n_y/n_z (where the wheel's surface normal
+//! has no x part, as the rail's has none), its penetration stays the zero-yaw one. Frames relative to each other are taken to first order in their relative angle
 //! (at most the angle a curve turns over the vehicle's length).
 
 pub mod body;
