@@ -325,6 +325,64 @@ fn creep_curves_saturate_below_mu_n_and_polach_dry_peaks() {
     }
 }
 
+#[test]
+fn the_exact_solution_starts_on_kalkers_line_and_saturates_at_mu_n() {
+    // Kalker's complete theory on its default 20 × 20 grid: in the linear limit it is Kalker's linear
+    // law (its C11, within the grid's few per cent), at large creepage it carries μN; in
+    // between FASTSIM stays within 7 % of it (model error near υ = 0.7, see the README).
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("exact");
+    let run = tractive(&[
+        "contact",
+        "creep",
+        "--models",
+        "kalker,fastsim",
+        "--mu",
+        "0.3",
+        "--exact",
+        "--max-creepage",
+        "0.008",
+        "--points",
+        "17",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(run.status.success(), "{}", stderr(&run));
+    let printed = String::from_utf8_lossy(&run.stdout);
+    assert!(printed.contains("exact"), "{printed}");
+    let (titles, columns) = read_csv(&out.join("creep.csv"));
+    let exact = column(&titles, &columns, "f_exact [-]");
+    let kalker = column(&titles, &columns, "f_kalker [-]");
+    let fastsim = column(&titles, &columns, "f_fastsim [-]");
+    assert_eq!(exact[0], 0.0);
+    let linear = exact[1] / kalker[1];
+    assert!(
+        (linear - 1.0).abs() < 0.1,
+        "exact/kalker at ξ = 5e-4: {linear}"
+    );
+    assert!(
+        (exact[16] / 0.3 - 1.0).abs() < 5e-3,
+        "F/N at ξ = 0.008: {}",
+        exact[16]
+    );
+    for (i, (e, f)) in exact.iter().zip(fastsim).enumerate().skip(1) {
+        assert!(
+            (f / e - 1.0).abs() < 0.07,
+            "point {i}: FASTSIM {f}, exact {e}"
+        );
+    }
+    fails_with(
+        &[
+            "contact",
+            "creep",
+            "--exact",
+            "--out",
+            dir.path().join("never").to_str().unwrap(),
+        ],
+        &["--exact with --points 200", "use --points 60 or fewer"],
+    );
+}
+
 /// Asserts a failed run: exit code 2, every needle in the message, no panic.
 fn fails_with(args: &[&str], needles: &[&str]) {
     let out = tractive(args);

@@ -78,6 +78,7 @@ const FORCE_TRACES: &[Trace] = &[
     solid("F_polach_wet_fit").named("polach-wet-fit"),
     dashed("F_kalker").named("kalker (linear)"),
     solid("F_fastsim").named("fastsim"),
+    dashed("F_exact").named("exact (Kalker's complete theory)"),
 ];
 
 /// Traction-coefficient traces F/N, one per model (columns `f_<model>`).
@@ -87,6 +88,7 @@ const COEFFICIENT_TRACES: &[Trace] = &[
     solid("f_polach_wet_fit").named("polach-wet-fit"),
     dashed("f_kalker").named("kalker (linear)"),
     solid("f_fastsim").named("fastsim"),
+    dashed("f_exact").named("exact (Kalker's complete theory)"),
 ];
 
 /// Figures of `tractive contact creep`, from `creep.csv` (x column `xi` or `eta`).

@@ -5,7 +5,9 @@ use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
 use tractive::contact::limits;
-use tractive::contact::normal::HertzEllipse;
+use tractive::contact::normal::{HertzEllipse, Material};
+use tractive::contact::tangential::choice::FASTSIM_DEFAULT_MU;
+use tractive::contact::tangential::exact::ExactTangential;
 use tractive::contact::tangential::{ContactPatch, Creepage};
 
 use super::options::{
@@ -28,6 +30,15 @@ fn points(text: &str) -> Result<usize, String> {
     match text.trim().parse::<usize>() {
         Ok(n) if (2..=100_000).contains(&n) => Ok(n),
         _ => Err(format!("`{text}` is not a whole number from 2 to 100000")),
+    }
+}
+
+fn exact_grid(text: &str) -> Result<usize, String> {
+    match text.trim().parse::<usize>() {
+        Ok(n) if (4..=MAX_EXACT_GRID).contains(&n) => Ok(n),
+        _ => Err(format!(
+            "`{text}` is not a whole number from 4 to {MAX_EXACT_GRID}"
+        )),
     }
 }
 
@@ -75,6 +86,16 @@ pub struct CreepArgs {
     /// deepest point of the left wheel), mm.
     #[arg(long, value_name = "MM", default_value_t = 0.0, value_parser = finite)]
     pub y_mm: f64,
+    /// Add the exact solution as the reference the laws are judged by: Kalker's complete theory
+    /// of steady rolling on the Hertz ellipse (CONTACT's principle), Coulomb friction --mu
+    /// (else 0.30), columns F_exact and f_exact. Each creepage point is a full solve of about a
+    /// second on the default grid, so use --points 60 or fewer.
+    #[arg(long)]
+    pub exact: bool,
+    /// Elements of the exact solution's grid along each axis of the ellipse (4 to 40; its own
+    /// error is about 1 % of the force on 20, half that on 40 at four times the work).
+    #[arg(long, value_name = "N", default_value_t = 20, value_parser = exact_grid)]
+    pub exact_grid: usize,
     #[command(flatten)]
     pub law: LawArgs,
     #[command(flatten)]
@@ -91,6 +112,13 @@ pub struct CreepArgs {
 /// take a quarter of an hour.
 const MAX_FASTSIM_CELLS: usize = 100_000_000;
 
+/// Largest grid of the exact solution along each axis.
+const MAX_EXACT_GRID: usize = 40;
+
+/// Most elements of all exact solves of one sweep (points × N²): 60 points on 20 × 20, a
+/// minute or so of work.
+const MAX_EXACT_CELLS: usize = 24_000;
+
 /// Kalker's unsaturated line is drawn up to this multiple of the largest μN of the other laws.
 const KALKER_PLOT_LIMIT: f64 = 1.25;
 
@@ -104,6 +132,18 @@ pub fn run(args: &CreepArgs) -> Result<(), CliError> {
     }
     if models.is_empty() {
         return Err(CliError::Input("--models: give at least one model".into()));
+    }
+    let exact_cells = args.points * args.exact_grid * args.exact_grid;
+    if args.exact && exact_cells > MAX_EXACT_CELLS {
+        let most = MAX_EXACT_CELLS / (args.exact_grid * args.exact_grid);
+        return Err(CliError::Input(format!(
+            "--exact with --points {} on a {g}×{g} grid: {} exact solves of about {:.0} s each; \
+             use --points {most} or fewer, or a coarser --exact-grid",
+            args.points,
+            args.points,
+            (args.exact_grid * args.exact_grid) as f64 / 400.0,
+            g = args.exact_grid
+        )));
     }
     let (nx, ny) = args.law.fastsim_grid;
     let cells = args.points * nx * ny;
@@ -149,7 +189,10 @@ pub fn run(args: &CreepArgs) -> Result<(), CliError> {
     let patch = ContactPatch::from_ellipse(&ellipse, normal_force);
     let speed = args.speed_kmh / 3.6;
 
-    let table = sweep(args, &laws, &patch, speed);
+    let mut table = sweep(args, &laws, &patch, speed);
+    if args.exact {
+        add_exact(args, &mut table, &patch, material)?;
+    }
     let plot_table = clip_kalker(&table, &laws, normal_force);
     super::write_results(
         &args.out,
@@ -193,7 +236,68 @@ pub fn run(args: &CreepArgs) -> Result<(), CliError> {
             )?,
         }
     }
+    if args.exact {
+        let peak = table.column("f_exact").map_or(f64::NAN, |f| {
+            f.iter().copied().fold(f64::NEG_INFINITY, f64::max)
+        });
+        outln!(
+            "  {:15} μ {:.3}: largest F/N {peak:.4} (Kalker's complete theory, {g}×{g} grid)",
+            "exact",
+            args.law.mu.unwrap_or(FASTSIM_DEFAULT_MU),
+            g = args.exact_grid
+        )?;
+    }
     outln!("creep.csv and plots in {}", args.out.display())?;
+    Ok(())
+}
+
+/// The creepage at sweep value c: c along the swept direction, the held spin.
+fn creepage_at(args: &CreepArgs, c: f64) -> Creepage {
+    match args.direction {
+        Direction::Longitudinal => Creepage {
+            longitudinal: c,
+            lateral: 0.0,
+            spin: args.spin_per_m,
+        },
+        Direction::Lateral => Creepage {
+            longitudinal: 0.0,
+            lateral: c,
+            spin: args.spin_per_m,
+        },
+    }
+}
+
+/// The force opposing the swept creepage, 0 − F (N; +0, not −0, at zero creepage).
+fn opposing(args: &CreepArgs, f: &tractive::contact::tangential::CreepForces) -> f64 {
+    0.0 - match args.direction {
+        Direction::Longitudinal => f.fx,
+        Direction::Lateral => f.fy,
+    }
+}
+
+/// Appends the columns F_exact (N) and f_exact (-) of the exact solution at every creepage of
+/// `table`'s first column.
+fn add_exact(
+    args: &CreepArgs,
+    table: &mut SignalTable,
+    patch: &ContactPatch,
+    material: Material,
+) -> Result<(), CliError> {
+    let mu = args.law.mu.unwrap_or(FASTSIM_DEFAULT_MU);
+    let solver = ExactTangential::new(material, mu, args.exact_grid, args.exact_grid);
+    let mut forces = Vec::with_capacity(table.columns[0].len());
+    for &c in &table.columns[0] {
+        let solution = solver.solve(patch, &creepage_at(args, c)).map_err(|e| {
+            CliError::Failure(format!("the exact solution at creepage {c:.5}: {e}"))
+        })?;
+        forces.push(opposing(args, &solution.forces));
+    }
+    let coefficients = forces.iter().map(|f| f / patch.normal_force).collect();
+    for (name, unit, column) in [("F_exact", "N", forces), ("f_exact", "-", coefficients)] {
+        table.names.push(name.into());
+        table.units.push(unit.into());
+        table.columns.push(column);
+    }
     Ok(())
 }
 
@@ -203,9 +307,9 @@ fn sweep(args: &CreepArgs, laws: &[Law], patch: &ContactPatch, speed: f64) -> Si
     let s: Vec<f64> = (0..n)
         .map(|i| args.max_creepage * i as f64 / (n - 1) as f64)
         .collect();
-    let (x_name, along) = match args.direction {
-        Direction::Longitudinal => ("xi", 0),
-        Direction::Lateral => ("eta", 1),
+    let x_name = match args.direction {
+        Direction::Longitudinal => "xi",
+        Direction::Lateral => "eta",
     };
     let mut names = vec![x_name.to_string(), "slip_velocity".to_string()];
     let mut units = vec!["-".to_string(), "m/s".to_string()];
@@ -213,24 +317,7 @@ fn sweep(args: &CreepArgs, laws: &[Law], patch: &ContactPatch, speed: f64) -> Si
     for law in laws {
         let forces: Vec<f64> = s
             .iter()
-            .map(|&c| {
-                let creepage = if along == 0 {
-                    Creepage {
-                        longitudinal: c,
-                        lateral: 0.0,
-                        spin: args.spin_per_m,
-                    }
-                } else {
-                    Creepage {
-                        longitudinal: 0.0,
-                        lateral: c,
-                        spin: args.spin_per_m,
-                    }
-                };
-                let f = law.law.forces(patch, &creepage, speed);
-                // 0 − F: the force opposing the creepage, +0 (not −0) at zero creepage.
-                0.0 - if along == 0 { f.fx } else { f.fy }
-            })
+            .map(|&c| opposing(args, &law.law.forces(patch, &creepage_at(args, c), speed)))
             .collect();
         let ident = law.model.ident();
         names.push(format!("F_{ident}"));
