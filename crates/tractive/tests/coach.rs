@@ -84,11 +84,9 @@ fn on_irregular_track_the_held_coach_balances_the_holding_and_the_rails_work() {
     assert!(summary.energy_balance.holding_mj > 0.0);
 }
 
-#[test]
-fn pressed_past_its_flange_in_a_tight_curve_the_coach_stops_and_names_the_cause() {
-    // R300 with 100 mm of cant at 110 km/h: 2.1 m/s² uncompensated, the leading wheelsets
-    // pressed beyond the fold of the rigid contact of S1002 on UIC60 1:40 (6.30 mm for the
-    // coach's wheels). At 80 km/h (0.99 m/s²) they run on their flange roots at 6.26 mm.
+/// The coach held at `kmh` for `seconds` through a 40 m clothoid with its cant ramp into
+/// R300 with 100 mm of cant.
+fn coach_in_r300(kmh: f64, seconds: f64) -> tractive::sim::Simulation {
     let text = include_str!("../../../scenarios/coach_mbench_straight.toml");
     let vehicle = &text[..text.find("[[track.segments]]").expect("a track")];
     let curve = "\
@@ -107,15 +105,43 @@ curve_hand = \"left\"
 cant_mm = 100.0
 ";
     let set = [
-        "vehicle.held_speed_kmh=110".to_string(),
-        "simulation.duration_s=12".to_string(),
+        format!("vehicle.held_speed_kmh={kmh}"),
+        format!("simulation.duration_s={seconds}"),
     ];
     let s = Scenario::from_sources(
         Some(("r300.toml".into(), &format!("{vehicle}{curve}"))),
         &set,
     )
     .expect("valid");
-    let sim = simulate(&s, &mut |_| {}).expect("runs");
+    simulate(&s, &mut |_| {}).expect("runs")
+}
+
+#[test]
+fn on_its_flange_roots_in_r300_the_coach_runs_on_and_closes_its_energy_balance() {
+    // At 80 km/h, 0.99 m/s² uncompensated: the leading wheelsets run out to their flange
+    // roots, 6.26 mm, just short of the fold (6.30 mm), and stay there. The holding work pays
+    // for the creep in the curve and the rails' lift along the cant ramp: the balance closes to
+    // 1e-3 (2e-4 measured over 12 s; 4.4e-3 before the ramp's leaning normals).
+    let sim = coach_in_r300(80.0, 12.0);
+    assert!(
+        sim.findings.problems.is_empty(),
+        "{:?}",
+        sim.findings.problems
+    );
+    let worst = (1..=4)
+        .flat_map(|j| column(&sim, &format!("y_w{j}")))
+        .fold(0.0, |m: f64, y| m.max(y.abs()));
+    assert!((6.0..6.3).contains(&worst), "largest |y| {worst} mm");
+    let residual = sim.energy.relative_residual();
+    assert!(residual.abs() < 1e-3, "{residual:.2e}: {:?}", sim.energy);
+}
+
+#[test]
+fn pressed_past_its_flange_in_a_tight_curve_the_coach_stops_and_names_the_cause() {
+    // R300 with 100 mm of cant at 110 km/h: 2.1 m/s² uncompensated, the leading wheelsets
+    // pressed beyond the fold of the rigid contact of S1002 on UIC60 1:40 (6.30 mm for the
+    // coach's wheels). At 80 km/h (0.99 m/s²) they run on their flange roots at 6.26 mm.
+    let sim = coach_in_r300(110.0, 12.0);
     assert!(sim.end_time < 12.0, "ran to {} s", sim.end_time);
     let problem = sim.findings.problems.join("; ");
     assert!(

@@ -228,9 +228,10 @@ fn held_at_speed_into_a_canted_curve_the_holding_work_pays_for_the_creep_and_the
     // At 60 km/h through a 40 m clothoid with its cant ramp into R1000 with 60 mm of cant, the
     // only energy put in is the holding force's, a few hundred kJ over 8 s; it goes to running
     // resistance and to creep (some 5 kW in the curve, the leading wheelsets on their flange
-    // roots). The balance closes to 5e-4 of it: the normal forces do no work on the yawed
-    // wheelsets, the spin takes the rails' torque about the axle, and the energy is counted in
-    // absolute velocities. (Before those three it was 2.8e-2.)
+    // roots). The balance closes to 1e-5 of it (5e-6 measured): the normal forces do no work
+    // on the yawed wheelsets, the spin takes the rails' torque about the axle, the energy is
+    // counted in absolute velocities (before those three: 2.8e-2), and along the cant ramp
+    // the rails' rising and falling heads lean their normal forces back (without that: 5e-4).
     let text = "\
 name = \"EU07 held at 60 km/h into a canted curve\"
 [simulation]
@@ -256,7 +257,7 @@ cant_mm = 60.0
     let e = &sim.energy;
     assert!(e.creep_losses > 1e4, "{e:?}");
     assert!(
-        e.relative_residual().abs() < 1e-3,
+        e.relative_residual().abs() < 1e-5,
         "residual {:.2e}: {e:?}",
         e.relative_residual()
     );

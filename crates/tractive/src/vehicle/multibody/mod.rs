@@ -45,7 +45,9 @@
 //! # Forces
 //! Gravity in each frame; the suspension elements ([`suspension`]) between pairs of bodies,
 //! preloaded by the static equilibrium ([`statics`]); the wheel–rail contact of every wheel
-//! ([`wheel_rail`]); each motor's torque on its wheelset and its reaction on the frame
+//! ([`wheel_rail`]), along a cant ramp with the longitudinal pull −φ_t′ M_O,x of the rail
+//! heads' slope (M_O,x the rails' moment about the track axis); each motor's torque on its
+//! wheelset and its reaction on the frame
 //! ([`vehicle::MotorMounting`]); the running resistance at the carbody's centre and the
 //! train's pull at the coupler. The load transfer between axles during a start-up is not
 //! added anywhere: it follows from these forces and the heights at which they act.

@@ -529,13 +529,14 @@ impl MultibodyVehicle {
                 vertical: b.u[Z] - v * rails.vertical_rate,
                 roll_rate: b.u[ROLL] - v * rails.roll_rate,
             };
-            let wrench = match self.contact.wrench(&pose, &velocity) {
+            let mut wrench = match self.contact.wrench(&pose, &velocity) {
                 Ok(wrench) => wrench,
                 Err(loss) => {
                     out.loss.get_or_insert((j, loss));
                     WheelsetWrench::default()
                 }
             };
+            wrench.force.x += self.cant_ramp_force(w, state, &points[w], &wrench);
             out.track_power += v
                 * (wrench.force.y * rails.lateral_rate
                     + wrench.force.z * rails.vertical_rate
@@ -549,6 +550,24 @@ impl MultibodyVehicle {
                 .push(wrench.moment.dot(&axle_direction(&pose)));
             out.contacts.push(wrench);
         }
+    }
+
+    /// Along a cant ramp the rail heads rise and fall along x at dz/dx = φ_t′ y_P, so the
+    /// rails' surface normals lean back by that slope and the normal forces pull on the
+    /// wheelset along the track by F_x = −φ_t′ (ρ_P × F)_x summed over its contacts, i.e.
+    /// −φ_t′ times the moment of the rails' wrench about the track's x axis (the frame's,
+    /// through the centre line in the rail plane) (N). Its power −ω_f,x M_O,x is what the
+    /// rolling frame's lift of the contact points takes from the bodies.
+    fn cant_ramp_force(
+        &self,
+        w: usize,
+        state: &VehicleState,
+        point: &FramePoint,
+        wrench: &WheelsetWrench,
+    ) -> f64 {
+        let (rho, _) = self.centre(w, state);
+        let about_axis = wrench.moment.x + rho.cross(&wrench.force).x;
+        -point.cant_rate * about_axis
     }
 
     fn add_drives(&self, loads: &VehicleLoads, out: &mut VehicleEvaluation) {
