@@ -1,6 +1,9 @@
 //! The Manchester benchmark coach (a vehicle without motors) held at its speed: weight,
 //! symmetry and the energy balance with the holding force's and the rails' work.
 
+#[path = "support/curve_entry.rs"]
+mod curve_entry;
+use curve_entry::curve_entry;
 use tractive::scenario::Scenario;
 use tractive::sim::summary::Summary;
 use tractive::sim::{simulate, Simulation};
@@ -86,24 +89,10 @@ fn on_irregular_track_the_held_coach_balances_the_holding_and_the_rails_work() {
 
 /// The coach held at `kmh` for `seconds` through a 40 m clothoid with its cant ramp into
 /// R300 with 100 mm of cant.
-fn coach_in_r300(kmh: f64, seconds: f64) -> tractive::sim::Simulation {
+fn coach_in_r300(kmh: f64, seconds: f64) -> Simulation {
     let text = include_str!("../../../scenarios/coach_mbench_straight.toml");
     let vehicle = &text[..text.find("[[track.segments]]").expect("a track")];
-    let curve = "\
-[[track.segments]]
-length_m = 50.0
-gradient_permille = 0.0
-[[track.segments]]
-length_m = 40.0
-gradient_permille = 0.0
-transition = \"clothoid\"
-[[track.segments]]
-length_m = 1000.0
-gradient_permille = 0.0
-curve_radius_m = 300.0
-curve_hand = \"left\"
-cant_mm = 100.0
-";
+    let curve = curve_entry(50.0, 40.0, 300.0, 100.0);
     let set = [
         format!("vehicle.held_speed_kmh={kmh}"),
         format!("simulation.duration_s={seconds}"),

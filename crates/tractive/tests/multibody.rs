@@ -3,6 +3,10 @@
 
 use std::sync::OnceLock;
 
+#[path = "support/curve_entry.rs"]
+mod curve_entry;
+use curve_entry::curve_entry;
+
 use tractive::scenario::{MountingChoice, Scenario, VehicleModel};
 use tractive::sim::{simulate, Simulation};
 use tractive::track::GRAVITY;
@@ -239,21 +243,10 @@ duration_s = 8.0
 [vehicle]
 model = \"multibody\"
 held_speed_kmh = 60.0
-[[track.segments]]
-length_m = 20.0
-gradient_permille = 0.0
-[[track.segments]]
-length_m = 40.0
-gradient_permille = 0.0
-transition = \"clothoid\"
-[[track.segments]]
-length_m = 800.0
-gradient_permille = 0.0
-curve_radius_m = 1000.0
-curve_hand = \"left\"
-cant_mm = 60.0
-";
-    let sim = ready(text, "held_curve.toml");
+"
+    .to_string()
+        + &curve_entry(20.0, 40.0, 1000.0, 60.0);
+    let sim = ready(&text, "held_curve.toml");
     let e = &sim.energy;
     assert!(e.creep_losses > 1e4, "{e:?}");
     assert!(
