@@ -29,7 +29,13 @@
 //!    virtual level of such a group is (1 − ε_y) times its deepest δ, lowered to just below
 //!    (0.99 of) its lowest joined neck, so it is one patch with a narrow neck there. Lobes with
 //!    a deeper gap between them are separate patches, each with its own level. Tread and
-//!    flange contacts have separate rigid overlaps and are always separate patches.
+//!    flange contacts have separate rigid overlaps and are always separate patches. The rule is
+//!    a threshold of the method, not of the elastic solution: where a neck's margin
+//!    c = h_neck/((1 − ε_y)·min(δ_i, δ_j)) − 1 lies within ±[`NECK_BLEND`] of it, the patches of
+//!    both combinations are kept with their pressures scaled by the weights w = smoothstep of
+//!    c and 1 − w (ours: the S1002's two-point overlap of an outer wheel in a curve has 18 % of
+//!    its normal force more as two patches than as one, and that jump made the integrator
+//!    reject half its steps).
 //! 4. **Patch shape.** Half-length a(η) = √(g(0, η)/(κA(η))) per strip.
 //! 5. **Pressure.** p(x, η) = p₀√(g(x, η)/g_max), i.e. p = p₀√(g(η)/g_max)·√(1 − x²/a(η)²),
 //!    Hertz's distribution when h is quadratic (Kik & Piotrowski's form).
@@ -39,7 +45,10 @@
 //!    taken at the crests, weighted by how far each is above 0.95 of the deepest (ours, so that
 //!    p₀ does not jump when the deepest point moves between the lobes of a conformal overlap:
 //!    the S1002 on UIC60 1:40 near the centre jumped by 7 % of its normal force at 10 µm of
-//!    lateral motion, 0.8 % with it);
+//!    lateral motion, 0.8 % with it); each crest's condition is taken at the vertex of the
+//!    parabola through its strip and their neighbours, interpolated between the two strips
+//!    nearest it, so that p₀ does not jump by 0.4 % when the deepest strip passes to its
+//!    neighbour;
 //!    δ = (1/(πE*)) ∫∫ p/r dA with 1/E* = 2(1 − ν²)/E. The x-integral of each strip is closed,
 //!    ∫ √(1 − x²/a²)/√(x² + d²) dx = 2√(a² + d²)(K(k) − E(k))/a with k′ = d/√(a² + d²); the
 //!    logarithmic singularity of the deepest strip is integrated over its width,
@@ -101,6 +110,11 @@ pub struct SemiHertzPatch {
     pub max_pressure: f64,
     /// Lateral extent: where the virtual interpenetration g crosses zero, interpolated (m).
     pub extent: (f64, f64),
+    /// Weight of the lobe combination this patch belongs to, in (0, 1]: 1 unless a neck of its
+    /// span lies within [`NECK_BLEND`] of the combination threshold, where the patches of
+    /// both combinations are kept, their pressures (and so `normal_force` and `max_pressure`)
+    /// scaled by their weights (-).
+    pub share: f64,
 }
 
 /// Why a semi-Hertzian patch cannot be computed.
@@ -265,11 +279,31 @@ fn lobe_compression(run: &[PatchStrip], g: &[f64], g_max: f64) -> f64 {
         let crest = (i == 0 || g[i] >= g[i - 1]) && (i + 1 == g.len() || g[i] > g[i + 1]);
         let weight = g[i] - floor;
         if crest && weight > 0.0 {
-            sum += weight * compression(run, i);
+            sum += weight * crest_compression(run, g, i);
             weights += weight;
         }
     }
     sum / weights
+}
+
+/// The compression integral at the crest of the parabola through the virtual depths g of
+/// strips i − 1, i, i + 1, offset t = (g_{i−1} − g_{i+1})/(2(g_{i−1} − 2g_i + g_{i+1})) strip
+/// widths from strip i (|t| ≤ ½), interpolated linearly towards the neighbour on that side:
+/// C_i + |t|(C_{i±1} − C_i) (Pa·m). Where the deepest strip passes to its neighbour both give
+/// the value half-way between them, so p₀ does not jump by the compression's change over one
+/// strip (0.4 % of p₀ on the S1002's 19 mm two-point overlap, 100 strips).
+fn crest_compression(run: &[PatchStrip], g: &[f64], i: usize) -> f64 {
+    let own = compression(run, i);
+    if i == 0 || i + 1 == g.len() {
+        return own;
+    }
+    let curvature = g[i - 1] - 2.0 * g[i] + g[i + 1];
+    if curvature >= 0.0 {
+        return own;
+    }
+    let t = (0.5 * (g[i - 1] - g[i + 1]) / curvature).clamp(-0.5, 0.5);
+    let neighbour = if t > 0.0 { i + 1 } else { i - 1 };
+    own + t.abs() * (compression(run, neighbour) - own)
 }
 
 /// The contiguous runs of g = h − level > 0 in `strips` (offset `start` in the input) as
@@ -344,15 +378,15 @@ fn runs(
             normal_force,
             max_pressure: p0,
             extent,
+            share: 1.0,
         });
     }
     patches
 }
 
-/// Groups of the interpenetration lobes of a span, combined by the rule of the module docs:
-/// index ranges of `strips` (bounded by the open necks) and the virtual level of each.
-fn lobe_groups(strips: &[SeparationStrip], eps_y: f64) -> Vec<(std::ops::Range<usize>, f64)> {
-    // Lobes (local maxima of h) and the neck (lowest strip) after each but the last.
+/// The lobes (local maxima of h) of `strips` and the neck (lowest strip) after each but the
+/// last, as indices.
+fn lobes_and_necks(strips: &[SeparationStrip]) -> (Vec<usize>, Vec<usize>) {
     let h = |k: usize| strips[k].interpenetration;
     let mut lobes: Vec<usize> = Vec::new();
     let mut necks: Vec<usize> = Vec::new();
@@ -369,13 +403,81 @@ fn lobe_groups(strips: &[SeparationStrip], eps_y: f64) -> Vec<(std::ops::Range<u
             lobes.push(k);
         }
     }
+    (lobes, necks)
+}
+
+/// Half-width of the band of the combination rule's margin c = h_neck/((1 − ε_y)·min(δ_i, δ_j))
+/// − 1 over which the patches of the closed and of the open neck are blended (-). The rule
+/// is a threshold of the method, not of the elastic solution, which passes continuously from
+/// one patch to two. On the S1002's two-point overlap of the outer wheel entering a curve
+/// (flange root and tread 10.6 mm apart, δ 65 and 74 µm, ε_y 0.49) the normal force of the two
+/// combinations differs by 17.8 kN (100.7 vs 82.9 kN); blended over ±20 % of the threshold,
+/// Δh_neck = 0.4·(1 − ε_y)δ_min = 13 µm, the smoothstep's steepest slope adds
+/// 1.5·17.8 kN/13 µm = 2.0 GN/m, about the contact's own stiffness there (1.9 GN/m).
+pub const NECK_BLEND: f64 = 0.2;
+
+/// Weight of the closed combination of a neck with margin c: the smoothstep 3s² − 2s³ of
+/// s = (c + b)/(2b), b = [`NECK_BLEND`], clamped to [0, 1] (-).
+fn closed_weight(margin: f64) -> f64 {
+    let s = ((margin + NECK_BLEND) / (2.0 * NECK_BLEND)).clamp(0.0, 1.0);
+    s * s * (3.0 - 2.0 * s)
+}
+
+/// The combinations of the lobes of a span with their weights: each neck closed or open by
+/// the rule of the module docs, and where a neck's margin lies within [`NECK_BLEND`] of the
+/// threshold (the one nearest it, if several do) both combinations, weighted by
+/// [`closed_weight`]. Each combination is its groups: index ranges of `strips` (bounded by
+/// the open necks) and the virtual level of each.
+fn lobe_combinations(strips: &[SeparationStrip], eps_y: f64) -> Vec<(f64, LobeGroups)> {
+    let h = |k: usize| strips[k].interpenetration;
+    let (lobes, necks) = lobes_and_necks(strips);
+    let weights: Vec<f64> = necks
+        .iter()
+        .enumerate()
+        .map(|(n, &neck)| {
+            let threshold = (1.0 - eps_y) * h(lobes[n]).min(h(lobes[n + 1]));
+            closed_weight(h(neck) / threshold - 1.0)
+        })
+        .collect();
+    let closed: Vec<bool> = weights.iter().map(|&w| w >= 0.5).collect();
+    let blended = weights
+        .iter()
+        .enumerate()
+        .filter(|(_, &w)| w > 0.0 && w < 1.0)
+        .min_by(|a, b| (a.1 - 0.5).abs().total_cmp(&(b.1 - 0.5).abs()));
+    let groups = |closed: &[bool]| lobe_groups(strips, &lobes, &necks, closed, eps_y);
+    match blended {
+        None => vec![(1.0, groups(&closed))],
+        Some((n, &w)) => {
+            let mut with = closed.clone();
+            with[n] = true;
+            let mut without = closed;
+            without[n] = false;
+            vec![(w, groups(&with)), (1.0 - w, groups(&without))]
+        }
+    }
+}
+
+/// Groups of lobes: index ranges of a span's strips and the virtual level of each (m).
+type LobeGroups = Vec<(std::ops::Range<usize>, f64)>;
+
+/// Groups of the `lobes` of a span joined across their `necks` where `closed` says so: index
+/// ranges of `strips` (bounded by the open necks) and the virtual level of each.
+fn lobe_groups(
+    strips: &[SeparationStrip],
+    lobes: &[usize],
+    necks: &[usize],
+    closed: &[bool],
+    eps_y: f64,
+) -> LobeGroups {
+    let h = |k: usize| strips[k].interpenetration;
     let mut groups = Vec::new();
     let mut start = 0;
     let mut deepest = lobes.first().map_or(0.0, |&k| h(k));
     let mut lowest_closed = f64::INFINITY;
     for (n, &neck) in necks.iter().enumerate() {
-        let (left, right) = (h(lobes[n]), h(lobes[n + 1]));
-        if h(neck) > (1.0 - eps_y) * left.min(right) {
+        let right = h(lobes[n + 1]);
+        if closed[n] {
             lowest_closed = lowest_closed.min(h(neck));
             deepest = deepest.max(right);
         } else {
@@ -423,32 +525,44 @@ fn span_patches(
     let (eps_x, eps_y) = hertz_factors(curv_a, curv_b, material)?;
     let e_star = material.contact_modulus();
     let mut found = Vec::new();
-    for (group, level) in lobe_groups(strips, eps_y) {
-        let fit = SpanFit {
-            kappa: eps_y / eps_x,
-            level,
-            eps_y,
-        };
-        // A group bounded by an open neck ends there; the span's own edges bound the rest.
-        let group_edges = (
-            if group.start == 0 {
-                edges.0
-            } else {
-                strips[group.start - 1].lateral
-            },
-            if group.end == strips.len() {
-                edges.1
-            } else {
-                strips[group.end].lateral
-            },
-        );
-        found.extend(runs(
-            &strips[group.clone()],
-            range.start + group.start,
-            group_edges,
-            &fit,
-            e_star,
-        ));
+    for (share, groups) in lobe_combinations(strips, eps_y) {
+        for (group, level) in groups {
+            let fit = SpanFit {
+                kappa: eps_y / eps_x,
+                level,
+                eps_y,
+            };
+            // A group bounded by an open neck ends there; the span's own edges bound the rest.
+            let group_edges = (
+                if group.start == 0 {
+                    edges.0
+                } else {
+                    strips[group.start - 1].lateral
+                },
+                if group.end == strips.len() {
+                    edges.1
+                } else {
+                    strips[group.end].lateral
+                },
+            );
+            for mut patch in runs(
+                &strips[group.clone()],
+                range.start + group.start,
+                group_edges,
+                &fit,
+                e_star,
+            ) {
+                if share < 1.0 {
+                    for s in patch.strips.iter_mut() {
+                        s.peak_pressure *= share;
+                    }
+                    patch.normal_force *= share;
+                    patch.max_pressure *= share;
+                    patch.share = share;
+                }
+                found.push(patch);
+            }
+        }
     }
     Ok(found)
 }

@@ -904,6 +904,55 @@ fn semi_hertzian_patches_carry_a_conformal_tread_without_the_jumps_of_one_hertz_
     assert!(jump_semi < 0.02, "{jump_semi}");
 }
 
+/// The largest departure of one step of `values` from the mean of its neighbours,
+/// |Δ_i − (Δ_{i−1} + Δ_{i+1})/2| with Δ_i = v_{i+1} − v_i: a jump's size, at most half the
+/// change of slope at a kink.
+fn largest_jump(values: &[f64]) -> f64 {
+    let steps: Vec<f64> = values.windows(2).map(|w| w[1] - w[0]).collect();
+    steps
+        .windows(3)
+        .map(|d| (d[1] - 0.5 * (d[0] + d[2])).abs())
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn the_outer_wheels_two_point_semi_hertzian_patch_has_no_jumps_at_a_curve_entry_pose() {
+    // The EU07's leading wheelset held at 60 km/h in the clothoid into the canted R1000 curve
+    // (2.43 s into the run where its steps were rejected): y −4.74 mm, the outer (right)
+    // wheel touching at its flange root and its tread, 10.6 mm apart, in one rigid overlap
+    // at the threshold of the lobe combination rule. Its normal force over 1 µm of lateral
+    // and 1 µrad of roll steps, ±50 of each: with the rule switched at the threshold it
+    // jumped by 18.9 kN in roll (18 % of the wheel's load), and by 376 N in y where the
+    // deepest strip passed to its neighbour; blended and with the crest between the strips,
+    // measured 81 N in y and 167 N in roll (kinks: the level's min of its two bounds).
+    let semi = contact_searched(0.625, true, POLACH_DRY).with_semi_hertzian_patches(100);
+    let velocity = drifting_at_20_m_s();
+    let pose = crate::contact::geometry::WheelsetPose {
+        lateral: -4.738_862_819e-3,
+        vertical: -8.976_526_7e-5,
+        roll: -3.301_193_2e-4,
+        yaw: -5.674_668e-4,
+    };
+    let right_normal = |lateral: f64, roll: f64| {
+        let moved = crate::contact::geometry::WheelsetPose {
+            lateral: pose.lateral + lateral,
+            roll: pose.roll + roll,
+            ..pose
+        };
+        semi.wrench(&moved, &velocity).unwrap().wheels[1].normal_force
+    };
+    let along_y: Vec<f64> = (-50..=50)
+        .map(|i| right_normal(i as f64 * 1e-6, 0.0))
+        .collect();
+    let along_roll: Vec<f64> = (-50..=50)
+        .map(|i| right_normal(0.0, i as f64 * 1e-6))
+        .collect();
+    let (jump_y, jump_roll) = (largest_jump(&along_y), largest_jump(&along_roll));
+    println!("largest jump of N_R: {jump_y:.1} N in y, {jump_roll:.1} N in roll");
+    assert!(jump_y < 200.0, "{jump_y} N");
+    assert!(jump_roll < 500.0, "{jump_roll} N");
+}
+
 #[test]
 fn off_the_centre_semi_hertzian_patches_give_the_hertz_forces_of_their_tread_points() {
     // Poses 0.1 mm below the rigid contact at 3 to 6 mm from the centre, one tread point per

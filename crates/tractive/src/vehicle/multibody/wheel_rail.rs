@@ -424,7 +424,10 @@ impl WheelRail {
             let (normal, normal_moment) = patch.normal_wrench(&centre);
             let creep = evaluation.wrench.creep_force;
             let arm = Vector3::from(patch.reference.position) - centre;
-            wheel.patches += 1;
+            // Of a blend of two lobe combinations, the patches of the heavier one count.
+            if patch.patch.share >= 0.5 {
+                wheel.patches += 1;
+            }
             wheel.normal_force += normal_force;
             // A flange patch is one whose deepest strip leans as steeply as a flange contact.
             let deepest = patch.deepest_sample();
