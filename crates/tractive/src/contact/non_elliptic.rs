@@ -345,22 +345,39 @@ impl WheelsetContactModel<'_> {
     }
 
     /// Evaluates a semi-Hertzian patch: creepages per strip ([`Self::patch_strips`]), then the
-    /// law's [`crate::contact::tangential::CreepForceLaw::strip_forces`] (N, N, N·m).
+    /// law's [`crate::contact::tangential::CreepForceLaw::strip_forces`] (N, N, N·m). A patch
+    /// of a blend of two lobe combinations (share w < 1, its pressures scaled by w) gets w
+    /// times the forces of its whole pressure, F = w·F(p/w), so that the blend's creep forces
+    /// are the weighted mean of the two combinations' and not those of patches saturating
+    /// under a fraction of their load.
     pub fn evaluate_non_elliptic(&self, patch: &WheelPatch) -> NonEllipticEvaluation {
-        let strips = self.patch_strips(patch);
-        let creep_forces = self
+        let mut strips = self.patch_strips(patch);
+        let share = patch.patch.share;
+        let normal_force = strips.equivalent.normal_force;
+        if share < 1.0 {
+            for s in strips.strips.iter_mut() {
+                s.peak_pressure /= share;
+            }
+            strips.equivalent.normal_force /= share;
+        }
+        let whole = self
             .law
             .strip_forces(&strips.as_strip_patch(), strips.kinematics.reference_speed);
+        let creep_forces = CreepForces {
+            fx: share * whole.fx,
+            fy: share * whole.fy,
+            mz: share * whole.mz,
+        };
         let (fx, fy, mz) = (creep_forces.fx, creep_forces.fy, creep_forces.mz);
         let frame = &strips.kinematics.frame;
         let wrench = TrackWrench {
             creep_force: frame.to_track(&Vector3::new(fx, fy, 0.0)),
-            force: frame.to_track(&Vector3::new(fx, fy, strips.equivalent.normal_force)),
+            force: frame.to_track(&Vector3::new(fx, fy, normal_force)),
             moment: frame.to_track(&Vector3::new(0.0, 0.0, mz)),
         };
         NonEllipticEvaluation {
             kinematics: strips.kinematics,
-            normal_force: strips.equivalent.normal_force,
+            normal_force,
             equivalent: (strips.equivalent.a, strips.equivalent.b),
             creep_forces,
             wrench,

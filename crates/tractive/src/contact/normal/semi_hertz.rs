@@ -42,7 +42,8 @@
 //! 6. **Peak pressure** from Boussinesq's displacement at the deepest point (0, η₀): the total
 //!    normal displacement of both bodies there equals the interpenetration δ (Kik & Piotrowski);
 //!    where another lobe's crest comes within 5 % of the deepest virtual depth, the condition is
-//!    taken at the crests, weighted by how far each is above 0.95 of the deepest (ours, so that
+//!    taken at the crests, weighted by the square of how far each is above 0.95 of the deepest,
+//!    so that a crest enters the blend without a kink in p₀ (ours, so that
 //!    p₀ does not jump when the deepest point moves between the lobes of a conformal overlap:
 //!    the S1002 on UIC60 1:40 near the centre jumped by 7 % of its normal force at 10 µm of
 //!    lateral motion, 0.8 % with it); each crest's condition is taken at the vertex of the
@@ -269,15 +270,17 @@ const LOBE_BLEND: f64 = 0.05;
 
 /// The compression integral of `run` where the displacement condition holds: at its deepest
 /// strip, or, where other lobes (local maxima of the virtual depth `g`) come within
-/// [`LOBE_BLEND`] of it, the mean over those lobes' crests weighted by g_i − (1 − LOBE_BLEND)·g_max,
-/// so that the peak pressure does not jump when the deepest point moves from one lobe of a
-/// conformal overlap to another.
+/// [`LOBE_BLEND`] of it, the mean over those lobes' crests weighted by
+/// (g_i − (1 − LOBE_BLEND)·g_max)², so that the peak pressure does not jump when the deepest
+/// point moves from one lobe of a conformal overlap to another, nor its slope when a crest
+/// comes within the blend (squared; with linear weights the EU07 held at 60 km/h into the
+/// canted R1000 curve, 8 s, rejected 687 of 2436 steps, squared 609 of 2135).
 fn lobe_compression(run: &[PatchStrip], g: &[f64], g_max: f64) -> f64 {
     let floor = (1.0 - LOBE_BLEND) * g_max;
     let (mut sum, mut weights) = (0.0, 0.0);
     for i in 0..g.len() {
         let crest = (i == 0 || g[i] >= g[i - 1]) && (i + 1 == g.len() || g[i] > g[i + 1]);
-        let weight = g[i] - floor;
+        let weight = (g[i] - floor).max(0.0).powi(2);
         if crest && weight > 0.0 {
             sum += weight * crest_compression(run, g, i);
             weights += weight;
@@ -445,7 +448,7 @@ fn lobe_combinations(strips: &[SeparationStrip], eps_y: f64) -> Vec<(f64, LobeGr
         .enumerate()
         .filter(|(_, &w)| w > 0.0 && w < 1.0)
         .min_by(|a, b| (a.1 - 0.5).abs().total_cmp(&(b.1 - 0.5).abs()));
-    let groups = |closed: &[bool]| lobe_groups(strips, &lobes, &necks, closed, eps_y);
+    let groups = |closed: &[bool]| lobe_groups(strips, &lobes, &necks, closed);
     match blended {
         None => vec![(1.0, groups(&closed))],
         Some((n, &w)) => {
@@ -458,17 +461,17 @@ fn lobe_combinations(strips: &[SeparationStrip], eps_y: f64) -> Vec<(f64, LobeGr
     }
 }
 
-/// Groups of lobes: index ranges of a span's strips and the virtual level of each (m).
-type LobeGroups = Vec<(std::ops::Range<usize>, f64)>;
+/// Groups of lobes: index ranges of a span's strips, the largest interpenetration δ of each
+/// and its lowest closed neck's (infinite without one) (m).
+type LobeGroups = Vec<(std::ops::Range<usize>, f64, f64)>;
 
 /// Groups of the `lobes` of a span joined across their `necks` where `closed` says so: index
-/// ranges of `strips` (bounded by the open necks) and the virtual level of each.
+/// ranges of `strips` (bounded by the open necks), the deepest δ and lowest closed neck of each.
 fn lobe_groups(
     strips: &[SeparationStrip],
     lobes: &[usize],
     necks: &[usize],
     closed: &[bool],
-    eps_y: f64,
 ) -> LobeGroups {
     let h = |k: usize| strips[k].interpenetration;
     let mut groups = Vec::new();
@@ -481,16 +484,13 @@ fn lobe_groups(
             lowest_closed = lowest_closed.min(h(neck));
             deepest = deepest.max(right);
         } else {
-            groups.push((start..neck, group_level(deepest, lowest_closed, eps_y)));
+            groups.push((start..neck, deepest, lowest_closed));
             start = neck + 1;
             deepest = right;
             lowest_closed = f64::INFINITY;
         }
     }
-    groups.push((
-        start..strips.len(),
-        group_level(deepest, lowest_closed, eps_y),
-    ));
+    groups.push((start..strips.len(), deepest, lowest_closed));
     groups
 }
 
@@ -498,6 +498,27 @@ fn lobe_groups(
 /// lowest closed neck so that the group is one patch (m).
 fn group_level(deepest: f64, lowest_closed_neck: f64, eps_y: f64) -> f64 {
     ((1.0 - eps_y) * deepest).min(NECK_LEVEL * lowest_closed_neck)
+}
+
+/// Penetration factors (ε_x, ε_y) of a group of `strips` with largest interpenetration δ
+/// between η `edges`: Hertz's for B = δ/w_r², w_r half the edges' distance, and A = 1/(2R) at
+/// its deepest strip (-).
+fn group_factors(
+    strips: &[SeparationStrip],
+    deepest: f64,
+    edges: (f64, f64),
+    material: &Material,
+) -> Result<(f64, f64), SemiHertzError> {
+    let half_width = 0.5 * (edges.1 - edges.0);
+    let radius = strips
+        .iter()
+        .max_by(|a, b| a.interpenetration.total_cmp(&b.interpenetration))
+        .map_or(f64::INFINITY, |s| s.rolling_radius);
+    Ok(hertz_factors(
+        0.5 / radius,
+        deepest / (half_width * half_width),
+        material,
+    )?)
 }
 
 /// Patches of one rigid-overlap span (`range` of `all`, h > 0, with `edges` its η limits).
@@ -526,12 +547,7 @@ fn span_patches(
     let e_star = material.contact_modulus();
     let mut found = Vec::new();
     for (share, groups) in lobe_combinations(strips, eps_y) {
-        for (group, level) in groups {
-            let fit = SpanFit {
-                kappa: eps_y / eps_x,
-                level,
-                eps_y,
-            };
+        for (group, deepest, lowest_closed) in groups {
             // A group bounded by an open neck ends there; the span's own edges bound the rest.
             let group_edges = (
                 if group.start == 0 {
@@ -545,6 +561,18 @@ fn span_patches(
                     strips[group.end].lateral
                 },
             );
+            // A group bounded by an open neck has its own rigid width, so that its fit passes
+            // into that of its own span when the neck opens rigidly too.
+            let (group_eps_x, group_eps_y) = if group == (0..strips.len()) {
+                (eps_x, eps_y)
+            } else {
+                group_factors(&strips[group.clone()], deepest, group_edges, material)?
+            };
+            let fit = SpanFit {
+                kappa: group_eps_y / group_eps_x,
+                level: group_level(deepest, lowest_closed, group_eps_y),
+                eps_y: group_eps_y,
+            };
             for mut patch in runs(
                 &strips[group.clone()],
                 range.start + group.start,

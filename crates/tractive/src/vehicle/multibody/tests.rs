@@ -878,7 +878,8 @@ fn semi_hertzian_patches_carry_a_conformal_tread_without_the_jumps_of_one_hertz_
     // S1002 overlaps the UIC60 over some 12 mm, where one Hertz ellipse at the search's
     // deepest point jumps as that point moves between distance minima (by 73 kN, 33 %, at
     // y = ±0.21 mm). The semi-Hertzian patch over the span follows the pose within its strip
-    // discretisation (0.8 % measured); with its displacement condition at the deepest strip
+    // discretisation (0.58 % measured; 0.8 % with each crest's condition at its strip, not
+    // between its strips and their neighbours); with its displacement condition at the deepest strip
     // alone it jumped by 7 % there, where the deepest strip moves between the overlap's lobes.
     let table = contact(0.625);
     let hertz = contact_searched(0.625, true, POLACH_DRY);
