@@ -78,7 +78,7 @@ fn body(name: String, kind: BodyKind, data: &BodyData, extra_kg: f64, x: f64) ->
 
 /// An element named `name` joining `a` to `b` at `point` (vehicle axes) with springs of
 /// `stiffness` and dampers of `damping` along x, y, z, nothing else.
-fn element_at(
+pub(super) fn element_at(
     name: String,
     a: usize,
     b: usize,

@@ -4,6 +4,7 @@
 use nalgebra::{DMatrix, Vector3};
 
 use super::body::{BodyKind, BodyState, RigidBody, PITCH, ROLL, X, Y, YAW, Z};
+use super::build::element_at;
 use super::statics::settle;
 use super::suspension::Suspension;
 use super::track_frame::{SteadyCurve, StraightTrack, TrackLine};
@@ -55,29 +56,6 @@ fn body(name: &str, kind: BodyKind, mass: f64, inertia: [f64; 3], centre: [f64; 
     }
 }
 
-fn element(
-    name: String,
-    a: usize,
-    b: usize,
-    point: [f64; 3],
-    k: [f64; 3],
-    c: [f64; 3],
-) -> Suspension {
-    Suspension {
-        name,
-        body_a: a,
-        body_b: b,
-        point: Vector3::from(point),
-        stiffness: Vector3::from(k),
-        damping: Vector3::from(c),
-        rotational_stiffness: Vector3::zeros(),
-        rotational_damping: Vector3::zeros(),
-        bump_stop: None,
-        preload: Vector3::zeros(),
-        moment_preload: Vector3::zeros(),
-    }
-}
-
 /// A left and a right element joining `a` to `b` at (x, ±1.0 m, height), named `name`
 /// followed by the side's sign.
 fn sides(
@@ -88,7 +66,7 @@ fn sides(
     k: [f64; 3],
     c: [f64; 3],
 ) -> [Suspension; 2] {
-    [1.0, -1.0].map(|side| element(format!("{name}{side}"), a, b, [x, side, height], k, c))
+    [1.0, -1.0].map(|side| element_at(format!("{name}{side}"), a, b, [x, side, height], k, c))
 }
 
 /// The EU07 estimate of vehicle.md \[est\], carbody centre of gravity `offset` ahead of centre.
@@ -120,7 +98,7 @@ fn eu07(offset: f64) -> MultibodyVehicle {
             [0.0, 0.25e6, 0.9e6],
             [0.0, 30e3, 40e3],
         ));
-        elements.push(element(
+        elements.push(element_at(
             format!("traction link{f}"),
             0,
             frame,

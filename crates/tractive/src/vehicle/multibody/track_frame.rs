@@ -204,6 +204,17 @@ impl FrameMotion {
             + 2.0 * w.cross(rho_dot)
     }
 
+    /// Velocity of a centre at ρ moving at ρ̇ relative to the frame, whose origin runs at v
+    /// along x: v e_x + ω_f × ρ + ρ̇ (frame axes, m/s).
+    pub fn absolute_velocity(
+        &self,
+        v: f64,
+        rho: &Vector3<f64>,
+        rho_dot: &Vector3<f64>,
+    ) -> Vector3<f64> {
+        Vector3::new(v, 0.0, 0.0) + self.angular_velocity.cross(rho) + rho_dot
+    }
+
     /// ∂(transport acceleration)/∂v̇ = τ × ρ (s²/m · m/s² = -).
     pub fn transport_per_acceleration(&self, rho: &Vector3<f64>) -> Vector3<f64> {
         self.turn.cross(rho)

@@ -166,6 +166,11 @@ fn check_body(b: &RigidBody) -> Result<(), VehicleError> {
     Ok(())
 }
 
+/// The rotational part (φ, θ, ψ components) of a body's six coordinates or rates.
+fn angular(u: &[f64; 6]) -> Vector3<f64> {
+    Vector3::new(u[ROLL], u[PITCH], u[YAW])
+}
+
 impl MultibodyVehicle {
     /// Assembles the vehicle; with `prescribed_speed` the reference moves at a constant speed
     /// whatever the forces (a vehicle held at speed), else the carbody's x-equation gives v̇.
@@ -357,8 +362,9 @@ impl MultibodyVehicle {
             .map(|(i, motion, point)| {
                 let body = &self.bodies[i];
                 let (rho, rho_dot) = self.centre(i, state);
-                let absolute = self.absolute_velocity(state.v, motion, &rho, &rho_dot);
-                let spin = self.absolute_rates(i, state, motion);
+                let absolute = motion.absolute_velocity(state.v, &rho, &rho_dot);
+                let (turning, _) = self.frame_turning(i, motion, out.acceleration);
+                let spin = turning + angular(&state.bodies[i].u);
                 let (s, c) = point.cant_angle.sin_cos();
                 0.5 * body.mass * absolute.norm_squared()
                     + 0.5 * body.inertia.component_mul(&spin).dot(&spin)
@@ -378,18 +384,14 @@ impl MultibodyVehicle {
                 let b = &state.bodies[i];
                 let r = &out.rates[i];
                 let (rho, rho_dot) = self.centre(i, state);
-                let absolute = self.absolute_velocity(v, motion, &rho, &rho_dot);
-                let alpha = motion.angular_acceleration(v_dot);
-                let relative_acceleration = Vector3::new(r.u[X], r.u[Y], r.u[Z]);
+                let absolute = motion.absolute_velocity(v, &rho, &rho_dot);
                 let acceleration = Vector3::new(v_dot, 0.0, 0.0)
-                    + alpha.cross(&rho)
+                    + motion.angular_acceleration(v_dot).cross(&rho)
                     + motion.angular_velocity.cross(&rho_dot)
-                    + relative_acceleration;
-                let spin = self.absolute_rates(i, state, motion);
-                let mut spin_rate = alpha + Vector3::new(r.u[ROLL], r.u[PITCH], r.u[YAW]);
-                if body.kind == BodyKind::Wheelset {
-                    spin_rate.y = r.u[PITCH];
-                }
+                    + Vector3::new(r.u[X], r.u[Y], r.u[Z]);
+                let (turning, turning_rate) = self.frame_turning(i, motion, v_dot);
+                let spin = turning + angular(&b.u);
+                let spin_rate = turning_rate + angular(&r.u);
                 let (s, c) = point.cant_angle.sin_cos();
                 let cant_rate = point.cant_rate * v;
                 let climb = cant_rate * (c * rho.y - s * rho.z) + s * b.u[Y] + c * b.u[Z];
@@ -413,26 +415,20 @@ impl MultibodyVehicle {
             .map(|(i, (motion, point))| (i, motion, point))
     }
 
-    /// Velocity of a centre at ρ moving at ρ̇ in a frame whose origin runs at v along x:
-    /// v e_x + ω_f × ρ + ρ̇ (frame axes, m/s).
-    fn absolute_velocity(
+    /// The frame's share of body i's angular velocity and acceleration, ω_f and α_f at v̇,
+    /// but none about a wheelset's spin axis, whose equation has no α_f,y (rad/s, rad/s²).
+    fn frame_turning(
         &self,
-        v: f64,
+        i: usize,
         motion: &FrameMotion,
-        rho: &Vector3<f64>,
-        rho_dot: &Vector3<f64>,
-    ) -> Vector3<f64> {
-        Vector3::new(v, 0.0, 0.0) + motion.angular_velocity.cross(rho) + rho_dot
-    }
-
-    /// Angular velocity of body i, ω_f + (φ̇, θ̇, ψ̇), a wheelset's spin without ω_f,y (rad/s).
-    fn absolute_rates(&self, i: usize, state: &VehicleState, motion: &FrameMotion) -> Vector3<f64> {
-        let b = &state.bodies[i];
-        let mut rates = motion.angular_velocity + Vector3::new(b.u[ROLL], b.u[PITCH], b.u[YAW]);
+        v_dot: f64,
+    ) -> (Vector3<f64>, Vector3<f64>) {
+        let (mut rate, mut acceleration) =
+            (motion.angular_velocity, motion.angular_acceleration(v_dot));
         if self.bodies[i].kind == BodyKind::Wheelset {
-            rates.y = b.u[PITCH];
+            (rate.y, acceleration.y) = (0.0, 0.0);
         }
-        rates
+        (rate, acceleration)
     }
 
     /// v̇ and the holding force H from the reference body's x-equation
