@@ -88,15 +88,16 @@ fn on_irregular_track_the_held_coach_balances_the_holding_and_the_rails_work() {
 }
 
 /// The coach held at `kmh` for `seconds` through a 40 m clothoid with its cant ramp into
-/// R300 with 100 mm of cant.
-fn coach_in_r300(kmh: f64, seconds: f64) -> Simulation {
+/// R300 with 100 mm of cant, `settings` set on top.
+fn coach_in_r300(kmh: f64, seconds: f64, settings: &[&str]) -> Simulation {
     let text = include_str!("../../../scenarios/coach_mbench_straight.toml");
     let vehicle = &text[..text.find("[[track.segments]]").expect("a track")];
     let curve = curve_entry(50.0, 40.0, 300.0, 100.0);
-    let set = [
+    let mut set = vec![
         format!("vehicle.held_speed_kmh={kmh}"),
         format!("simulation.duration_s={seconds}"),
     ];
+    set.extend(settings.iter().map(|s| s.to_string()));
     let s = Scenario::from_sources(
         Some(("r300.toml".into(), &format!("{vehicle}{curve}"))),
         &set,
@@ -111,7 +112,7 @@ fn on_its_flange_roots_in_r300_the_coach_runs_on_and_closes_its_energy_balance()
     // roots, 6.26 mm, just short of the fold (6.30 mm), and stay there. The holding work pays
     // for the creep in the curve and the rails' lift along the cant ramp: the balance closes to
     // 1e-3 (2e-4 measured over 12 s; 4.4e-3 before the ramp's leaning normals).
-    let sim = coach_in_r300(80.0, 12.0);
+    let sim = coach_in_r300(80.0, 12.0, &[]);
     assert!(
         sim.findings.problems.is_empty(),
         "{:?}",
@@ -130,7 +131,7 @@ fn pressed_past_its_flange_in_a_tight_curve_the_coach_stops_and_names_the_cause(
     // R300 with 100 mm of cant at 110 km/h: 2.1 m/s² uncompensated, the leading wheelsets
     // pressed beyond the fold of the rigid contact of S1002 on UIC60 1:40 (6.30 mm for the
     // coach's wheels). At 80 km/h (0.99 m/s²) they run on their flange roots at 6.26 mm.
-    let sim = coach_in_r300(110.0, 12.0);
+    let sim = coach_in_r300(110.0, 12.0, &[]);
     assert!(sim.end_time < 12.0, "ran to {} s", sim.end_time);
     let problem = sim.findings.problems.join("; ");
     assert!(
@@ -146,4 +147,41 @@ fn pressed_past_its_flange_in_a_tight_curve_the_coach_stops_and_names_the_cause(
         .flat_map(|j| column(&sim, &format!("y_w{j}")))
         .fold(0.0, |m: f64, y| m.max(y.abs()));
     assert!((5.5..7.0).contains(&worst), "largest |y| {worst} mm");
+}
+
+#[test]
+fn past_the_fold_on_semi_hertzian_patches_the_coach_runs_on_its_flange() {
+    // The same 110 km/h in R300 that stops the table's coach at the fold: searched online with
+    // semi-Hertzian patches, the leading outer wheels carry their flange patches, below
+    // Nadal's limit, and the holding work pays for the creep and the rails' lift within the
+    // run's own 1e-3.
+    let sim = coach_in_r300(
+        110.0,
+        12.0,
+        &[
+            "vehicle.multibody.contact_search=online",
+            "vehicle.multibody.contact_normal=semi_hertzian",
+        ],
+    );
+    assert_eq!(sim.end_time, 12.0);
+    assert!(
+        sim.findings.problems.is_empty(),
+        "{:?}",
+        sim.findings.problems
+    );
+    for j in [1, 3] {
+        let flange = column(&sim, &format!("N_flange_{j}R"));
+        let last_second = &flange[flange.len() - 100..];
+        assert!(
+            last_second.iter().all(|&n| n > 30e3),
+            "wheelset {j}: flange normal force {:?} N",
+            last_second
+                .iter()
+                .fold(f64::INFINITY, |m: f64, n| m.min(*n))
+        );
+        let climb = column(&sim, &format!("YQ_{j}R"));
+        assert!(climb.iter().all(|&q| q < 1.0), "wheelset {j} climbs");
+    }
+    let residual = sim.energy.relative_residual();
+    assert!(residual.abs() < 1e-3, "{residual:.2e}: {:?}", sim.energy);
 }

@@ -5,8 +5,11 @@
 //! Sampling. From each penetrating contact point of the search (every rigid-overlap span holds
 //! a local minimum of the separation, which the search reports) the separation is stepped
 //! outwards along the wheel profile every [`COARSE_SPACING`] until it opens, at most
-//! [`WINDOW`] far; points whose steps meet share one span. Each span is then resampled with the
-//! chosen number of strips, from the first open station on one side to that on the other. The strip coordinate η is the arc length along the wheel profile,
+//! [`WINDOW`] far; points whose steps meet share one span. The span ends where the overlap
+//! does, g = 0 located between the last overlapping and the first open station, so that it
+//! moves with the pose continuously and not in coarse steps. Each span is then resampled with
+//! the chosen number of strips from one end to the other. The strip coordinate η is the arc
+//! length along the wheel profile,
 //! the strip's longitudinal radius R = r√(1 + z′²) (Meusnier), its interpenetration the negative
 //! separation along the wheel normal ([`ContactGeometry::separation`]).
 //!
@@ -160,10 +163,8 @@ pub fn wheel_patches(
     material: &Material,
 ) -> Result<Vec<WheelPatch>, SemiHertzError> {
     let mut out = Vec::new();
-    let open = |y: f64| {
-        let gap = geometry.separation_at(pose, side, y).separation;
-        gap.is_nan() || gap >= 0.0
-    };
+    let gap = |y: f64| geometry.separation_at(pose, side, y).separation;
+    let open = |g: f64| g.is_nan() || g >= 0.0;
     let steps = (WINDOW / COARSE_SPACING) as usize;
     // Wheel profile y of the open stations bounding each span, in order.
     let mut spans: Vec<(f64, f64)> = Vec::new();
@@ -173,10 +174,16 @@ pub fn wheel_patches(
             continue;
         }
         let edge = |direction: f64| {
-            (1..=steps)
-                .map(|k| y + direction * k as f64 * COARSE_SPACING)
-                .find(|&s| open(s))
-                .unwrap_or(y + direction * WINDOW)
+            let mut inside = (y, -point.penetration);
+            for k in 1..=steps {
+                let s = y + direction * k as f64 * COARSE_SPACING;
+                let g = gap(s);
+                if open(g) {
+                    return overlap_edge(&gap, inside, (s, g));
+                }
+                inside = (s, g);
+            }
+            y + direction * WINDOW
         };
         let (lo, hi) = (edge(-1.0), edge(1.0));
         spans.retain(|&(a, b)| b <= lo || a >= hi);
@@ -205,6 +212,47 @@ pub fn wheel_patches(
         }
     }
     Ok(out)
+}
+
+/// Iterations locating the edge of a rigid overlap between two coarse stations.
+const EDGE_ITERATIONS: usize = 30;
+/// Width to which the edge of a rigid overlap is located (m).
+const EDGE_TOLERANCE: f64 = 1e-8;
+
+/// Wheel profile y where the rigid overlap ends, g(y) = 0, between the station `inside`
+/// (y, g < 0) and the open station `outside` (y, g ≥ 0, or no rail below: g infinite or NaN),
+/// by regula falsi (Illinois) where both gaps are finite and by bisection otherwise; so the
+/// patch's sampled span moves with the pose as smoothly as the separation does, not in
+/// coarse steps.
+fn overlap_edge(gap: &impl Fn(f64) -> f64, inside: (f64, f64), outside: (f64, f64)) -> f64 {
+    let ((mut a, mut ga), (mut b, mut gb)) = (inside, outside);
+    let mut kept = 0;
+    for _ in 0..EDGE_ITERATIONS {
+        if (b - a).abs() < EDGE_TOLERANCE {
+            break;
+        }
+        let s = if gb.is_finite() {
+            (a * gb - b * ga) / (gb - ga)
+        } else {
+            0.5 * (a + b)
+        };
+        let g = gap(s);
+        if g.is_nan() || g >= 0.0 {
+            (b, gb) = (s, g);
+            // The same end kept twice: halve its weight (Illinois).
+            kept = if kept < 0 { -2 } else { -1 };
+            if kept == -2 {
+                ga *= 0.5;
+            }
+        } else {
+            (a, ga) = (s, g);
+            kept = if kept > 0 { 2 } else { 1 };
+            if kept == 2 && gb.is_finite() {
+                gb *= 0.5;
+            }
+        }
+    }
+    b
 }
 
 /// Why the semi-Hertzian patches of a wheelset cannot be found.
@@ -459,6 +507,19 @@ mod tests {
             material: Material::steel(),
             law: &LAW,
         }
+    }
+
+    #[test]
+    fn the_overlap_edge_is_the_separations_zero_between_its_stations() {
+        // g(y) = y² − 1 mm²: the overlap ends at 1 mm, found from stations 0.4 mm and 1.4 mm.
+        let gap = |y: f64| y * y - 1e-6;
+        let edge = overlap_edge(&gap, (0.4e-3, gap(0.4e-3)), (1.4e-3, gap(1.4e-3)));
+        assert!((edge - 1e-3).abs() < EDGE_TOLERANCE, "{edge}");
+        assert!(gap(edge) >= 0.0);
+        // No rail below the outer station: bisection to the same edge.
+        let cut = |y: f64| if y > 1.2e-3 { f64::INFINITY } else { gap(y) };
+        let edge = overlap_edge(&cut, (0.4e-3, cut(0.4e-3)), (1.4e-3, f64::INFINITY));
+        assert!((edge - 1e-3).abs() < EDGE_TOLERANCE, "{edge}");
     }
 
     #[test]

@@ -338,8 +338,10 @@ impl<S: RowSink> Runner<S> {
                  rails' centre {when}: there the rigid contact of this wheel and rail folds \
                  (the only pose without overlap has the wheelset lifted onto its flange), which \
                  the contact table cannot carry; the run stopped there, and its results end at \
-                 that point (the curve is too tight or the speed too high for the model on \
-                 these profiles)"
+                 that point (the curve is too tight or the speed too high for a contact table \
+                 on these profiles: with vehicle.multibody.contact_search = \"online\" and \
+                 contact_normal = \"semi_hertzian\" the flange's own patch carries the \
+                 wheelset on past the fold)"
             )
         } else {
             format!(
