@@ -116,6 +116,7 @@ impl<S: OdeSystem> Shared<'_, S> {
                     &mut at.perturbation,
                     &mut at.work,
                     &mut at.jac,
+                    true,
                 );
                 self.rhs_evaluations.set(self.rhs_evaluations.get() + spent);
             }

@@ -72,6 +72,9 @@ pub struct Integrator {
     tableau: Tableau,
     stats: SolverStats,
     jac: DMatrix<f64>,
+    /// Whether every entry of `jac` outside the declared pattern is zero, as coloured
+    /// differences leave it: they then write only the pattern, not the whole matrix.
+    jac_zero_outside_pattern: bool,
     dfdt: Vec<f64>,
     /// What the system being integrated declares: quadratures, tolerances, sparsity.
     structure: Structure,
@@ -105,6 +108,7 @@ impl Integrator {
             tableau: Tableau::ros34pw2(),
             stats: SolverStats::default(),
             jac: DMatrix::zeros(n, n),
+            jac_zero_outside_pattern: false,
             dfdt: vec![0.0; n],
             structure: Structure::new(n, &options),
             factored_h_gamma: 0.0,
@@ -139,6 +143,8 @@ impl Integrator {
     fn learn_structure(&mut self, system: &impl OdeSystem) -> Result<(), SolverError> {
         let quadratures = self.structure.quadratures;
         self.structure.learn(system, &self.options)?;
+        // The pattern may have changed with the system's model.
+        self.jac_zero_outside_pattern = false;
         if self.structure.quadratures != quadratures {
             self.lu = DenseLu::new(self.n - self.structure.quadratures);
         }
@@ -222,6 +228,7 @@ impl Integrator {
     ) -> Result<(), SolverError> {
         self.stats.jacobian_evaluations += 1;
         if system.jacobian(t, y, &mut self.jac) {
+            self.jac_zero_outside_pattern = false;
             let (rows, cols) = self.jac.shape();
             if rows != self.n || cols != self.n {
                 return Err(SolverError::DimensionMismatch {
@@ -240,7 +247,10 @@ impl Integrator {
                 &mut self.stage_y,
                 &mut self.work,
                 &mut self.jac,
+                !self.jac_zero_outside_pattern,
             );
+            // Dense differences write every entry, coloured ones only the pattern.
+            self.jac_zero_outside_pattern = self.structure.pattern.is_some();
         }
         if system.is_autonomous() {
             self.dfdt.fill(0.0);

@@ -50,12 +50,13 @@ pub(crate) fn finite_difference(
 
 /// Coloured forward differences (Curtis, Powell & Reid 1974): for each colour of `colouring`,
 /// one evaluation f(t, y + Σ_j δ_j e_j) over the columns j of that colour, and
-/// J_ij = (f_i(t, y + Σ δ e) − f_i(t, y))/δ_j for the rows i of `pattern` in column j; every
-/// entry outside the pattern is zero. Since no two columns of a colour share a row, f_i sees
-/// only the perturbation of column j, and each entry equals the dense forward difference of
-/// [`finite_difference`] bit for bit when f honours the pattern. `perturbation` is a work
-/// vector of length n; `f0` is f(t, y). Returns the number of right-hand-side evaluations
-/// spent, the number of colours.
+/// J_ij = (f_i(t, y + Σ δ e) − f_i(t, y))/δ_j for the rows i of `pattern` in column j. Since no
+/// two columns of a colour share a row, f_i sees only the perturbation of column j, and each
+/// entry equals the dense forward difference of [`finite_difference`] bit for bit when f
+/// honours the pattern. Every entry outside the pattern is zero: set to zero first when
+/// `zero_first`, else left as it is (a caller that keeps `jac` zero there saves zeroing the
+/// whole matrix for each Jacobian). `perturbation` is a work vector of length n; `f0` is
+/// f(t, y). Returns the number of right-hand-side evaluations spent, the number of colours.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn coloured_difference(
     system: &mut impl OdeSystem,
@@ -68,10 +69,13 @@ pub(crate) fn coloured_difference(
     perturbation: &mut [f64],
     work: &mut [f64],
     jac: &mut DMatrix<f64>,
+    zero_first: bool,
 ) -> usize {
-    // Through the slice: a memset, where `DMatrix::fill` goes element by element (it cost as
-    // much as the whole coloured difference on the 128-state Brusselator).
-    jac.as_mut_slice().fill(0.0);
+    if zero_first {
+        // Through the slice: a memset, where `DMatrix::fill` goes element by element (it cost
+        // as much as the whole coloured difference on the 128-state Brusselator).
+        jac.as_mut_slice().fill(0.0);
+    }
     perturbation.copy_from_slice(y);
     for group in colouring.groups() {
         for &j in group {
@@ -92,8 +96,10 @@ pub(crate) fn coloured_difference(
 /// The Jacobian the system's `structure` calls for: coloured finite differences when it
 /// declared a pattern, with the analytic entries it computes itself written over them when the
 /// structure takes those, else dense differences over the columns before its quadratures.
-/// `perturbation` and `work` are work vectors of length n, `f0` is f(t, y), and `y` is restored
-/// on return. Returns the number of right-hand-side evaluations spent.
+/// With a pattern, the entries outside it are zeroed first only when `zero_first` (see
+/// [`coloured_difference`]). `perturbation` and `work` are work vectors of length n, `f0` is
+/// f(t, y), and `y` is restored on return. Returns the number of right-hand-side evaluations
+/// spent.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn approximate(
     system: &mut impl OdeSystem,
@@ -104,6 +110,7 @@ pub(crate) fn approximate(
     perturbation: &mut [f64],
     work: &mut [f64],
     jac: &mut DMatrix<f64>,
+    zero_first: bool,
 ) -> usize {
     let scales = &structure.difference_scales;
     match &structure.pattern {
@@ -119,6 +126,7 @@ pub(crate) fn approximate(
                 perturbation,
                 work,
                 jac,
+                zero_first,
             );
             let analytic = match structure.analytic {
                 Some(_) => system.analytic_jacobian(t, y, jac),
@@ -256,6 +264,7 @@ mod tests {
             &mut perturbation,
             &mut work,
             &mut coloured,
+            true,
         );
         assert_eq!(colouring.colour_count(), 4);
         assert_eq!((spent, system.evaluations), (4, 4));
@@ -300,12 +309,31 @@ mod tests {
             &mut perturbation,
             &mut work,
             &mut jac,
+            true,
         );
         assert_eq!((spent, system.evaluations), (1, 1));
         assert_eq!((jac[(0, 0)], jac[(1, 0)]), (0.0, 0.0));
         // Column 1 is ∂f/∂y₂ = (1, μ(1 − y₁²)) to O(√ε).
         assert!((jac[(0, 1)] - 1.0).abs() < 1e-7);
         assert!((jac[(1, 1)] - 5.0 * (1.0 - 0.16)).abs() < 1e-6);
+        // Without zeroing first, only the pattern's entries are written: the same ones again.
+        let first = jac.clone();
+        jac[(1, 0)] = 7.0;
+        coloured_difference(
+            &mut system,
+            0.0,
+            &y,
+            &f0,
+            &[1.0, 1.0],
+            &pattern,
+            &colouring,
+            &mut perturbation,
+            &mut work,
+            &mut jac,
+            false,
+        );
+        assert_eq!(jac[(1, 0)], 7.0, "outside the pattern: left as it was");
+        assert_eq!((jac[(0, 1)], jac[(1, 1)]), (first[(0, 1)], first[(1, 1)]));
     }
 
     /// f = (sin y₀ + y₁·y₂, y₁², y₂³): the first row reads every state; with it analytic the
@@ -379,6 +407,7 @@ mod tests {
                 &mut perturbation,
                 &mut work,
                 &mut jac,
+                true,
             );
             let colours = if analytic_first_row { 1 } else { 3 };
             assert_eq!((spent, system.evaluations), (colours, colours));
