@@ -47,6 +47,11 @@ pub trait Component {
     /// Declare what each port the component writes and each of its derivatives reads.
     fn dependencies(&self, graph: &mut DependencyGraph, ctx: &Context);
 
+    /// Hand every state id the component holds to `visit`, mutably: the assembly gives each
+    /// its index in the state vector once the layout is fixed (see [`StateId`]). An id held
+    /// twice may be visited twice.
+    fn visit_states(&mut self, visit: &mut dyn FnMut(&mut StateId));
+
     /// Write the kinematic values that follow from the states alone.
     fn publish(&self, y: &StateView, ports: &mut Ports) {
         let _ = (y, ports);

@@ -55,6 +55,8 @@ pub enum DependencyError {
         "the analytic partial of d{row}/dt by {column} is not among the declared dependencies"
     )]
     AnalyticUndeclared { row: String, column: String },
+    #[error("state {0} is declared but no component holds it")]
+    Unheld(String),
 }
 
 impl DependencyGraph {

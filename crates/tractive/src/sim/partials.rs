@@ -3,22 +3,22 @@
 
 use nalgebra::DMatrix;
 
-use super::states::{StateId, StateLayout};
+use super::states::StateId;
 
 /// Receives ∂(d row/dt)/∂column for the entries a component declared analytic.
 pub struct Partials<'a> {
     jac: &'a mut DMatrix<f64>,
-    layout: &'a StateLayout,
 }
 
 impl<'a> Partials<'a> {
-    /// Partials written into the Jacobian `jac` of the state vector laid out by `layout`.
-    pub fn new(jac: &'a mut DMatrix<f64>, layout: &'a StateLayout) -> Partials<'a> {
-        Partials { jac, layout }
+    /// Partials written into the Jacobian `jac` of the state vector.
+    pub fn new(jac: &'a mut DMatrix<f64>) -> Partials<'a> {
+        Partials { jac }
     }
 
-    /// Set ∂(d row/dt)/∂column, in the unit of the row's derivative per unit of the column.
+    /// Set ∂(d row/dt)/∂column, in the unit of the row's derivative per unit of the column
+    /// (both ids placed).
     pub fn set(&mut self, row: StateId, column: StateId, value: f64) {
-        self.jac[(self.layout.index(row), self.layout.index(column))] = value;
+        self.jac[(row.placed_index(), column.placed_index())] = value;
     }
 }

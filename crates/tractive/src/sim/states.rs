@@ -5,9 +5,59 @@
 //! come last, as the trailing quadratures the solver treats block-triangularly. The rule follows
 //! from the declared dependencies, so a component that starts reading a state moves it forward.
 
-/// A declared state: its declaration number, resolved to an index by the [`StateLayout`].
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub struct StateId(usize);
+/// A declared state: its declaration number and, once the assembly has fixed the
+/// [`StateLayout`], its index in the state vector ([`StateLayout::place`]), so that an
+/// evaluation reads and writes it without going through the layout. Identity (equality, order,
+/// hash) is the declaration alone: a placed id is the same state as before.
+#[derive(Debug, Clone, Copy)]
+pub struct StateId {
+    declared: usize,
+    /// Index in the state vector; [`UNPLACED`] until the layout places the id.
+    index: usize,
+}
+
+/// The index of a state id no layout has placed yet: out of every state vector's range.
+const UNPLACED: usize = usize::MAX;
+
+impl StateId {
+    fn declared(declared: usize) -> StateId {
+        StateId {
+            declared,
+            index: UNPLACED,
+        }
+    }
+
+    /// Index in the state vector of a placed id.
+    pub(super) fn placed_index(self) -> usize {
+        self.index
+    }
+}
+
+impl PartialEq for StateId {
+    fn eq(&self, other: &StateId) -> bool {
+        self.declared == other.declared
+    }
+}
+
+impl Eq for StateId {}
+
+impl PartialOrd for StateId {
+    fn partial_cmp(&self, other: &StateId) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl Ord for StateId {
+    fn cmp(&self, other: &StateId) -> std::cmp::Ordering {
+        self.declared.cmp(&other.declared)
+    }
+}
+
+impl std::hash::Hash for StateId {
+    fn hash<H: std::hash::Hasher>(&self, state: &mut H) {
+        self.declared.hash(state);
+    }
+}
 
 /// One declared state.
 #[derive(Debug, Clone, PartialEq)]
@@ -35,7 +85,7 @@ impl StateDeclarations {
             unit,
             scale,
         });
-        StateId(self.specs.len() - 1)
+        StateId::declared(self.specs.len() - 1)
     }
 
     /// Number of declared states.
@@ -53,7 +103,7 @@ impl StateDeclarations {
     pub fn into_layout(self, dependencies: &[(StateId, StateId)]) -> StateLayout {
         let mut read = vec![false; self.specs.len()];
         for &(_, column) in dependencies {
-            read[column.0] = true;
+            read[column.declared] = true;
         }
         let mut order: Vec<usize> = (0..self.specs.len()).filter(|&k| read[k]).collect();
         let quadratures = self.specs.len() - order.len();
@@ -91,7 +141,17 @@ pub struct StateLayout {
 impl StateLayout {
     /// Index of a declared state in the state vector.
     pub fn index(&self, id: StateId) -> usize {
-        self.index[id.0]
+        self.index[id.declared]
+    }
+
+    /// Give `id` its index in the state vector (again the same one when it has it already).
+    pub fn place(&self, id: &mut StateId) {
+        id.index = self.index(*id);
+    }
+
+    /// Whether `id` holds its index in this layout's state vector.
+    pub fn has_placed(&self, id: StateId) -> bool {
+        id.index == self.index(id)
     }
 
     /// Number of states.
@@ -120,66 +180,55 @@ impl StateLayout {
     }
 }
 
-/// Read access to a state vector through declared ids.
+/// Read access to a state vector through placed ids (see [`StateId`]).
 #[derive(Clone, Copy)]
 pub struct StateView<'a> {
     values: &'a [f64],
-    /// State-vector index of each declaration (the layout's).
-    index: &'a [usize],
 }
 
 impl<'a> StateView<'a> {
-    /// A view of `values` laid out by `layout`.
-    pub fn new(values: &'a [f64], layout: &'a StateLayout) -> StateView<'a> {
-        StateView {
-            values,
-            index: &layout.index,
-        }
+    /// A view of the state vector `values`.
+    pub fn new(values: &'a [f64]) -> StateView<'a> {
+        StateView { values }
     }
 
     /// Value of a declared state.
     pub fn get(&self, id: StateId) -> f64 {
-        self.values[self.index[id.0]]
+        self.values[id.placed_index()]
     }
 }
 
-/// Write access to the derivative vector through declared ids.
+/// Write access to the derivative vector through placed ids.
 pub struct Derivatives<'a> {
     values: &'a mut [f64],
-    /// State-vector index of each declaration (the layout's).
-    index: &'a [usize],
 }
 
 impl<'a> Derivatives<'a> {
-    /// Derivatives written into `values`, laid out by `layout`.
-    pub fn new(values: &'a mut [f64], layout: &'a StateLayout) -> Derivatives<'a> {
-        Derivatives {
-            values,
-            index: &layout.index,
-        }
+    /// Derivatives written into `values`, laid out as the state vector.
+    pub fn new(values: &'a mut [f64]) -> Derivatives<'a> {
+        Derivatives { values }
     }
 
     /// Set the time derivative of a declared state.
     pub fn set(&mut self, id: StateId, value: f64) {
-        self.values[self.index[id.0]] = value;
+        self.values[id.placed_index()] = value;
     }
 }
 
-/// Read and write access to a state vector through declared ids (for event maps).
+/// Read and write access to a state vector through placed ids (for event maps).
 pub struct StatesMut<'a> {
     pub(super) values: &'a mut [f64],
-    pub(super) layout: &'a StateLayout,
 }
 
 impl StatesMut<'_> {
     /// Value of a declared state.
     pub fn get(&self, id: StateId) -> f64 {
-        self.values[self.layout.index(id)]
+        self.values[id.placed_index()]
     }
 
     /// Overwrite a declared state.
     pub fn set(&mut self, id: StateId, value: f64) {
-        self.values[self.layout.index(id)] = value;
+        self.values[id.placed_index()] = value;
     }
 }
 
@@ -201,6 +250,16 @@ mod tests {
             "read states first, then the quadratures"
         );
         assert_eq!(layout.quadratures(), 2);
+        let mut placed = q1;
+        assert!(!layout.has_placed(placed));
+        layout.place(&mut placed);
+        layout.place(&mut placed);
+        assert!(layout.has_placed(placed));
+        assert_eq!(placed, q1, "the same state, placed");
+        let mut values = [0.0; 4];
+        Derivatives::new(&mut values).set(placed, 5.0);
+        assert_eq!(StateView::new(&values).get(placed), 5.0);
+        assert_eq!(values[2], 5.0);
         assert_eq!(layout.find("q1"), Some(2));
         assert_eq!(layout.specs()[1].unit, "m/s");
     }

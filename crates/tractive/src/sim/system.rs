@@ -291,7 +291,7 @@ impl System {
             VehicleModel::Longitudinal => longitudinal_vehicle(s, &mut states, &mut components)?,
             VehicleModel::Multibody => multibody_vehicle(s, &mut states, &mut components)?,
         };
-        let energy: Vec<_> = EnergyTerm::ALL
+        let mut energy: Vec<_> = EnergyTerm::ALL
             .into_iter()
             .filter(|&term| keeps_account(s, term))
             .map(|term| (term, states.add(term.state_name(), "J", 1.0)))
@@ -309,6 +309,7 @@ impl System {
         graph.account_rows(&energy);
         let pairs = graph.resolve()?;
         let layout = states.into_layout(&pairs);
+        Self::place_states(&mut components, &mut energy, &layout)?;
         let mut pattern = Sparsity::new(layout.len());
         for &(row, column) in &pairs {
             pattern.add(layout.index(row), layout.index(column));
@@ -339,6 +340,30 @@ impl System {
             tracked: Tracked::default(),
             contact,
         })
+    }
+
+    /// Give every state id the components and the energy accounts hold its index in the
+    /// state vector of `layout`; each declared state must be held by one of them.
+    fn place_states(
+        components: &mut [Box<dyn Component>],
+        energy: &mut [(EnergyTerm, StateId)],
+        layout: &StateLayout,
+    ) -> Result<(), DependencyError> {
+        let mut held = vec![false; layout.len()];
+        let mut place = |id: &mut StateId| {
+            layout.place(id);
+            held[layout.index(*id)] = true;
+        };
+        for c in components.iter_mut() {
+            c.visit_states(&mut place);
+        }
+        for (_, id) in energy.iter_mut() {
+            place(id);
+        }
+        match held.iter().position(|&h| !h) {
+            Some(k) => Err(DependencyError::Unheld(layout.specs()[k].name.clone())),
+            None => Ok(()),
+        }
     }
 
     /// The entries the components declare analytic, checked against the declared `pattern`;
@@ -419,10 +444,7 @@ impl System {
     /// Switch the circuit to `to`, mapping the states (flux-conserving); returns the energy the
     /// switch destroys, J.
     pub fn switch_circuit(&mut self, y: &mut [f64], to: Option<CircuitSetting>) -> f64 {
-        let mut states = StatesMut {
-            values: y,
-            layout: &self.layout,
-        };
+        let mut states = StatesMut { values: y };
         let from = self.setting.as_ref();
         let lost = self
             .components
@@ -435,13 +457,13 @@ impl System {
 
     /// Evaluate every component at `y`: derivatives into `dy`; ports and ledger kept.
     pub fn evaluate(&mut self, y: &[f64], dy: &mut [f64]) {
-        let view = StateView::new(y, &self.layout);
+        let view = StateView::new(y);
         let ctx = Context::new(&self.setting, &self.stretch);
         let ports = &mut self.ports;
         let ledger = &mut self.ledger;
         ports.clear_loads();
         *ledger = PowerLedger::default();
-        let mut derivatives = Derivatives::new(dy, &self.layout);
+        let mut derivatives = Derivatives::new(dy);
         for c in self.components.iter().rev() {
             c.publish(&view, ports);
         }
@@ -498,7 +520,7 @@ impl System {
     pub fn stored_energy(&mut self, y: &[f64]) -> f64 {
         let mut scratch = vec![0.0; y.len()];
         self.evaluate(y, &mut scratch);
-        let view = StateView::new(y, &self.layout);
+        let view = StateView::new(y);
         let ctx = Context::new(&self.setting, &self.stretch);
         self.components
             .iter()
@@ -516,7 +538,7 @@ impl System {
 
     /// Every output of the components after an evaluation at `y`, into `sink`.
     fn outputs(&self, y: &[f64], sink: &mut dyn OutputSink) {
-        let view = StateView::new(y, &self.layout);
+        let view = StateView::new(y);
         let ctx = Context::new(&self.setting, &self.stretch);
         for c in &self.components {
             c.outputs(&ctx, &view, &self.ports, sink);
@@ -609,9 +631,9 @@ impl OdeSystem for System {
             self.scratch = scratch;
             1
         };
-        let view = StateView::new(y, &self.layout);
+        let view = StateView::new(y);
         let ctx = Context::new(&self.setting, &self.stretch);
-        let mut partials = Partials::new(jac, &self.layout);
+        let mut partials = Partials::new(jac);
         for c in &self.components {
             c.partials(&ctx, &view, &self.ports, &mut partials);
         }

@@ -78,6 +78,11 @@ impl Component for Body {
         graph.row(self.position, &[v]);
     }
 
+    fn visit_states(&mut self, visit: &mut dyn FnMut(&mut StateId)) {
+        visit(&mut self.position);
+        visit(&mut self.speed);
+    }
+
     fn publish(&self, y: &StateView, ports: &mut Ports) {
         ports.body.position = y.get(self.position);
         ports.body.speed = y.get(self.speed);

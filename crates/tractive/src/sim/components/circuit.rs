@@ -109,6 +109,13 @@ impl Component for TractionCircuit {
         }
     }
 
+    fn visit_states(&mut self, visit: &mut dyn FnMut(&mut StateId)) {
+        self.armature
+            .iter_mut()
+            .chain(&mut self.field)
+            .for_each(visit);
+    }
+
     fn forward(
         &mut self,
         ctx: &Context,

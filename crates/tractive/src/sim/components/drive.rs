@@ -120,6 +120,13 @@ impl Component for Drive {
         }
     }
 
+    fn visit_states(&mut self, visit: &mut dyn FnMut(&mut StateId)) {
+        if let Some(f) = &mut self.flexible {
+            visit(&mut f.motor_speed);
+            visit(&mut f.twist);
+        }
+    }
+
     fn publish(&self, y: &StateView, ports: &mut Ports) {
         let j = self.index;
         ports.motors[j].speed = match &self.flexible {

@@ -328,6 +328,18 @@ impl Component for Multibody {
         }
     }
 
+    fn visit_states(&mut self, visit: &mut dyn FnMut(&mut StateId)) {
+        visit(&mut self.position);
+        visit(&mut self.speed);
+        for (_, q, u) in self.slots.iter_mut().flatten() {
+            if let Some(q) = q {
+                visit(q);
+            }
+            visit(u);
+        }
+        self.wheelset_speeds.iter_mut().for_each(visit);
+    }
+
     fn publish(&self, y: &StateView, ports: &mut Ports) {
         ports.body.position = y.get(self.position);
         ports.body.speed = y.get(self.speed);

@@ -107,6 +107,13 @@ impl CoupledTrain {
 }
 
 impl Component for CoupledTrain {
+    fn visit_states(&mut self, visit: &mut dyn FnMut(&mut StateId)) {
+        for c in &mut self.coaches {
+            visit(&mut c.position);
+            visit(&mut c.speed);
+        }
+    }
+
     fn dependencies(&self, graph: &mut DependencyGraph, _ctx: &Context) {
         let ahead = |k: usize| -> [Source; 2] {
             match k {

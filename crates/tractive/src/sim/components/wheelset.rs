@@ -102,6 +102,12 @@ impl Component for Wheelset {
         }
     }
 
+    fn visit_states(&mut self, visit: &mut dyn FnMut(&mut StateId)) {
+        if let Rolling::Creeping { speed, .. } = &mut self.rolling {
+            visit(speed);
+        }
+    }
+
     fn publish(&self, y: &StateView, ports: &mut Ports) {
         let speed = match &self.rolling {
             Rolling::Creeping { speed, .. } => y.get(*speed),
