@@ -77,23 +77,25 @@ impl DenseLu {
     /// Overwrites b with the solution x of A·x = b (forward and back substitution).
     pub(crate) fn solve(&self, b: &mut [f64]) {
         let n = self.n;
+        let b = &mut b[..n];
+        let factors = &self.factors[..n * n];
+        let inverse_diagonal = &self.inverse_diagonal[..n];
         for (k, &p) in self.pivots.iter().enumerate() {
             b.swap(k, p);
         }
-        for (j, column) in self.factors.chunks_exact(n).enumerate() {
-            let (head, tail) = b.split_at_mut(j + 1);
-            let bj = head[j];
-            for (bi, l) in tail.iter_mut().zip(&column[j + 1..]) {
-                *bi -= l * bj;
+        for j in 0..n {
+            let bj = b[j];
+            let column = &factors[j * n..j * n + n];
+            for i in j + 1..n {
+                b[i] -= column[i] * bj;
             }
         }
-        let columns = self.factors.chunks_exact(n).zip(&self.inverse_diagonal);
-        for (j, (column, inverse)) in columns.enumerate().rev() {
-            let (head, tail) = b.split_at_mut(j);
-            let bj = tail[0] * inverse;
-            tail[0] = bj;
-            for (bi, u) in head.iter_mut().zip(&column[..j]) {
-                *bi -= u * bj;
+        for j in (0..n).rev() {
+            let bj = b[j] * inverse_diagonal[j];
+            b[j] = bj;
+            let column = &factors[j * n..j * n + n];
+            for i in 0..j {
+                b[i] -= column[i] * bj;
             }
         }
     }
