@@ -310,8 +310,9 @@ impl Integrator {
         let coupling = &mut coupling[..quadratures];
         coupling.fill(-0.0);
         for (column, xj) in jac.as_slice().chunks_exact(n).zip(dynamic.iter()) {
-            for (sum, c) in coupling.iter_mut().zip(&column[m..]) {
-                *sum += c * xj;
+            let column = &column[m..m + quadratures];
+            for q in 0..quadratures {
+                coupling[q] += column[q] * xj;
             }
         }
         for (x, sum) in quadrature.iter_mut().zip(coupling.iter()) {

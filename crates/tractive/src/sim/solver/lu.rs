@@ -58,15 +58,21 @@ impl DenseLu {
             let inv_pivot = 1.0 / a[k * n + k];
             self.inverse_diagonal[k] = inv_pivot;
             let (left, right) = a.split_at_mut((k + 1) * n);
-            let multipliers = &mut left[k * n + k + 1..];
-            for m in multipliers.iter_mut() {
-                *m *= inv_pivot;
+            // Column k (the multipliers below the diagonal) and the columns right of it, each
+            // resliced to n entries so that the index loops need no bounds checks.
+            let multipliers = &mut left[k * n..k * n + n];
+            // An index loop: on these short columns it takes fewer instructions than an
+            // iterator's vectorised loop with its set-up (measured).
+            #[allow(clippy::needless_range_loop)]
+            for i in k + 1..n {
+                multipliers[i] *= inv_pivot;
             }
             for col_j in right.chunks_exact_mut(n) {
+                let col_j = &mut col_j[..n];
                 let akj = col_j[k];
                 if akj != 0.0 {
-                    for (x, m) in col_j[k + 1..].iter_mut().zip(multipliers.iter()) {
-                        *x -= m * akj;
+                    for i in k + 1..n {
+                        col_j[i] -= multipliers[i] * akj;
                     }
                 }
             }
