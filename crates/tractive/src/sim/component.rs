@@ -109,7 +109,7 @@ pub trait Component {
     }
 
     /// The component's output signals, after a full evaluation.
-    fn outputs(&self, ctx: &Context, y: &StateView, ports: &Ports, sink: &mut dyn OutputSink);
+    fn outputs(&self, ctx: &Context, y: &StateView, ports: &Ports, sink: &mut OutputSink);
 
     /// The watch on the wheelsets' contact ranges, for a component that carries wheelsets
     /// moving sideways on their rails; state indices from `layout`.

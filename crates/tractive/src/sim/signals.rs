@@ -45,38 +45,50 @@ impl SignalSet {
     }
 }
 
-/// Receives a component's outputs: a signal list when assembling, a row when recording.
-pub trait OutputSink {
-    /// One output: its group, how to describe it (called only when listing), its value.
-    fn put(&mut self, group: SignalGroup, describe: &dyn Fn() -> Signal, value: f64);
-}
-
-/// Collects the descriptions of the signals in a set.
+/// Receives the components' outputs: their descriptions when the columns are listed, their
+/// values when a row is recorded. A concrete type rather than a trait object, so that each
+/// `put` of a recorded row compiles to a push, with no dynamic call and no description built.
 #[derive(Debug)]
-pub(super) struct SignalList {
-    pub set: SignalSet,
-    pub signals: Vec<Signal>,
+pub struct OutputSink<'a> {
+    set: SignalSet,
+    target: Target<'a>,
 }
 
-impl OutputSink for SignalList {
-    fn put(&mut self, group: SignalGroup, describe: &dyn Fn() -> Signal, _value: f64) {
-        if self.set.includes(group) {
-            self.signals.push(describe());
+/// Where the outputs go.
+#[derive(Debug)]
+enum Target<'a> {
+    /// The descriptions of the signals, in column order.
+    List(&'a mut Vec<Signal>),
+    /// The values of one row.
+    Row(&'a mut Vec<f64>),
+}
+
+impl<'a> OutputSink<'a> {
+    /// Collects the descriptions of the signals in `set` into `signals`.
+    pub(super) fn listing(set: SignalSet, signals: &'a mut Vec<Signal>) -> OutputSink<'a> {
+        OutputSink {
+            set,
+            target: Target::List(signals),
         }
     }
-}
 
-/// Appends the values of the signals in a set to a row.
-#[derive(Debug)]
-pub(super) struct RowWriter<'a> {
-    pub set: SignalSet,
-    pub row: &'a mut Vec<f64>,
-}
+    /// Appends the values of the signals in `set` to `row`.
+    pub(super) fn row(set: SignalSet, row: &'a mut Vec<f64>) -> OutputSink<'a> {
+        OutputSink {
+            set,
+            target: Target::Row(row),
+        }
+    }
 
-impl OutputSink for RowWriter<'_> {
-    fn put(&mut self, group: SignalGroup, _describe: &dyn Fn() -> Signal, value: f64) {
-        if self.set.includes(group) {
-            self.row.push(value);
+    /// One output: its group, how to describe it (called only when listing), its value.
+    #[inline]
+    pub fn put(&mut self, group: SignalGroup, describe: impl FnOnce() -> Signal, value: f64) {
+        if !self.set.includes(group) {
+            return;
+        }
+        match &mut self.target {
+            Target::Row(row) => row.push(value),
+            Target::List(signals) => signals.push(describe()),
         }
     }
 }

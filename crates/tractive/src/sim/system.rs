@@ -8,7 +8,7 @@ use super::dependencies::{DependencyError, DependencyGraph};
 use super::ledger::{EnergyTerm, PowerLedger};
 use super::partials::Partials;
 use super::ports::Ports;
-use super::signals::{OutputSink, RowWriter, Signal, SignalList, SignalSet};
+use super::signals::{OutputSink, Signal, SignalSet};
 use super::solver::{OdeSystem, Sparsity};
 use super::states::{Derivatives, StateDeclarations, StateId, StateLayout, StateView, StatesMut};
 use super::tracker::Tracked;
@@ -537,7 +537,7 @@ impl System {
     }
 
     /// Every output of the components after an evaluation at `y`, into `sink`.
-    fn outputs(&self, y: &[f64], sink: &mut dyn OutputSink) {
+    fn outputs(&self, y: &[f64], sink: &mut OutputSink) {
         let view = StateView::new(y);
         let ctx = Context::new(&self.setting, &self.stretch);
         for c in &self.components {
@@ -546,12 +546,12 @@ impl System {
         let energy = |term| self.energy(y, term);
         sink.put(
             super::signals::SignalGroup::Detail,
-            &|| Signal::new("E_line", "J", "energy drawn from the line since t = 0"),
+            || Signal::new("E_line", "J", "energy drawn from the line since t = 0"),
             energy(EnergyTerm::Line),
         );
         sink.put(
             super::signals::SignalGroup::Detail,
-            &|| {
+            || {
                 Signal::new(
                     "E_start",
                     "J",
@@ -567,18 +567,15 @@ impl System {
         let y = self.initial_state();
         let mut scratch = vec![0.0; y.len()];
         self.evaluate(&y, &mut scratch);
-        let mut list = SignalList {
-            set,
-            signals: Vec::new(),
-        };
-        self.outputs(&y, &mut list);
-        list.signals
+        let mut signals = Vec::new();
+        self.outputs(&y, &mut OutputSink::listing(set, &mut signals));
+        signals
     }
 
     /// Evaluate at `y` and append the values of the signals in `set` to `row`.
     pub fn record(&mut self, y: &[f64], set: SignalSet, scratch: &mut [f64], row: &mut Vec<f64>) {
         self.evaluate(y, scratch);
-        self.outputs(y, &mut RowWriter { set, row });
+        self.outputs(y, &mut OutputSink::row(set, row));
     }
 }
 

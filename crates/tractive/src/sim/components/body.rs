@@ -139,14 +139,14 @@ impl Component for Body {
         0.5 * self.inertial_mass * v * v
     }
 
-    fn outputs(&self, _ctx: &Context, _y: &StateView, ports: &Ports, sink: &mut dyn OutputSink) {
+    fn outputs(&self, _ctx: &Context, _y: &StateView, ports: &Ports, sink: &mut OutputSink) {
         use SignalGroup::Detail;
         let body = &ports.body;
         let tractive = ports.wheelsets.iter().map(|w| w.contact_force).sum();
         put_motion_signals(sink, body, tractive);
         sink.put(
             Detail,
-            &|| {
+            || {
                 Signal::new(
                     "F_res",
                     "N",
@@ -163,21 +163,21 @@ impl Component for Body {
 }
 
 /// The vehicle's speed, acceleration, tractive effort `tractive` (N) and drawbar force.
-pub(crate) fn put_motion_signals(sink: &mut dyn OutputSink, body: &BodyPort, tractive: f64) {
+pub(crate) fn put_motion_signals(sink: &mut OutputSink, body: &BodyPort, tractive: f64) {
     use SignalGroup::{Detail, Figures};
     sink.put(
         Figures,
-        &|| Signal::new("speed", "km/h", "locomotive speed"),
+        || Signal::new("speed", "km/h", "locomotive speed"),
         body.speed * 3.6,
     );
     sink.put(
         Detail,
-        &|| Signal::new("a", "m/s²", "locomotive acceleration"),
+        || Signal::new("a", "m/s²", "locomotive acceleration"),
         body.acceleration,
     );
     sink.put(
         Figures,
-        &|| {
+        || {
             Signal::new(
                 "F_t",
                 "N",
@@ -188,7 +188,7 @@ pub(crate) fn put_motion_signals(sink: &mut dyn OutputSink, body: &BodyPort, tra
     );
     sink.put(
         Detail,
-        &|| {
+        || {
             Signal::new(
                 "F_drawbar",
                 "N",

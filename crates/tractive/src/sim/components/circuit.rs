@@ -187,19 +187,19 @@ impl Component for TractionCircuit {
             - circuit::magnetic_energy(&self.params, to, &after)
     }
 
-    fn outputs(&self, ctx: &Context, y: &StateView, ports: &Ports, sink: &mut dyn OutputSink) {
+    fn outputs(&self, ctx: &Context, y: &StateView, ports: &Ports, sink: &mut OutputSink) {
         use SignalGroup::{Detail, Figures};
         let c = Self::effective(ctx.setting, self.currents(y));
         let [a, b] = &self.labels;
         let line = ports.circuit.line_current;
         sink.put(
             Figures,
-            &|| Signal::new("I_line", "A", "current drawn from the line"),
+            || Signal::new("I_line", "A", "current drawn from the line"),
             line,
         );
         sink.put(
             Figures,
-            &|| {
+            || {
                 Signal::new(
                     "I_t",
                     "A",
@@ -210,7 +210,7 @@ impl Component for TractionCircuit {
         );
         sink.put(
             Detail,
-            &|| {
+            || {
                 Signal::new(
                     format!("I_t{b}"),
                     "A",
@@ -223,7 +223,7 @@ impl Component for TractionCircuit {
             let equation = ["2.2", "2.4"][g];
             sink.put(
                 Figures,
-                &|| {
+                || {
                     Signal::new(
                         format!("I_sz{label}"),
                         "A",
@@ -238,7 +238,7 @@ impl Component for TractionCircuit {
         let emf_1 = self.field_k(&c)[0] * ports.motors[0].speed;
         sink.put(
             Detail,
-            &|| {
+            || {
                 Signal::new(
                     "e_r1",
                     "V",
@@ -251,7 +251,7 @@ impl Component for TractionCircuit {
             let group = if j == 0 { Figures } else { Detail };
             sink.put(
                 group,
-                &|| {
+                || {
                     let n = j + 1;
                     let label = &self.labels[j / self.params.motors_per_group];
                     Signal::new(
@@ -265,7 +265,7 @@ impl Component for TractionCircuit {
         }
         sink.put(
             Detail,
-            &|| Signal::new("P_line", "W", "power drawn from the line"),
+            || Signal::new("P_line", "W", "power drawn from the line"),
             line * self.params.line_voltage,
         );
     }

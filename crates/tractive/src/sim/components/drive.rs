@@ -199,16 +199,16 @@ impl Component for Drive {
         0.5 * self.motor_inertia * wm * wm + spring
     }
 
-    fn outputs(&self, _ctx: &Context, y: &StateView, ports: &Ports, sink: &mut dyn OutputSink) {
+    fn outputs(&self, _ctx: &Context, y: &StateView, ports: &Ports, sink: &mut OutputSink) {
         let n = self.index + 1;
         sink.put(
             SignalGroup::Detail,
-            &|| Signal::new(format!("n_m{n}"), "rpm", format!("speed of motor {n}")),
+            || Signal::new(format!("n_m{n}"), "rpm", format!("speed of motor {n}")),
             ports.motors[self.index].speed * 60.0 / std::f64::consts::TAU,
         );
         sink.put(
             SignalGroup::Detail,
-            &|| {
+            || {
                 Signal::new(
                     format!("T_s{n}"),
                     "N·m",

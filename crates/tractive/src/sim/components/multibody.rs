@@ -459,12 +459,12 @@ impl Component for Multibody {
                 .sum::<f64>()
     }
 
-    fn outputs(&self, _ctx: &Context, _y: &StateView, ports: &Ports, sink: &mut dyn OutputSink) {
+    fn outputs(&self, _ctx: &Context, _y: &StateView, ports: &Ports, sink: &mut OutputSink) {
         use SignalGroup::{Detail, Figures};
         let e = &self.evaluation;
         let body = &ports.body;
         put_motion_signals(sink, body, body.force);
-        sink.put(Detail, &|| Signal::new("F_res", "N", "running and gradient resistance of the whole train (the locomotive's gradient acts on its bodies)"), body.train_resistance);
+        sink.put(Detail, || Signal::new("F_res", "N", "running and gradient resistance of the whole train (the locomotive's gradient acts on its bodies)"), body.train_resistance);
         for (j, (&w, c)) in self.vehicle.wheelsets().iter().zip(&e.contacts).enumerate() {
             let n = j + 1;
             let centre = self.vehicle.bodies()[w].centre;
@@ -482,7 +482,7 @@ impl Component for Multibody {
             .put(sink);
             sink.put(
                 Detail,
-                &|| {
+                || {
                     Signal::new(
                         format!("dx_w{n}"),
                         "mm",
@@ -493,7 +493,7 @@ impl Component for Multibody {
             );
             sink.put(
                 Figures,
-                &|| {
+                || {
                     Signal::new(
                         format!("y_w{n}"),
                         "mm",
@@ -504,7 +504,7 @@ impl Component for Multibody {
             );
             sink.put(
                 Figures,
-                &|| {
+                || {
                     Signal::new(
                         format!("yaw_w{n}"),
                         "mrad",
@@ -518,13 +518,13 @@ impl Component for Multibody {
                 let group = if n == 1 && k == 0 { Figures } else { Detail };
                 let name = if k == 0 { "left" } else { "right" };
                 if k == 1 {
-                    sink.put(Detail, &|| Signal::new(format!("F_x{n}{side}"), "N", format!("longitudinal contact force of the rail on the {name} wheel of wheelset {n}")), wheel.force.x);
+                    sink.put(Detail, || Signal::new(format!("F_x{n}{side}"), "N", format!("longitudinal contact force of the rail on the {name} wheel of wheelset {n}")), wheel.force.x);
                 }
-                sink.put(group, &|| Signal::new(format!("F_y{n}{side}"), "N", format!("lateral contact force of the rail on the {name} wheel of wheelset {n} (+ left)")), wheel.force.y);
+                sink.put(group, || Signal::new(format!("F_y{n}{side}"), "N", format!("lateral contact force of the rail on the {name} wheel of wheelset {n} (+ left)")), wheel.force.y);
                 let loads = if k == 0 { Figures } else { Detail };
                 sink.put(
                     loads,
-                    &|| {
+                    || {
                         Signal::new(
                             format!("Q_{n}{side}"),
                             "N",
@@ -533,10 +533,10 @@ impl Component for Multibody {
                     },
                     wheel.force.z,
                 );
-                sink.put(Detail, &|| Signal::new(format!("N_flange_{n}{side}"), "N", format!("normal force on the flange patches (contact angle of 30° or more) of the {name} wheel of wheelset {n}")), wheel.flange_normal_force);
+                sink.put(Detail, || Signal::new(format!("N_flange_{n}{side}"), "N", format!("normal force on the flange patches (contact angle of 30° or more) of the {name} wheel of wheelset {n}")), wheel.flange_normal_force);
                 sink.put(
                     Detail,
-                    &|| {
+                    || {
                         Signal::new(
                             format!("patches_{n}{side}"),
                             "-",
@@ -545,10 +545,10 @@ impl Component for Multibody {
                     },
                     wheel.patches as f64,
                 );
-                sink.put(Detail, &|| Signal::new(format!("YQ_{n}{side}"), "-", format!("derailment quotient Y/Q of the {name} wheel of wheelset {n}, Y towards the field side")), if wheel.force.z > 0.0 { -(if k == 0 { 1.0 } else { -1.0 }) * wheel.force.y / wheel.force.z } else { 0.0 });
+                sink.put(Detail, || Signal::new(format!("YQ_{n}{side}"), "-", format!("derailment quotient Y/Q of the {name} wheel of wheelset {n}, Y towards the field side")), if wheel.force.z > 0.0 { -(if k == 0 { 1.0 } else { -1.0 }) * wheel.force.y / wheel.force.z } else { 0.0 });
                 sink.put(
                     Detail,
-                    &|| {
+                    || {
                         Signal::new(
                             format!("wheel_y_{n}{side}"),
                             "mm",
@@ -559,7 +559,7 @@ impl Component for Multibody {
                 );
                 sink.put(
                     Detail,
-                    &|| {
+                    || {
                         Signal::new(
                             format!("rail_y_{n}{side}"),
                             "mm",
@@ -568,10 +568,10 @@ impl Component for Multibody {
                     },
                     wheel.rail_y * 1e3,
                 );
-                sink.put(Detail, &|| Signal::new(format!("a_{n}{side}"), "mm", format!("longitudinal semi-axis of the {name} contact ellipse of wheelset {n}")), wheel.semi_axes[0] * 1e3);
+                sink.put(Detail, || Signal::new(format!("a_{n}{side}"), "mm", format!("longitudinal semi-axis of the {name} contact ellipse of wheelset {n}")), wheel.semi_axes[0] * 1e3);
                 sink.put(
                     Detail,
-                    &|| {
+                    || {
                         Signal::new(
                             format!("b_{n}{side}"),
                             "mm",
@@ -584,7 +584,7 @@ impl Component for Multibody {
                 );
                 sink.put(
                     Detail,
-                    &|| {
+                    || {
                         Signal::new(
                             format!("eta_{n}{side}"),
                             "-",
@@ -595,7 +595,7 @@ impl Component for Multibody {
                 );
                 sink.put(
                     Detail,
-                    &|| {
+                    || {
                         Signal::new(
                             format!("P_f{n}{side}"),
                             "W",
@@ -623,7 +623,7 @@ impl Component for Multibody {
                 if free(k) {
                     sink.put(
                         Detail,
-                        &|| {
+                        || {
                             Signal::new(
                                 format!("{name}_{}", COORDINATES[k]),
                                 unit,

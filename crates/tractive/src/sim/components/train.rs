@@ -227,11 +227,11 @@ impl Component for CoupledTrain {
             .sum()
     }
 
-    fn outputs(&self, _ctx: &Context, y: &StateView, ports: &Ports, sink: &mut dyn OutputSink) {
+    fn outputs(&self, _ctx: &Context, y: &StateView, ports: &Ports, sink: &mut OutputSink) {
         for k in 1..self.coaches.len() {
             sink.put(
                 SignalGroup::Detail,
-                &|| {
+                || {
                     Signal::new(
                         format!("F_drawbar{}", k + 1),
                         "N",

@@ -190,7 +190,7 @@ impl Component for Wheelset {
         0.5 * self.inertia * w * w
     }
 
-    fn outputs(&self, _ctx: &Context, _y: &StateView, ports: &Ports, sink: &mut dyn OutputSink) {
+    fn outputs(&self, _ctx: &Context, _y: &StateView, ports: &Ports, sink: &mut OutputSink) {
         let port = &ports.wheelsets[self.index];
         WheelsetSignals {
             number: self.index + 1,
@@ -229,13 +229,13 @@ pub(crate) struct WheelsetSignals {
 
 impl WheelsetSignals {
     /// Spin, chainage, velocity, creepage, and the left wheel's force and traction torque F·r.
-    pub(crate) fn put(&self, sink: &mut dyn OutputSink) {
+    pub(crate) fn put(&self, sink: &mut OutputSink) {
         use SignalGroup::{Detail, Figures};
         let n = self.number;
         let first = if n == 1 { Figures } else { Detail };
         sink.put(
             Detail,
-            &|| {
+            || {
                 Signal::new(
                     format!("omega_w{n}"),
                     "rad/s",
@@ -246,7 +246,7 @@ impl WheelsetSignals {
         );
         sink.put(
             first,
-            &|| {
+            || {
                 Signal::new(
                     format!("x_w{n}"),
                     "m",
@@ -257,7 +257,7 @@ impl WheelsetSignals {
         );
         sink.put(
             first,
-            &|| {
+            || {
                 Signal::new(
                     format!("v_w{n}"),
                     "m/s",
@@ -268,7 +268,7 @@ impl WheelsetSignals {
         );
         sink.put(
             Figures,
-            &|| {
+            || {
                 Signal::new(
                     format!("s_{n}"),
                     "-",
@@ -281,7 +281,7 @@ impl WheelsetSignals {
         );
         sink.put(
             first,
-            &|| {
+            || {
                 Signal::new(
                     format!("F_x{n}L"),
                     "N",
@@ -294,7 +294,7 @@ impl WheelsetSignals {
         );
         sink.put(
             first,
-            &|| {
+            || {
                 Signal::new(
                     format!("M_t{n}L"),
                     "N·m",
