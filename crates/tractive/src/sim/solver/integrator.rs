@@ -33,6 +33,16 @@ fn first_non_finite(v: &[f64]) -> Option<usize> {
     v.iter().position(|x| !x.is_finite())
 }
 
+/// y ← y + a·x, element by element in index order; `x` at least as long as `y`. An index loop
+/// over resliced vectors: on vectors of a few dozen states it takes fewer instructions than a
+/// zipped iterator's vectorised loop with its set-up (measured).
+fn add_scaled(y: &mut [f64], a: f64, x: &[f64]) {
+    let x = &x[..y.len()];
+    for i in 0..y.len() {
+        y[i] += a * x[i];
+    }
+}
+
 /// Weighted RMS norm √(Σ_i (v_i / (atol_i + rtol·|w_i|))² / n) (Hairer & Wanner 1996, eq.
 /// IV.8.20 style), dimensionless; `absolute` holds atol_i in the unit of state i.
 fn scaled_rms(v: &[f64], w: &[f64], absolute: &[f64], relative: f64) -> f64 {
@@ -342,9 +352,7 @@ impl Integrator {
                 for (j, uj) in done.chunks_exact(n).enumerate() {
                     let a = tab.a[i][j];
                     if a != 0.0 {
-                        for (s, v) in self.stage_y.iter_mut().zip(uj) {
-                            *s += a * v;
-                        }
+                        add_scaled(&mut self.stage_y, a, uj);
                     }
                 }
                 let stage_t = t + tab.c[i] * h;
@@ -354,16 +362,10 @@ impl Integrator {
                     return Err(NonFinite { t: stage_t, index });
                 }
                 for (j, uj) in done.chunks_exact(n).enumerate() {
-                    let s = tab.s[i][j] * inverse_h;
-                    for (x, v) in u.iter_mut().zip(uj) {
-                        *x += s * v;
-                    }
+                    add_scaled(u, tab.s[i][j] * inverse_h, uj);
                 }
             }
-            let hd = h * tab.d[i];
-            for (x, d) in u.iter_mut().zip(&self.dfdt) {
-                *x += hd * d;
-            }
+            add_scaled(u, h * tab.d[i], &self.dfdt);
             Self::solve_stage(
                 &self.lu,
                 &self.jac,
