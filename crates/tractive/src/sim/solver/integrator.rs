@@ -29,7 +29,14 @@ struct NonFinite {
     index: usize,
 }
 
+/// The index of the first entry of `v` that is not finite. Whether there is one is asked first
+/// of the whole vector at once (a reduction without early exit, which the compiler vectorises),
+/// since nearly always there is none.
 fn first_non_finite(v: &[f64]) -> Option<usize> {
+    let any = v.iter().fold(false, |any, x| any | !x.is_finite());
+    if !any {
+        return None;
+    }
     v.iter().position(|x| !x.is_finite())
 }
 
