@@ -32,11 +32,13 @@ impl HermiteStep<'_> {
         let h = self.t1 - self.t0;
         let theta = (t - self.t0) / h;
         let w = theta * (theta - 1.0);
+        // Resliced to the length of `out`, so that the loop indexes without bounds checks.
+        let n = out.len();
+        let (y0, y1, f0, f1) = (&self.y0[..n], &self.y1[..n], &self.f0[..n], &self.f1[..n]);
         for (i, o) in out.iter_mut().enumerate() {
-            let dy = self.y1[i] - self.y0[i];
-            let bracket =
-                (1.0 - 2.0 * theta) * dy + (theta - 1.0) * h * self.f0[i] + theta * h * self.f1[i];
-            *o = self.y0[i] + theta * dy + w * bracket;
+            let dy = y1[i] - y0[i];
+            let bracket = (1.0 - 2.0 * theta) * dy + (theta - 1.0) * h * f0[i] + theta * h * f1[i];
+            *o = y0[i] + theta * dy + w * bracket;
         }
     }
 }
