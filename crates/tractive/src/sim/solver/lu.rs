@@ -87,7 +87,10 @@ impl DenseLu {
         let factors = &self.factors[..n * n];
         let inverse_diagonal = &self.inverse_diagonal[..n];
         for (k, &p) in self.pivots.iter().enumerate() {
-            b.swap(k, p);
+            // Mostly the diagonal: nothing to swap.
+            if p != k {
+                b.swap(k, p);
+            }
         }
         for j in 0..n {
             let bj = b[j];
