@@ -53,12 +53,11 @@ fn add_scaled(y: &mut [f64], a: f64, x: &[f64]) {
 /// Weighted RMS norm √(Σ_i (v_i / (atol_i + rtol·|w_i|))² / n) (Hairer & Wanner 1996, eq.
 /// IV.8.20 style), dimensionless; `absolute` holds atol_i in the unit of state i.
 fn scaled_rms(v: &[f64], w: &[f64], absolute: &[f64], relative: f64) -> f64 {
-    let sum: f64 = v
-        .iter()
-        .zip(w)
-        .zip(absolute)
-        .map(|((x, s), atol)| {
-            let q = x / (atol + relative * s.abs());
+    // Indexed over resliced vectors: no bounds checks, no zipped iterators' set-up.
+    let (w, absolute) = (&w[..v.len()], &absolute[..v.len()]);
+    let sum: f64 = (0..v.len())
+        .map(|i| {
+            let q = v[i] / (absolute[i] + relative * w[i].abs());
             q * q
         })
         .sum();
