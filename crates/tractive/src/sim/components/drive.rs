@@ -120,6 +120,13 @@ impl Component for Drive {
         }
     }
 
+    fn visit_states(&mut self, visit: &mut dyn FnMut(&mut StateId)) {
+        if let Some(f) = &mut self.flexible {
+            visit(&mut f.motor_speed);
+            visit(&mut f.twist);
+        }
+    }
+
     fn publish(&self, y: &StateView, ports: &mut Ports) {
         let j = self.index;
         ports.motors[j].speed = match &self.flexible {
@@ -192,16 +199,16 @@ impl Component for Drive {
         0.5 * self.motor_inertia * wm * wm + spring
     }
 
-    fn outputs(&self, _ctx: &Context, y: &StateView, ports: &Ports, sink: &mut dyn OutputSink) {
+    fn outputs(&self, _ctx: &Context, y: &StateView, ports: &Ports, sink: &mut OutputSink) {
         let n = self.index + 1;
         sink.put(
             SignalGroup::Detail,
-            &|| Signal::new(format!("n_m{n}"), "rpm", format!("speed of motor {n}")),
+            || Signal::new(format!("n_m{n}"), "rpm", format!("speed of motor {n}")),
             ports.motors[self.index].speed * 60.0 / std::f64::consts::TAU,
         );
         sink.put(
             SignalGroup::Detail,
-            &|| {
+            || {
                 Signal::new(
                     format!("T_s{n}"),
                     "N·m",

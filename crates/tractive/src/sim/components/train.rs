@@ -107,6 +107,13 @@ impl CoupledTrain {
 }
 
 impl Component for CoupledTrain {
+    fn visit_states(&mut self, visit: &mut dyn FnMut(&mut StateId)) {
+        for c in &mut self.coaches {
+            visit(&mut c.position);
+            visit(&mut c.speed);
+        }
+    }
+
     fn dependencies(&self, graph: &mut DependencyGraph, _ctx: &Context) {
         let ahead = |k: usize| -> [Source; 2] {
             match k {
@@ -220,11 +227,11 @@ impl Component for CoupledTrain {
             .sum()
     }
 
-    fn outputs(&self, _ctx: &Context, y: &StateView, ports: &Ports, sink: &mut dyn OutputSink) {
+    fn outputs(&self, _ctx: &Context, y: &StateView, ports: &Ports, sink: &mut OutputSink) {
         for k in 1..self.coaches.len() {
             sink.put(
                 SignalGroup::Detail,
-                &|| {
+                || {
                     Signal::new(
                         format!("F_drawbar{}", k + 1),
                         "N",

@@ -29,19 +29,35 @@ struct NonFinite {
     index: usize,
 }
 
+/// The index of the first entry of `v` that is not finite. Whether there is one is asked first
+/// of the whole vector at once (a reduction without early exit, which the compiler vectorises),
+/// since nearly always there is none.
 fn first_non_finite(v: &[f64]) -> Option<usize> {
+    let any = v.iter().fold(false, |any, x| any | !x.is_finite());
+    if !any {
+        return None;
+    }
     v.iter().position(|x| !x.is_finite())
+}
+
+/// y ← y + a·x, element by element in index order; `x` at least as long as `y`. An index loop
+/// over resliced vectors: on vectors of a few dozen states it takes fewer instructions than a
+/// zipped iterator's vectorised loop with its set-up (measured).
+fn add_scaled(y: &mut [f64], a: f64, x: &[f64]) {
+    let x = &x[..y.len()];
+    for i in 0..y.len() {
+        y[i] += a * x[i];
+    }
 }
 
 /// Weighted RMS norm √(Σ_i (v_i / (atol_i + rtol·|w_i|))² / n) (Hairer & Wanner 1996, eq.
 /// IV.8.20 style), dimensionless; `absolute` holds atol_i in the unit of state i.
 fn scaled_rms(v: &[f64], w: &[f64], absolute: &[f64], relative: f64) -> f64 {
-    let sum: f64 = v
-        .iter()
-        .zip(w)
-        .zip(absolute)
-        .map(|((x, s), atol)| {
-            let q = x / (atol + relative * s.abs());
+    // Indexed over resliced vectors: no bounds checks, no zipped iterators' set-up.
+    let (w, absolute) = (&w[..v.len()], &absolute[..v.len()]);
+    let sum: f64 = (0..v.len())
+        .map(|i| {
+            let q = v[i] / (absolute[i] + relative * w[i].abs());
             q * q
         })
         .sum();
@@ -72,6 +88,9 @@ pub struct Integrator {
     tableau: Tableau,
     stats: SolverStats,
     jac: DMatrix<f64>,
+    /// Whether every entry of `jac` outside the declared pattern is zero, as coloured
+    /// differences leave it: they then write only the pattern, not the whole matrix.
+    jac_zero_outside_pattern: bool,
     dfdt: Vec<f64>,
     /// What the system being integrated declares: quadratures, tolerances, sparsity.
     structure: Structure,
@@ -105,6 +124,7 @@ impl Integrator {
             tableau: Tableau::ros34pw2(),
             stats: SolverStats::default(),
             jac: DMatrix::zeros(n, n),
+            jac_zero_outside_pattern: false,
             dfdt: vec![0.0; n],
             structure: Structure::new(n, &options),
             factored_h_gamma: 0.0,
@@ -139,6 +159,8 @@ impl Integrator {
     fn learn_structure(&mut self, system: &impl OdeSystem) -> Result<(), SolverError> {
         let quadratures = self.structure.quadratures;
         self.structure.learn(system, &self.options)?;
+        // The pattern may have changed with the system's model.
+        self.jac_zero_outside_pattern = false;
         if self.structure.quadratures != quadratures {
             self.lu = DenseLu::new(self.n - self.structure.quadratures);
         }
@@ -222,6 +244,7 @@ impl Integrator {
     ) -> Result<(), SolverError> {
         self.stats.jacobian_evaluations += 1;
         if system.jacobian(t, y, &mut self.jac) {
+            self.jac_zero_outside_pattern = false;
             let (rows, cols) = self.jac.shape();
             if rows != self.n || cols != self.n {
                 return Err(SolverError::DimensionMismatch {
@@ -240,7 +263,10 @@ impl Integrator {
                 &mut self.stage_y,
                 &mut self.work,
                 &mut self.jac,
+                !self.jac_zero_outside_pattern,
             );
+            // Dense differences write every entry, coloured ones only the pattern.
+            self.jac_zero_outside_pattern = self.structure.pattern.is_some();
         }
         if system.is_autonomous() {
             self.dfdt.fill(0.0);
@@ -300,8 +326,9 @@ impl Integrator {
         let coupling = &mut coupling[..quadratures];
         coupling.fill(-0.0);
         for (column, xj) in jac.as_slice().chunks_exact(n).zip(dynamic.iter()) {
-            for (sum, c) in coupling.iter_mut().zip(&column[m..]) {
-                *sum += c * xj;
+            let column = &column[m..m + quadratures];
+            for q in 0..quadratures {
+                coupling[q] += column[q] * xj;
             }
         }
         for (x, sum) in quadrature.iter_mut().zip(coupling.iter()) {
@@ -331,9 +358,7 @@ impl Integrator {
                 for (j, uj) in done.chunks_exact(n).enumerate() {
                     let a = tab.a[i][j];
                     if a != 0.0 {
-                        for (s, v) in self.stage_y.iter_mut().zip(uj) {
-                            *s += a * v;
-                        }
+                        add_scaled(&mut self.stage_y, a, uj);
                     }
                 }
                 let stage_t = t + tab.c[i] * h;
@@ -343,16 +368,10 @@ impl Integrator {
                     return Err(NonFinite { t: stage_t, index });
                 }
                 for (j, uj) in done.chunks_exact(n).enumerate() {
-                    let s = tab.s[i][j] * inverse_h;
-                    for (x, v) in u.iter_mut().zip(uj) {
-                        *x += s * v;
-                    }
+                    add_scaled(u, tab.s[i][j] * inverse_h, uj);
                 }
             }
-            let hd = h * tab.d[i];
-            for (x, d) in u.iter_mut().zip(&self.dfdt) {
-                *x += hd * d;
-            }
+            add_scaled(u, h * tab.d[i], &self.dfdt);
             Self::solve_stage(
                 &self.lu,
                 &self.jac,

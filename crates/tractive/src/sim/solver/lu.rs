@@ -58,15 +58,21 @@ impl DenseLu {
             let inv_pivot = 1.0 / a[k * n + k];
             self.inverse_diagonal[k] = inv_pivot;
             let (left, right) = a.split_at_mut((k + 1) * n);
-            let multipliers = &mut left[k * n + k + 1..];
-            for m in multipliers.iter_mut() {
-                *m *= inv_pivot;
+            // Column k (the multipliers below the diagonal) and the columns right of it, each
+            // resliced to n entries so that the index loops need no bounds checks.
+            let multipliers = &mut left[k * n..k * n + n];
+            // An index loop: on these short columns it takes fewer instructions than an
+            // iterator's vectorised loop with its set-up (measured).
+            #[allow(clippy::needless_range_loop)]
+            for i in k + 1..n {
+                multipliers[i] *= inv_pivot;
             }
             for col_j in right.chunks_exact_mut(n) {
+                let col_j = &mut col_j[..n];
                 let akj = col_j[k];
                 if akj != 0.0 {
-                    for (x, m) in col_j[k + 1..].iter_mut().zip(multipliers.iter()) {
-                        *x -= m * akj;
+                    for i in k + 1..n {
+                        col_j[i] -= multipliers[i] * akj;
                     }
                 }
             }
@@ -77,23 +83,28 @@ impl DenseLu {
     /// Overwrites b with the solution x of A·x = b (forward and back substitution).
     pub(crate) fn solve(&self, b: &mut [f64]) {
         let n = self.n;
+        let b = &mut b[..n];
+        let factors = &self.factors[..n * n];
+        let inverse_diagonal = &self.inverse_diagonal[..n];
         for (k, &p) in self.pivots.iter().enumerate() {
-            b.swap(k, p);
-        }
-        for (j, column) in self.factors.chunks_exact(n).enumerate() {
-            let (head, tail) = b.split_at_mut(j + 1);
-            let bj = head[j];
-            for (bi, l) in tail.iter_mut().zip(&column[j + 1..]) {
-                *bi -= l * bj;
+            // Mostly the diagonal: nothing to swap.
+            if p != k {
+                b.swap(k, p);
             }
         }
-        let columns = self.factors.chunks_exact(n).zip(&self.inverse_diagonal);
-        for (j, (column, inverse)) in columns.enumerate().rev() {
-            let (head, tail) = b.split_at_mut(j);
-            let bj = tail[0] * inverse;
-            tail[0] = bj;
-            for (bi, u) in head.iter_mut().zip(&column[..j]) {
-                *bi -= u * bj;
+        for j in 0..n {
+            let bj = b[j];
+            let column = &factors[j * n..j * n + n];
+            for i in j + 1..n {
+                b[i] -= column[i] * bj;
+            }
+        }
+        for j in (0..n).rev() {
+            let bj = b[j] * inverse_diagonal[j];
+            b[j] = bj;
+            let column = &factors[j * n..j * n + n];
+            for i in 0..j {
+                b[i] -= column[i] * bj;
             }
         }
     }
