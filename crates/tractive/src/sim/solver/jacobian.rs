@@ -298,20 +298,25 @@ mod tests {
         system.evaluations = 0;
         let mut jac = DMatrix::from_element(2, 2, f64::NAN);
         let (mut work, mut perturbation) = ([0.0; 2], [0.0; 2]);
-        let spent = coloured_difference(
-            &mut system,
-            0.0,
-            &y,
-            &f0,
-            &[1.0, 1.0],
-            &pattern,
-            &colouring,
-            &mut perturbation,
-            &mut work,
-            &mut jac,
-            true,
-        );
-        assert_eq!((spent, system.evaluations), (1, 1));
+        // Differences into `jac`, zeroing it first if `zero`: the colours spent and the
+        // evaluations so far.
+        let mut difference = |jac: &mut DMatrix<f64>, zero: bool| {
+            let spent = coloured_difference(
+                &mut system,
+                0.0,
+                &y,
+                &f0,
+                &[1.0, 1.0],
+                &pattern,
+                &colouring,
+                &mut perturbation,
+                &mut work,
+                jac,
+                zero,
+            );
+            (spent, system.evaluations)
+        };
+        assert_eq!(difference(&mut jac, true), (1, 1));
         assert_eq!((jac[(0, 0)], jac[(1, 0)]), (0.0, 0.0));
         // Column 1 is ∂f/∂y₂ = (1, μ(1 − y₁²)) to O(√ε).
         assert!((jac[(0, 1)] - 1.0).abs() < 1e-7);
@@ -319,19 +324,7 @@ mod tests {
         // Without zeroing first, only the pattern's entries are written: the same ones again.
         let first = jac.clone();
         jac[(1, 0)] = 7.0;
-        coloured_difference(
-            &mut system,
-            0.0,
-            &y,
-            &f0,
-            &[1.0, 1.0],
-            &pattern,
-            &colouring,
-            &mut perturbation,
-            &mut work,
-            &mut jac,
-            false,
-        );
+        difference(&mut jac, false);
         assert_eq!(jac[(1, 0)], 7.0, "outside the pattern: left as it was");
         assert_eq!((jac[(0, 1)], jac[(1, 1)]), (first[(0, 1)], first[(1, 1)]));
     }
