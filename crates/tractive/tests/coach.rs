@@ -151,18 +151,14 @@ fn pressed_past_its_flange_in_a_tight_curve_the_coach_stops_and_names_the_cause(
 
 #[test]
 fn past_the_fold_on_semi_hertzian_patches_the_coach_runs_on_its_flange() {
-    // The same 110 km/h in R300 that stops the table's coach at the fold: searched online with
-    // semi-Hertzian patches, the leading outer wheels carry their flange patches, below
-    // Nadal's limit, and the holding work pays for the creep and the rails' lift within the
-    // run's own 1e-3.
-    let sim = coach_in_r300(
-        110.0,
-        12.0,
-        &[
-            "vehicle.multibody.contact_search=online",
-            "vehicle.multibody.contact_normal=semi_hertzian",
-        ],
-    );
+    // The shipped scenario: the same 110 km/h in R300 that stops the table's coach at the fold,
+    // searched online with semi-Hertzian patches; the leading outer wheels carry their flange
+    // patches, below Nadal's limit, and the holding work pays for the creep and the rails'
+    // lift within the run's own 1e-3.
+    let text = include_str!("../../../scenarios/coach_mbench_r300.toml");
+    let s =
+        Scenario::from_sources(Some(("coach_mbench_r300.toml".into(), text)), &[]).expect("valid");
+    let sim = simulate(&s, &mut |_| {}).expect("runs");
     assert_eq!(sim.end_time, 12.0);
     assert!(
         sim.findings.problems.is_empty(),
