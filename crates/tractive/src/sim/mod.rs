@@ -1,6 +1,7 @@
 //! Simulation engine: components and their assembly into a system, controller events, solver,
 //! recorder and summary.
 
+mod assembly;
 pub mod component;
 pub mod components;
 pub mod dependencies;

@@ -1,7 +1,8 @@
 //! The assembled system: components built from the scenario, the state layout their
 //! declarations give, and the solver's interface.
 
-use super::component::{Component, Context};
+use super::assembly::Components;
+use super::component::Context;
 use super::components::multibody::{ContactWatch, LumpedTrain};
 use super::components::{Body, CoupledTrain, Drive, Multibody, TractionCircuit, Wheelset};
 use super::dependencies::{DependencyError, DependencyGraph};
@@ -76,8 +77,9 @@ impl Probe {
 /// The vehicle and its train as one ODE system; a clone is a twin with the same settings.
 #[derive(Clone)]
 pub struct System {
-    /// In evaluation order: circuit, drives, wheelsets, body, coupled train.
-    components: Vec<Box<dyn Component>>,
+    /// In evaluation order: circuit, drives, wheelsets, body, coupled train (or circuit,
+    /// drives, coupled train, multibody vehicle).
+    components: Components,
     layout: StateLayout,
     /// Every declared dependency, in state-vector indices.
     pattern: Sparsity,
@@ -114,7 +116,7 @@ type VehicleStates = (StateId, StateId, Vec<(StateId, f64)>);
 fn longitudinal_vehicle(
     s: &Scenario,
     states: &mut StateDeclarations,
-    components: &mut Vec<Box<dyn Component>>,
+    components: &mut Components,
 ) -> Result<VehicleStates, BuildError> {
     let d = &s.drive;
     let radius = s.locomotive.wheel_diameter_m / 2.0;
@@ -144,7 +146,7 @@ fn longitudinal_vehicle(
                 )
             }
         };
-        components.push(Box::new(wheelset));
+        components.wheelsets.push(wheelset);
     }
 
     let t = &s.train;
@@ -167,10 +169,8 @@ fn longitudinal_vehicle(
     );
     let mut initial = vec![(body.position(), s.track.start_m)];
     let (speed, position) = (body.speed(), body.position());
-    components.push(Box::new(body));
-    if let Some(train) = drawbar_train(s, states, &mut initial) {
-        components.push(Box::new(train));
-    }
+    components.body = Some(body);
+    components.train = drawbar_train(s, states, &mut initial);
     Ok((speed, position, initial))
 }
 
@@ -203,7 +203,7 @@ fn drawbar_train(
 fn multibody_vehicle(
     s: &Scenario,
     states: &mut StateDeclarations,
-    components: &mut Vec<Box<dyn Component>>,
+    components: &mut Components,
 ) -> Result<VehicleStates, BuildError> {
     let mut vehicle = crate::vehicle::multibody::build::from_scenario(s)?;
     let track = TrackGeometry::from_scenario(&s.track)?;
@@ -227,10 +227,8 @@ fn multibody_vehicle(
     let (speed, position) = (component.speed(), component.position());
     let mut initial = component.initial(held.unwrap_or(0.0));
     initial.push((position, s.track.start_m));
-    if let Some(train) = drawbar_train(s, states, &mut initial) {
-        components.push(Box::new(train));
-    }
-    components.push(Box::new(component));
+    components.train = drawbar_train(s, states, &mut initial);
+    components.multibody = Some(Box::new(component));
     Ok((speed, position, initial))
 }
 
@@ -250,7 +248,7 @@ impl System {
     /// Assemble the system of a validated scenario.
     pub fn from_scenario(s: &Scenario) -> Result<System, BuildError> {
         let mut states = StateDeclarations::default();
-        let mut components: Vec<Box<dyn Component>> = Vec::new();
+        let mut components = Components::default();
 
         let (armature, motors) = match s.vehicle.held_speed() {
             // A vehicle held at speed has no motors.
@@ -258,7 +256,7 @@ impl System {
             None => {
                 let circuit = TractionCircuit::new(s.circuit_params()?, &mut states);
                 let at = (Some(circuit.armature()), circuit.motors());
-                components.push(Box::new(circuit));
+                components.circuit = Some(circuit);
                 at
             }
         };
@@ -281,7 +279,7 @@ impl System {
             } else {
                 Drive::rigid(j, gear, m.rotor_inertia_kgm2)
             };
-            components.push(Box::new(drive));
+            components.drives.push(drive);
         }
 
         let wheelsets = s.locomotive.wheelsets;
@@ -303,7 +301,7 @@ impl System {
             setting: None,
             stretch: &stretch,
         };
-        for c in &components {
+        for c in components.iter() {
             c.dependencies(&mut graph, &ctx);
         }
         graph.account_rows(&energy);
@@ -345,7 +343,7 @@ impl System {
     /// Give every state id the components and the energy accounts hold its index in the
     /// state vector of `layout`; each declared state must be held by one of them.
     fn place_states(
-        components: &mut [Box<dyn Component>],
+        components: &mut Components,
         energy: &mut [(EnergyTerm, StateId)],
         layout: &StateLayout,
     ) -> Result<(), DependencyError> {
@@ -369,12 +367,12 @@ impl System {
     /// The entries the components declare analytic, checked against the declared `pattern`;
     /// `None` when there are none.
     fn analytic_entries(
-        components: &[Box<dyn Component>],
+        components: &Components,
         layout: &StateLayout,
         pattern: &Sparsity,
     ) -> Result<Option<Sparsity>, DependencyError> {
         let mut entries = Vec::new();
-        for c in components {
+        for c in components.iter() {
             c.analytic_entries(&mut entries);
         }
         if entries.is_empty() {
@@ -464,15 +462,8 @@ impl System {
         ports.clear_loads();
         *ledger = PowerLedger::default();
         let mut derivatives = Derivatives::new(dy);
-        for c in self.components.iter().rev() {
-            c.publish(&view, ports);
-        }
-        for c in self.components.iter_mut() {
-            c.forward(&ctx, &view, ports, &mut derivatives, ledger);
-        }
-        for c in self.components.iter().rev() {
-            c.backward(&view, ports, &mut derivatives, ledger);
-        }
+        self.components
+            .evaluate(&ctx, &view, ports, &mut derivatives, ledger);
         for &(term, id) in &self.energy {
             derivatives.set(id, ledger.rate(term));
         }
@@ -540,7 +531,7 @@ impl System {
     fn outputs(&self, y: &[f64], sink: &mut OutputSink) {
         let view = StateView::new(y);
         let ctx = Context::new(&self.setting, &self.stretch);
-        for c in &self.components {
+        for c in self.components.iter() {
             c.outputs(&ctx, &view, &self.ports, sink);
         }
         let energy = |term| self.energy(y, term);
@@ -631,7 +622,7 @@ impl OdeSystem for System {
         let view = StateView::new(y);
         let ctx = Context::new(&self.setting, &self.stretch);
         let mut partials = Partials::new(jac);
-        for c in &self.components {
+        for c in self.components.iter() {
             c.partials(&ctx, &view, &self.ports, &mut partials);
         }
         spent
