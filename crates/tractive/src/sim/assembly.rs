@@ -3,7 +3,7 @@
 //! Every kind of component keeps its place in the evaluation order (circuit, drives,
 //! wheelsets, body, coupled train, multibody vehicle; a system has either the longitudinal
 //! vehicle's wheelsets and body or the multibody vehicle), so the three passes of an
-//! evaluation call each component's own code directly instead of through a table of dynamic
+//! evaluation and the outputs call each component's own code directly instead of through a table of dynamic
 //! calls whose targets change from one component to the next. Everything else goes through
 //! [`Component`] in the same order.
 
@@ -11,6 +11,7 @@ use super::component::{Component, Context};
 use super::components::{Body, CoupledTrain, Drive, Multibody, TractionCircuit, Wheelset};
 use super::ledger::PowerLedger;
 use super::ports::Ports;
+use super::signals::OutputSink;
 use super::states::{Derivatives, StateView};
 
 /// The components of a system, in evaluation order within and across kinds.
@@ -120,6 +121,28 @@ impl Components {
         }
         if let Some(c) = &self.circuit {
             c.backward(y, ports, dy, ledger);
+        }
+    }
+
+    /// Every component's output signals after a full evaluation, in order.
+    pub fn outputs(&self, ctx: &Context, y: &StateView, ports: &Ports, sink: &mut OutputSink) {
+        if let Some(c) = &self.circuit {
+            c.outputs(ctx, y, ports, sink);
+        }
+        for d in &self.drives {
+            d.outputs(ctx, y, ports, sink);
+        }
+        for w in &self.wheelsets {
+            w.outputs(ctx, y, ports, sink);
+        }
+        if let Some(b) = &self.body {
+            b.outputs(ctx, y, ports, sink);
+        }
+        if let Some(t) = &self.train {
+            t.outputs(ctx, y, ports, sink);
+        }
+        if let Some(m) = &self.multibody {
+            m.outputs(ctx, y, ports, sink);
         }
     }
 }

@@ -531,9 +531,7 @@ impl System {
     fn outputs(&self, y: &[f64], sink: &mut OutputSink) {
         let view = StateView::new(y);
         let ctx = Context::new(&self.setting, &self.stretch);
-        for c in self.components.iter() {
-            c.outputs(&ctx, &view, &self.ports, sink);
-        }
+        self.components.outputs(&ctx, &view, &self.ports, sink);
         let energy = |term| self.energy(y, term);
         sink.put(
             super::signals::SignalGroup::Detail,
