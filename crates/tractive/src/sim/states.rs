@@ -149,8 +149,10 @@ impl StateLayout {
         id.index = self.index(*id);
     }
 
-    /// Whether `id` holds its index in this layout's state vector.
-    pub fn has_placed(&self, id: StateId) -> bool {
+    /// Whether `id` holds its index in this layout's state vector (the tests' check of
+    /// [`StateLayout::place`]; assembly checks that every state is held instead).
+    #[cfg(test)]
+    fn has_placed(&self, id: StateId) -> bool {
         id.index == self.index(id)
     }
 
