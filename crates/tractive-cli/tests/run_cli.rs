@@ -616,3 +616,51 @@ fn a_multibody_run_writes_the_3d_vehicles_plots() {
         }
     }
 }
+
+#[test]
+fn a_multibody_run_draws_its_contact_positions_on_the_profiles_and_a_longitudinal_one_does_not() {
+    let multibody = tempfile::tempdir().unwrap();
+    let o = tractive(&[
+        "run",
+        "--quiet",
+        "--out",
+        multibody.path().to_str().unwrap(),
+        "--set",
+        "vehicle.model=multibody",
+        "--set",
+        "simulation.duration_s=3",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let plots = multibody.path().join("plots");
+    let svg = std::fs::read_to_string(plots.join("contact_positions.svg")).unwrap();
+    for label in [
+        "Contact positions on the wheel and rail profiles",
+        "Left wheels, profile z [mm]",
+        "Right rail, profile z [mm]",
+        "each bogie&apos;s leading wheelset",
+        "under other wheelsets",
+    ] {
+        assert!(svg.contains(label), "no {label} in the figure");
+    }
+    assert!(
+        svg.matches("<circle").count() > 8,
+        "no contact points marked"
+    );
+    let png = std::fs::read(plots.join("contact_positions.png")).unwrap();
+    assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
+
+    let longitudinal = tempfile::tempdir().unwrap();
+    let o = tractive(&[
+        "run",
+        "--quiet",
+        "--out",
+        longitudinal.path().to_str().unwrap(),
+        "--set",
+        "simulation.duration_s=1",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let plots = longitudinal.path().join("plots");
+    assert!(plots.join("fig06_main_current.svg").is_file());
+    assert!(!plots.join("contact_positions.svg").exists());
+    assert!(!plots.join("contact_positions.png").exists());
+}

@@ -9,11 +9,12 @@ use crate::stdout::outln;
 use std::io::{self, Write};
 use std::path::Path;
 use std::time::Instant;
-use tractive::scenario::{name_with_overrides, Scenario};
+use tractive::scenario::{name_with_overrides, Scenario, VehicleModel};
 use tractive::sim::summary::Summary;
 use tractive::sim::{simulate_into, RowSink, Signal, Simulation};
 use tractive::track::geometry::TrackGeometry;
 use tractive::track::irregularity::csv as irregularity_csv;
+use tractive::vehicle::multibody::build::wheel_rail_profiles;
 
 /// The file formats of the time series (`--format`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -187,8 +188,17 @@ pub fn run(
     progress.phase("drawing the plots");
     let label = scenario_label(scenario_path);
     let table = plots.into_table();
-    let figures = crate::plot::write_figures(&[(label.as_str(), &table)], &dir.join("plots"))
+    let plots_dir = dir.join("plots");
+    let mut figures = crate::plot::write_figures(&[(label.as_str(), &table)], &plots_dir)
         .map_err(|e| fail("plots", &e))?;
+    if scenario.vehicle.model == VehicleModel::Multibody {
+        let profiles = wheel_rail_profiles().map_err(|e| fail("plots", &e))?;
+        let per_bogie = scenario.locomotive.wheelsets / 2;
+        figures.extend(
+            crate::plot::write_contact_positions(&label, &table, &profiles, per_bogie, &plots_dir)
+                .map_err(|e| fail("plots", &e))?,
+        );
+    }
     progress.phase("moving the results into place");
     result_dir.commit()?;
     progress.finish();

@@ -3,6 +3,7 @@
 //! What is drawn is described by the table in [`spec`]; [`figure`] matches it against the runs'
 //! tables, [`draw`] renders it and [`output`] writes the files.
 
+mod contact_positions;
 mod contact_spec;
 mod decimate;
 mod draw;
@@ -24,6 +25,8 @@ use std::sync::OnceLock;
 
 use plotters::style::{register_font, FontStyle};
 
+pub use self::contact_positions::write_contact_positions;
+use self::contact_positions::CONTACT_POSITION_FIGURES;
 pub use self::contact_spec::{CONTACT_GEOMETRY_FIGURES, CREEP_FIGURES};
 use self::figure::Figure;
 pub use self::heatmap::{heat_map_title, write_heat_maps};
@@ -59,6 +62,7 @@ pub enum PlotError {
 pub fn figure_title(stem: &str) -> Option<&'static str> {
     FIGURES
         .iter()
+        .chain(CONTACT_POSITION_FIGURES)
         .find(|spec| spec.stem == stem)
         .map(|spec| spec.title)
 }

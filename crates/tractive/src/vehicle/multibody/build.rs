@@ -11,7 +11,9 @@ use super::wheel_rail::WheelRail;
 use crate::contact::geometry::{ContactGeometry, ContactTable, GeometryError, YawContactTable};
 use crate::contact::normal::choice::{NormalContactChoice, DEFAULT_SEMI_HERTZ_STRIPS};
 use crate::contact::normal::Material;
-use crate::contact::profile::{s1002, uic60, S1002Params, TrackGauge, WheelsetDims};
+use crate::contact::profile::{
+    s1002, uic60, Profile, ProfileError, S1002Params, TrackGauge, WheelsetDims,
+};
 use crate::contact::tangential::choice::{CreepLawChoice, CreepLawError};
 use crate::scenario::{
     BodyData, ContactSearch, MountingChoice, MultibodyVehicleData, Scenario, SpringDamper,
@@ -34,7 +36,7 @@ pub enum MultibodyBuildError {
     Vehicle(#[from] VehicleError),
     /// A profile could not be made.
     #[error("vehicle.multibody: the wheel profile cannot be made: {0}")]
-    Profile(#[from] crate::contact::profile::ProfileError),
+    Profile(#[from] ProfileError),
     /// An element of `vehicle.multibody.elements` names a body the vehicle does not have.
     #[error(
         "vehicle.multibody.elements[{index}].between: \"{name}\" is not a body of this vehicle"
@@ -192,13 +194,30 @@ fn axle_positions(centre: f64, per_bogie: usize, wheelbase: f64) -> Vec<f64> {
         .collect()
 }
 
+/// The wheel and the rail profile of every multibody vehicle, each in its own profile
+/// coordinates (no scenario key chooses them).
+#[derive(Debug, Clone)]
+pub struct WheelRailProfiles {
+    /// The wheels' profile: S1002 with its default parameters.
+    pub wheel: Profile,
+    /// The rails' profile: UIC60, upright (the contact inclines it at 1:40).
+    pub rail: Profile,
+}
+
+/// The profiles the multibody vehicle's contact is built from.
+pub fn wheel_rail_profiles() -> Result<WheelRailProfiles, ProfileError> {
+    Ok(WheelRailProfiles {
+        wheel: s1002::wheel(&S1002Params::default())?,
+        rail: uic60::rail(),
+    })
+}
+
 /// The contact of the scenario's wheelsets: S1002 on UIC60 1:40, standard gauge, the
 /// locomotive's wheel radius, the adhesion section's Polach law, points from the table (over
 /// yaw too, with `contact_table_yaws_mrad`) or searched online.
 fn contact(s: &Scenario, m: &MultibodyVehicleData) -> Result<WheelRail, MultibodyBuildError> {
     let radius = s.locomotive.wheel_diameter_m / 2.0;
-    let wheel = s1002::wheel(&S1002Params::default())?;
-    let rail = uic60::rail();
+    let WheelRailProfiles { wheel, rail } = wheel_rail_profiles()?;
     let dims = WheelsetDims {
         nominal_rolling_radius: radius,
         ..WheelsetDims::default()
