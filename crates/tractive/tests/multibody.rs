@@ -195,6 +195,21 @@ fn the_3d_start_up_closes_its_energy_balance() {
     assert!(residual.abs() < 1e-4, "{:?}", multibody.energy);
 }
 
+#[test]
+fn in_its_first_second_the_start_up_books_the_motors_reactions_and_closes_its_balance() {
+    // While the axle loads shift, the frames pitch and move on the primary springs, and the
+    // motors' housings turn with them: their reactions do work (the motors' EMF, taken at the
+    // axle's speed, does not pay it). Unbooked, it left −1.3e-3 of the first second's 0.42 MJ.
+    for mounting in [MountingChoice::Nose, MountingChoice::Frame] {
+        let mut s = scenario();
+        s.simulation.duration_s = 1.0;
+        s.vehicle.multibody.as_mut().unwrap().motor_mounting = mounting;
+        let e = simulate(&s, &mut |_| {}).expect("runs").energy;
+        assert!(e.reaction_work > 10.0, "{mounting:?}: {:?}", e);
+        assert!(e.relative_residual().abs() < 1e-4, "{mounting:?}: {:?}", e);
+    }
+}
+
 fn ready(text: &str, name: &str) -> Simulation {
     let s = Scenario::from_sources(Some((name.into(), text)), &[]).expect("valid");
     simulate(&s, &mut |_| {}).expect("runs")

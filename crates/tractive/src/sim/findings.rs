@@ -89,6 +89,7 @@ mod tests {
             curve_resistance_work: 0.0,
             holding_work: 0.0,
             track_work: 0.0,
+            reaction_work: 0.0,
             stored: 10e6 - 3e6 - 1e3 - 1e5 - 2e5 - 1e3 - 5e5 + 2e5,
         }
     }

@@ -9,8 +9,8 @@ use crate::control::{ControllerState, PositionTable};
 use crate::scenario::Scenario;
 use proptest::prelude::*;
 
-/// Scenario variants that assemble different components.
-const VARIANTS: [&[&str]; 8] = [
+/// Scenario variants that assemble different components, each over [`LONGITUDINAL`].
+const VARIANTS: [&[&str]; 9] = [
     &[],
     &["drive.flexible=false"],
     &["adhesion.model=ideal"],
@@ -25,7 +25,12 @@ const VARIANTS: [&[&str]; 8] = [
     // The states sit at x = 200 m, on the clothoid: the curve resistance reads the chainage.
     &[TRANSITION_TRACK],
     &["train.coupling=drawbar", "train.coaches=2", TRANSITION_TRACK],
+    &["vehicle.model=multibody"],
 ];
+
+/// The vehicle the variants start from, whatever the default: the one-body longitudinal
+/// vehicle, on which the states below are set by name.
+const LONGITUDINAL: &str = "vehicle.model=longitudinal";
 
 /// A straight, a clothoid from 100 m to 300 m and a curve of 400 m radius.
 const TRANSITION_TRACK: &str = "track.segments=[{length_m = 100.0, gradient_permille = 1.0}, \
@@ -33,7 +38,10 @@ const TRANSITION_TRACK: &str = "track.segments=[{length_m = 100.0, gradient_perm
     {length_m = 5000.0, gradient_permille = 1.0, curve_radius_m = 400.0, cant_mm = 80.0}]";
 
 fn system(variant: usize, position: u32, field_step: u32) -> (System, Scenario) {
-    let overrides: Vec<String> = VARIANTS[variant].iter().map(|s| s.to_string()).collect();
+    let overrides: Vec<String> = std::iter::once(&LONGITUDINAL)
+        .chain(VARIANTS[variant])
+        .map(|s| s.to_string())
+        .collect();
     let scenario = Scenario::from_sources(None, &overrides).expect("valid variant");
     let mut system = System::from_scenario(&scenario).expect("assembles");
     let table = PositionTable::from_scenario(&scenario.circuit);
@@ -47,7 +55,9 @@ fn system(variant: usize, position: u32, field_step: u32) -> (System, Scenario) 
 }
 
 /// A motoring state near the operating range: currents (none when the circuit is open, as the
-/// switch to off leaves it), speeds with small slip, small twists.
+/// switch to off leaves it), speeds with small slip, small twists; a multibody vehicle's bodies
+/// at rest relative to their track frames (moving, the ledger misses the model's stated
+/// second-order terms: the elements' work against their energy, the Hertz springs' energy).
 fn state(system: &System, scenario: &Scenario, seed: &[f64], closed: bool) -> Vec<f64> {
     let layout = system.layout();
     let mut y = system.initial_state();
@@ -182,10 +192,11 @@ proptest! {
 
     /// The Jacobian assembled from the components' analytic partials and finite differences for
     /// the rest equals finite differences throughout: each analytic entry matches a central
-    /// difference to its accuracy, and no other entry is written.
+    /// difference to its accuracy, and no other entry is written. The multibody vehicle, the
+    /// last variant, gives no analytic partials.
     #[test]
     fn analytic_partials_equal_finite_differences(
-        variant in 0..VARIANTS.len(),
+        variant in 0..VARIANTS.len() - 1,
         (position, field_step) in settings(),
         seed in prop::collection::vec(0.0..1.0_f64, 8),
     ) {

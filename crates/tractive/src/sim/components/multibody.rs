@@ -323,6 +323,7 @@ impl Component for Multibody {
             EnergyTerm::GradientWork,
             EnergyTerm::HoldingWork,
             EnergyTerm::TrackWork,
+            EnergyTerm::ReactionWork,
         ] {
             graph.books(term, &reads);
         }
@@ -432,6 +433,7 @@ impl Component for Multibody {
         ledger.book(EnergyTerm::RunningWork, resistance * v);
         ledger.book(EnergyTerm::HoldingWork, e.holding_force * v);
         ledger.book(EnergyTerm::TrackWork, e.track_power);
+        ledger.book(EnergyTerm::ReactionWork, e.reaction_power);
         let climbing: f64 = self
             .vehicle
             .bodies()

@@ -40,7 +40,10 @@
 //! ½ Σ_k I_k (ω_f,k + θ̇_k)² (a wheelset's spin without ω_f,y, which its equation leaves out),
 //! their gravitational energy as m g (sin φ_t ρ_y + cos φ_t ρ_z) in the rolled frame (the
 //! gradient's share is booked as gradient work), so that the frames' turning and rolling
-//! exchange no energy with the bodies unaccounted.
+//! exchange no energy with the bodies unaccounted. A motor's reaction on its frame (and axle)
+//! does work as the housing turns with them, −T β̇_h over the housing's rate β̇_h about the
+//! axle; the motor's EMF is taken at the axle's speed ω_w rather than at ω_w − β̇_h, so that
+//! work is booked on its own (`VehicleEvaluation::reaction_power`) as energy put in.
 //!
 //! # Forces
 //! Gravity in each frame; the suspension elements ([`suspension`]) between pairs of bodies,

@@ -110,6 +110,10 @@ pub struct VehicleEvaluation {
     /// Power the rails put into the wheelsets by moving under them (irregularities):
     /// Σ v (F_y y_r′ + F_z z_r′ + M_x φ_r′) (W).
     pub track_power: f64,
+    /// Power of the motors' reactions on frames and axles, Σ (F·v_a + M·ω_a) over the bodies
+    /// they act on: the work of the housings turning with the frame (or on the axle), which
+    /// the motors' EMF, taken at the axle's speed, leaves out (W).
+    pub reaction_power: f64,
     /// Per body: q̇ in `q`, u̇ in `u`.
     pub rates: Vec<BodyState>,
     /// Per wheelset (in the order of [`MultibodyVehicle::wheelsets`]): the rails' wrench.
@@ -319,7 +323,7 @@ impl MultibodyVehicle {
         out.loss = None;
         self.add_suspensions(state, &points, out);
         self.add_contacts(state, &points, &motions, out);
-        self.add_drives(loads, out);
+        self.add_drives(state, &motions, loads, out);
         (out.acceleration, out.holding_force) =
             self.reference_acceleration(state, &motions, loads, out);
         if let Some(c) = self.reference {
@@ -566,10 +570,27 @@ impl MultibodyVehicle {
         -point.cant_rate * about_axis
     }
 
-    fn add_drives(&self, loads: &VehicleLoads, out: &mut VehicleEvaluation) {
+    /// Each motor's reaction on its frame (and axle, nose-suspended), and the power of those
+    /// reactions into `out.reaction_power` (W).
+    fn add_drives(
+        &self,
+        state: &VehicleState,
+        motions: &[FrameMotion],
+        loads: &VehicleLoads,
+        out: &mut VehicleEvaluation,
+    ) {
+        out.reaction_power = 0.0;
         for (d, &torque) in self.drives.iter().zip(loads.drive_torque) {
+            let mut react = |i: usize, force: Vector3<f64>, moment: Vector3<f64>| {
+                out.reaction_power += self.wrench_power(i, state, &motions[i], &force, &moment);
+                let wrench = &mut out.wrenches[i];
+                wrench.0 += force;
+                wrench.1 += moment;
+            };
             match d.mounting {
-                MotorMounting::Frame => out.wrenches[d.frame].1.y -= torque,
+                MotorMounting::Frame => {
+                    react(d.frame, Vector3::zeros(), Vector3::new(0.0, -torque, 0.0));
+                }
                 MotorMounting::Nose { arm } => {
                     let lift = Vector3::new(0.0, 0.0, torque / arm);
                     let (wheelset, frame) = (&self.bodies[d.wheelset], &self.bodies[d.frame]);
@@ -578,13 +599,30 @@ impl MultibodyVehicle {
                         wheelset.centre.y,
                         wheelset.centre.z,
                     );
-                    let (force, moment) = &mut out.wrenches[d.frame];
-                    *force += lift;
-                    *moment += (nose - frame.centre).cross(&lift);
-                    out.wrenches[d.wheelset].0 -= lift;
+                    react(d.frame, lift, (nose - frame.centre).cross(&lift));
+                    react(d.wheelset, -lift, Vector3::zeros());
                 }
             }
         }
+    }
+
+    /// Power of the wrench (F, M) on body i, F·v_a + M·ω_a, with the absolute velocity of its
+    /// centre and its angular velocity as [`Self::body_energy`] takes them (W).
+    fn wrench_power(
+        &self,
+        i: usize,
+        state: &VehicleState,
+        motion: &FrameMotion,
+        force: &Vector3<f64>,
+        moment: &Vector3<f64>,
+    ) -> f64 {
+        if self.bodies[i].kind == BodyKind::Guided {
+            return 0.0;
+        }
+        let (rho, rho_dot) = self.centre(i, state);
+        let velocity = motion.absolute_velocity(state.v, &rho, &rho_dot);
+        let (turning, _) = self.frame_turning(i, motion, 0.0);
+        force.dot(&velocity) + moment.dot(&(turning + angular(&state.bodies[i].u)))
     }
 
     /// q̇ = u and u̇ of body i: m (u̇ + a_t) = F (with v̇ along x unless it is the reference),
