@@ -26,9 +26,12 @@ Exit codes:
   0  success (also when the reader of standard output stops early, as `| head` does)
   1  a run or I/O failure: the solver failed, or a result or standard output could not be
      written (an --out that cannot be created or written included); a previous result in
-     --out is then left as it was
+     --out is then left as it was. Or the run failed its own checks (an energy balance that
+     does not close, a wheelset pressed past its flange, which stops the run there): its
+     results are written, `problems` in summary.json says why
   2  bad input: an option, a scenario value or an input file (missing, unreadable or
-     malformed) is unusable; nothing is run and nothing is written
+     malformed) is unusable, or the multibody vehicle cannot stand at rest; nothing is run
+     and nothing is written
   130, 143  stopped by SIGINT (Ctrl-C) or SIGTERM; no partial result is left behind (a
      sweep keeps the journal of its finished cases for --resume)";
 

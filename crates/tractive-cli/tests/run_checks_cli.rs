@@ -101,7 +101,7 @@ fn a_track_shorter_than_the_run_is_a_warning_or_the_end_of_the_run() {
 
 #[test]
 fn implausible_values_and_unfittable_runs_are_refused_at_once_writing_nothing() {
-    let cases: [(&[&str], &str); 4] = [
+    let cases: [(&[&str], &str); 6] = [
         (
             &["locomotive.mass_t=1e-9"],
             "error: locomotive.mass_t: locomotive mass must be in [10, 400] t",
@@ -119,6 +119,22 @@ fn implausible_values_and_unfittable_runs_are_refused_at_once_writing_nothing() 
             &["simulation.duration_s=50000", "simulation.max_step_s=0.1"],
             "error: simulation.max_steps: the run needs at least simulation.duration_s / \
              simulation.max_step_s = 50000 s / 0.1 s = 500000 solver steps",
+        ),
+        // A vehicle that cannot stand: a carbody on no vertical springs, or on springs so soft
+        // that it would sink below the rails.
+        (
+            &[
+                "vehicle.model=multibody",
+                "vehicle.multibody.secondary.stiffness_n_per_m=[0.0, 0.25e6, 0.0]",
+            ],
+            "error: vehicle.multibody: no static equilibrium found after 60 Newton iterations",
+        ),
+        (
+            &[
+                "vehicle.model=multibody",
+                "vehicle.multibody.secondary.stiffness_n_per_m=[0.0, 0.25e6, 1.0e3]",
+            ],
+            "error: vehicle.multibody: the carbody sinks 102.5",
         ),
     ];
     for (sets, start) in cases {
@@ -171,4 +187,45 @@ fn the_streamed_time_series_has_every_row_and_the_plots_are_drawn() {
     assert!(last.starts_with("20,"), "{last}");
     let svg = std::fs::read_to_string(dir.path().join("plots/fig06_main_current.svg")).unwrap();
     assert!(svg.starts_with("<svg"));
+}
+
+#[test]
+fn a_wheelset_pressed_past_its_flange_stops_the_run_writing_its_results_and_exits_1() {
+    // The coach at 110 km/h into R300 on the contact table: its leading wheelset runs past
+    // the fold of the rigid contact after about 4.9 s.
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../scenarios/coach_mbench_r300.toml"
+    );
+    let o = Command::new(env!("CARGO_BIN_EXE_tractive"))
+        .args(["run", scenario, "--quiet", "--out"])
+        .arg(dir.path())
+        .args(["--set", "vehicle.multibody.contact_search=table"])
+        .args(["--set", "vehicle.multibody.contact_normal=hertz"])
+        .args(["--set", "simulation.duration_s=6"])
+        .output()
+        .expect("the binary starts");
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let cause = "wheelset 1 pressed past its flange contact to 6.30 mm from its rails' centre";
+    assert!(stderr(&o).contains(cause), "{}", stderr(&o));
+    let s = summary(dir.path());
+    assert!(s["problems"][0].as_str().unwrap().starts_with(cause), "{s}");
+    let end = s["end_time_s"].as_f64().unwrap();
+    assert!(end > 4.0 && end < 6.0, "{end}");
+    // The time series runs up to the stop.
+    let csv = std::fs::read_to_string(dir.path().join("timeseries.csv")).unwrap();
+    let last: f64 = csv
+        .lines()
+        .last()
+        .unwrap()
+        .split(',')
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(last <= end && last > end - 0.02, "{last} against {end}");
+    for file in ["events.csv", "scenario.toml", "plots"] {
+        assert!(dir.path().join(file).exists(), "{file} written");
+    }
 }

@@ -293,7 +293,10 @@ fn a_wheelset_at_the_edge_of_its_contact_table_stops_the_run_and_says_why() {
     );
     let problem = sim.findings.problems.join("; ");
     assert!(
-        problem.contains("wheelset 1 reached the edge of its contact table"),
+        problem.contains(
+            "wheelset 1 reached the edge of its contact table (4.0 mm from its rails' centre, \
+             vehicle.multibody.contact_range_mm)"
+        ),
         "{problem}"
     );
     // It stopped where the wheelset met the edge, with the results up to there.

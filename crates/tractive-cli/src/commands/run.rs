@@ -140,7 +140,10 @@ pub fn run(
     });
     let sim = result.map_err(|e| {
         progress.finish();
-        CliError::Failure(e.to_string())
+        match e.is_bad_input() {
+            true => CliError::Input(e.to_string()),
+            false => CliError::Failure(e.to_string()),
+        }
     })?;
     let wall = started.elapsed();
     let summary = Summary::of(&scenario.name, scenario.simulation.duration_s, &sim);

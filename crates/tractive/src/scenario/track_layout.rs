@@ -227,6 +227,32 @@ segments = [
     }
 
     #[test]
+    fn zero_or_negative_lengths_and_radii_are_named_with_their_paths() {
+        let msg = issues_of(
+            r#"
+[track]
+segments = [
+  { length_m = 0.0, gradient_permille = 0.0 },
+  { length_m = -5.0, gradient_permille = 0.0 },
+  { length_m = 100.0, gradient_permille = 0.0, curve_radius_m = 0.0 },
+  { length_m = 100.0, gradient_permille = 0.0, curve_radius_m = -300.0 },
+  { length_m = nan, gradient_permille = 0.0, curve_radius_m = nan },
+]
+"#,
+        );
+        for expected in [
+            "track.segments[0].length_m: must be > 0, got 0",
+            "track.segments[1].length_m: must be > 0, got -5",
+            "track.segments[2].curve_radius_m: must be >= 100 m (omit it for straight track), got 0",
+            "track.segments[3].curve_radius_m: must be >= 100 m (omit it for straight track), got -300",
+            "track.segments[4].length_m: must be a finite number, got NaN",
+            "track.segments[4].curve_radius_m: must be a finite number, got NaN",
+        ] {
+            assert!(msg.contains(expected), "missing {expected:?} in\n{msg}");
+        }
+    }
+
+    #[test]
     fn a_transition_too_short_for_its_cant_ramp_is_refused() {
         // 100 mm over 30 m is 3.3 mm/m; 1:400 needs 40 m.
         let text = CURVE_WITH_TRANSITIONS.replacen("length_m = 80.0", "length_m = 30.0", 1);

@@ -41,6 +41,14 @@ pub enum SimError {
     Output(#[source] std::io::Error),
 }
 
+impl SimError {
+    /// Whether the scenario itself is unusable (refused, or no vehicle can be built from it).
+    pub fn is_bad_input(&self) -> bool {
+        matches!(self, SimError::Invalid(_))
+            || matches!(self, SimError::Build(b) if !matches!(b, BuildError::Assembly(_)))
+    }
+}
+
 /// What happened at a discrete instant of the run.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum EventKind {
@@ -346,8 +354,8 @@ impl<S: RowSink> Runner<S> {
         } else {
             format!(
                 "wheelset {wheelset} reached the edge of its contact table ({at_mm:.1} mm from \
-                 its rails' centre) {when}: flange climbing or derailment; the run stopped \
-                 there, and its results end at that point"
+                 its rails' centre, vehicle.multibody.contact_range_mm) {when}: flange climbing \
+                 or derailment; the run stopped there, and its results end at that point"
             )
         });
     }

@@ -1121,6 +1121,35 @@ mod tests {
     }
 
     #[test]
+    fn negative_or_nan_masses_inertias_and_suspension_values_name_their_path() {
+        let issues = issues_of(
+            "[vehicle]\nmodel = \"multibody\"\n[vehicle.multibody]\nmotor_mass_t = -1.0\n\
+             [vehicle.multibody.carbody]\nmass_t = -5.0\n\
+             [vehicle.multibody.bogie_frame]\ninertia_kgm2 = [4000.0, nan, 14000.0]\n\
+             [vehicle.multibody.wheelset]\nmass_t = 0.0\n\
+             [vehicle.multibody.primary]\nstiffness_n_per_m = [10.0e6, -5.0e6, 1.2e6]\n\
+             [vehicle.multibody.secondary]\ndamping_n_s_per_m = [0.0, nan, -40.0e3]\n\
+             [vehicle.multibody.bogie_restraint]\nstiffness_nm_per_rad = [-1.0, 0.0, 0.0]\n\
+             [vehicle.multibody.lateral_bump_stop]\nheight_m = 0.65\nfree_play_mm = nan\n\
+             curve_mm_n = [[30.0, 600.0]]\n",
+        );
+        let p = "vehicle.multibody";
+        for expected in [
+            format!("{p}.motor_mass_t: must be >= 0, got -1"),
+            format!("{p}.carbody.mass_t: must be > 0, got -5"),
+            format!("{p}.bogie_frame.inertia_kgm2[1]: must be a finite number, got NaN"),
+            format!("{p}.wheelset.mass_t: must be > 0, got 0"),
+            format!("{p}.primary.stiffness_n_per_m[1]: must be >= 0, got -5000000"),
+            format!("{p}.secondary.damping_n_s_per_m[1]: must be a finite number, got NaN"),
+            format!("{p}.secondary.damping_n_s_per_m[2]: must be >= 0, got -40000"),
+            format!("{p}.bogie_restraint.stiffness_nm_per_rad[0]: must be >= 0, got -1"),
+            format!("{p}.lateral_bump_stop.free_play_mm: must be a finite number, got NaN"),
+        ] {
+            assert!(issues.contains(&expected), "{expected}\nnot in\n{issues}");
+        }
+    }
+
+    #[test]
     fn contact_table_yaws_and_the_semi_hertzian_normal_keep_their_rules() {
         let issues = issues_of(
             "[vehicle]\nmodel = \"multibody\"\n[vehicle.multibody]\n\

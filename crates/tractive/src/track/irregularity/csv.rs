@@ -27,6 +27,9 @@ const RAIL_COLUMNS: [&str; 4] = [
 ];
 /// The chainage column.
 const CHAINAGE: &str = "chainage_m";
+/// Largest irregularity a file may hold, mm: measured track faults are tens of millimetres
+/// (a gauge widened by 35 mm is a severe defect) [est].
+const MAX_IRREGULARITY_MM: f64 = 100.0;
 
 /// Why an irregularity file cannot be used; each names the file and, where there is one, the
 /// line and column (both from 1).
@@ -87,6 +90,19 @@ pub enum IrregularityFileError {
         "irregularity file {file}, line {line}, column {column} ({name}): {text} is not finite"
     )]
     NotFinite {
+        file: String,
+        line: usize,
+        column: usize,
+        name: String,
+        text: String,
+    },
+    /// An irregularity beyond [`MAX_IRREGULARITY_MM`].
+    #[error(
+        "irregularity file {file}, line {line}, column {column} ({name}): {text} mm is beyond \
+         ±{MAX_IRREGULARITY_MM} mm (track faults are tens of millimetres at most [est]; the \
+         values are in mm)"
+    )]
+    Implausible {
         file: String,
         line: usize,
         column: usize,
@@ -227,6 +243,16 @@ fn read_row(
                 text,
             });
         }
+        if slot > 0 && v.abs() > MAX_IRREGULARITY_MM {
+            let (file, column, name, text) = place();
+            return Err(IrregularityFileError::Implausible {
+                file,
+                line,
+                column,
+                name,
+                text,
+            });
+        }
         row[slot] = v;
     }
     Ok(row)
@@ -235,6 +261,8 @@ fn read_row(
 /// Parse irregularity CSV text (`file` names it in errors); the cross-level becomes a roll
 /// angle over the rail-centre distance `e` (m): roll = Δz/e.
 pub fn parse(file: &str, text: &str, e: f64) -> Result<Irregularities, IrregularityFileError> {
+    // A spreadsheet's UTF-8 byte-order mark is not part of the first column's name.
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut lines = text
         .lines()
         .enumerate()
@@ -411,6 +439,17 @@ mod tests {
         );
         let e = error_of(&format!("{head}0,0,0,0,0\n1,0,inf,0,0\n"));
         assert!(e.contains("inf is not finite"), "{e}");
+        assert!(parse(
+            "irr.csv",
+            &format!("\u{feff}{head}0,0,0,0,0\n1,0,0,0,0\n"),
+            1.5
+        )
+        .is_ok());
+        let e = error_of(&format!("{head}0,0,0,0,0\n1,0,0,0,-150\n"));
+        assert!(
+            e.contains("line 3, column 5 (gauge_mm): -150 mm is beyond ±100 mm"),
+            "{e}"
+        );
         let e = error_of(&format!("{head}0,0,0,0,0\n0,0,0,0,0\n"));
         assert!(
             e.contains("line 3, column 1 (chainage_m): 0 m does not increase"),

@@ -36,6 +36,17 @@ pub enum StaticsError {
         /// Largest residual force or moment (N, N·m).
         residual: f64,
     },
+    /// A body sinks so far under the weight it carries that its centre of gravity would lie
+    /// below the rails: its springs are far too soft for its load.
+    #[error("the {body} sinks {sag_m:.3} m at rest under the weight it carries, which puts its centre of gravity ({height_m} m above the rails) below them: the springs that carry it are too soft for its mass")]
+    Sinks {
+        /// Name of the body.
+        body: String,
+        /// Its static sag (m, downwards).
+        sag_m: f64,
+        /// Height of its centre of gravity above the rails at the nominal position (m).
+        height_m: f64,
+    },
 }
 
 /// The track seen from chainage s₀: the statics place the vehicle at s = 0 of it.
@@ -181,6 +192,26 @@ fn newton(
     }
 }
 
+/// Refuses an equilibrium `x` that has a body other than a wheelset sunk below the rails (the
+/// lowest such body is named, its springs being the likeliest cause).
+fn check_sag(
+    vehicle: &MultibodyVehicle,
+    free: &[(usize, usize)],
+    x: &DVector<f64>,
+) -> Result<(), StaticsError> {
+    for (&(i, k), &z) in free.iter().zip(x.iter()).rev() {
+        let body = &vehicle.bodies()[i];
+        if k == Z && body.kind != BodyKind::Wheelset && -z > body.centre.z {
+            return Err(StaticsError::Sinks {
+                body: body.name.clone(),
+                sag_m: -z,
+                height_m: body.centre.z,
+            });
+        }
+    }
+    Ok(())
+}
+
 /// Finds the static equilibrium, sets every element's preload so that it is the nominal
 /// position (see the module docs), and returns that state at chainage s, at rest.
 pub fn settle(
@@ -196,6 +227,7 @@ pub fn settle(
         e.moment_preload = Vector3::zeros();
     }
     let mut deflected = equilibrium(vehicle, track, &free)?;
+    check_sag(vehicle, &free, &deflected)?;
     let mut scratch = VehicleEvaluation::default();
     for _ in 0..PRELOAD_PASSES {
         let mut nominal = deflected.clone();
