@@ -151,19 +151,19 @@ fn implausible_values_and_unfittable_runs_are_refused_at_once_writing_nothing() 
 }
 
 #[test]
-fn the_step_cap_of_the_whole_run_fails_it_with_exit_1() {
+fn the_step_cap_of_the_whole_run_stops_it_writing_its_results_with_exit_1() {
     let parent = tempfile::tempdir().unwrap();
     let out = parent.path().join("out");
     let o = run(&out, &["simulation.max_steps=2000"]);
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     assert!(
-        stderr(&o).starts_with(
-            "error: the run needed more than simulation.max_steps = 2000 solver steps"
-        ),
+        stderr(&o).contains("the run needed more than simulation.max_steps = 2000 solver steps"),
         "{}",
         stderr(&o)
     );
-    assert!(!out.exists());
+    let summary = std::fs::read_to_string(out.join("summary.json")).unwrap();
+    assert!(summary.contains("simulation.max_steps = 2000"), "{summary}");
+    assert!(out.join("timeseries.csv").exists());
 }
 
 #[test]

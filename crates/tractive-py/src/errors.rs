@@ -30,7 +30,9 @@ create_exception!(
     tractive,
     RunError,
     TractiveError,
-    "A run that could not finish: the solver failed or used up simulation.max_steps."
+    "A run that could not start: its vehicle cannot be built (e.g. stand at rest) or its solver \
+     refuses its options. A solver failure during the run ends it early instead, with its \
+     results so far and the reason in `summary[\"problems\"]`."
 );
 create_exception!(
     tractive,

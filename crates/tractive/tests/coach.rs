@@ -182,3 +182,32 @@ fn past_the_fold_on_semi_hertzian_patches_the_coach_runs_on_its_flange() {
     let residual = sim.energy.relative_residual();
     assert!(residual.abs() < 1e-3, "{residual:.2e}: {:?}", sim.energy);
 }
+
+#[test]
+fn where_the_solver_fails_the_run_stops_with_its_results_so_far() {
+    // Online Hertz points lose the solver its step in the flange root (README: not yet for
+    // curves): at 200 km/h into R300 the step underflows after 0.88 s. The run ends there,
+    // with its time series up to that point and the failure named among its problems.
+    let sim = coach_in_r300(
+        200.0,
+        3.0,
+        &[
+            "vehicle.multibody.contact_search=online",
+            "vehicle.multibody.contact_normal=hertz",
+        ],
+    );
+    let stop = sim
+        .solver_stop
+        .as_ref()
+        .expect("the solver stopped the run");
+    assert!(stop.is_during_run(), "{stop}");
+    assert!(sim.end_time > 0.5 && sim.end_time < 3.0, "{}", sim.end_time);
+    let problem = sim.findings.problems.join("; ");
+    assert!(problem.contains("the solver failed at t = "), "{problem}");
+    assert!(
+        problem.contains("its results end at that point"),
+        "{problem}"
+    );
+    let t = column(&sim, "t");
+    assert!(*t.last().unwrap() > 0.5 && *t.last().unwrap() <= sim.end_time);
+}

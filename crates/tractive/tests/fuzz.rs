@@ -12,6 +12,7 @@ use fuzzing::{fuzz, mutated_profile, mutated_scenario, set_assignment, Case, Rng
 use tractive::contact::profile::import::{parse_text, TextOptions};
 use tractive::contact::profile::{simpack, smoothing, Profile, ProfileKind};
 use tractive::scenario::{Scenario, ScenarioError, DEFAULT_SCENARIO_TOML};
+use tractive::sim::solver::SolverError;
 use tractive::sim::{simulate, SimError};
 
 /// The default and every ready scenario, as starting points of the mutations.
@@ -75,17 +76,25 @@ fn run_checked(case: &mut Case, scenario: &Scenario) -> Result<(), String> {
             return Ok(());
         }
         Err(SimError::Solver(_)) => {
-            case.outcome("solver failed");
-            return Ok(());
-        }
-        Err(SimError::StepCap { .. }) => {
-            case.outcome("step cap");
+            case.outcome("solver refused");
             return Ok(());
         }
         Err(SimError::Output(e)) => {
             return Err(format!("the in-memory recording cannot fail, yet: {e}"));
         }
     };
+    if let Some(stop) = &sim.solver_stop {
+        case.outcome(match stop {
+            SolverError::TooManySteps { .. } => "step cap",
+            _ => "solver failed",
+        });
+        return match sim.findings.problems.is_empty() {
+            true => Err(format!(
+                "the solver stopped the run ({stop}), yet no problem says so"
+            )),
+            false => Ok(()),
+        };
+    }
     case.outcome("ran");
     let e = &sim.energy;
     let losses = [

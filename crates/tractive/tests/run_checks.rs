@@ -3,6 +3,7 @@
 
 use std::io;
 use tractive::scenario::Scenario;
+use tractive::sim::solver::SolverError;
 use tractive::sim::summary::Summary;
 use tractive::sim::{simulate, simulate_into, EventKind, RowSink, Signal, SimError, Simulation};
 
@@ -73,15 +74,27 @@ fn beyond_end_stop_ends_the_run_at_the_end_of_the_track() {
 fn the_step_budget_counts_the_whole_run_not_each_integration() {
     // The default run takes about 2700 steps over some 60 integrations between events, none
     // of them near 2000 steps.
-    let error = run(&["simulation.max_steps=2000"]).unwrap_err();
-    match error {
-        SimError::StepCap { max_steps, t } => {
+    // The run stops where the budget ran out, with its results so far.
+    let capped = run(&["simulation.max_steps=2000"]).unwrap();
+    match capped.solver_stop {
+        Some(SolverError::TooManySteps { max_steps, t }) => {
             assert_eq!(max_steps, 2000);
             assert!(t > 0.0 && t < 120.0, "{t}");
+            assert_eq!(capped.end_time, t);
         }
-        other => panic!("expected the step cap, got {other}"),
+        other => panic!("expected the step cap, got {other:?}"),
     }
-    assert!(run(&["simulation.max_steps=4000"]).is_ok());
+    assert!(
+        capped.findings.problems[0].starts_with(
+            "the run needed more than simulation.max_steps = 2000 solver steps and stopped at t ="
+        ),
+        "{:?}",
+        capped.findings.problems
+    );
+    let last = capped.recording.column("t").unwrap();
+    assert!(*last.last().unwrap() <= capped.end_time && *last.last().unwrap() > 0.0);
+    let full = run(&["simulation.max_steps=4000"]).unwrap();
+    assert!(full.solver_stop.is_none() && full.findings.problems.is_empty());
 }
 
 /// Counts rows and keeps their sum, to compare with the in-memory recording.

@@ -25,7 +25,9 @@ class StudyError(TractiveError):
     """Every problem as (place in the study file, message)."""
 
 class RunError(TractiveError):
-    """A run that could not finish: the solver failed or used up simulation.max_steps."""
+    """A run that could not start: its vehicle cannot be built (e.g. stand at rest) or its
+    solver refuses its options. A solver failure during the run ends it early instead, with
+    its results so far and the reason in ``summary["problems"]``."""
 
 class ContactError(TractiveError):
     """A wheelset state the contact tools refuse or cannot solve."""

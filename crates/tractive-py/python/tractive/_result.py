@@ -79,8 +79,8 @@ class Result:
 def run(scenario: _native.Scenario) -> Result:
     """Run a scenario, as ``tractive run`` does, with the time series kept in memory.
 
-    The interpreter's lock is released while it runs. A run that failed its own checks still
-    returns, its reasons in ``summary["problems"]``; a bad scenario raises
-    :class:`ScenarioError`, a run that cannot finish :class:`RunError`.
+    The interpreter's lock is released while it runs. A run that failed its own checks, or
+    that its solver stopped early, still returns, its reasons in ``summary["problems"]``; a
+    bad scenario raises :class:`ScenarioError`, a run that cannot start :class:`RunError`.
     """
     return Result(_native.run(scenario))

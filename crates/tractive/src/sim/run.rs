@@ -23,19 +23,10 @@ pub enum SimError {
     Invalid(#[from] ScenarioError),
     #[error(transparent)]
     Build(#[from] BuildError),
+    /// The solver could not start (its options or the system's structure); a failure during
+    /// the run stops it instead, with its results so far ([`Simulation::solver_stop`]).
     #[error("the solver failed: {0}")]
     Solver(#[from] SolverError),
-    /// The run used up `simulation.max_steps` solver step attempts.
-    #[error(
-        "the run needed more than simulation.max_steps = {max_steps} solver steps and stopped \
-         at t = {t} s; raise simulation.max_steps or simulation.max_step_s"
-    )]
-    StepCap {
-        /// The budget, step attempts (accepted and rejected).
-        max_steps: usize,
-        /// Time the run reached, s.
-        t: f64,
-    },
     /// The sink of the time series failed (e.g. a full disk).
     #[error("cannot write the time series: {0}")]
     Output(#[source] std::io::Error),
@@ -176,8 +167,11 @@ pub struct Simulation<S = Recording> {
     /// Number of output rows handed to the sink.
     pub output_rows: usize,
     /// Time the run ended, s: `simulation.duration_s`, or earlier when it stopped at the end of
-    /// the track.
+    /// the track, at a derailment or where the solver failed.
     pub end_time: f64,
+    /// The solver's failure that stopped the run at `end_time`, if one did (step-size underflow,
+    /// `simulation.max_steps` used up, a non-finite state): named in the findings' problems.
+    pub solver_stop: Option<SolverError>,
     /// What the run found about itself at its end.
     pub findings: Findings,
     pub events: Vec<LoggedEvent>,
@@ -363,6 +357,25 @@ impl<S: RowSink> Runner<S> {
         });
     }
 
+    /// The solver failed during the run: it stops at its last accepted point, and says why;
+    /// the failure is returned for [`Simulation::solver_stop`].
+    fn solver_failed(&mut self, failure: SolverError) -> SolverError {
+        let x = self.system.probe().measure(&self.y).position;
+        let when = format!("at t = {:.3} s, chainage {x:.1} m", self.t);
+        self.findings.problems.push(match failure {
+            SolverError::TooManySteps { max_steps, .. } => format!(
+                "the run needed more than simulation.max_steps = {max_steps} solver steps and \
+                 stopped {when}, and its results end there (raise simulation.max_steps, or \
+                 simulation.max_step_s if the steps were short for want of it)"
+            ),
+            ref other => format!(
+                "the solver failed {when} ({other}); the run stopped there, and its results \
+                 end at that point"
+            ),
+        });
+        failure
+    }
+
     fn track_watch(&self) -> Vec<TrackWatch> {
         let x = self.system.probe().measure(&self.y).position;
         let track = self.system.track();
@@ -490,6 +503,7 @@ fn run_with<S: RowSink, V: Solver>(
     run.apply(first);
     run.observe_now();
     let mut twin = run.system.clone();
+    let mut solver_stop = None;
 
     loop {
         let t_stop = run
@@ -503,10 +517,11 @@ fn run_with<S: RowSink, V: Solver>(
         let used = integrator.stats().steps + integrator.stats().rejected_steps;
         let budget = sim.max_steps.saturating_sub(used);
         if budget == 0 {
-            return Err(SimError::StepCap {
-                max_steps: sim.max_steps,
+            solver_stop = Some(run.solver_failed(SolverError::TooManySteps {
                 t: run.t,
-            });
+                max_steps: sim.max_steps,
+            }));
+            break;
         }
         integrator.set_max_steps(budget);
         twin.hold_inputs_of(&run.system);
@@ -538,11 +553,16 @@ fn run_with<S: RowSink, V: Solver>(
             return Err(SimError::Output(e));
         }
         let stop = match stop {
-            Err(SolverError::TooManySteps { t, .. }) => {
-                return Err(SimError::StepCap {
-                    max_steps: sim.max_steps,
-                    t,
-                })
+            Err(e) if e.is_during_run() => {
+                let e = match e {
+                    SolverError::TooManySteps { t, .. } => SolverError::TooManySteps {
+                        t,
+                        max_steps: sim.max_steps,
+                    },
+                    other => other,
+                };
+                solver_stop = Some(run.solver_failed(e));
+                break;
             }
             other => other?,
         };
@@ -605,6 +625,7 @@ fn run_with<S: RowSink, V: Solver>(
         recording: run.recorder.sink,
         output_rows: run.recorder.rows,
         end_time: run.t,
+        solver_stop,
         findings: run.findings,
         energy,
         events: run.events,

@@ -61,7 +61,7 @@ pub enum SolverError {
         t_stop: f64,
     },
     /// The step size fell below the resolution of the time axis.
-    #[error("step size underflow at t = {t} s (h = {h} s)")]
+    #[error("step size underflow at t = {t:.6} s (h = {h:.3e} s)")]
     StepSizeUnderflow {
         /// Time of the last accepted point, s.
         t: f64,
@@ -69,7 +69,7 @@ pub enum SolverError {
         h: f64,
     },
     /// The step budget of one `integrate` call was used up.
-    #[error("more than {max_steps} steps needed; stopped at t = {t} s")]
+    #[error("more than {max_steps} steps needed; stopped at t = {t:.6} s")]
     TooManySteps {
         /// Time of the last accepted point, s.
         t: f64,
@@ -77,7 +77,7 @@ pub enum SolverError {
         max_steps: usize,
     },
     /// A state component is NaN or infinite.
-    #[error("non-finite state component {index} at t = {t} s")]
+    #[error("non-finite state component {index} at t = {t:.6} s")]
     NonFiniteState {
         /// Time, s.
         t: f64,
@@ -85,7 +85,7 @@ pub enum SolverError {
         index: usize,
     },
     /// The right-hand side (or its Jacobian) returned NaN or infinity.
-    #[error("non-finite derivative in component {index} at t = {t} s")]
+    #[error("non-finite derivative in component {index} at t = {t:.6} s")]
     NonFiniteDerivative {
         /// Time, s.
         t: f64,
@@ -102,11 +102,34 @@ pub enum SolverError {
         message: String,
     },
     /// The iteration matrix I/(hγ) − J stayed singular after step-size reductions.
-    #[error("singular iteration matrix at t = {t} s (h = {h} s)")]
+    #[error("singular iteration matrix at t = {t:.6} s (h = {h:.3e} s)")]
     SingularMatrix {
         /// Time of the last accepted point, s.
         t: f64,
         /// The last step size tried, s.
         h: f64,
     },
+}
+
+impl SolverError {
+    /// Whether the failure met the integration on its way (the step size, the step budget, a
+    /// non-finite value, a singular matrix), rather than refusing its start (an option, a size,
+    /// the system's structure or the interval).
+    pub fn is_during_run(&self) -> bool {
+        match self {
+            SolverError::InvalidOption { .. }
+            | SolverError::DimensionMismatch { .. }
+            | SolverError::InvalidToleranceScale { .. }
+            | SolverError::QuadratureInPattern { .. }
+            | SolverError::AnalyticOutsidePattern { .. }
+            | SolverError::InvalidInterval { .. } => false,
+            SolverError::StepSizeUnderflow { .. }
+            | SolverError::TooManySteps { .. }
+            | SolverError::NonFiniteState { .. }
+            | SolverError::NonFiniteDerivative { .. }
+            | SolverError::SingularMatrix { .. } => true,
+            #[cfg(feature = "diffsol")]
+            SolverError::Diffsol { .. } => true,
+        }
+    }
 }
