@@ -319,12 +319,18 @@ fn print_held(s: &Summary) -> Result<(), CliError> {
     if let Some(per_km) = s.energy_per_km_kwh {
         outln!("  per km                  {per_km:8.3} kWh/km")?;
     }
-    let ratio = s.peak_flange_climb_ratio;
-    if ratio > 0.0 {
-        outln!("  peak Y/Q over Nadal     {ratio:8.3} (its flange may climb above 1)")
-    } else {
-        outln!("  flange contact          none")
+    match s.peak_flange_climb_ratio > 0.0 {
+        true => print_flange_climb(s),
+        false => outln!("  flange contact          none"),
     }
+}
+
+/// The largest Y/Q of a wheel on its flange over Nadal's limit.
+fn print_flange_climb(s: &Summary) -> Result<(), CliError> {
+    outln!(
+        "  peak Y/Q over Nadal     {:8.3} (its flange may climb above 1)",
+        s.peak_flange_climb_ratio
+    )
 }
 
 fn print_summary(
@@ -344,6 +350,9 @@ fn print_summary(
     match s.top_speed_kmh {
         Some(top) => print_traction(s, top)?,
         None => print_held(s)?,
+    }
+    if s.top_speed_kmh.is_some() && s.peak_flange_climb_ratio > 0.0 {
+        print_flange_climb(s)?;
     }
     outln!(
         "  peak wheel creepage     {:8.4} ({:.1} s above {})",
