@@ -24,10 +24,10 @@ use std::process::ExitCode;
 const EXIT_CODES: &str = "\
 Exit codes:
   0  success (also when the reader of standard output stops early, as `| head` does)
-  1  the run failed its own checks (an energy balance that does not close, a wheelset
-     pressed past its flange, or the solver failed or used up simulation.max_steps, either of
-     which stops the run there): its results so far are written, `problems` in summary.json
-     says why. Or an I/O failure: a result or standard output could not be written (an --out
+  1  a run or I/O failure: the run failed its own checks (an energy balance that does not
+     close; a wheelset pressed past its flange, the solver failing or simulation.max_steps
+     used up, each of which stops the run there): its results so far are written, `problems`
+     in summary.json says why. Or a result or standard output could not be written (an --out
      that cannot be created or written included); a previous result in --out is then left as
      it was
   2  bad input: an option, a scenario value or an input file (missing, unreadable or
