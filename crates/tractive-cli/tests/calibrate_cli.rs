@@ -28,13 +28,15 @@ fn calibrate(study: &Path, measured: &Path, out: &Path, more: &[&str]) -> Output
 }
 
 /// The ready study: the armature inductance and the running resistance's constant term fitted
-/// to 20 s of the default start-up.
+/// to 20 s of the default start-up on the longitudinal model.
 fn ready_study() -> std::path::PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../studies/calibrate_inductance.toml")
 }
 
-/// The ready study's `set`: 20 s of the default start-up, finely sampled, a tight solver.
-const SETTINGS: [&str; 3] = [
+/// The ready study's `set`: 20 s of the default start-up on the longitudinal model, finely
+/// sampled, a tight solver.
+const SETTINGS: [&str; 4] = [
+    "vehicle.model=longitudinal",
     "simulation.duration_s=20",
     "simulation.output_interval_s=0.01",
     "simulation.relative_tolerance=1e-6",

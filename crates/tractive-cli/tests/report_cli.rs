@@ -178,7 +178,7 @@ fn a_missing_or_empty_directory_or_a_run_without_its_summary_is_refused() {
         run.to_str().unwrap(),
         "--quiet",
         "--set",
-        "simulation.duration_s=1",
+        "simulation.duration_s=3",
     ]);
     std::fs::write(run.join("summary.json"), "{\"scenario\": 1").unwrap();
     assert!(refused(&run).contains("summary.json: not the summary of a run"));

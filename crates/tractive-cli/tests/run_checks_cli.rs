@@ -101,10 +101,15 @@ fn a_track_shorter_than_the_run_is_a_warning_or_the_end_of_the_run() {
 
 #[test]
 fn implausible_values_and_unfittable_runs_are_refused_at_once_writing_nothing() {
-    let cases: [(&[&str], &str); 4] = [
+    let cases: [(&[&str], &str); 5] = [
+        (
+            // The longitudinal vehicle: the multibody one first names its own mass, 80 t.
+            &["vehicle.model=longitudinal", "locomotive.mass_t=1e-9"],
+            "error: locomotive.mass_t: locomotive mass must be in [10, 400] t",
+        ),
         (
             &["locomotive.mass_t=1e-9"],
-            "error: locomotive.mass_t: locomotive mass must be in [10, 400] t",
+            "error: locomotive.mass_t: must equal the multibody vehicle's mass within 1 %",
         ),
         (
             &["track.beyond_end=sideways"],

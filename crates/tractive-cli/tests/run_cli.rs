@@ -66,6 +66,8 @@ fn a_run_writes_every_output() {
         "plots/fig06_main_current.svg",
         "plots/fig06_main_current.png",
         "plots/tractive_effort_speed.svg",
+        // The default vehicle is the multibody one: the run draws its lateral contact force.
+        "plots/fig13_lateral_contact_force.svg",
     ] {
         assert!(dir.path().join(file).is_file(), "{file} written");
     }
@@ -655,6 +657,8 @@ fn a_multibody_run_draws_its_contact_positions_on_the_profiles_and_a_longitudina
         "--quiet",
         "--out",
         longitudinal.path().to_str().unwrap(),
+        "--set",
+        "vehicle.model=longitudinal",
         "--set",
         "simulation.duration_s=1",
     ]);

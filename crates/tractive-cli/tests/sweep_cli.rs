@@ -192,12 +192,13 @@ fn resume_takes_finished_cases_from_the_journal_and_gives_the_same_results() {
 #[test]
 fn a_sweep_stopped_by_sigint_resumes_where_it_stopped() {
     let dir = tempfile::tempdir().unwrap();
-    // 100 short cases on one thread: seconds of work, stopped after its first case.
+    // 100 short cases on one thread: seconds of work, stopped after its first case. On the
+    // longitudinal model: the multibody vehicle's take 28 s.
     let study = dir.path().join("study.toml");
     std::fs::write(
         &study,
-        "set = [\"simulation.duration_s=10\"]\n[[vary]]\npath = \"train.mass_t\"\n\
-         from = 100\nto = 500\nsteps = 100\n",
+        "set = [\"vehicle.model=longitudinal\", \"simulation.duration_s=10\"]\n\
+         [[vary]]\npath = \"train.mass_t\"\nfrom = 100\nto = 500\nsteps = 100\n",
     )
     .unwrap();
     let out = dir.path().join("out");

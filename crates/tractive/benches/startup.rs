@@ -1,4 +1,5 @@
-//! The default 120 s EU07 start-up, end to end (model build, integration, recording).
+//! The default 120 s EU07 start-up, end to end (model build, integration, recording): on the
+//! longitudinal model (the paper's one-body vehicle) and with the multibody vehicle.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use tractive::scenario::Scenario;
@@ -18,7 +19,8 @@ fn startup(c: &mut Criterion) {
     }
     let mut group = c.benchmark_group("startup");
     group.sample_size(20);
-    for (name, overrides) in variants {
+    for (name, mut overrides) in variants {
+        overrides.insert(0, "vehicle.model=longitudinal".into());
         let scenario = Scenario::from_sources(None, &overrides).expect("valid scenario");
         let stats = simulate(&scenario, &mut |_| {}).expect("run").stats;
         println!(

@@ -1,5 +1,6 @@
-//! A 100-case Monte-Carlo study of the default start-up (train mass uniform in 150–450 t, no
-//! time series) on 1 and 2 worker threads; cases per second = 100 / the time per iteration.
+//! A 100-case Monte-Carlo study of the default start-up on the longitudinal model (train mass
+//! uniform in 150–450 t, no time series) on 1 and 2 worker threads; cases per second = 100 / the
+//! time per iteration.
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use std::path::Path;
@@ -7,6 +8,7 @@ use tractive::study::Study;
 
 /// The study, as a user would write it.
 const MONTE_CARLO: &str = "\
+set = [\"vehicle.model=longitudinal\"]
 [[vary]]
 path = \"train.mass_t\"
 uniform = [150.0, 450.0]

@@ -1,9 +1,10 @@
 //! One start-up with scenario overrides given as arguments, printing the solver statistics: the
 //! program the README's instruction counts come from.
 //!
-//! `cargo run --release -p tractive --example solver_stats -- drive.flexible=false`; under
-//! `valgrind --tool=callgrind` for the counts. The embedded EU07 scenario unless the environment
-//! variable `SCENARIO` names a scenario file.
+//! `cargo run --release -p tractive --example solver_stats -- vehicle.model=longitudinal
+//! drive.flexible=false`; under `valgrind --tool=callgrind` for the counts. The embedded EU07
+//! scenario (the multibody vehicle) unless the environment variable `SCENARIO` names a scenario
+//! file.
 
 use tractive::scenario::Scenario;
 use tractive::sim::simulate;

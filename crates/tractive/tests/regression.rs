@@ -1,4 +1,4 @@
-//! Every ready scenario against the outputs of the longitudinal model as first written
+//! Every ready scenario, run on the longitudinal model, against its outputs as first written
 //! (`tests/data/reference/`, see its README): speed, motion and energies within 1e-4 relative,
 //! currents within 0.5 A at every output sample, the energy accounts within 1e-4 and the solver
 //! work within 10 %.
@@ -42,9 +42,12 @@ fn reference(name: &str) -> Reference {
     }
 }
 
+/// The scenario on the longitudinal model, whose outputs the references are (the default
+/// vehicle is the multibody one).
 fn run(text: Option<&str>) -> (Scenario, Simulation) {
-    let scenario =
-        Scenario::from_sources(text.map(|t| ("scenario".to_string(), t)), &[]).expect("valid");
+    let longitudinal = ["vehicle.model=longitudinal".to_string()];
+    let scenario = Scenario::from_sources(text.map(|t| ("scenario".to_string(), t)), &longitudinal)
+        .expect("valid");
     let sim = simulate(&scenario, &mut |_| {}).expect("run succeeds");
     (scenario, sim)
 }

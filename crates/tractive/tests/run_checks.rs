@@ -71,9 +71,9 @@ fn beyond_end_stop_ends_the_run_at_the_end_of_the_track() {
 
 #[test]
 fn the_step_budget_counts_the_whole_run_not_each_integration() {
-    // The default run takes about 2700 steps over some 60 integrations between events, none
-    // of them near 2000 steps.
-    let error = run(&["simulation.max_steps=2000"]).unwrap_err();
+    // The default start-up on the longitudinal model takes about 2700 steps over some 60
+    // integrations between events, none of them near 2000 steps.
+    let error = run(&["vehicle.model=longitudinal", "simulation.max_steps=2000"]).unwrap_err();
     match error {
         SimError::StepCap { max_steps, t } => {
             assert_eq!(max_steps, 2000);
@@ -81,7 +81,7 @@ fn the_step_budget_counts_the_whole_run_not_each_integration() {
         }
         other => panic!("expected the step cap, got {other}"),
     }
-    assert!(run(&["simulation.max_steps=4000"]).is_ok());
+    assert!(run(&["vehicle.model=longitudinal", "simulation.max_steps=4000"]).is_ok());
 }
 
 /// Counts rows and keeps their sum, to compare with the in-memory recording.

@@ -9,14 +9,28 @@ use tractive::sim::{simulate, EventKind, Simulation};
 /// not go missing, the creep loss of a dry start, is 3e-4 of the line energy.
 const ENERGY_BALANCE_BAR: f64 = 2e-5;
 
+/// The default scenario (the multibody vehicle) with `overrides`.
 fn run(overrides: &[&str]) -> Simulation {
     let owned: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
     let scenario = Scenario::from_sources(None, &owned).expect("valid scenario");
     simulate(&scenario, &mut |_| {}).expect("run succeeds")
 }
 
+/// The default scenario with `overrides` on the longitudinal vehicle, the paper's one-body
+/// model: for the checks of that model's own accounts, references and derived values.
+fn run_longitudinal(overrides: &[&str]) -> Simulation {
+    let mut owned = vec!["vehicle.model=longitudinal"];
+    owned.extend_from_slice(overrides);
+    run(&owned)
+}
+
 fn run_file(text: &str) -> (Scenario, Simulation) {
-    let scenario = Scenario::from_sources(Some(("example".into(), text)), &[]).expect("valid");
+    run_file_with(text, &[])
+}
+
+fn run_file_with(text: &str, overrides: &[String]) -> (Scenario, Simulation) {
+    let scenario =
+        Scenario::from_sources(Some(("example".into(), text)), overrides).expect("valid");
     let sim = simulate(&scenario, &mut |_| {}).expect("run succeeds");
     (scenario, sim)
 }
@@ -44,7 +58,9 @@ fn energy_balance_of_the_default_run_closes_within_its_bar() {
 
 #[test]
 fn energy_balance_closes_with_drawbar_gradient_curve_rigid_drive_and_supply_resistance() {
-    let sim = run(&[
+    // The longitudinal model's accounts: its curve resistance is Röckl's (the multibody
+    // vehicle's comes out of the contact forces, in R = 400 m on its flanges).
+    let sim = run_longitudinal(&[
         "line.supply_resistance_ohm=0.3",
         "train.coupling=drawbar",
         "drive.flexible=false",
@@ -128,8 +144,9 @@ fn overload_relay_trips_the_controller_and_the_run_records_it() {
 
 #[test]
 fn ideal_adhesion_and_dry_polach_agree_while_no_wheel_slips() {
-    let polach = run(&[]);
-    let ideal = run(&["adhesion.model=ideal"]);
+    // Ideal adhesion exists for the longitudinal vehicle only (the multibody one creeps).
+    let polach = run_longitudinal(&[]);
+    let ideal = run_longitudinal(&["adhesion.model=ideal"]);
     let (vp, vi) = (column(&polach, "speed"), column(&ideal, "speed"));
     let creep = column(&polach, "s_1");
     assert!(
@@ -150,7 +167,13 @@ fn ideal_adhesion_and_dry_polach_agree_while_no_wheel_slips() {
 
 #[test]
 fn wet_rail_with_a_high_start_up_current_makes_the_wheels_slip() {
-    let (scenario, sim) = run_file(include_str!("../../../scenarios/wet_rail_wheel_slip.toml"));
+    // The longitudinal vehicle, whose axles carry equal loads: with the multibody vehicle's
+    // load transfer the leading wheelset creeps to 0.09 at these settings on the dry rail too.
+    let longitudinal = ["vehicle.model=longitudinal".to_string()];
+    let (scenario, sim) = run_file_with(
+        include_str!("../../../scenarios/wet_rail_wheel_slip.toml"),
+        &longitudinal,
+    );
     let peak_creep = column(&sim, "s_1")
         .iter()
         .fold(0.0_f64, |m, s| m.max(s.abs()));
@@ -161,7 +184,7 @@ fn wet_rail_with_a_high_start_up_current_makes_the_wheels_slip() {
     let summary = Summary::of(&scenario.name, scenario.simulation.duration_s, &sim);
     assert!(summary.peak_wheel_creepage >= peak_creep);
     // The same start on a dry rail does not slip.
-    let dry = run(&[
+    let dry = run_longitudinal(&[
         "control.automatic.notching_current_a=700",
         "control.overload_current_a=750",
         "control.automatic.min_dwell_s=0.3",
@@ -171,6 +194,27 @@ fn wet_rail_with_a_high_start_up_current_makes_the_wheels_slip() {
         .iter()
         .fold(0.0_f64, |m, s| m.max(s.abs()));
     assert!(dry_creep < 0.02, "dry rail: {dry_creep}");
+}
+
+#[test]
+fn on_a_wet_rail_the_leading_wheelset_of_each_bogie_slips_first() {
+    // The multibody vehicle (the default): the start-up unloads the leading axle of each bogie,
+    // so its wheelset is the first of the bogie to slip.
+    let (_, sim) = run_file(include_str!("../../../scenarios/wet_rail_wheel_slip.toml"));
+    let t = column(&sim, "t");
+    let slips_at = |k: usize| {
+        column(&sim, &format!("s_{k}"))
+            .iter()
+            .position(|s| s.abs() > 0.05)
+            .map_or(f64::INFINITY, |i| t[i])
+    };
+    let (first, second, third, fourth) = (slips_at(1), slips_at(2), slips_at(3), slips_at(4));
+    assert!(
+        first.is_finite() && third.is_finite(),
+        "{first} s, {third} s"
+    );
+    assert!(first < second, "bogie 1: {first} s against {second} s");
+    assert!(third < fourth, "bogie 2: {third} s against {fourth} s");
 }
 
 #[test]
@@ -263,7 +307,9 @@ fn tractive_effort_at_600_a_series_full_field_no_resistance_is_the_derived_272_k
     use tractive::sim::System;
     // A train of the heaviest plausible mass keeps the acceleration negligible, so the effort
     // is the steady one.
+    // The longitudinal vehicle: ideal adhesion and the one body whose effort the 272 kN is.
     let overrides = [
+        "vehicle.model=longitudinal",
         "adhesion.model=ideal",
         "drive.flexible=false",
         "train.mass_t=1e5",
@@ -334,11 +380,12 @@ fn tractive_effort_at_600_a_series_full_field_no_resistance_is_the_derived_272_k
     );
 }
 
-/// Solver work of the default run, pinned in a ±5 % band: a performance regression (or a model
-/// change that makes the problem harder) shows here as a changed count.
+/// Solver work of the default start-up on the longitudinal model, pinned in a ±5 % band: a
+/// performance regression (or a model change that makes the problem harder) shows here as a
+/// changed count.
 #[test]
 fn default_run_solver_work_is_pinned() {
-    let stats = run(&[]).stats;
+    let stats = run_longitudinal(&[]).stats;
     assert!((2537..=2805).contains(&stats.steps), "{stats:?}");
     assert!(stats.rejected_steps <= 480, "{stats:?}");
     assert!(
@@ -352,8 +399,9 @@ fn default_run_solver_work_is_pinned() {
 #[cfg(feature = "diffsol")]
 #[test]
 fn bdf_and_ros34pw2_agree_on_the_default_start_up() {
-    let ours = run(&[]);
-    let bdf = run(&["simulation.solver=bdf"]);
+    // The longitudinal start-up, whose solver work the README compares.
+    let ours = run_longitudinal(&[]);
+    let bdf = run_longitudinal(&["simulation.solver=bdf"]);
     let speed = |s: &Simulation| {
         let v = column(s, "speed");
         v[v.len() - 1]

@@ -35,8 +35,9 @@ mod tests {
 
     #[test]
     fn circuit_params_take_every_value_from_the_scenario() {
+        // A Co'Co' circuit: the longitudinal vehicle (the multibody one is the EU07's Bo'Bo').
         let text =
-            "[locomotive]\nwheelsets = 6\n[line]\nvoltage_v = 1500\nsupply_resistance_ohm = 0.2\n\
+            "[vehicle]\nmodel = \"longitudinal\"\n[locomotive]\nwheelsets = 6\n[line]\nvoltage_v = 1500\nsupply_resistance_ohm = 0.2\n\
                     [motor]\nfield_inductance_h = 0.01\n[circuit]\nfixed_resistance_ohm = 0.3";
         let s = Scenario::from_sources(Some(("coco.toml".into(), text)), &[]).unwrap();
         let p = s.circuit_params().unwrap();

@@ -1069,7 +1069,17 @@ mod tests {
     use crate::scenario::{Scenario, ScenarioError};
 
     fn issues_of(toml_text: &str) -> String {
-        match Scenario::from_sources(Some(("test.toml".into(), toml_text)), &[]) {
+        issues_with(toml_text, &[])
+    }
+
+    /// The issues of `toml_text` on the longitudinal vehicle, for the rules of the scenario
+    /// alone: the default multibody vehicle adds its own (its mass must be `locomotive.mass_t`).
+    fn longitudinal_issues_of(toml_text: &str) -> String {
+        issues_with(toml_text, &["vehicle.model=longitudinal".to_string()])
+    }
+
+    fn issues_with(toml_text: &str, overrides: &[String]) -> String {
+        match Scenario::from_sources(Some(("test.toml".into(), toml_text)), overrides) {
             Ok(_) => String::new(),
             Err(e) => e.to_string(),
         }
@@ -1077,7 +1087,8 @@ mod tests {
 
     #[test]
     fn a_held_speed_needs_the_multibody_vehicle_and_a_plausible_value() {
-        let longitudinal = issues_of("[vehicle]\nheld_speed_kmh = 100.0\n");
+        let longitudinal =
+            issues_of("[vehicle]\nmodel = \"longitudinal\"\nheld_speed_kmh = 100.0\n");
         assert!(
             longitudinal.contains("vehicle.held_speed_kmh: needs vehicle.model = \"multibody\""),
             "{longitudinal}"
@@ -1172,8 +1183,18 @@ mod tests {
 
     #[test]
     fn negative_mass_is_named_with_its_path() {
-        let msg = issues_of("[locomotive]\nmass_t = -5");
+        let msg = longitudinal_issues_of("[locomotive]\nmass_t = -5");
         assert_eq!(msg, "locomotive.mass_t: must be > 0, got -5");
+        // The multibody vehicle also names its own mass, which `mass_t` must equal.
+        let msg = issues_of("[locomotive]\nmass_t = -5");
+        assert!(
+            msg.contains("locomotive.mass_t: must equal the multibody vehicle's mass"),
+            "{msg}"
+        );
+        assert!(
+            msg.contains("locomotive.mass_t: must be > 0, got -5"),
+            "{msg}"
+        );
     }
 
     #[test]
@@ -1215,11 +1236,14 @@ mod tests {
     fn odd_or_out_of_range_wheelset_counts_are_rejected() {
         let rule = "must be an even number from 2 to 12 (two equal groups of motors)";
         for n in [0, 3, 14] {
-            let msg = issues_of(&format!("[locomotive]\nwheelsets = {n}"));
+            let msg = longitudinal_issues_of(&format!("[locomotive]\nwheelsets = {n}"));
             assert_eq!(msg, format!("locomotive.wheelsets: {rule}, got {n}"));
         }
         for n in [2, 6, 12] {
-            assert_eq!(issues_of(&format!("[locomotive]\nwheelsets = {n}")), "");
+            assert_eq!(
+                longitudinal_issues_of(&format!("[locomotive]\nwheelsets = {n}")),
+                ""
+            );
         }
     }
 
@@ -1306,7 +1330,7 @@ mod tests {
 
     #[test]
     fn every_broken_rule_is_reported_not_only_the_first() {
-        let msg = issues_of("[locomotive]\nmass_t = -1\nwheel_diameter_m = 0");
+        let msg = longitudinal_issues_of("[locomotive]\nmass_t = -1\nwheel_diameter_m = 0");
         assert_eq!(msg.lines().count(), 2, "{msg}");
     }
 
@@ -1349,7 +1373,7 @@ mod tests {
 
     #[test]
     fn implausible_magnitudes_name_their_rule_and_value_as_written() {
-        let msg = issues_of("[locomotive]\nmass_t = 1e-9");
+        let msg = longitudinal_issues_of("[locomotive]\nmass_t = 1e-9");
         assert_eq!(
             msg,
             "locomotive.mass_t: locomotive mass must be in [10, 400] t (a light shunter has \
@@ -1422,7 +1446,7 @@ mod tests {
 
     #[test]
     fn the_wheel_load_uses_the_contact_models_limit() {
-        let msg = issues_of("[locomotive]\nmass_t = 250\nwheelsets = 2");
+        let msg = longitudinal_issues_of("[locomotive]\nmass_t = 250\nwheelsets = 2");
         assert!(
             msg.starts_with(
                 "locomotive.mass_t: its static wheel load over 2 wheelsets is 613 kN: wheel load \
@@ -1430,7 +1454,7 @@ mod tests {
             ),
             "{msg}"
         );
-        assert!(issues_of("[locomotive]\nmass_t = 250\nwheelsets = 4").is_empty());
+        assert!(longitudinal_issues_of("[locomotive]\nmass_t = 250\nwheelsets = 4").is_empty());
     }
 
     #[test]
