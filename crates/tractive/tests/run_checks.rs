@@ -72,10 +72,10 @@ fn beyond_end_stop_ends_the_run_at_the_end_of_the_track() {
 
 #[test]
 fn the_step_budget_counts_the_whole_run_not_each_integration() {
-    // The default run takes about 2700 steps over some 60 integrations between events, none
-    // of them near 2000 steps.
-    // The run stops where the budget ran out, with its results so far.
-    let capped = run(&["simulation.max_steps=2000"]).unwrap();
+    // The default start-up on the longitudinal model takes about 2700 steps over some 60
+    // integrations between events, none of them near 2000 steps. The run stops where the
+    // budget ran out, with its results so far.
+    let capped = run(&["vehicle.model=longitudinal", "simulation.max_steps=2000"]).unwrap();
     match capped.solver_stop {
         Some(SolverError::TooManySteps { max_steps, t }) => {
             assert_eq!(max_steps, 2000);
@@ -93,7 +93,7 @@ fn the_step_budget_counts_the_whole_run_not_each_integration() {
     );
     let last = capped.recording.column("t").unwrap();
     assert!(*last.last().unwrap() <= capped.end_time && *last.last().unwrap() > 0.0);
-    let full = run(&["simulation.max_steps=4000"]).unwrap();
+    let full = run(&["vehicle.model=longitudinal", "simulation.max_steps=4000"]).unwrap();
     assert!(full.solver_stop.is_none() && full.findings.problems.is_empty());
 }
 
