@@ -196,16 +196,17 @@ fn the_3d_start_up_closes_its_energy_balance() {
 }
 
 #[test]
-fn in_its_first_second_the_start_up_books_the_motors_reactions_and_closes_its_balance() {
+fn in_its_first_second_the_start_up_pays_for_its_motors_turning_housings() {
     // While the axle loads shift, the frames pitch and move on the primary springs, and the
-    // motors' housings turn with them: their reactions do work (the motors' EMF, taken at the
-    // axle's speed, does not pay it). Unbooked, it left −1.3e-3 of the first second's 0.42 MJ.
+    // motors' housings turn with them: their reactions do work, −T β̇_h, which the motors pay
+    // by turning their axles at ω_w − β̇_h relative to their housings. Taken at ω_w, that work
+    // came from nowhere: −1.3e-3 of the first second's 0.42 MJ, and at a gear ratio of 5.5 it
+    // fed a spurious vibration that made the wheels slip.
     for mounting in [MountingChoice::Nose, MountingChoice::Frame] {
         let mut s = scenario();
         s.simulation.duration_s = 1.0;
         s.vehicle.multibody.as_mut().unwrap().motor_mounting = mounting;
         let e = simulate(&s, &mut |_| {}).expect("runs").energy;
-        assert!(e.reaction_work > 10.0, "{mounting:?}: {:?}", e);
         assert!(e.relative_residual().abs() < 1e-4, "{mounting:?}: {:?}", e);
     }
 }

@@ -51,7 +51,7 @@ impl Findings {
         if residual.is_nan() || residual.abs() > MAX_ENERGY_RESIDUAL {
             self.problems.push(format!(
                 "the energy balance does not close: {residual:.3e} of the energy put in (from \
-                 the line, by a holding force, by the rails' irregularities, by the motors' turning housings) is unaccounted for (at most ±{MAX_ENERGY_RESIDUAL:e} is allowed)"
+                 the line, by a holding force, by the rails' irregularities) is unaccounted for (at most ±{MAX_ENERGY_RESIDUAL:e} is allowed)"
             ));
         }
         let scale = energy.magnitude().max(SCALE_FLOOR_J);
@@ -89,7 +89,6 @@ mod tests {
             curve_resistance_work: 0.0,
             holding_work: 0.0,
             track_work: 0.0,
-            reaction_work: 0.0,
             stored: 10e6 - 3e6 - 1e3 - 1e5 - 2e5 - 1e3 - 5e5 + 2e5,
         }
     }

@@ -26,14 +26,11 @@ pub enum EnergyTerm {
     HoldingWork,
     /// ∫ work of the rails on the wheelsets as their irregularities move under them.
     TrackWork,
-    /// ∫ work of the motors' reactions on frame and axle as their housings turn, which the
-    /// motors' EMF, taken at the axle's speed, leaves out.
-    ReactionWork,
 }
 
 impl EnergyTerm {
     /// Every account, in state order.
-    pub const ALL: [EnergyTerm; 12] = [
+    pub const ALL: [EnergyTerm; 11] = [
         EnergyTerm::Line,
         EnergyTerm::CircuitLoss,
         EnergyTerm::StartingLoss,
@@ -45,7 +42,6 @@ impl EnergyTerm {
         EnergyTerm::CurveWork,
         EnergyTerm::HoldingWork,
         EnergyTerm::TrackWork,
-        EnergyTerm::ReactionWork,
     ];
 
     /// Name of the account's state, e.g. `E_CreepLoss`.
@@ -67,7 +63,6 @@ impl EnergyTerm {
             EnergyTerm::CurveWork => "work against the curve resistance",
             EnergyTerm::HoldingWork => "work of the force holding the speed",
             EnergyTerm::TrackWork => "work of the rails' irregularities on the wheelsets",
-            EnergyTerm::ReactionWork => "work of the motors' reactions as their housings turn",
         }
     }
 
@@ -77,14 +72,11 @@ impl EnergyTerm {
     }
 
     /// Whether the account is energy put into the vehicle: from the line, by the holding
-    /// force, by the moving rails or by the motors' turning housings.
+    /// force or by the moving rails.
     pub fn is_source(self) -> bool {
         matches!(
             self,
-            EnergyTerm::Line
-                | EnergyTerm::HoldingWork
-                | EnergyTerm::TrackWork
-                | EnergyTerm::ReactionWork
+            EnergyTerm::Line | EnergyTerm::HoldingWork | EnergyTerm::TrackWork
         )
     }
 

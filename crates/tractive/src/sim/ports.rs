@@ -26,7 +26,8 @@ pub struct MotorPort {
 /// One wheelset.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct WheelsetPort {
-    /// Angular velocity ω_w, rad/s (published by the wheelset).
+    /// Angular velocity ω_w, rad/s (published by the wheelset); on the multibody vehicle the
+    /// axle's relative to its motor's housing, ω_w − β̇_h, the speed the drive turns.
     pub speed: f64,
     /// Torque the drive applies, N·m, with any rotor inertia taken as rigidly attached (forward).
     pub drive_torque: f64,

@@ -108,15 +108,13 @@ pub struct EnergyAccount {
     pub holding_work: f64,
     /// Work of the rails on the wheelsets as their irregularities move under them.
     pub track_work: f64,
-    /// Work of the motors' reactions as their housings turn (multibody vehicle).
-    pub reaction_work: f64,
     /// Kinetic (translating and rotating), spring and magnetic energy at the end minus at the start.
     pub stored: f64,
 }
 
 impl EnergyAccount {
-    /// Energy put in (from the line, by the holding force, by the moving rails, by the motors'
-    /// turning housings) minus every way it went, relative to the energy put in.
+    /// Energy put in (from the line, by the holding force, by the moving rails) minus every way
+    /// it went, relative to the energy put in.
     pub fn relative_residual(&self) -> f64 {
         let spent = self.circuit_losses
             + self.switching_losses
@@ -127,7 +125,7 @@ impl EnergyAccount {
             + self.gradient_work
             + self.curve_resistance_work
             + self.stored;
-        let put_in = self.from_line + self.holding_work + self.track_work + self.reaction_work;
+        let put_in = self.from_line + self.holding_work + self.track_work;
         (put_in - spent) / put_in.abs().max(f64::MIN_POSITIVE)
     }
 
@@ -145,7 +143,6 @@ impl EnergyAccount {
             EnergyTerm::CurveWork => self.curve_resistance_work,
             EnergyTerm::HoldingWork => self.holding_work,
             EnergyTerm::TrackWork => self.track_work,
-            EnergyTerm::ReactionWork => self.reaction_work,
         }
     }
 
@@ -407,7 +404,6 @@ impl<S: RowSink> Runner<S> {
             curve_resistance_work: e(EnergyTerm::CurveWork),
             holding_work: e(EnergyTerm::HoldingWork),
             track_work: e(EnergyTerm::TrackWork),
-            reaction_work: e(EnergyTerm::ReactionWork),
             stored: 0.0,
         };
         let y = self.y.clone();

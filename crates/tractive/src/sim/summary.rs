@@ -92,9 +92,6 @@ pub struct EnergyBalance {
     /// Work of the rails on the wheelsets as their irregularities move under them.
     #[serde(default)]
     pub track_irregularities_mj: f64,
-    /// Work of the motors' reactions on frames and axles as their housings turn.
-    #[serde(default)]
-    pub motor_reactions_mj: f64,
     pub relative_residual: f64,
 }
 
@@ -189,7 +186,6 @@ impl Summary {
                 damping_mj: e.damping_losses / MJ,
                 holding_mj: e.holding_work / MJ,
                 track_irregularities_mj: e.track_work / MJ,
-                motor_reactions_mj: e.reaction_work / MJ,
                 relative_residual: e.relative_residual(),
             },
             solver: sim.stats,

@@ -233,16 +233,12 @@ fn multibody_vehicle(
 }
 
 /// Whether a system of scenario `s` keeps the energy account `term`: the holding work only for
-/// a vehicle held at speed, the track's work only for a multibody vehicle on irregular rails,
-/// the motors' reactions only for a multibody vehicle with motors.
+/// a vehicle held at speed, the track's work only for a multibody vehicle on irregular rails.
 fn keeps_account(s: &Scenario, term: EnergyTerm) -> bool {
     match term {
         EnergyTerm::HoldingWork => s.vehicle.held_speed().is_some(),
         EnergyTerm::TrackWork => {
             s.vehicle.model == VehicleModel::Multibody && s.track.irregularities.is_some()
-        }
-        EnergyTerm::ReactionWork => {
-            s.vehicle.model == VehicleModel::Multibody && s.vehicle.held_speed().is_none()
         }
         _ => true,
     }

@@ -20,7 +20,7 @@ use crate::sim::states::{Derivatives, StateDeclarations, StateId, StateLayout, S
 use crate::track::geometry::TrackGeometry;
 use crate::track::GRAVITY;
 use crate::train::RunningResistance;
-use crate::vehicle::multibody::body::{BodyKind, PITCH, X, Y};
+use crate::vehicle::multibody::body::{BodyKind, BodyState, PITCH, X, Y};
 use crate::vehicle::multibody::track_frame::TrackLine;
 use crate::vehicle::multibody::{MultibodyVehicle, VehicleEvaluation, VehicleLoads, VehicleState};
 
@@ -267,14 +267,21 @@ impl Multibody {
     fn read(&mut self, y: &StateView) {
         self.state.s = y.get(self.position);
         self.state.v = y.get(self.speed);
-        for (slots, b) in self.slots.iter().zip(self.state.bodies.iter_mut()) {
-            for &(k, q, u) in slots {
-                if let Some(q) = q {
-                    b.q[k] = y.get(q);
-                }
-                b.u[k] = y.get(u);
-            }
+        for i in 0..self.slots.len() {
+            self.state.bodies[i] = self.body_state(i, y);
         }
+    }
+
+    /// Body i's state in `y`; the coordinates it has no state for keep their rest values.
+    fn body_state(&self, i: usize, y: &StateView) -> BodyState {
+        let mut b = self.rest.bodies[i];
+        for &(k, q, u) in &self.slots[i] {
+            if let Some(q) = q {
+                b.q[k] = y.get(q);
+            }
+            b.u[k] = y.get(u);
+        }
+        b
     }
 
     /// The rate of the bodies' kinetic and gravitational energy (see
@@ -304,8 +311,14 @@ impl Component for Multibody {
         graph.port(PortKey::BodyPosition, &[Source::State(self.position)]);
         graph.port(PortKey::BodySpeed, &[Source::State(self.speed)]);
         graph.port(PortKey::BodyAcceleration, &reads);
+        let drives = self.vehicle.drives().len();
         for (j, &w) in self.wheelset_speeds.iter().enumerate() {
-            graph.port(PortKey::WheelsetSpeed(j), &[Source::State(w)]);
+            // A driven axle's speed is taken relative to its motor's housing, which turns with
+            // the bodies.
+            match j < drives {
+                true => graph.port(PortKey::WheelsetSpeed(j), &self.own_states()),
+                false => graph.port(PortKey::WheelsetSpeed(j), &[Source::State(w)]),
+            }
             graph.port(PortKey::WheelsetAcceleration(j), &reads);
         }
         graph.row(self.position, &[Source::State(self.speed)]);
@@ -323,7 +336,6 @@ impl Component for Multibody {
             EnergyTerm::GradientWork,
             EnergyTerm::HoldingWork,
             EnergyTerm::TrackWork,
-            EnergyTerm::ReactionWork,
         ] {
             graph.books(term, &reads);
         }
@@ -344,8 +356,24 @@ impl Component for Multibody {
     fn publish(&self, y: &StateView, ports: &mut Ports) {
         ports.body.position = y.get(self.position);
         ports.body.speed = y.get(self.speed);
-        for (port, &w) in ports.wheelsets.iter_mut().zip(&self.wheelset_speeds) {
-            port.speed = y.get(w);
+        let (s, v) = (y.get(self.position), y.get(self.speed));
+        for (j, (port, &w)) in ports
+            .wheelsets
+            .iter_mut()
+            .zip(&self.wheelset_speeds)
+            .enumerate()
+        {
+            // The drive turns the axle relative to its motor's housing.
+            port.speed = match j < self.vehicle.drives().len() {
+                true => {
+                    let housing = |i| self.body_state(i, y);
+                    y.get(w)
+                        - self
+                            .vehicle
+                            .housing_rate(j, self.track.as_ref(), s, v, housing)
+                }
+                false => y.get(w),
+            };
         }
     }
 
@@ -433,7 +461,6 @@ impl Component for Multibody {
         ledger.book(EnergyTerm::RunningWork, resistance * v);
         ledger.book(EnergyTerm::HoldingWork, e.holding_force * v);
         ledger.book(EnergyTerm::TrackWork, e.track_power);
-        ledger.book(EnergyTerm::ReactionWork, e.reaction_power);
         let climbing: f64 = self
             .vehicle
             .bodies()

@@ -41,9 +41,11 @@
 //! their gravitational energy as m g (sin φ_t ρ_y + cos φ_t ρ_z) in the rolled frame (the
 //! gradient's share is booked as gradient work), so that the frames' turning and rolling
 //! exchange no energy with the bodies unaccounted. A motor's reaction on its frame (and axle)
-//! does work as the housing turns with them, −T β̇_h over the housing's rate β̇_h about the
-//! axle; the motor's EMF is taken at the axle's speed ω_w rather than at ω_w − β̇_h, so that
-//! work is booked on its own (`VehicleEvaluation::reaction_power`) as energy put in.
+//! does work as its housing turns with them, −T β̇_h for a housing turning at β̇_h about the
+//! axle ([`vehicle::MultibodyVehicle::housing_rate`]); the motor pays it by turning its axle
+//! at ω_w − β̇_h relative to its housing, the speed its drive is given. (A rigid drive's
+//! rotor is accelerated with the axle's ω̇_w, not with ω̇_w − β̈_h: a bounded error in its
+//! kinetic energy, of order J_m i² ω_w β̇_h.)
 //!
 //! # Forces
 //! Gravity in each frame; the suspension elements ([`suspension`]) between pairs of bodies,

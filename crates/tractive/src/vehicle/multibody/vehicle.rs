@@ -110,10 +110,6 @@ pub struct VehicleEvaluation {
     /// Power the rails put into the wheelsets by moving under them (irregularities):
     /// Σ v (F_y y_r′ + F_z z_r′ + M_x φ_r′) (W).
     pub track_power: f64,
-    /// Power of the motors' reactions on frames and axles, Σ (F·v_a + M·ω_a) over the bodies
-    /// they act on: the work of the housings turning with the frame (or on the axle), which
-    /// the motors' EMF, taken at the axle's speed, leaves out (W).
-    pub reaction_power: f64,
     /// Per body: q̇ in `q`, u̇ in `u`.
     pub rates: Vec<BodyState>,
     /// Per wheelset (in the order of [`MultibodyVehicle::wheelsets`]): the rails' wrench.
@@ -323,7 +319,7 @@ impl MultibodyVehicle {
         out.loss = None;
         self.add_suspensions(state, &points, out);
         self.add_contacts(state, &points, &motions, out);
-        self.add_drives(state, &motions, loads, out);
+        self.add_drives(loads, out);
         (out.acceleration, out.holding_force) =
             self.reference_acceleration(state, &motions, loads, out);
         if let Some(c) = self.reference {
@@ -347,9 +343,8 @@ impl MultibodyVehicle {
         out.motions = motions;
     }
 
-    /// Centre of body i in its frame, ρ = (0, 0, h) + r, and its velocity ṙ.
-    fn centre(&self, i: usize, state: &VehicleState) -> (Vector3<f64>, Vector3<f64>) {
-        let b = &state.bodies[i];
+    /// Centre of body i in its frame at state `b`, ρ = (0, 0, h) + r, and its velocity ṙ.
+    fn centre(&self, i: usize, b: &BodyState) -> (Vector3<f64>, Vector3<f64>) {
         (
             Vector3::new(0.0, 0.0, self.bodies[i].centre.z) + b.translation(),
             b.velocity(),
@@ -365,7 +360,7 @@ impl MultibodyVehicle {
         self.free_bodies(out)
             .map(|(i, motion, point)| {
                 let body = &self.bodies[i];
-                let (rho, rho_dot) = self.centre(i, state);
+                let (rho, rho_dot) = self.centre(i, &state.bodies[i]);
                 let absolute = motion.absolute_velocity(state.v, &rho, &rho_dot);
                 let (turning, _) = self.frame_turning(i, motion, out.acceleration);
                 let spin = turning + angular(&state.bodies[i].u);
@@ -387,7 +382,7 @@ impl MultibodyVehicle {
                 let body = &self.bodies[i];
                 let b = &state.bodies[i];
                 let r = &out.rates[i];
-                let (rho, rho_dot) = self.centre(i, state);
+                let (rho, rho_dot) = self.centre(i, &state.bodies[i]);
                 let absolute = motion.absolute_velocity(v, &rho, &rho_dot);
                 let acceleration = Vector3::new(v_dot, 0.0, 0.0)
                     + motion.angular_acceleration(v_dot).cross(&rho)
@@ -450,7 +445,7 @@ impl MultibodyVehicle {
             return (0.0, 0.0);
         };
         let m = self.bodies[c].mass;
-        let (rho, rho_dot) = self.centre(c, state);
+        let (rho, rho_dot) = self.centre(c, &state.bodies[c]);
         let rest = motions[c].transport_acceleration(&rho, &rho_dot, 0.0).x;
         let force = out.wrenches[c].0.x - loads.resistance - loads.coupler_pull;
         if self.prescribed_speed {
@@ -565,53 +560,83 @@ impl MultibodyVehicle {
         point: &FramePoint,
         wrench: &WheelsetWrench,
     ) -> f64 {
-        let (rho, _) = self.centre(w, state);
+        let (rho, _) = self.centre(w, &state.bodies[w]);
         let about_axis = wrench.moment.x + rho.cross(&wrench.force).x;
         -point.cant_rate * about_axis
     }
 
-    /// Each motor's reaction on its frame (and axle, nose-suspended), and the power of those
-    /// reactions into `out.reaction_power` (W).
-    fn add_drives(
-        &self,
-        state: &VehicleState,
-        motions: &[FrameMotion],
-        loads: &VehicleLoads,
-        out: &mut VehicleEvaluation,
-    ) {
-        out.reaction_power = 0.0;
+    /// Each motor's reaction on its frame (and axle, nose-suspended).
+    fn add_drives(&self, loads: &VehicleLoads, out: &mut VehicleEvaluation) {
         for (d, &torque) in self.drives.iter().zip(loads.drive_torque) {
-            let mut react = |i: usize, force: Vector3<f64>, moment: Vector3<f64>| {
-                out.reaction_power += self.wrench_power(i, state, &motions[i], &force, &moment);
+            for (i, force, moment) in self.reaction(d, torque).into_iter().flatten() {
                 let wrench = &mut out.wrenches[i];
                 wrench.0 += force;
                 wrench.1 += moment;
-            };
-            match d.mounting {
-                MotorMounting::Frame => {
-                    react(d.frame, Vector3::zeros(), Vector3::new(0.0, -torque, 0.0));
-                }
-                MotorMounting::Nose { arm } => {
-                    let lift = Vector3::new(0.0, 0.0, torque / arm);
-                    let (wheelset, frame) = (&self.bodies[d.wheelset], &self.bodies[d.frame]);
-                    let nose = Vector3::new(
-                        wheelset.centre.x + arm,
-                        wheelset.centre.y,
-                        wheelset.centre.z,
-                    );
-                    react(d.frame, lift, (nose - frame.centre).cross(&lift));
-                    react(d.wheelset, -lift, Vector3::zeros());
-                }
             }
         }
     }
 
-    /// Power of the wrench (F, M) on body i, F·v_a + M·ω_a, with the absolute velocity of its
-    /// centre and its angular velocity as [`Self::body_energy`] takes them (W).
+    /// The loads by which drive d's motor, turning its axle with torque T (N·m), reacts on
+    /// the bodies: (body, force, moment) in the body's frame axes (N, N·m). Frame-mounted, the
+    /// couple −T about the axle on the frame; nose-suspended, T/arm up at the nose on the frame
+    /// and down on the axle.
+    fn reaction(
+        &self,
+        d: &WheelsetDrive,
+        torque: f64,
+    ) -> [Option<(usize, Vector3<f64>, Vector3<f64>)>; 2] {
+        match d.mounting {
+            MotorMounting::Frame => [
+                Some((d.frame, Vector3::zeros(), Vector3::new(0.0, -torque, 0.0))),
+                None,
+            ],
+            MotorMounting::Nose { arm } => {
+                let lift = Vector3::new(0.0, 0.0, torque / arm);
+                let (wheelset, frame) = (&self.bodies[d.wheelset], &self.bodies[d.frame]);
+                let nose = Vector3::new(
+                    wheelset.centre.x + arm,
+                    wheelset.centre.y,
+                    wheelset.centre.z,
+                );
+                [
+                    Some((d.frame, lift, (nose - frame.centre).cross(&lift))),
+                    Some((d.wheelset, -lift, Vector3::zeros())),
+                ]
+            }
+        }
+    }
+
+    /// The rate β̇_h at which the housing of drive j's motor turns about its axle, with the
+    /// frame (and axle) it hangs on, at chainage s and speed v (m, m/s), `body(i)` the state of
+    /// body i: minus the power of the motor's reaction to a unit torque, its reaction's power
+    /// being −T β̇_h (rad/s). The motor turns its axle at ω_w − β̇_h relative to its housing.
+    pub fn housing_rate(
+        &self,
+        j: usize,
+        track: &dyn TrackLine,
+        s: f64,
+        v: f64,
+        body: impl Fn(usize) -> BodyState,
+    ) -> f64 {
+        let reaction = self.reaction(&self.drives[j], 1.0);
+        -reaction
+            .into_iter()
+            .flatten()
+            .map(|(i, force, moment)| {
+                let motion = FrameMotion::of(&track.at(s + self.bodies[i].centre.x), v);
+                self.wrench_power(i, &body(i), v, &motion, &force, &moment)
+            })
+            .sum::<f64>()
+    }
+
+    /// Power of the wrench (F, M) on body i in state `b` at speed v (m/s), F·v_a + M·ω_a,
+    /// with the absolute velocity of its centre and its angular velocity as
+    /// [`Self::body_energy`] takes them (W).
     fn wrench_power(
         &self,
         i: usize,
-        state: &VehicleState,
+        b: &BodyState,
+        v: f64,
         motion: &FrameMotion,
         force: &Vector3<f64>,
         moment: &Vector3<f64>,
@@ -619,10 +644,10 @@ impl MultibodyVehicle {
         if self.bodies[i].kind == BodyKind::Guided {
             return 0.0;
         }
-        let (rho, rho_dot) = self.centre(i, state);
-        let velocity = motion.absolute_velocity(state.v, &rho, &rho_dot);
+        let (rho, rho_dot) = self.centre(i, b);
+        let velocity = motion.absolute_velocity(v, &rho, &rho_dot);
         let (turning, _) = self.frame_turning(i, motion, 0.0);
-        force.dot(&velocity) + moment.dot(&(turning + angular(&state.bodies[i].u)))
+        force.dot(&velocity) + moment.dot(&(turning + angular(&b.u)))
     }
 
     /// q̇ = u and u̇ of body i: m (u̇ + a_t) = F (with v̇ along x unless it is the reference),
@@ -643,7 +668,7 @@ impl MultibodyVehicle {
         let b = &state.bodies[i];
         let v_dot = out.acceleration;
         let (force, moment) = &out.wrenches[i];
-        let (rho, rho_dot) = self.centre(i, state);
+        let (rho, rho_dot) = self.centre(i, &state.bodies[i]);
         let linear = force / body.mass - motion.transport_acceleration(&rho, &rho_dot, v_dot);
         let alpha = motion.angular_acceleration(v_dot);
         let mut rates = BodyState::default();
