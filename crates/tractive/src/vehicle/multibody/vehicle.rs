@@ -27,6 +27,9 @@ pub enum MotorMounting {
     },
 }
 
+/// A load on one body: its index, the force and the moment in its frame axes (N, N·m).
+type BodyLoad = (usize, Vector3<f64>, Vector3<f64>);
+
 /// One motor's wheelset and the frame that carries it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WheelsetDrive {
@@ -584,7 +587,7 @@ impl MultibodyVehicle {
         &self,
         d: &WheelsetDrive,
         torque: f64,
-    ) -> [Option<(usize, Vector3<f64>, Vector3<f64>)>; 2] {
+    ) -> [Option<BodyLoad>; 2] {
         match d.mounting {
             MotorMounting::Frame => [
                 Some((d.frame, Vector3::zeros(), Vector3::new(0.0, -torque, 0.0))),
