@@ -583,11 +583,7 @@ impl MultibodyVehicle {
     /// the bodies: (body, force, moment) in the body's frame axes (N, N·m). Frame-mounted, the
     /// couple −T about the axle on the frame; nose-suspended, T/arm up at the nose on the frame
     /// and down on the axle.
-    fn reaction(
-        &self,
-        d: &WheelsetDrive,
-        torque: f64,
-    ) -> [Option<BodyLoad>; 2] {
+    fn reaction(&self, d: &WheelsetDrive, torque: f64) -> [Option<BodyLoad>; 2] {
         match d.mounting {
             MotorMounting::Frame => [
                 Some((d.frame, Vector3::zeros(), Vector3::new(0.0, -torque, 0.0))),
