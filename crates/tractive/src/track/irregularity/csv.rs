@@ -96,7 +96,7 @@ pub enum IrregularityFileError {
         name: String,
         text: String,
     },
-    /// An irregularity beyond [`MAX_IRREGULARITY_MM`].
+    /// An irregularity beyond ±100 mm.
     #[error(
         "irregularity file {file}, line {line}, column {column} ({name}): {text} mm is beyond \
          ±{MAX_IRREGULARITY_MM} mm (track faults are tens of millimetres at most [est]; the \
