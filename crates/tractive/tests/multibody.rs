@@ -401,3 +401,41 @@ fn with_bump_stops_and_bogie_restraints_the_curve_run_changes_and_closes_its_ene
         stopped.energy
     );
 }
+
+#[test]
+fn in_r600_on_semi_hertzian_patches_the_leading_wheelsets_run_on_their_flanges() {
+    // The shipped scenario: the start-up into R = 600 m with 100 mm of cant, which the contact
+    // table cannot carry (its wheelsets press into the fold). Through the curve's body the
+    // leading wheelset of each bogie runs on its outer (right) flange, the trailing ones on
+    // their treads; Y/Q stays below Nadal's limit and the energy balance closes.
+    let sim = ready(
+        include_str!("../../../scenarios/eu07_3d_r600.toml"),
+        "eu07_3d_r600.toml",
+    );
+    assert!(
+        sim.findings.problems.is_empty(),
+        "{:?}",
+        sim.findings.problems
+    );
+    let chainage = column(&sim, "x_w1");
+    let inside: Vec<usize> = (0..chainage.len())
+        .filter(|&i| (350.0..550.0).contains(&chainage[i]))
+        .collect();
+    assert!(inside.len() > 100, "{} samples in the curve", inside.len());
+    for (j, leading) in [(1, true), (2, false), (3, true), (4, false)] {
+        let flange = column(&sim, &format!("N_flange_{j}R"));
+        let (low, high) = inside.iter().fold((f64::INFINITY, 0.0_f64), |(l, h), &i| {
+            (l.min(flange[i]), h.max(flange[i]))
+        });
+        match leading {
+            // 94 to 102 kN measured.
+            true => assert!(low > 50e3, "wheelset {j}: flange force down to {low} N"),
+            false => assert!(high == 0.0, "wheelset {j}: flange force up to {high} N"),
+        }
+    }
+    // 0.35 measured.
+    let climb = tractive::sim::summary::Summary::of("r600", 70.0, &sim).peak_flange_climb_ratio;
+    assert!(climb > 0.0 && climb < 1.0, "Y/Q over Nadal's limit {climb}");
+    let residual = sim.energy.relative_residual();
+    assert!(residual.abs() < 1e-4, "{residual:.2e}: {:?}", sim.energy);
+}
