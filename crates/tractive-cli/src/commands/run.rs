@@ -14,7 +14,7 @@ use tractive::sim::summary::Summary;
 use tractive::sim::{simulate_into, RowSink, Signal, Simulation};
 use tractive::track::geometry::TrackGeometry;
 use tractive::track::irregularity::csv as irregularity_csv;
-use tractive::vehicle::multibody::build::wheel_rail_profiles;
+use tractive::vehicle::multibody::build::{wheel_rail_profiles, wheelsets_per_bogie};
 
 /// The file formats of the time series (`--format`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -196,7 +196,7 @@ pub fn run(
         .map_err(|e| fail("plots", &e))?;
     if scenario.vehicle.model == VehicleModel::Multibody {
         let profiles = wheel_rail_profiles().map_err(|e| fail("plots", &e))?;
-        let per_bogie = scenario.locomotive.wheelsets / 2;
+        let per_bogie = wheelsets_per_bogie(&scenario);
         figures.extend(
             crate::plot::write_contact_positions(&label, &table, &profiles, per_bogie, &plots_dir)
                 .map_err(|e| fail("plots", &e))?,

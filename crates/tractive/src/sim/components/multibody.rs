@@ -354,9 +354,8 @@ impl Component for Multibody {
     }
 
     fn publish(&self, y: &StateView, ports: &mut Ports) {
-        ports.body.position = y.get(self.position);
-        ports.body.speed = y.get(self.speed);
         let (s, v) = (y.get(self.position), y.get(self.speed));
+        (ports.body.position, ports.body.speed) = (s, v);
         for (j, (port, &w)) in ports
             .wheelsets
             .iter_mut()

@@ -194,6 +194,11 @@ fn axle_positions(centre: f64, per_bogie: usize, wheelbase: f64) -> Vec<f64> {
         .collect()
 }
 
+/// The wheelsets of each of the multibody vehicle's two bogies, front to back.
+pub fn wheelsets_per_bogie(s: &Scenario) -> usize {
+    s.locomotive.wheelsets / 2
+}
+
 /// The wheel and the rail profile of every multibody vehicle, each in its own profile
 /// coordinates (no scenario key chooses them).
 #[derive(Debug, Clone)]
@@ -263,7 +268,7 @@ pub fn from_scenario(s: &Scenario) -> Result<MultibodyVehicle, MultibodyBuildErr
         .as_ref()
         .ok_or(MultibodyBuildError::Missing)?;
     let radius = s.locomotive.wheel_diameter_m / 2.0;
-    let per_bogie = s.locomotive.wheelsets / 2;
+    let per_bogie = wheelsets_per_bogie(s);
     let motor = m.motor_mass_t * 1000.0;
     let (on_axle, on_frame) = match m.motor_mounting {
         MountingChoice::Nose => (0.5 * motor, 0.5 * motor),
