@@ -100,14 +100,39 @@ pub struct LateralBumpStop {
     pub curve_mm_n: Vec<[f64; 2]>,
 }
 
-/// How each motor's reaction reaches its bogie frame.
+/// How each motor hangs in its bogie.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum MountingChoice {
-    /// Nose-suspended: half the motor rides on the axle, the nose hangs on the frame.
+    /// Nose-suspended: the motor pivots on its axle's bearings and hangs on the frame by its
+    /// nose.
     Nose,
-    /// Frame-mounted with a flexible drive: the whole motor is part of the frame.
+    /// Frame-mounted with a flexible drive: the motor sits on mounts in the frame.
     Frame,
+}
+
+/// Each traction motor as a body of `motor_mass_t`, and its mounting's springs
+/// (`vehicle.multibody.motor`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MotorBodyData {
+    /// Principal inertias about its centre of gravity: roll, pitch (about the axle's
+    /// direction), yaw.
+    pub inertia_kgm2: [f64; 3],
+    /// From the axle to the centre of gravity, along the track towards the bogie centre.
+    pub cog_offset_m: f64,
+    pub cog_height_m: f64,
+    /// Half the lateral distance between its two bearings on the axle (nose) or its mounts
+    /// on the frame (frame).
+    pub mount_semi_spacing_m: f64,
+    /// Stiffness of the bearings (nose) or mounts (frame) together, in each direction.
+    pub mount_stiffness_n_per_m: f64,
+    /// Damping of the bearings or mounts together, in each direction.
+    pub mount_damping_n_s_per_m: f64,
+    /// Vertical stiffness of the nose's hanger on the frame (nose mounting).
+    pub nose_stiffness_n_per_m: f64,
+    /// Vertical damping of the nose's hanger (nose mounting).
+    pub nose_damping_n_s_per_m: f64,
 }
 
 /// How the wheel–rail contact points are found (`vehicle.multibody.contact_search`).
@@ -125,17 +150,21 @@ pub enum ContactSearch {
 
 /// A two-bogie vehicle: carbody on two bogies, each with `locomotive.wheelsets / 2` wheelsets
 /// spread evenly over its wheelbase; primary springs at every axlebox, secondary springs on
-/// each side of each bogie, one traction link per bogie, the motors hung as `motor_mounting`.
+/// each side of each bogie, one traction link per bogie, a motor body per wheelset (when
+/// `motor_mass_t` is not zero) hung as `motor_mounting`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct MultibodyVehicleData {
     pub carbody: BodyData,
     pub bogie_frame: BodyData,
     pub wheelset: WheelsetData,
+    /// Mass of each traction motor; zero for a vehicle without motors.
     pub motor_mass_t: f64,
     pub motor_mounting: MountingChoice,
     /// Distance from the axle to the motor's nose (towards the bogie centre), nose mounting.
     pub nose_arm_m: f64,
+    /// Each motor as a body.
+    pub motor: MotorBodyData,
     pub pivot_distance_m: f64,
     pub bogie_wheelbase_m: f64,
     pub primary: SpringDamper,
@@ -171,17 +200,26 @@ pub struct MultibodyVehicleData {
 }
 
 impl MultibodyVehicleData {
-    /// Names of the bodies of a two-bogie vehicle with `wheelsets` wheelsets, in their order:
-    /// "carbody", then "bogie 1" and its wheelsets, then "bogie 2" and its; the wheelsets are
-    /// numbered from 1 front to back.
-    pub fn body_names(wheelsets: usize) -> Vec<String> {
+    /// Names of the bodies of this two-bogie vehicle with `wheelsets` wheelsets, in their
+    /// order: "carbody", then "bogie 1", its wheelsets and their motors, then "bogie 2" and
+    /// its; wheelsets and motors are numbered from 1 front to back, motor k driving wheelset k.
+    pub fn body_names(&self, wheelsets: usize) -> Vec<String> {
         let per_bogie = wheelsets / 2;
         let mut names = vec!["carbody".to_string()];
         for b in 0..2 {
             names.push(format!("bogie {}", b + 1));
-            names.extend((1..=per_bogie).map(|k| format!("wheelset {}", b * per_bogie + k)));
+            let numbers = (1..=per_bogie).map(|k| b * per_bogie + k);
+            names.extend(numbers.clone().map(|n| format!("wheelset {n}")));
+            if self.has_motors() {
+                names.extend(numbers.map(|n| format!("motor {n}")));
+            }
         }
         names
+    }
+
+    /// Whether the vehicle has motor bodies (`motor_mass_t` above zero).
+    pub fn has_motors(&self) -> bool {
+        self.motor_mass_t > 0.0
     }
 }
 

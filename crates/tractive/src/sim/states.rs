@@ -75,6 +75,8 @@ pub struct StateSpec {
 #[derive(Debug, Default)]
 pub struct StateDeclarations {
     specs: Vec<StateSpec>,
+    /// Declared pairs (q, u) with q′ = u exactly.
+    kinematic: Vec<(StateId, StateId)>,
 }
 
 impl StateDeclarations {
@@ -86,6 +88,12 @@ impl StateDeclarations {
             scale,
         });
         StateId::declared(self.specs.len() - 1)
+    }
+
+    /// Declare that the derivative of state q is exactly state u and nothing else (a position
+    /// and its velocity): the solver then eliminates q from its linear systems.
+    pub fn kinematic(&mut self, q: StateId, u: StateId) {
+        self.kinematic.push((q, u));
     }
 
     /// Number of declared states.
@@ -120,10 +128,16 @@ impl StateDeclarations {
             .collect();
         placed.sort_by_key(|(position, _)| *position);
         let specs = placed.into_iter().map(|(_, spec)| spec).collect();
+        let kinematic = self
+            .kinematic
+            .iter()
+            .map(|(q, u)| (index[q.declared], index[u.declared]))
+            .collect();
         StateLayout {
             specs,
             index,
             quadratures,
+            kinematic,
         }
     }
 }
@@ -136,6 +150,8 @@ pub struct StateLayout {
     /// State-vector index of each declaration.
     index: Vec<usize>,
     quadratures: usize,
+    /// State-vector indices of the declared kinematic pairs (q, u), q′ = u.
+    kinematic: Vec<(usize, usize)>,
 }
 
 impl StateLayout {
@@ -169,6 +185,11 @@ impl StateLayout {
     /// Number of trailing states that no derivative reads.
     pub fn quadratures(&self) -> usize {
         self.quadratures
+    }
+
+    /// State-vector indices of the pairs (q, u) declared with q′ = u.
+    pub fn kinematic_pairs(&self) -> &[(usize, usize)] {
+        &self.kinematic
     }
 
     /// Specs in state-vector order.

@@ -629,4 +629,9 @@ impl OdeSystem for System {
     fn absolute_tolerance_scales(&self) -> Option<Vec<f64>> {
         Some(self.layout.specs().iter().map(|s| s.scale).collect())
     }
+
+    /// The positions the components declared with their velocities.
+    fn kinematic_pairs(&self) -> Vec<(usize, usize)> {
+        self.layout.kinematic_pairs().to_vec()
+    }
 }

@@ -64,10 +64,7 @@ pub(super) fn check(c: &mut Checker, s: &Scenario) {
             c.positive(&format!("{p}.{name}.cog_height_m"), h);
         }
     }
-    c.non_negative(&format!("{p}.motor_mass_t"), m.motor_mass_t);
-    if m.motor_mounting == crate::scenario::MountingChoice::Nose {
-        c.positive(&format!("{p}.nose_arm_m"), m.nose_arm_m);
-    }
+    check_motors(c, m, s.vehicle.held_speed_kmh.is_none());
     c.positive(&format!("{p}.bogie_wheelbase_m"), m.bogie_wheelbase_m);
     c.positive(&format!("{p}.coupler_height_m"), m.coupler_height_m);
     c.non_negative(&format!("{p}.coupler_distance_m"), m.coupler_distance_m);
@@ -183,10 +180,53 @@ pub(super) fn check(c: &mut Checker, s: &Scenario) {
     }
 }
 
+/// The motor bodies and their mountings; a powered vehicle needs motors with mass, whose
+/// housings take their reactions.
+fn check_motors(c: &mut Checker, m: &MultibodyVehicleData, powered: bool) {
+    let p = "vehicle.multibody";
+    if powered {
+        c.positive(&format!("{p}.motor_mass_t"), m.motor_mass_t);
+    } else {
+        c.non_negative(&format!("{p}.motor_mass_t"), m.motor_mass_t);
+    }
+    if !m.has_motors() {
+        return;
+    }
+    let motor = &m.motor;
+    for (i, v) in motor.inertia_kgm2.iter().enumerate() {
+        c.positive(&format!("{p}.motor.inertia_kgm2[{i}]"), *v);
+    }
+    c.finite(&format!("{p}.motor.cog_offset_m"), motor.cog_offset_m);
+    c.positive(&format!("{p}.motor.cog_height_m"), motor.cog_height_m);
+    c.positive(
+        &format!("{p}.motor.mount_semi_spacing_m"),
+        motor.mount_semi_spacing_m,
+    );
+    c.positive(
+        &format!("{p}.motor.mount_stiffness_n_per_m"),
+        motor.mount_stiffness_n_per_m,
+    );
+    c.non_negative(
+        &format!("{p}.motor.mount_damping_n_s_per_m"),
+        motor.mount_damping_n_s_per_m,
+    );
+    if m.motor_mounting == crate::scenario::MountingChoice::Nose {
+        c.positive(&format!("{p}.nose_arm_m"), m.nose_arm_m);
+        c.positive(
+            &format!("{p}.motor.nose_stiffness_n_per_m"),
+            motor.nose_stiffness_n_per_m,
+        );
+        c.non_negative(
+            &format!("{p}.motor.nose_damping_n_s_per_m"),
+            motor.nose_damping_n_s_per_m,
+        );
+    }
+}
+
 /// The listed elements: bodies that exist and differ, finite non-negative coefficients, and
 /// something to act with.
 fn check_elements(c: &mut Checker, m: &MultibodyVehicleData, wheelsets: usize) {
-    let names = MultibodyVehicleData::body_names(wheelsets);
+    let names = m.body_names(wheelsets);
     for (i, e) in m.elements.iter().enumerate() {
         let p = format!("vehicle.multibody.elements[{i}]");
         for (k, name) in e.between.iter().enumerate() {

@@ -153,6 +153,7 @@ impl Multibody {
     ) -> Multibody {
         let speed = states.add("v", "m/s", 1.0);
         let position = states.add("x", "m", 1.0);
+        states.kinematic(position, speed);
         let mut wheelset_speeds = Vec::new();
         let slots = vehicle
             .bodies()
@@ -174,6 +175,7 @@ impl Multibody {
                         let q = states.add(format!("{name}_{}", COORDINATES[k]), UNITS[k].0, 1.0);
                         let u =
                             states.add(format!("{name}_{}_rate", COORDINATES[k]), UNITS[k].1, 1.0);
+                        states.kinematic(q, u);
                         (k, Some(q), u)
                     })
                     .collect()

@@ -52,6 +52,16 @@ pub enum SolverError {
         /// Column of the entry.
         column: usize,
     },
+    /// A declared kinematic pair (`OdeSystem::kinematic_pairs`) breaks one of its rules.
+    #[error("kinematic pair ({q}, {u}): {rule}")]
+    InvalidKinematicPair {
+        /// The position state.
+        q: usize,
+        /// The velocity state.
+        u: usize,
+        /// The rule it breaks.
+        rule: &'static str,
+    },
     /// The requested end time lies before the current time or is not finite.
     #[error("invalid integration interval: t = {t} s, t_stop = {t_stop} s")]
     InvalidInterval {
@@ -122,6 +132,7 @@ impl SolverError {
             | SolverError::InvalidToleranceScale { .. }
             | SolverError::QuadratureInPattern { .. }
             | SolverError::AnalyticOutsidePattern { .. }
+            | SolverError::InvalidKinematicPair { .. }
             | SolverError::InvalidInterval { .. } => false,
             SolverError::StepSizeUnderflow { .. }
             | SolverError::TooManySteps { .. }

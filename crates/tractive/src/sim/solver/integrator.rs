@@ -6,6 +6,7 @@ use super::dense_output::HermiteStep;
 use super::error::SolverError;
 use super::event_location::locate_rising_root;
 use super::jacobian;
+use super::kinematic::KinematicReduction;
 use super::lu::DenseLu;
 use super::method::{check_call, Solver, StopReason};
 use super::observer::Observer;
@@ -96,8 +97,11 @@ pub struct Integrator {
     structure: Structure,
     /// h·γ of the current factorisation.
     factored_h_gamma: f64,
-    /// LU of the leading (n − quadratures) block of I/(hγ) − J.
+    /// LU of the leading (n − quadratures) block of I/(hγ) − J, its kinematic positions
+    /// eliminated.
     lu: DenseLu,
+    /// The elimination of the kinematic positions from the stage systems.
+    reduction: KinematicReduction,
     stages: Vec<f64>,
     f0: Vec<f64>,
     f1: Vec<f64>,
@@ -129,6 +133,7 @@ impl Integrator {
             structure: Structure::new(n, &options),
             factored_h_gamma: 0.0,
             lu: DenseLu::new(n),
+            reduction: KinematicReduction::new(n, &[]),
             stages: vec![0.0; STAGES * n],
             f0: vec![0.0; n],
             f1: vec![0.0; n],
@@ -155,14 +160,19 @@ impl Integrator {
     }
 
     /// Takes the system's declared structure for this call, and sizes the LU for its
-    /// quadratures.
+    /// quadratures and kinematic pairs.
     fn learn_structure(&mut self, system: &impl OdeSystem) -> Result<(), SolverError> {
-        let quadratures = self.structure.quadratures;
+        let (quadratures, kinematic) = (
+            self.structure.quadratures,
+            std::mem::take(&mut self.structure.kinematic),
+        );
         self.structure.learn(system, &self.options)?;
         // The pattern may have changed with the system's model.
         self.jac_zero_outside_pattern = false;
-        if self.structure.quadratures != quadratures {
-            self.lu = DenseLu::new(self.n - self.structure.quadratures);
+        if self.structure.quadratures != quadratures || self.structure.kinematic != kinematic {
+            let m = self.n - self.structure.quadratures;
+            self.reduction = KinematicReduction::new(m, &self.structure.kinematic);
+            self.lu = DenseLu::new(self.reduction.size());
         }
         Ok(())
     }
@@ -286,33 +296,21 @@ impl Integrator {
         Ok(())
     }
 
-    /// LU factors of I/(hγ) − J.
+    /// LU factors of I/(hγ) − J (its kinematic positions eliminated).
     fn factorize(&mut self, h: f64) -> Result<(), super::lu::Singular> {
-        let n = self.n;
-        let m = n - self.structure.quadratures;
         self.factored_h_gamma = h * self.tableau.gamma;
-        let diagonal = 1.0 / self.factored_h_gamma;
         let jac = self.jac.as_slice();
-        let matrix = self.lu.matrix_mut();
-        for (j, (column, source)) in matrix
-            .chunks_exact_mut(m)
-            .zip(jac.chunks_exact(n))
-            .enumerate()
-        {
-            for (entry, value) in column.iter_mut().zip(&source[..m]) {
-                *entry = -value;
-            }
-            column[j] += diagonal;
-        }
-        self.lu.factorize()
+        self.reduction
+            .factorize(jac, self.n, self.factored_h_gamma, &mut self.lu)
     }
 
     /// Solve (I/(hγ) − J)·x = u in place. With the quadratures last, J = [A 0; C 0], so the
-    /// matrix is block lower triangular: x_d = LU⁻¹·u_d, then x_q = hγ·(u_q + C·x_d).
-    /// C·x_d is summed column by column (each column of C is contiguous in `jac`) into
-    /// `coupling`, in the same order for every entry as a row-wise sum.
+    /// matrix is block lower triangular: x_d from the leading block (see
+    /// [`KinematicReduction::solve`]), then x_q = hγ·(u_q + C·x_d). C·x_d is summed column by
+    /// column (each column of C is contiguous in `jac`) into `coupling`, in the same order for
+    /// every entry as a row-wise sum.
     fn solve_stage(
-        lu: &DenseLu,
+        (lu, reduction): (&DenseLu, &mut KinematicReduction),
         jac: &DMatrix<f64>,
         h_gamma: f64,
         quadratures: usize,
@@ -322,7 +320,7 @@ impl Integrator {
         let n = u.len();
         let m = n - quadratures;
         let (dynamic, quadrature) = u.split_at_mut(m);
-        lu.solve(dynamic);
+        reduction.solve(lu, jac.as_slice(), n, h_gamma, dynamic);
         let coupling = &mut coupling[..quadratures];
         coupling.fill(-0.0);
         for (column, xj) in jac.as_slice().chunks_exact(n).zip(dynamic.iter()) {
@@ -373,7 +371,7 @@ impl Integrator {
             }
             add_scaled(u, h * tab.d[i], &self.dfdt);
             Self::solve_stage(
-                &self.lu,
+                (&self.lu, &mut self.reduction),
                 &self.jac,
                 self.factored_h_gamma,
                 self.structure.quadratures,

@@ -15,6 +15,7 @@ mod error;
 mod event_location;
 mod integrator;
 mod jacobian;
+mod kinematic;
 mod lu;
 mod method;
 mod observer;

@@ -12,6 +12,9 @@ use super::system::OdeSystem;
 pub(crate) struct Structure {
     /// Trailing quadrature states (see `OdeSystem::quadrature_count`).
     pub(crate) quadratures: usize,
+    /// Positions eliminated from the stage systems with their velocities (see
+    /// `OdeSystem::kinematic_pairs`).
+    pub(crate) kinematic: Vec<(usize, usize)>,
     /// Absolute tolerance of each state, atol·s_i, in its unit.
     pub(crate) absolute: Vec<f64>,
     /// Floor of each finite-difference increment, atol_i/rtol, in the state's unit.
@@ -33,6 +36,7 @@ impl Structure {
     pub(crate) fn new(n: usize, options: &SolverOptions) -> Self {
         Self {
             quadratures: 0,
+            kinematic: Vec::new(),
             absolute: vec![options.absolute_tolerance; n],
             difference_scales: vec![options.absolute_tolerance / options.relative_tolerance; n],
             pattern: None,
@@ -74,7 +78,10 @@ impl Structure {
         for (d, a) in self.difference_scales.iter_mut().zip(&self.absolute) {
             *d = a / options.relative_tolerance;
         }
-        let Some(pattern) = system.sparsity() else {
+        let pattern = system.sparsity();
+        self.kinematic = system.kinematic_pairs();
+        self.check_kinematic(n, pattern.as_ref())?;
+        let Some(pattern) = pattern else {
             (self.pattern, self.analytic, self.declared) = (None, None, None);
             return Ok(());
         };
@@ -96,6 +103,35 @@ impl Structure {
             self.pattern = Some((differenced, colouring));
             self.analytic = analytic;
             self.declared = Some(declared);
+        }
+        Ok(())
+    }
+
+    /// The kinematic pairs' rules: q and u leading states and different, each q once, no u a
+    /// q, and row q of a declared `pattern` the one entry u.
+    fn check_kinematic(&self, n: usize, pattern: Option<&Sparsity>) -> Result<(), SolverError> {
+        let m = n - self.quadratures;
+        let mut position = vec![false; m];
+        for &(q, _) in self.kinematic.iter().filter(|&&(q, _)| q < m) {
+            position[q] = true;
+        }
+        let mut seen = vec![false; m];
+        for &(q, u) in &self.kinematic {
+            let fail = |rule| Err(SolverError::InvalidKinematicPair { q, u, rule });
+            if q >= m || u >= m || q == u {
+                return fail("both must be leading states (not quadratures) and differ");
+            }
+            if std::mem::replace(&mut seen[q], true) {
+                return fail("a position may be paired once");
+            }
+            if position[u] {
+                return fail("the velocity may not be a position of another pair");
+            }
+            if let Some(p) = pattern {
+                if (0..n).any(|c| p.contains(q, c) != (c == u)) {
+                    return fail("the pattern must give the position's row the one entry u");
+                }
+            }
         }
         Ok(())
     }

@@ -56,6 +56,14 @@ pub trait OdeSystem {
         0
     }
 
+    /// Pairs (q, u) of states whose derivative is exactly another state, q′ = y_u and nothing
+    /// else (a position and its velocity), both leading states (not quadratures), each q
+    /// once and no u a q. The stage systems then eliminate each q: one row and column fewer
+    /// to factorise per pair. A declared sparsity pattern must give row q the one entry u.
+    fn kinematic_pairs(&self) -> Vec<(usize, usize)> {
+        Vec::new()
+    }
+
     /// Called at the end of every accepted step (or at the located event point) with the new
     /// (t, y); unless it is an event point, the last `rhs` call was at this point.
     fn step_accepted(&mut self, t: f64, y: &[f64]) {

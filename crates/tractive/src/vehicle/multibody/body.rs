@@ -10,6 +10,8 @@ pub enum BodyKind {
     Carbody,
     /// A bogie frame: all six coordinates free.
     Frame,
+    /// A traction motor's housing, on its axle or in its frame: all six coordinates free.
+    Motor,
     /// A wheelset: five coordinates and its spin; its pitch angle is the spin angle, which no
     /// force depends on, so it is not a state.
     Wheelset,
@@ -52,7 +54,7 @@ impl BodyKind {
     pub fn is_free(self, k: usize) -> bool {
         match self {
             BodyKind::Carbody => k != X,
-            BodyKind::Frame | BodyKind::Wheelset => true,
+            BodyKind::Frame | BodyKind::Motor | BodyKind::Wheelset => true,
             BodyKind::Guided => false,
         }
     }

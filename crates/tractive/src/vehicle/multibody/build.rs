@@ -6,7 +6,7 @@ use nalgebra::Vector3;
 use super::body::{BodyKind, RigidBody};
 use super::bump_stop::BumpStop;
 use super::suspension::Suspension;
-use super::vehicle::{MotorMounting, MultibodyVehicle, VehicleError, WheelsetDrive};
+use super::vehicle::{MultibodyVehicle, VehicleError, WheelsetDrive};
 use super::wheel_rail::WheelRail;
 use crate::contact::geometry::{ContactGeometry, ContactTable, GeometryError, YawContactTable};
 use crate::contact::normal::choice::{NormalContactChoice, DEFAULT_SEMI_HERTZ_STRIPS};
@@ -49,31 +49,29 @@ pub enum MultibodyBuildError {
     },
 }
 
-/// A body of `mass_t` (plus `extra_kg`) and inertias at `centre` (vehicle axes).
+/// A body of `mass_t` and inertias at `centre` (vehicle axes).
 fn rigid(
     name: String,
     kind: BodyKind,
     mass_t: f64,
     inertia: [f64; 3],
-    extra_kg: f64,
     centre: [f64; 3],
 ) -> RigidBody {
     RigidBody {
         name,
         kind,
-        mass: mass_t * 1000.0 + extra_kg,
+        mass: mass_t * 1000.0,
         inertia: Vector3::from(inertia),
         centre: Vector3::from(centre),
     }
 }
 
-fn body(name: String, kind: BodyKind, data: &BodyData, extra_kg: f64, x: f64) -> RigidBody {
+fn body(name: String, kind: BodyKind, data: &BodyData, x: f64) -> RigidBody {
     rigid(
         name,
         kind,
         data.mass_t,
         data.inertia_kgm2,
-        extra_kg,
         [x, 0.0, data.cog_height_m],
     )
 }
@@ -121,6 +119,57 @@ fn pair(name: &str, a: usize, b: usize, x: f64, spring: &SpringDamper) -> [Suspe
         let y = sign * spring.lateral_semi_spacing_m;
         element(format!("{name} {side}"), a, b, x, y, spring)
     })
+}
+
+/// Motor `number` driving the wheelset `w` at axle position x (its bogie's frame `frame`,
+/// centred at `centre`), its body and the elements that hang it: nose-suspended, its bearings
+/// on the axle (stiff in every direction and in roll and yaw, free in pitch) and its nose on
+/// the frame `nose_arm_m` towards the bogie centre (vertical); frame-mounted, its mounts in
+/// the frame (stiff in every direction and rotation). Rotational stiffness and damping are
+/// those of the two bearings or mounts at ±`mount_semi_spacing_m`, k l² and c l².
+fn motor(
+    m: &MultibodyVehicleData,
+    number: usize,
+    (w, frame): (usize, usize),
+    (x, centre): (f64, f64),
+    radius: f64,
+    housing: usize,
+) -> (RigidBody, Vec<Suspension>) {
+    let data = &m.motor;
+    let towards_centre = if x > centre { -1.0 } else { 1.0 };
+    let cog = [x + towards_centre * data.cog_offset_m, 0.0, data.cog_height_m];
+    let body = rigid(
+        format!("motor {number}"),
+        BodyKind::Motor,
+        m.motor_mass_t,
+        data.inertia_kgm2,
+        cog,
+    );
+    let (k, c) = (data.mount_stiffness_n_per_m, data.mount_damping_n_s_per_m);
+    let lever = data.mount_semi_spacing_m.powi(2);
+    let mount = |name: String, a: usize, point: [f64; 3], pitch: f64| {
+        let mut e = element_at(name, a, housing, point, [k; 3], [c; 3]);
+        e.rotational_stiffness = Vector3::new(k * lever, pitch * k * lever, k * lever);
+        e.rotational_damping = Vector3::new(c * lever, pitch * c * lever, c * lever);
+        e
+    };
+    let elements = match m.motor_mounting {
+        MountingChoice::Nose => {
+            let bearings = mount(format!("motor bearings {number}"), w, [x, 0.0, radius], 0.0);
+            let nose_point = [x + towards_centre * m.nose_arm_m, 0.0, data.cog_height_m];
+            let nose = element_at(
+                format!("motor nose {number}"),
+                frame,
+                housing,
+                nose_point,
+                [0.0, 0.0, data.nose_stiffness_n_per_m],
+                [0.0, 0.0, data.nose_damping_n_s_per_m],
+            );
+            vec![bearings, nose]
+        }
+        MountingChoice::Frame => vec![mount(format!("motor mounts {number}"), frame, cog, 1.0)],
+    };
+    (body, elements)
 }
 
 /// The turning restraint of bogie `b` (frame body `frame`, centred at x) against the carbody.
@@ -269,22 +318,11 @@ pub fn from_scenario(s: &Scenario) -> Result<MultibodyVehicle, MultibodyBuildErr
         .ok_or(MultibodyBuildError::Missing)?;
     let radius = s.locomotive.wheel_diameter_m / 2.0;
     let per_bogie = wheelsets_per_bogie(s);
-    let motor = m.motor_mass_t * 1000.0;
-    let (on_axle, on_frame) = match m.motor_mounting {
-        MountingChoice::Nose => (0.5 * motor, 0.5 * motor),
-        MountingChoice::Frame => (0.0, motor),
-    };
-    let mut bodies = vec![body(
-        "carbody".into(),
-        BodyKind::Carbody,
-        &m.carbody,
-        0.0,
-        0.0,
-    )];
+    let mut bodies = vec![body("carbody".into(), BodyKind::Carbody, &m.carbody, 0.0)];
     let mut elements = Vec::new();
     let mut drives = Vec::new();
     let mut wheelsets = 0;
-    // A vehicle held at speed has no motors: its wheelsets roll freely.
+    // A vehicle held at speed has no drives: its wheelsets roll freely.
     let powered = s.vehicle.held_speed_kmh.is_none();
     let half_pivot = 0.5 * m.pivot_distance_m;
     for (b, centre) in [half_pivot, -half_pivot].into_iter().enumerate() {
@@ -293,7 +331,6 @@ pub fn from_scenario(s: &Scenario) -> Result<MultibodyVehicle, MultibodyBuildErr
             format!("bogie {}", b + 1),
             BodyKind::Frame,
             &m.bogie_frame,
-            on_frame * per_bogie as f64,
             centre,
         ));
         elements.extend(pair(
@@ -309,34 +346,30 @@ pub fn from_scenario(s: &Scenario) -> Result<MultibodyVehicle, MultibodyBuildErr
         elements.push(element_at(name, 0, frame, point, link, [0.0; 3]));
         elements.extend(bogie_restraint(m, b, frame, centre));
         elements.extend(bump_stop(m, b, frame, centre));
-        for x in axle_positions(centre, per_bogie, m.bogie_wheelbase_m) {
-            let w = bodies.len();
-            let number = wheelsets + 1;
+        let axles = axle_positions(centre, per_bogie, m.bogie_wheelbase_m);
+        let first = bodies.len();
+        for &x in &axles {
+            let number = wheelsets + bodies.len() - first + 1;
             bodies.push(rigid(
                 format!("wheelset {number}"),
                 BodyKind::Wheelset,
                 m.wheelset.mass_t,
                 m.wheelset.inertia_kgm2,
-                on_axle,
                 [x, 0.0, radius],
             ));
+            let w = bodies.len() - 1;
             elements.extend(pair(&format!("primary {number}"), frame, w, x, &m.primary));
-            wheelsets += 1;
-            if !powered {
-                continue;
-            }
-            let towards_centre = if x > centre { -1.0 } else { 1.0 };
-            drives.push(WheelsetDrive {
-                wheelset: w,
-                frame,
-                mounting: match m.motor_mounting {
-                    MountingChoice::Nose => MotorMounting::Nose {
-                        arm: towards_centre * m.nose_arm_m,
-                    },
-                    MountingChoice::Frame => MotorMounting::Frame,
-                },
-            });
         }
+        for (k, &x) in axles.iter().enumerate().filter(|_| m.has_motors()) {
+            let (w, housing) = (first + k, bodies.len());
+            let (motor, hanging) = motor(m, wheelsets + k + 1, (w, frame), (x, centre), radius, housing);
+            bodies.push(motor);
+            elements.extend(hanging);
+            if powered {
+                drives.push(WheelsetDrive { wheelset: w, housing });
+            }
+        }
+        wheelsets += axles.len();
     }
     elements.extend(listed_elements(m, &bodies)?);
     let coupler = Vector3::new(-m.coupler_distance_m, 0.0, m.coupler_height_m);
@@ -409,7 +442,7 @@ mod tests {
         let built: Vec<&str> = vehicle.bodies().iter().map(|b| b.name.as_str()).collect();
         assert_eq!(
             built,
-            MultibodyVehicleData::body_names(s.locomotive.wheelsets)
+            s.vehicle.multibody.as_ref().unwrap().body_names(s.locomotive.wheelsets)
         );
     }
 

@@ -40,10 +40,10 @@
 //! ½ Σ_k I_k (ω_f,k + θ̇_k)² (a wheelset's spin without ω_f,y, which its equation leaves out),
 //! their gravitational energy as m g (sin φ_t ρ_y + cos φ_t ρ_z) in the rolled frame (the
 //! gradient's share is booked as gradient work), so that the frames' turning and rolling
-//! exchange no energy with the bodies unaccounted. A motor's reaction on its frame (and axle)
-//! does work as its housing turns with them, −T β̇_h for a housing turning at β̇_h about the
-//! axle ([`vehicle::MultibodyVehicle::housing_rate`]); the motor pays it by turning its axle
-//! at ω_w − β̇_h relative to its housing, the speed its drive is given. (A rigid drive's
+//! exchange no energy with the bodies unaccounted. A motor's reaction on its housing does work
+//! as the housing turns, −T β̇_h for a housing turning at β̇_h about the axle's direction
+//! ([`vehicle::MultibodyVehicle::housing_rate`]); the motor pays it by turning its axle at
+//! ω_w − β̇_h relative to its housing, the speed its drive is given. (A rigid drive's
 //! rotor is accelerated with the axle's ω̇_w, not with ω̇_w − β̈_h: a bounded error in its
 //! kinetic energy, of order J_m i² ω_w β̇_h.)
 //!
@@ -52,8 +52,8 @@
 //! preloaded by the static equilibrium ([`statics`]); the wheel–rail contact of every wheel
 //! ([`wheel_rail`]), along a cant ramp with the longitudinal pull −φ_t′ M_O,x of the rail
 //! heads' slope (M_O,x the rails' moment about the track axis); each motor's torque on its
-//! wheelset and its reaction on the frame
-//! ([`vehicle::MotorMounting`]); the running resistance at the carbody's centre and the
+//! wheelset and its reaction −T on its housing, a body of its own that its mounting's
+//! elements hang on the axle and the frame (nose-suspended) or in the frame ([`build`]); the running resistance at the carbody's centre and the
 //! train's pull at the coupler. The load transfer between axles during a start-up is not
 //! added anywhere: it follows from these forces and the heights at which they act.
 //!
@@ -86,7 +86,7 @@ pub use statics::{settle, StaticsError};
 pub use suspension::{ElementLoad, Suspension};
 pub use track_frame::{FramePoint, SteadyCurve, StraightTrack, TrackLine};
 pub use vehicle::{
-    MotorMounting, MultibodyVehicle, VehicleError, VehicleEvaluation, VehicleLoads, VehicleState,
+    MultibodyVehicle, VehicleError, VehicleEvaluation, VehicleLoads, VehicleState,
     WheelsetDrive,
 };
 pub use wheel_rail::{ContactLoss, WheelForce, WheelRail, WheelsetWrench};

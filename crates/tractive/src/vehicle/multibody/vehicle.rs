@@ -12,33 +12,16 @@ use crate::contact::geometry::WheelsetPose;
 use crate::contact::kinematics::{axle_direction, WheelsetVelocity};
 use crate::track::GRAVITY;
 
-/// How a motor's reaction reaches the bogie frame.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum MotorMounting {
-    /// Motor fixed in the frame, driving through a flexible drive: the frame takes the couple
-    /// −T about the axle.
-    Frame,
-    /// Nose-suspended: the motor pivots on its axle and hangs on the frame by its nose, `arm`
-    /// (m) ahead of the axle (negative behind it); the frame takes the vertical force T/arm at
-    /// the nose and the axle −T/arm.
-    Nose {
-        /// Longitudinal distance from the axle to the nose (m, non-zero).
-        arm: f64,
-    },
-}
-
 /// A load on one body: its index, the force and the moment in its frame axes (N, N·m).
 type BodyLoad = (usize, Vector3<f64>, Vector3<f64>);
 
-/// One motor's wheelset and the frame that carries it.
+/// One motor's wheelset and the housing that takes its reaction.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WheelsetDrive {
     /// Body index of the driven wheelset.
     pub wheelset: usize,
-    /// Body index of the frame taking the reaction.
-    pub frame: usize,
-    /// Mounting of the motor.
-    pub mounting: MotorMounting,
+    /// Body index of the motor's housing (a motor body), which hangs as its elements hang it.
+    pub housing: usize,
 }
 
 /// Why a vehicle cannot be assembled.
@@ -70,8 +53,8 @@ pub enum VehicleError {
     /// More than one carbody.
     #[error("a vehicle has at most one carbody (the reference of its chainage), found {0}")]
     Carbodies(usize),
-    /// A drive on a body that is not a wheelset, or reacting on one that is not a frame.
-    #[error("drive {0}: the driven body must be a wheelset and the reacting body a frame, with a nose arm that is not zero")]
+    /// A drive on a body that is not a wheelset, or reacting on one that is not a motor.
+    #[error("drive {0}: the driven body must be a wheelset and its housing a motor body")]
     Drive(usize),
 }
 
@@ -209,10 +192,8 @@ impl MultibodyVehicle {
         }
         for (j, d) in drives.iter().enumerate() {
             let kind = |i: usize| bodies.get(i).map(|b| b.kind);
-            let nose_ok = !matches!(d.mounting, MotorMounting::Nose { arm } if arm == 0.0 || !arm.is_finite());
             if kind(d.wheelset) != Some(BodyKind::Wheelset)
-                || kind(d.frame) != Some(BodyKind::Frame)
-                || !nose_ok
+                || kind(d.housing) != Some(BodyKind::Motor)
             {
                 return Err(VehicleError::Drive(j));
             }
@@ -568,47 +549,27 @@ impl MultibodyVehicle {
         -point.cant_rate * about_axis
     }
 
-    /// Each motor's reaction on its frame (and axle, nose-suspended).
+    /// Each motor's reaction on its housing.
     fn add_drives(&self, loads: &VehicleLoads, out: &mut VehicleEvaluation) {
         for (d, &torque) in self.drives.iter().zip(loads.drive_torque) {
-            for (i, force, moment) in self.reaction(d, torque).into_iter().flatten() {
-                let wrench = &mut out.wrenches[i];
-                wrench.0 += force;
-                wrench.1 += moment;
-            }
+            let (i, force, moment) = self.reaction(d, torque);
+            let wrench = &mut out.wrenches[i];
+            wrench.0 += force;
+            wrench.1 += moment;
         }
     }
 
-    /// The loads by which drive d's motor, turning its axle with torque T (N·m), reacts on
-    /// the bodies: (body, force, moment) in the body's frame axes (N, N·m). Frame-mounted, the
-    /// couple −T about the axle on the frame; nose-suspended, T/arm up at the nose on the frame
-    /// and down on the axle.
-    fn reaction(&self, d: &WheelsetDrive, torque: f64) -> [Option<BodyLoad>; 2] {
-        match d.mounting {
-            MotorMounting::Frame => [
-                Some((d.frame, Vector3::zeros(), Vector3::new(0.0, -torque, 0.0))),
-                None,
-            ],
-            MotorMounting::Nose { arm } => {
-                let lift = Vector3::new(0.0, 0.0, torque / arm);
-                let (wheelset, frame) = (&self.bodies[d.wheelset], &self.bodies[d.frame]);
-                let nose = Vector3::new(
-                    wheelset.centre.x + arm,
-                    wheelset.centre.y,
-                    wheelset.centre.z,
-                );
-                [
-                    Some((d.frame, lift, (nose - frame.centre).cross(&lift))),
-                    Some((d.wheelset, -lift, Vector3::zeros())),
-                ]
-            }
-        }
+    /// The load by which drive d's motor, turning its axle with torque T (N·m), reacts on its
+    /// housing: the couple −T about the axle's direction, (housing, 0, (0, −T, 0)) in the
+    /// housing's frame axes (N, N·m). The housing's mounting elements carry it on.
+    fn reaction(&self, d: &WheelsetDrive, torque: f64) -> BodyLoad {
+        (d.housing, Vector3::zeros(), Vector3::new(0.0, -torque, 0.0))
     }
 
-    /// The rate β̇_h at which the housing of drive j's motor turns about its axle, with the
-    /// frame (and axle) it hangs on, at chainage s and speed v (m, m/s), `body(i)` the state of
-    /// body i: minus the power of the motor's reaction to a unit torque, its reaction's power
-    /// being −T β̇_h (rad/s). The motor turns its axle at ω_w − β̇_h relative to its housing.
+    /// The rate β̇_h at which the housing of drive j's motor turns about its axle's direction,
+    /// at chainage s and speed v (m, m/s), `body(i)` the state of body i: minus the power of
+    /// the motor's reaction to a unit torque, its reaction's power being −T β̇_h (rad/s). The
+    /// motor turns its axle at ω_w − β̇_h relative to its housing.
     pub fn housing_rate(
         &self,
         j: usize,
@@ -617,15 +578,9 @@ impl MultibodyVehicle {
         v: f64,
         body: impl Fn(usize) -> BodyState,
     ) -> f64 {
-        let reaction = self.reaction(&self.drives[j], 1.0);
-        -reaction
-            .into_iter()
-            .flatten()
-            .map(|(i, force, moment)| {
-                let motion = FrameMotion::of(&track.at(s + self.bodies[i].centre.x), v);
-                self.wrench_power(i, &body(i), v, &motion, &force, &moment)
-            })
-            .sum::<f64>()
+        let (i, force, moment) = self.reaction(&self.drives[j], 1.0);
+        let motion = FrameMotion::of(&track.at(s + self.bodies[i].centre.x), v);
+        -self.wrench_power(i, &body(i), v, &motion, &force, &moment)
     }
 
     /// Power of the wrench (F, M) on body i in state `b` at speed v (m/s), F·v_a + M·ω_a,

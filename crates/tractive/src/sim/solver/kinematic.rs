@@ -1,0 +1,114 @@
+//! Elimination of kinematic states from the stage systems. A state q whose derivative is
+//! exactly another state, q′ = y_u (a position and its velocity), has the row
+//! x_q/(hγ) − x_u = b_q in (I/(hγ) − J)·x = b, so x_q = hγ (b_q + x_u). Substituting it leaves
+//! a system in the other states r, c only, one row and column fewer per pair:
+//!
+//! ```text
+//! Σ_c (δ_rc/(hγ) − J_rc − hγ Σ_{q: u(q) = c} J_rq) x_c = b_r + hγ Σ_q J_rq b_q
+//! ```
+//!
+//! For a multibody vehicle half its states are positions: the LU's dimension halves and its
+//! cost falls to an eighth. Without pairs the reduced system is the whole one, entry for entry.
+
+use super::lu::{DenseLu, Singular};
+
+/// The states kept in the stage systems of the leading m (non-quadrature) states, and how the
+/// eliminated ones follow from them.
+#[derive(Debug, Clone)]
+pub(crate) struct KinematicReduction {
+    /// The eliminated pairs (q, u), q′ = y_u.
+    pairs: Vec<(usize, usize)>,
+    /// Index among the kept states of each pair's u.
+    velocity_columns: Vec<usize>,
+    /// The kept states, in state order.
+    kept: Vec<usize>,
+    /// Right-hand side and solution of the reduced system.
+    reduced: Vec<f64>,
+}
+
+impl KinematicReduction {
+    /// The reduction of m states by `pairs`, each q and u below m, each q once, no u a q (the
+    /// caller checks these).
+    pub(crate) fn new(m: usize, pairs: &[(usize, usize)]) -> Self {
+        let mut eliminated = vec![false; m];
+        for &(q, _) in pairs {
+            eliminated[q] = true;
+        }
+        let kept: Vec<usize> = (0..m).filter(|&k| !eliminated[k]).collect();
+        let mut reduced_index = vec![0; m];
+        for (i, &k) in kept.iter().enumerate() {
+            reduced_index[k] = i;
+        }
+        Self {
+            pairs: pairs.to_vec(),
+            velocity_columns: pairs.iter().map(|&(_, u)| reduced_index[u]).collect(),
+            reduced: vec![0.0; kept.len()],
+            kept,
+        }
+    }
+
+    /// Dimension of the reduced system.
+    pub(crate) fn size(&self) -> usize {
+        self.kept.len()
+    }
+
+    /// The reduced matrix of I/(hγ) − J into `lu` and its factors, J column-major with n rows.
+    pub(crate) fn factorize(
+        &self,
+        jac: &[f64],
+        n: usize,
+        h_gamma: f64,
+        lu: &mut DenseLu,
+    ) -> Result<(), Singular> {
+        let k = self.kept.len();
+        let diagonal = 1.0 / h_gamma;
+        let matrix = lu.matrix_mut();
+        for (ci, (column, &c)) in matrix.chunks_exact_mut(k).zip(&self.kept).enumerate() {
+            let source = &jac[c * n..(c + 1) * n];
+            for (entry, &r) in column.iter_mut().zip(&self.kept) {
+                *entry = -source[r];
+            }
+            column[ci] += diagonal;
+        }
+        for (&(q, _), &cu) in self.pairs.iter().zip(&self.velocity_columns) {
+            let source = &jac[q * n..(q + 1) * n];
+            let column = &mut matrix[cu * k..(cu + 1) * k];
+            for (entry, &r) in column.iter_mut().zip(&self.kept) {
+                *entry -= h_gamma * source[r];
+            }
+        }
+        lu.factorize()
+    }
+
+    /// Solves (I/(hγ) − J)·x = b for the leading m states in place (`dynamic` holds b, then
+    /// x), with the factors of [`Self::factorize`] at the same J and hγ.
+    pub(crate) fn solve(
+        &mut self,
+        lu: &DenseLu,
+        jac: &[f64],
+        n: usize,
+        h_gamma: f64,
+        dynamic: &mut [f64],
+    ) {
+        for (z, &r) in self.reduced.iter_mut().zip(&self.kept) {
+            *z = dynamic[r];
+        }
+        for &(q, _) in &self.pairs {
+            let b_q = dynamic[q];
+            if b_q == 0.0 {
+                continue;
+            }
+            let source = &jac[q * n..(q + 1) * n];
+            for (z, &r) in self.reduced.iter_mut().zip(&self.kept) {
+                *z += h_gamma * source[r] * b_q;
+            }
+        }
+        lu.solve(&mut self.reduced);
+        for (&z, &r) in self.reduced.iter().zip(&self.kept) {
+            dynamic[r] = z;
+        }
+        for &(q, u) in &self.pairs {
+            dynamic[q] = h_gamma * (dynamic[q] + dynamic[u]);
+        }
+    }
+}
