@@ -125,19 +125,16 @@ fn axle_loads_balance_the_pitch_moments(multibody: &Simulation, s: &Scenario) {
         -half_pivot - half_base,
     ];
     let radius = s.locomotive.wheel_diameter_m / 2.0;
-    let motor = 1000.0 * m.motor_mass_t;
-    let motor_on_frame = match m.motor_mounting {
-        MountingChoice::Nose => 0.5 * motor,
-        MountingChoice::Frame => motor,
-    };
-    let (frame_mass, wheelset_mass) = (
-        1000.0 * m.bogie_frame.mass_t + 2.0 * motor_on_frame,
-        1000.0 * m.wheelset.mass_t + motor - motor_on_frame,
+    let (frame_mass, wheelset_mass, motor_mass) = (
+        1000.0 * m.bogie_frame.mass_t,
+        1000.0 * m.wheelset.mass_t,
+        1000.0 * m.motor_mass_t,
     );
-    // Σ m h of the bodies: carbody, two frames and four wheelsets, each with its share of the motors.
+    // Σ m h of the bodies: carbody, two frames, four wheelsets and four motors.
     let heights = 1000.0 * m.carbody.mass_t * m.carbody.cog_height_m
         + 2.0 * frame_mass * m.bogie_frame.cog_height_m
-        + 4.0 * wheelset_mass * radius;
+        + 4.0 * wheelset_mass * radius
+        + 4.0 * motor_mass * m.motor.cog_height_m;
     let r = &s.train.resistance;
     let resistance = |kmh: f64| {
         (r.a_n_per_t + r.b_n_per_t_per_kmh * kmh + r.c_n_per_t_per_kmh2 * kmh * kmh)
@@ -153,6 +150,7 @@ fn axle_loads_balance_the_pitch_moments(multibody: &Simulation, s: &Scenario) {
         |name: &str| -> Vec<f64> { column(multibody, name).iter().map(|x| x * 1e-3).collect() };
     let frames = [shift("bogie1_x"), shift("bogie2_x")];
     let wheelsets: Vec<Vec<f64>> = (1..=4).map(|j| shift(&format!("dx_w{j}"))).collect();
+    let motor_shifts: Vec<Vec<f64>> = (1..=4).map(|j| shift(&format!("motor{j}_x"))).collect();
     let q: Vec<Vec<f64>> = (1..=4)
         .map(|j| {
             let (l, r) = (
@@ -171,8 +169,11 @@ fn axle_loads_balance_the_pitch_moments(multibody: &Simulation, s: &Scenario) {
         // Whole vehicle about the rail plane: Σ x·Q = Σ m g x − P h_c − R h_cb − Σ m a h − Σ I_y ω̇,
         // the rail's longitudinal forces acting in the rail plane, the weights and the axle
         // loads where the bodies and axles now are.
+        // The weights' moments from where the bodies moved (at their nominal places they
+        // cancel: the motors too hang symmetrically, each towards its bogie's centre).
         let moved: f64 = frames.iter().map(|f| frame_mass * f[i]).sum::<f64>()
-            + wheelsets.iter().map(|w| wheelset_mass * w[i]).sum::<f64>();
+            + wheelsets.iter().map(|w| wheelset_mass * w[i]).sum::<f64>()
+            + motor_shifts.iter().map(|w| motor_mass * w[i]).sum::<f64>();
         let spin = 4.0 * m.wheelset.inertia_kgm2[1] * a[i] / radius;
         let expected = GRAVITY * moved
             - pull[i] * m.coupler_height_m
@@ -185,6 +186,54 @@ fn axle_loads_balance_the_pitch_moments(multibody: &Simulation, s: &Scenario) {
             "t {:.1} s: Σ x·Q = {moment:.0} N·m, balance {expected:.0} N·m",
             t[i]
         );
+    }
+}
+
+#[test]
+fn in_a_steady_pull_each_motors_nose_carries_its_torque_reaction() {
+    // A nose-suspended motor pivots on its axle: about the axle, the change of its nose's
+    // force balances its reaction −T, ΔF = T/l (l the nose's distance ahead of the axle),
+    // which stretches the nose's hanger by T/(k_n l).
+    let (multibody, _) = runs();
+    let s = scenario();
+    let m = s.vehicle.multibody.as_ref().unwrap();
+    assert_eq!(m.motor_mounting, MountingChoice::Nose);
+    let (half_pivot, half_base) = (0.5 * m.pivot_distance_m, 0.5 * m.bogie_wheelbase_m);
+    let t = column(multibody, "t");
+    for j in 1..=4 {
+        let (bogie, centre) = if j <= 2 {
+            (1, half_pivot)
+        } else {
+            (2, -half_pivot)
+        };
+        let axle = centre + if j % 2 == 1 { half_base } else { -half_base };
+        let towards = if axle > centre { -1.0 } else { 1.0 };
+        let lever = towards * m.nose_arm_m;
+        let (nose, motor) = (axle + lever, axle + towards * m.motor.cog_offset_m);
+        let (motor_z, motor_pitch) = (
+            column(multibody, &format!("motor{j}_z")),
+            column(multibody, &format!("motor{j}_pitch")),
+        );
+        let (frame_z, frame_pitch) = (
+            column(multibody, &format!("bogie{bogie}_z")),
+            column(multibody, &format!("bogie{bogie}_pitch")),
+        );
+        let torque = column(multibody, &format!("T_s{j}"));
+        let steady = (0..t.len()).filter(|&i| t[i] > 75.0 && i % 20 == 0);
+        for i in steady {
+            // Heights of the nose's two ends (mm, mrad → m); pitch lowers points ahead.
+            let on_motor = motor_z[i] - motor_pitch[i] * (nose - motor);
+            let on_frame = frame_z[i] - frame_pitch[i] * (nose - centre);
+            let stretch = 1e-3 * (on_motor - on_frame);
+            let expected = torque[i] / (m.motor.nose_stiffness_n_per_m * lever);
+            assert!(
+                (stretch / expected - 1.0).abs() < 0.02,
+                "motor {j} at {:.1} s: nose stretched {:.3} mm, T/(k l) = {:.3} mm",
+                t[i],
+                stretch * 1e3,
+                expected * 1e3
+            );
+        }
     }
 }
 

@@ -190,6 +190,27 @@ proptest! {
         }
     }
 
+    /// Every declared kinematic pair (q, u) has q′ = y_u exactly, and the pairs keep the
+    /// solver's rules (it refuses them otherwise): the multibody vehicle declares its bodies'
+    /// positions and the reference chainage.
+    #[test]
+    fn declared_kinematic_pairs_are_positions_and_their_velocities(
+        variant in 0..VARIANTS.len(),
+        (position, field_step) in settings(),
+        seed in prop::collection::vec(0.0..1.0_f64, 8),
+    ) {
+        use crate::sim::solver::OdeSystem;
+        let (system, y, dy) = evaluated(variant, position, field_step, &seed);
+        let pairs = system.kinematic_pairs();
+        let multibody = variant == VARIANTS.len() - 1;
+        prop_assert_eq!(pairs.is_empty(), !multibody);
+        let pattern = system.sparsity().expect("declared");
+        for (q, u) in pairs {
+            prop_assert_eq!(dy[q], y[u], "{}", system.layout().specs()[q].name);
+            prop_assert_eq!(pattern.rows_of(u).contains(&q), true);
+        }
+    }
+
     /// The Jacobian assembled from the components' analytic partials and finite differences for
     /// the rest equals finite differences throughout: each analytic entry matches a central
     /// difference to its accuracy, and no other entry is written. The multibody vehicle, the

@@ -1119,7 +1119,8 @@ mod tests {
         );
         for expected in [
             "vehicle.multibody.elements[0].between[1]: must name a body of the vehicle \
-             (carbody, bogie 1, wheelset 1, wheelset 2, bogie 2, wheelset 3, wheelset 4), \
+             (carbody, bogie 1, wheelset 1, wheelset 2, motor 1, motor 2, bogie 2, wheelset 3, \
+             wheelset 4, motor 3, motor 4), \
              got \"bogie 3\"",
             "vehicle.multibody.elements[0].damping_n_s_per_m[0]: must be >= 0, got -1",
             "vehicle.multibody.elements[1].between: must name two different bodies",
@@ -1146,7 +1147,7 @@ mod tests {
         );
         let p = "vehicle.multibody";
         for expected in [
-            format!("{p}.motor_mass_t: must be >= 0, got -1"),
+            format!("{p}.motor_mass_t: must be > 0, got -1"),
             format!("{p}.carbody.mass_t: must be > 0, got -5"),
             format!("{p}.bogie_frame.inertia_kgm2[1]: must be a finite number, got NaN"),
             format!("{p}.wheelset.mass_t: must be > 0, got 0"),

@@ -112,3 +112,51 @@ impl KinematicReduction {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// J of 6 states, column-major, rows 0 and 2 the positions of states 3 and 5.
+    fn jacobian() -> Vec<f64> {
+        let n = 6;
+        let mut jac = vec![0.0; n * n];
+        for c in 0..n {
+            for r in [1, 3, 4, 5] {
+                jac[c * n + r] = ((7 * r + 3 * c) % 11) as f64 / 5.0 - 1.0;
+            }
+        }
+        jac[3 * n] = 1.0;
+        jac[5 * n + 2] = 1.0;
+        jac
+    }
+
+    #[test]
+    fn the_reduced_solve_gives_the_whole_systems_solution() {
+        let (n, h_gamma) = (6, 0.05);
+        let jac = jacobian();
+        let b = [1.0, -2.0, 0.5, 3.0, -1.5, 2.5];
+        let mut whole = DenseLu::new(n);
+        whole
+            .matrix_mut()
+            .iter_mut()
+            .zip(&jac)
+            .for_each(|(a, j)| *a = -j);
+        (0..n).for_each(|k| whole.matrix_mut()[k * n + k] += 1.0 / h_gamma);
+        whole.factorize().unwrap();
+        let mut expected = b;
+        whole.solve(&mut expected);
+        let mut reduction = KinematicReduction::new(n, &[(0, 3), (2, 5)]);
+        assert_eq!(reduction.size(), 4);
+        let mut lu = DenseLu::new(reduction.size());
+        reduction.factorize(&jac, n, h_gamma, &mut lu).unwrap();
+        let mut x = b;
+        reduction.solve(&lu, &jac, n, h_gamma, &mut x);
+        for (a, e) in x.iter().zip(&expected) {
+            assert!(
+                (a - e).abs() < 1e-12 * e.abs().max(1.0),
+                "{x:?} vs {expected:?}"
+            );
+        }
+    }
+}

@@ -988,3 +988,80 @@ fn the_observer_hears_every_accepted_step_and_the_event_points() {
     assert!(log.accepted.windows(2).all(|w| w[0].0 < w[1].0));
     assert_eq!(log.samples.len(), 41);
 }
+
+/// Van der Pol μ = 1000 with y₁' = y₂ declared as a kinematic pair, or not.
+struct KinematicVanDerPol {
+    pairs: Vec<(usize, usize)>,
+}
+
+impl OdeSystem for KinematicVanDerPol {
+    fn dimension(&self) -> usize {
+        2
+    }
+    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
+        VanDerPol {
+            mu: 1000.0,
+            analytic_jacobian: false,
+        }
+        .rhs(t, y, dy);
+    }
+    fn kinematic_pairs(&self) -> Vec<(usize, usize)> {
+        self.pairs.clone()
+    }
+}
+
+/// Eliminating y₁ from the stage systems (x₁ = hγ (b₁ + x₂)) is exact algebra: the stiff run
+/// takes the same steps to the same solution, to rounding.
+#[test]
+fn an_eliminated_kinematic_state_gives_the_same_solution() {
+    let options = SolverOptions::default();
+    let y0 = [2.0, 0.0];
+    let (plain, plain_stats) = solve(
+        &mut KinematicVanDerPol { pairs: vec![] },
+        options,
+        &y0,
+        2000.0,
+    );
+    let (reduced, reduced_stats) = solve(
+        &mut KinematicVanDerPol {
+            pairs: vec![(0, 1)],
+        },
+        options,
+        &y0,
+        2000.0,
+    );
+    assert_eq!(plain_stats.steps, reduced_stats.steps);
+    assert_eq!(plain_stats.rejected_steps, reduced_stats.rejected_steps);
+    for (a, b) in plain.iter().zip(&reduced) {
+        assert!((a - b).abs() <= 1e-9 * a.abs().max(1.0), "{a} vs {b}");
+    }
+}
+
+/// A pair that is not a position and its velocity is refused before the first step.
+#[test]
+fn kinematic_pairs_that_break_their_rules_are_refused() {
+    for pairs in [
+        vec![(0, 0)],
+        vec![(0, 2)],
+        vec![(0, 1), (0, 1)],
+        vec![(0, 1), (1, 0)],
+    ] {
+        let mut integrator = Integrator::new(2, SolverOptions::default()).expect("valid options");
+        let (mut t, mut y) = (0.0, vec![2.0, 0.0]);
+        let result = integrator.integrate(
+            &mut KinematicVanDerPol {
+                pairs: pairs.clone(),
+            },
+            &NoEvents,
+            &mut t,
+            &mut y,
+            1.0,
+            &mut NoObserver,
+            &mut OutputClock::never(),
+        );
+        assert!(
+            matches!(result, Err(SolverError::InvalidKinematicPair { .. })),
+            "{pairs:?}: {result:?}"
+        );
+    }
+}

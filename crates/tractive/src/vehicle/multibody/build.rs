@@ -137,7 +137,11 @@ fn motor(
 ) -> (RigidBody, Vec<Suspension>) {
     let data = &m.motor;
     let towards_centre = if x > centre { -1.0 } else { 1.0 };
-    let cog = [x + towards_centre * data.cog_offset_m, 0.0, data.cog_height_m];
+    let cog = [
+        x + towards_centre * data.cog_offset_m,
+        0.0,
+        data.cog_height_m,
+    ];
     let body = rigid(
         format!("motor {number}"),
         BodyKind::Motor,
@@ -348,8 +352,8 @@ pub fn from_scenario(s: &Scenario) -> Result<MultibodyVehicle, MultibodyBuildErr
         elements.extend(bump_stop(m, b, frame, centre));
         let axles = axle_positions(centre, per_bogie, m.bogie_wheelbase_m);
         let first = bodies.len();
-        for &x in &axles {
-            let number = wheelsets + bodies.len() - first + 1;
+        for (k, &x) in axles.iter().enumerate() {
+            let number = wheelsets + k + 1;
             bodies.push(rigid(
                 format!("wheelset {number}"),
                 BodyKind::Wheelset,
@@ -357,16 +361,31 @@ pub fn from_scenario(s: &Scenario) -> Result<MultibodyVehicle, MultibodyBuildErr
                 m.wheelset.inertia_kgm2,
                 [x, 0.0, radius],
             ));
-            let w = bodies.len() - 1;
-            elements.extend(pair(&format!("primary {number}"), frame, w, x, &m.primary));
+            elements.extend(pair(
+                &format!("primary {number}"),
+                frame,
+                first + k,
+                x,
+                &m.primary,
+            ));
         }
         for (k, &x) in axles.iter().enumerate().filter(|_| m.has_motors()) {
             let (w, housing) = (first + k, bodies.len());
-            let (motor, hanging) = motor(m, wheelsets + k + 1, (w, frame), (x, centre), radius, housing);
+            let (motor, hanging) = motor(
+                m,
+                wheelsets + k + 1,
+                (w, frame),
+                (x, centre),
+                radius,
+                housing,
+            );
             bodies.push(motor);
             elements.extend(hanging);
             if powered {
-                drives.push(WheelsetDrive { wheelset: w, housing });
+                drives.push(WheelsetDrive {
+                    wheelset: w,
+                    housing,
+                });
             }
         }
         wheelsets += axles.len();
@@ -442,7 +461,11 @@ mod tests {
         let built: Vec<&str> = vehicle.bodies().iter().map(|b| b.name.as_str()).collect();
         assert_eq!(
             built,
-            s.vehicle.multibody.as_ref().unwrap().body_names(s.locomotive.wheelsets)
+            s.vehicle
+                .multibody
+                .as_ref()
+                .unwrap()
+                .body_names(s.locomotive.wheelsets)
         );
     }
 

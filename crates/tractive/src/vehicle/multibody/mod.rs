@@ -86,7 +86,6 @@ pub use statics::{settle, StaticsError};
 pub use suspension::{ElementLoad, Suspension};
 pub use track_frame::{FramePoint, SteadyCurve, StraightTrack, TrackLine};
 pub use vehicle::{
-    MultibodyVehicle, VehicleError, VehicleEvaluation, VehicleLoads, VehicleState,
-    WheelsetDrive,
+    MultibodyVehicle, VehicleError, VehicleEvaluation, VehicleLoads, VehicleState, WheelsetDrive,
 };
 pub use wheel_rail::{ContactLoss, WheelForce, WheelRail, WheelsetWrench};

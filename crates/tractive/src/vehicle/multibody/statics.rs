@@ -20,8 +20,10 @@ use super::vehicle::{MultibodyVehicle, VehicleEvaluation, VehicleLoads, VehicleS
 
 /// Newton iterations allowed.
 const MAX_ITERATIONS: usize = 60;
-/// Converged when every body's resultant is below this fraction of the vehicle's weight (-).
-const FORCE_TOLERANCE: f64 = 1e-10;
+/// Converged when every body's resultant is below this fraction of the vehicle's weight (-):
+/// above the online contact search's force noise, of order 10⁻⁹ of the weight (its points'
+/// refinement is not smooth at that level), far below any load a user reads.
+const FORCE_TOLERANCE: f64 = 1e-8;
 /// Finite-difference step of the static Jacobian (m or rad).
 const STEP: f64 = 1e-8;
 /// Passes of the preload correction: each leaves a sag about 10⁻³ of the one before.

@@ -8,9 +8,7 @@ use super::build::element_at;
 use super::statics::settle;
 use super::suspension::Suspension;
 use super::track_frame::{SteadyCurve, StraightTrack, TrackLine};
-use super::vehicle::{
-    MotorMounting, MultibodyVehicle, VehicleEvaluation, VehicleLoads, VehicleState, WheelsetDrive,
-};
+use super::vehicle::{MultibodyVehicle, VehicleEvaluation, VehicleLoads, VehicleState};
 use super::wheel_rail::{WheelRail, WheelsetWrench};
 use crate::contact::geometry::{ContactGeometry, ContactTable, WheelsetPose, YawContactTable};
 use crate::contact::kinematics::axle_direction;
@@ -69,7 +67,8 @@ fn sides(
     [1.0, -1.0].map(|side| element_at(format!("{name}{side}"), a, b, [x, side, height], k, c))
 }
 
-/// The EU07 estimate of vehicle.md \[est\], carbody centre of gravity `offset` ahead of centre.
+/// The EU07 estimate of vehicle.md \[est\], carbody centre of gravity `offset` ahead of centre;
+/// each motor's mass lumped half on its axle and half on its frame, without drives.
 fn eu07(offset: f64) -> MultibodyVehicle {
     let (half_pivot, half_base, r0) = (8.55 / 2.0, 3.05 / 2.0, 0.625);
     let motor_half = 1800.0;
@@ -125,20 +124,11 @@ fn eu07(offset: f64) -> MultibodyVehicle {
             ));
         }
     }
-    let drives = (0..4)
-        .map(|j| WheelsetDrive {
-            wheelset: [2, 3, 5, 6][j],
-            frame: if j < 2 { 1 } else { 4 },
-            mounting: MotorMounting::Nose {
-                arm: if j % 2 == 0 { -0.5 } else { 0.5 },
-            },
-        })
-        .collect();
     MultibodyVehicle::new(
         bodies,
         elements,
         contact(r0),
-        drives,
+        Vec::new(),
         Vector3::new(-8.0, 0.0, 1.06),
         false,
     )
