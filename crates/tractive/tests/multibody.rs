@@ -482,7 +482,7 @@ fn in_r600_on_semi_hertzian_patches_the_leading_wheelsets_run_on_their_flanges()
             false => assert!(high == 0.0, "wheelset {j}: flange force up to {high} N"),
         }
     }
-    // 0.35 measured.
+    // 0.37 measured.
     let climb = tractive::sim::summary::Summary::of("r600", 70.0, &sim).peak_flange_climb_ratio;
     assert!(climb > 0.0 && climb < 1.0, "Y/Q over Nadal's limit {climb}");
     let residual = sim.energy.relative_residual();
