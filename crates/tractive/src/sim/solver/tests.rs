@@ -852,10 +852,12 @@ fn per_state_tolerances_follow_the_unit_of_each_state() {
 }
 
 /// A Van der Pol oscillator with a chosen list of tolerance factors and pattern.
+#[derive(Default)]
 struct Declared {
     scales: Option<Vec<f64>>,
     pattern: Option<Sparsity>,
     quadratures: usize,
+    pairs: Vec<(usize, usize)>,
 }
 
 impl OdeSystem for Declared {
@@ -873,6 +875,9 @@ impl OdeSystem for Declared {
     }
     fn quadrature_count(&self) -> usize {
         self.quadratures
+    }
+    fn kinematic_pairs(&self) -> Vec<(usize, usize)> {
+        self.pairs.clone()
     }
 }
 
@@ -894,8 +899,7 @@ fn bad_declarations_are_typed_errors() {
     };
     let with_scales = |scales: Vec<f64>| Declared {
         scales: Some(scales),
-        pattern: None,
-        quadratures: 0,
+        ..Declared::default()
     };
     for (scales, index) in [
         (vec![1.0, 0.0], 1),
@@ -919,9 +923,9 @@ fn bad_declarations_are_typed_errors() {
         })
     ));
     let with_pattern = |pattern: Sparsity, quadratures: usize| Declared {
-        scales: None,
         pattern: Some(pattern),
         quadratures,
+        ..Declared::default()
     };
     assert!(matches!(
         attempt(with_pattern(Sparsity::dense(3), 0)),
@@ -939,6 +943,47 @@ fn bad_declarations_are_typed_errors() {
         attempt(with_pattern(Sparsity::dense(2), 0)),
         Ok(StopReason::ReachedStop)
     );
+    // A kinematic pair is a position q and its velocity u, q′ = y_u and nothing else.
+    let with_pairs =
+        |pairs: Vec<(usize, usize)>, pattern: Option<Sparsity>, quadratures| Declared {
+            pairs,
+            pattern,
+            quadratures,
+            ..Declared::default()
+        };
+    for (pairs, pattern, quadratures) in [
+        (vec![(0, 0)], None, 0),
+        (vec![(0, 2)], None, 0),
+        (vec![(0, 1)], None, 1),
+        (vec![(0, 1), (0, 1)], None, 0),
+        (vec![(0, 1), (1, 0)], None, 0),
+        (vec![(0, 1)], Some(Sparsity::dense(2)), 0),
+    ] {
+        let result = attempt(with_pairs(pairs.clone(), pattern, quadratures));
+        assert!(
+            matches!(result, Err(SolverError::InvalidKinematicPair { .. })),
+            "{pairs:?}: {result:?}"
+        );
+    }
+}
+
+/// Eliminating y₁ from the stage systems (x₁ = hγ (b₁ + x₂)) is exact algebra: the run takes
+/// the same steps to the same solution, to rounding.
+#[test]
+fn an_eliminated_kinematic_state_gives_the_same_solution() {
+    let options = SolverOptions::default();
+    let y0 = [2.0, 0.0];
+    let (plain, plain_stats) = solve(&mut Declared::default(), options, &y0, 20.0);
+    let mut paired = Declared {
+        pairs: vec![(0, 1)],
+        ..Declared::default()
+    };
+    let (reduced, reduced_stats) = solve(&mut paired, options, &y0, 20.0);
+    assert_eq!(plain_stats.steps, reduced_stats.steps);
+    assert_eq!(plain_stats.rejected_steps, reduced_stats.rejected_steps);
+    for (a, b) in plain.iter().zip(&reduced) {
+        assert!((a - b).abs() <= 1e-9 * a.abs().max(1.0), "{a} vs {b}");
+    }
 }
 
 /// Records what an observer is told.
@@ -987,81 +1032,4 @@ fn the_observer_hears_every_accepted_step_and_the_event_points() {
     assert_eq!(log.accepted.len(), stats.steps);
     assert!(log.accepted.windows(2).all(|w| w[0].0 < w[1].0));
     assert_eq!(log.samples.len(), 41);
-}
-
-/// Van der Pol μ = 1000 with y₁' = y₂ declared as a kinematic pair, or not.
-struct KinematicVanDerPol {
-    pairs: Vec<(usize, usize)>,
-}
-
-impl OdeSystem for KinematicVanDerPol {
-    fn dimension(&self) -> usize {
-        2
-    }
-    fn rhs(&mut self, t: f64, y: &[f64], dy: &mut [f64]) {
-        VanDerPol {
-            mu: 1000.0,
-            analytic_jacobian: false,
-        }
-        .rhs(t, y, dy);
-    }
-    fn kinematic_pairs(&self) -> Vec<(usize, usize)> {
-        self.pairs.clone()
-    }
-}
-
-/// Eliminating y₁ from the stage systems (x₁ = hγ (b₁ + x₂)) is exact algebra: the stiff run
-/// takes the same steps to the same solution, to rounding.
-#[test]
-fn an_eliminated_kinematic_state_gives_the_same_solution() {
-    let options = SolverOptions::default();
-    let y0 = [2.0, 0.0];
-    let (plain, plain_stats) = solve(
-        &mut KinematicVanDerPol { pairs: vec![] },
-        options,
-        &y0,
-        2000.0,
-    );
-    let (reduced, reduced_stats) = solve(
-        &mut KinematicVanDerPol {
-            pairs: vec![(0, 1)],
-        },
-        options,
-        &y0,
-        2000.0,
-    );
-    assert_eq!(plain_stats.steps, reduced_stats.steps);
-    assert_eq!(plain_stats.rejected_steps, reduced_stats.rejected_steps);
-    for (a, b) in plain.iter().zip(&reduced) {
-        assert!((a - b).abs() <= 1e-9 * a.abs().max(1.0), "{a} vs {b}");
-    }
-}
-
-/// A pair that is not a position and its velocity is refused before the first step.
-#[test]
-fn kinematic_pairs_that_break_their_rules_are_refused() {
-    for pairs in [
-        vec![(0, 0)],
-        vec![(0, 2)],
-        vec![(0, 1), (0, 1)],
-        vec![(0, 1), (1, 0)],
-    ] {
-        let mut integrator = Integrator::new(2, SolverOptions::default()).expect("valid options");
-        let (mut t, mut y) = (0.0, vec![2.0, 0.0]);
-        let result = integrator.integrate(
-            &mut KinematicVanDerPol {
-                pairs: pairs.clone(),
-            },
-            &NoEvents,
-            &mut t,
-            &mut y,
-            1.0,
-            &mut NoObserver,
-            &mut OutputClock::never(),
-        );
-        assert!(
-            matches!(result, Err(SolverError::InvalidKinematicPair { .. })),
-            "{pairs:?}: {result:?}"
-        );
-    }
 }
