@@ -455,6 +455,41 @@ mod tests {
     }
 
     #[test]
+    fn at_rest_each_nose_carries_the_share_of_its_motors_weight_its_centre_of_gravity_gives() {
+        // About the axle: F_nose · arm = m g · cog_offset, the bearings carry the rest.
+        let s = multibody_scenario();
+        let m = s.vehicle.multibody.as_ref().unwrap();
+        let mut vehicle = from_scenario(&s).unwrap();
+        let state = settle(&mut vehicle, &StraightTrack, 0.0).unwrap();
+        let zeros = vec![0.0; vehicle.drives().len()];
+        let loads = VehicleLoads {
+            drive_torque: &zeros,
+            drive_inertia: &zeros,
+            ..VehicleLoads::default()
+        };
+        let mut out = VehicleEvaluation::default();
+        vehicle.evaluate(&StraightTrack, &state, &loads, &mut out);
+        let weight = 1000.0 * m.motor_mass_t * crate::track::GRAVITY;
+        let share = m.motor.cog_offset_m / m.nose_arm_m;
+        let lift = |name: String| {
+            let e = vehicle.suspensions().iter().position(|e| e.name == name);
+            out.elements[e.unwrap()].force.z
+        };
+        for j in 1..=4 {
+            let (nose, bearings) = (
+                lift(format!("motor nose {j}")),
+                lift(format!("motor bearings {j}")),
+            );
+            assert!(
+                (nose / (share * weight) - 1.0).abs() < 1e-6,
+                "motor {j}: nose {nose:.1} N, expected {:.1} N",
+                share * weight
+            );
+            assert!(((nose + bearings) / weight - 1.0).abs() < 1e-6);
+        }
+    }
+
+    #[test]
     fn the_bodies_carry_the_names_the_scenario_lists() {
         let s = multibody_scenario();
         let vehicle = from_scenario(&s).unwrap();
