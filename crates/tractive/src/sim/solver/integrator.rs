@@ -133,7 +133,7 @@ impl Integrator {
             structure: Structure::new(n, &options),
             factored_h_gamma: 0.0,
             lu: DenseLu::new(n),
-            reduction: KinematicReduction::new(n, &[]),
+            reduction: KinematicReduction::new(n, &[], None),
             stages: vec![0.0; STAGES * n],
             f0: vec![0.0; n],
             f1: vec![0.0; n],
@@ -162,16 +162,14 @@ impl Integrator {
     /// Takes the system's declared structure for this call, and sizes the LU for its
     /// quadratures and kinematic pairs.
     fn learn_structure(&mut self, system: &impl OdeSystem) -> Result<(), SolverError> {
-        let (quadratures, kinematic) = (
-            self.structure.quadratures,
-            std::mem::take(&mut self.structure.kinematic),
-        );
         self.structure.learn(system, &self.options)?;
         // The pattern may have changed with the system's model.
         self.jac_zero_outside_pattern = false;
-        if self.structure.quadratures != quadratures || self.structure.kinematic != kinematic {
-            let m = self.n - self.structure.quadratures;
-            self.reduction = KinematicReduction::new(m, &self.structure.kinematic);
+        let m = self.n - self.structure.quadratures;
+        let structure = &self.structure;
+        self.reduction =
+            KinematicReduction::new(m, &structure.kinematic, structure.declared_pattern());
+        if self.lu.dimension() != self.reduction.size() {
             self.lu = DenseLu::new(self.reduction.size());
         }
         Ok(())

@@ -11,6 +11,7 @@
 //! cost falls to an eighth. Without pairs the reduced system is the whole one, entry for entry.
 
 use super::lu::{DenseLu, Singular};
+use super::sparsity::Sparsity;
 
 /// The states kept in the stage systems of the leading m (non-quadrature) states, and how the
 /// eliminated ones follow from them.
@@ -20,6 +21,8 @@ pub(crate) struct KinematicReduction {
     pairs: Vec<(usize, usize)>,
     /// Index among the kept states of each pair's u.
     velocity_columns: Vec<usize>,
+    /// For each pair, the kept rows r (index among the kept, state) whose J_rq may be non-zero.
+    coupled_rows: Vec<Vec<(usize, usize)>>,
     /// The kept states, in state order.
     kept: Vec<usize>,
     /// Right-hand side and solution of the reduced system.
@@ -28,8 +31,8 @@ pub(crate) struct KinematicReduction {
 
 impl KinematicReduction {
     /// The reduction of m states by `pairs`, each q and u below m, each q once, no u a q (the
-    /// caller checks these).
-    pub(crate) fn new(m: usize, pairs: &[(usize, usize)]) -> Self {
+    /// caller checks these); with the declared `pattern`, J_rq is taken as zero outside it.
+    pub(crate) fn new(m: usize, pairs: &[(usize, usize)], pattern: Option<&Sparsity>) -> Self {
         let mut eliminated = vec![false; m];
         for &(q, _) in pairs {
             eliminated[q] = true;
@@ -39,9 +42,28 @@ impl KinematicReduction {
         for (i, &k) in kept.iter().enumerate() {
             reduced_index[k] = i;
         }
+        let coupled_rows = pairs
+            .iter()
+            .map(|&(q, _)| {
+                let kept_row = |&r: &usize| r < m && !eliminated[r];
+                match pattern {
+                    Some(p) => p
+                        .rows_of(q)
+                        .iter()
+                        .filter(|r| kept_row(r))
+                        .copied()
+                        .collect(),
+                    None => kept.clone(),
+                }
+                .into_iter()
+                .map(|r| (reduced_index[r], r))
+                .collect()
+            })
+            .collect();
         Self {
             pairs: pairs.to_vec(),
             velocity_columns: pairs.iter().map(|&(_, u)| reduced_index[u]).collect(),
+            coupled_rows,
             reduced: vec![0.0; kept.len()],
             kept,
         }
@@ -70,11 +92,16 @@ impl KinematicReduction {
             }
             column[ci] += diagonal;
         }
-        for (&(q, _), &cu) in self.pairs.iter().zip(&self.velocity_columns) {
+        for ((&(q, _), &cu), rows) in self
+            .pairs
+            .iter()
+            .zip(&self.velocity_columns)
+            .zip(&self.coupled_rows)
+        {
             let source = &jac[q * n..(q + 1) * n];
             let column = &mut matrix[cu * k..(cu + 1) * k];
-            for (entry, &r) in column.iter_mut().zip(&self.kept) {
-                *entry -= h_gamma * source[r];
+            for &(ri, r) in rows {
+                column[ri] -= h_gamma * source[r];
             }
         }
         lu.factorize()
@@ -93,14 +120,14 @@ impl KinematicReduction {
         for (z, &r) in self.reduced.iter_mut().zip(&self.kept) {
             *z = dynamic[r];
         }
-        for &(q, _) in &self.pairs {
+        for (&(q, _), rows) in self.pairs.iter().zip(&self.coupled_rows) {
             let b_q = dynamic[q];
             if b_q == 0.0 {
                 continue;
             }
             let source = &jac[q * n..(q + 1) * n];
-            for (z, &r) in self.reduced.iter_mut().zip(&self.kept) {
-                *z += h_gamma * source[r] * b_q;
+            for &(ri, r) in rows {
+                self.reduced[ri] += h_gamma * source[r] * b_q;
             }
         }
         lu.solve(&mut self.reduced);
@@ -146,7 +173,7 @@ mod tests {
         whole.factorize().unwrap();
         let mut expected = b;
         whole.solve(&mut expected);
-        let mut reduction = KinematicReduction::new(n, &[(0, 3), (2, 5)]);
+        let mut reduction = KinematicReduction::new(n, &[(0, 3), (2, 5)], None);
         assert_eq!(reduction.size(), 4);
         let mut lu = DenseLu::new(reduction.size());
         reduction.factorize(&jac, n, h_gamma, &mut lu).unwrap();

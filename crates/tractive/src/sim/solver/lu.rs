@@ -27,6 +27,11 @@ impl DenseLu {
         }
     }
 
+    /// Dimension n of the matrices it factorises.
+    pub(crate) fn dimension(&self) -> usize {
+        self.n
+    }
+
     /// The column-major matrix to be factorised; fill it, then call `factorize`.
     pub(crate) fn matrix_mut(&mut self) -> &mut [f64] {
         &mut self.factors

@@ -107,6 +107,11 @@ impl Structure {
         Ok(())
     }
 
+    /// The sparsity pattern the system declared, analytic entries included, if any.
+    pub(crate) fn declared_pattern(&self) -> Option<&Sparsity> {
+        self.declared.as_ref().map(|(pattern, _)| pattern)
+    }
+
     /// The kinematic pairs' rules: q and u leading states and different, each q once, no u a
     /// q, and row q of a declared `pattern` the one entry u.
     fn check_kinematic(&self, n: usize, pattern: Option<&Sparsity>) -> Result<(), SolverError> {
