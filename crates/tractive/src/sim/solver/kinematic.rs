@@ -158,32 +158,46 @@ mod tests {
         jac
     }
 
+    /// With J dense, or sparse with its pattern declared, the reduced solve gives the whole
+    /// system's solution.
     #[test]
     fn the_reduced_solve_gives_the_whole_systems_solution() {
         let (n, h_gamma) = (6, 0.05);
         let jac = jacobian();
         let b = [1.0, -2.0, 0.5, 3.0, -1.5, 2.5];
-        let mut whole = DenseLu::new(n);
-        whole
-            .matrix_mut()
-            .iter_mut()
-            .zip(&jac)
-            .for_each(|(a, j)| *a = -j);
-        (0..n).for_each(|k| whole.matrix_mut()[k * n + k] += 1.0 / h_gamma);
-        whole.factorize().unwrap();
-        let mut expected = b;
-        whole.solve(&mut expected);
-        let mut reduction = KinematicReduction::new(n, &[(0, 3), (2, 5)], None);
-        assert_eq!(reduction.size(), 4);
-        let mut lu = DenseLu::new(reduction.size());
-        reduction.factorize(&jac, n, h_gamma, &mut lu).unwrap();
-        let mut x = b;
-        reduction.solve(&lu, &jac, n, h_gamma, &mut x);
-        for (a, e) in x.iter().zip(&expected) {
-            assert!(
-                (a - e).abs() < 1e-12 * e.abs().max(1.0),
-                "{x:?} vs {expected:?}"
-            );
+        // The same J without the positions' couplings to rows 1 and 4, and its pattern.
+        let mut sparse = jac.clone();
+        let mut pattern = Sparsity::new(n);
+        for c in 0..n {
+            for r in 0..n {
+                if [0, 2].contains(&c) && [1, 4].contains(&r) {
+                    sparse[c * n + r] = 0.0;
+                }
+                if sparse[c * n + r] != 0.0 {
+                    pattern.add(r, c);
+                }
+            }
+        }
+        for (jac, pattern) in [(&jac, None), (&sparse, Some(&pattern))] {
+            let mut whole = DenseLu::new(n);
+            let matrix = whole.matrix_mut();
+            matrix.iter_mut().zip(jac).for_each(|(a, j)| *a = -j);
+            (0..n).for_each(|k| matrix[k * n + k] += 1.0 / h_gamma);
+            whole.factorize().unwrap();
+            let mut expected = b;
+            whole.solve(&mut expected);
+            let mut reduction = KinematicReduction::new(n, &[(0, 3), (2, 5)], pattern);
+            assert_eq!(reduction.size(), 4);
+            let mut lu = DenseLu::new(reduction.size());
+            reduction.factorize(jac, n, h_gamma, &mut lu).unwrap();
+            let mut x = b;
+            reduction.solve(&lu, jac, n, h_gamma, &mut x);
+            for (a, e) in x.iter().zip(&expected) {
+                assert!(
+                    (a - e).abs() < 1e-12 * e.abs().max(1.0),
+                    "{x:?} vs {expected:?}"
+                );
+            }
         }
     }
 }
