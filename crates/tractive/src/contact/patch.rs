@@ -98,12 +98,11 @@ impl WheelsetContactModel<'_> {
         if point.penetration <= 0.0 {
             return PatchLoad::Unloaded;
         }
-        let (curv_a, curv_b) = point.curvatures.relative();
-        let loaded = normal_force
-            .map_or_else(|| point.hertz_force(&self.material).map(|(n, _)| n), Ok)
-            .and_then(|n| {
-                HertzEllipse::from_curvatures(curv_a, curv_b, n, &self.material).map(|e| (n, e))
-            });
+        // One shape for both Hertz's force and the ellipse under it.
+        let loaded = point.hertz_shape(&self.material).and_then(|shape| {
+            let n = normal_force.unwrap_or_else(|| shape.force_and_stiffness(point.penetration).0);
+            shape.ellipse(n).map(|e| (n, e))
+        });
         let (normal_force, ellipse) = match loaded {
             Ok(ok) => ok,
             Err(e) => return PatchLoad::NonHertzian(e),

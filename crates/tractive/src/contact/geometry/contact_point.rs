@@ -1,6 +1,6 @@
 //! The wheelset pose and the contact points found for it.
 
-use crate::contact::normal::hertz::{hertz_constant, HertzError};
+use crate::contact::normal::hertz::{HertzError, HertzShape};
 use crate::contact::normal::Material;
 
 /// Wheelset position relative to the track centre line (track axes x forward, y left, z up).
@@ -122,10 +122,15 @@ impl ContactPoint {
         if self.penetration <= 0.0 {
             return Ok((0.0, 0.0));
         }
+        Ok(self
+            .hertz_shape(material)?
+            .force_and_stiffness(self.penetration))
+    }
+
+    /// Hertz shape of the point's principal relative curvatures A, B (1/m) (Hertz 1882).
+    pub fn hertz_shape(&self, material: &Material) -> Result<HertzShape, HertzError> {
         let (curv_a, curv_b) = self.curvatures.relative();
-        let k = hertz_constant(curv_a, curv_b, material)?;
-        let root = self.penetration.sqrt();
-        Ok((k * self.penetration * root, 1.5 * k * root))
+        HertzShape::new(curv_a, curv_b, material)
     }
 }
 

@@ -206,26 +206,55 @@ fn length_scale(normal_force: f64, curv_sum: f64, contact_modulus: f64) -> f64 {
     (3.0 * normal_force / (4.0 * contact_modulus * curv_sum)).cbrt()
 }
 
-impl HertzEllipse {
-    /// Hertz ellipse from the principal relative curvatures A (x), B (y) in 1/m and force N ≥ 0 (N).
+/// A Hertz contact before its force: the validated curvatures' sum, the contact modulus and the
+/// ellipse's shape, its axis ratio solved once for the stiffness and the ellipse under any force.
+#[derive(Debug, Clone, Copy)]
+pub struct HertzShape {
+    /// Sum of the principal relative curvatures A + B (1/m).
+    curv_sum: f64,
+    /// Contact modulus E* (Pa).
+    contact_modulus: f64,
+    /// Axis coefficients and K(e) of the ellipse.
+    shape: EllipseShape,
+}
+
+impl HertzShape {
+    /// Shape of the contact of curvatures A (x), B (y) in 1/m: B/A = (E/k'² − K)/(K − E) solved
+    /// for the axis ratio k' (Hertz 1882); errors for non-Hertzian input or invalid material.
+    pub fn new(curv_a: f64, curv_b: f64, material: &Material) -> Result<HertzShape, HertzError> {
+        validate_material(material)?;
+        validate_curvatures(curv_a, curv_b)?;
+        Ok(HertzShape {
+            curv_sum: curv_a + curv_b,
+            contact_modulus: material.contact_modulus(),
+            shape: EllipseShape::from_curvatures(curv_a, curv_b)?,
+        })
+    }
+
+    /// Hertz constant K_H = δ₁^(−3/2), δ₁ the approach under 1 N (Hertz 1882) (N/m^1.5).
+    pub fn hertz_constant(&self) -> f64 {
+        let c0_unit = length_scale(1.0, self.curv_sum, self.contact_modulus);
+        let approach_unit = self.shape.approach(1.0, c0_unit, self.contact_modulus);
+        approach_unit.powf(-1.5)
+    }
+
+    /// Force N = K_H δ^(3/2) and stiffness dN/dδ = (3/2) K_H δ^(1/2) at δ ≥ 0 (m) (N, N/m).
+    pub fn force_and_stiffness(&self, approach: f64) -> (f64, f64) {
+        let k = self.hertz_constant();
+        let root = approach.sqrt();
+        (k * approach * root, 1.5 * k * root)
+    }
+
+    /// Ellipse under force N ≥ 0 (N): a = m·c₀, b = n·c₀, δ, p₀ = 3N/(2πab) (m, m, m, Pa).
     ///
     /// A zero force gives a zero-size ellipse (a = b = δ = p₀ = 0, m and n still the shape);
     /// a negative force is an error: the normal contact cannot pull.
-    pub fn from_curvatures(
-        curv_a: f64,
-        curv_b: f64,
-        normal_force: f64,
-        material: &Material,
-    ) -> Result<HertzEllipse, HertzError> {
-        validate_material(material)?;
-        validate_curvatures(curv_a, curv_b)?;
+    pub fn ellipse(&self, normal_force: f64) -> Result<HertzEllipse, HertzError> {
         if normal_force.is_nan() || normal_force < 0.0 || normal_force.is_infinite() {
             return Err(HertzError::InvalidNormalForce(normal_force));
         }
-        let shape = EllipseShape::from_curvatures(curv_a, curv_b)?;
-        let contact_modulus = material.contact_modulus();
-        let c0 = length_scale(normal_force, curv_a + curv_b, contact_modulus);
-        let (m, n) = shape.coefficients();
+        let c0 = length_scale(normal_force, self.curv_sum, self.contact_modulus);
+        let (m, n) = self.shape.coefficients();
         let a = m * c0;
         let b = n * c0;
         let max_pressure = if normal_force > 0.0 {
@@ -236,11 +265,25 @@ impl HertzEllipse {
         Ok(HertzEllipse {
             a,
             b,
-            approach: shape.approach(normal_force, c0, contact_modulus),
+            approach: self.shape.approach(normal_force, c0, self.contact_modulus),
             max_pressure,
             m,
             n,
         })
+    }
+}
+
+impl HertzEllipse {
+    /// Hertz ellipse from the principal relative curvatures A (x), B (y) in 1/m and force N ≥ 0 (N).
+    ///
+    /// The shape is solved anew; with several forces on one contact use [`HertzShape::ellipse`].
+    pub fn from_curvatures(
+        curv_a: f64,
+        curv_b: f64,
+        normal_force: f64,
+        material: &Material,
+    ) -> Result<HertzEllipse, HertzError> {
+        HertzShape::new(curv_a, curv_b, material)?.ellipse(normal_force)
     }
 
     /// Hertz ellipse of a wheel on a straight rail from radii (m) and normal force (N).
@@ -290,13 +333,7 @@ fn curvatures_from_radii(
 
 /// Hertz constant K_H of N = K_H·δ^(3/2) for curvatures A, B (1/m) (Hertz 1882) (N/m^1.5).
 pub fn hertz_constant(curv_a: f64, curv_b: f64, material: &Material) -> Result<f64, HertzError> {
-    validate_material(material)?;
-    validate_curvatures(curv_a, curv_b)?;
-    let shape = EllipseShape::from_curvatures(curv_a, curv_b)?;
-    let contact_modulus = material.contact_modulus();
-    let c0_unit = length_scale(1.0, curv_a + curv_b, contact_modulus);
-    let approach_unit = shape.approach(1.0, c0_unit, contact_modulus);
-    Ok(approach_unit.powf(-1.5))
+    HertzShape::new(curv_a, curv_b, material).map(|shape| shape.hertz_constant())
 }
 
 #[cfg(test)]

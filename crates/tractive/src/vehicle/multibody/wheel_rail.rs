@@ -359,7 +359,7 @@ impl WheelRail {
         let mut moment = Vector3::zeros();
         let mut lead = (f64::NEG_INFINITY, f64::NEG_INFINITY);
         for point in points {
-            let evaluation = model.evaluate(point, Some(self.normal_force(point)));
+            let evaluation = model.evaluate(point, None);
             let creepage = evaluation.kinematics.creepage;
             let mut semi_axes = [0.0; 2];
             let mut normal_force = 0.0;
@@ -455,11 +455,6 @@ impl WheelRail {
             }
         }
         Ok((wheel, moment))
-    }
-
-    /// Hertz's N = K_H δ^(3/2) of the point (N; zero for a gap or a non-Hertzian point).
-    fn normal_force(&self, point: &ContactPoint) -> f64 {
-        point.hertz_force(&self.material).map_or(0.0, |(n, _)| n)
     }
 
     /// The contact point of wheel `k` at the table's sample, on the wheel in `pose`, with its
