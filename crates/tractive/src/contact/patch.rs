@@ -9,6 +9,7 @@ use nalgebra::Vector3;
 
 use crate::contact::geometry::{ContactPoint, WheelsetPose};
 use crate::contact::kinematics::{ContactKinematics, WheelsetVelocity};
+use crate::contact::normal::hertz::{HertzShape, HertzShapeMemo};
 use crate::contact::normal::{HertzEllipse, HertzError, Material};
 use crate::contact::tangential::{ContactPatch, CreepForceLaw, CreepForces};
 
@@ -76,30 +77,55 @@ impl WheelsetContactModel<'_> {
     /// Evaluates `point` carrying `normal_force` (N), or Hertz's N = K_H δ^(3/2) of its
     /// penetration when `None`; creep forces F = law(patch, ξ, η, φ, V_ref) (N, N, N·m).
     pub fn evaluate(&self, point: &ContactPoint, normal_force: Option<f64>) -> PatchEvaluation {
-        let kinematics = ContactKinematics::at(
+        let kinematics = self.kinematics(point);
+        let shape = || point.hertz_shape(&self.material);
+        PatchEvaluation {
+            kinematics,
+            load: self.load(point, normal_force, shape, &kinematics),
+        }
+    }
+
+    /// [`Self::evaluate`] of `point` carrying Hertz's N = K_H δ^(3/2) (N), its Hertz shape
+    /// taken from `shapes` when it was solved there before.
+    pub fn evaluate_memoised(
+        &self,
+        point: &ContactPoint,
+        shapes: &mut HertzShapeMemo,
+    ) -> PatchEvaluation {
+        let kinematics = self.kinematics(point);
+        let (curv_a, curv_b) = point.curvatures.relative();
+        let shape = || shapes.shape(curv_a, curv_b, &self.material);
+        PatchEvaluation {
+            kinematics,
+            load: self.load(point, None, shape, &kinematics),
+        }
+    }
+
+    /// Contact frame, slip and creepages of `point` on the moving wheelset.
+    fn kinematics(&self, point: &ContactPoint) -> ContactKinematics {
+        ContactKinematics::at(
             point,
             &self.pose,
             self.nominal_radius,
             &self.velocity,
             self.regularisation_speed,
-        );
-        PatchEvaluation {
-            kinematics,
-            load: self.load(point, normal_force, &kinematics),
-        }
+        )
     }
 
+    /// Load of `point` under `normal_force` or Hertz's N = K_H δ^(3/2) (N), the Hertz shape
+    /// from `shape` (solved only for a penetrating point), creep forces at `kinematics`.
     fn load(
         &self,
         point: &ContactPoint,
         normal_force: Option<f64>,
+        shape: impl FnOnce() -> Result<HertzShape, HertzError>,
         kinematics: &ContactKinematics,
     ) -> PatchLoad {
         if point.penetration <= 0.0 {
             return PatchLoad::Unloaded;
         }
         // One shape for both Hertz's force and the ellipse under it.
-        let loaded = point.hertz_shape(&self.material).and_then(|shape| {
+        let loaded = shape().and_then(|shape| {
             let n = normal_force.unwrap_or_else(|| shape.force_and_stiffness(point.penetration).0);
             shape.ellipse(n).map(|e| (n, e))
         });
@@ -169,6 +195,20 @@ mod tests {
         assert!((patch.ellipse.approach / p.penetration - 1.0).abs() < 1e-9);
         assert!(patch.wrench.creep_force.norm() < 1e-6);
         assert!((patch.wrench.force.z - patch.normal_force).abs() < 1e-6);
+    }
+
+    #[test]
+    fn memoised_evaluation_is_the_evaluation_with_hertz_force() {
+        let mut shapes = HertzShapeMemo::default();
+        let mut hollow = point_below_axle(Side::Left, 0.2, R0);
+        hollow.curvatures.wheel_transverse = -8.0;
+        hollow.curvatures.rail_transverse = 3.0;
+        let points = [point_below_axle(Side::Right, 0.1, R0), hollow];
+        // Twice: solved the first time, from the memo the second.
+        for p in points.iter().chain(&points) {
+            let m = model(0.99);
+            assert_eq!(m.evaluate_memoised(p, &mut shapes), m.evaluate(p, None));
+        }
     }
 
     #[test]

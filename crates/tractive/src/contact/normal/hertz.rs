@@ -273,6 +273,45 @@ impl HertzShape {
     }
 }
 
+/// Distinct contacts whose shapes a [`HertzShapeMemo`] keeps: both wheels of four wheelsets.
+const MEMO_ENTRIES: usize = 8;
+
+/// The shapes of the last few distinct contacts, each under the exact bits of its curvatures
+/// and material: the shape is a pure function of these, so a repeat returns the very shape the
+/// solve would give, and a contact that keeps its curvatures skips the solve.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct HertzShapeMemo {
+    /// Bits of (A, B, G, ν) and the shape solved for them.
+    entries: [Option<([u64; 4], HertzShape)>; MEMO_ENTRIES],
+    /// The entry the next new contact replaces (the oldest).
+    next: usize,
+}
+
+impl HertzShapeMemo {
+    /// [`HertzShape::new`] of curvatures A, B (1/m) and `material`, kept for a repeat (Hertz 1882).
+    pub fn shape(
+        &mut self,
+        curv_a: f64,
+        curv_b: f64,
+        material: &Material,
+    ) -> Result<HertzShape, HertzError> {
+        let key = [
+            curv_a.to_bits(),
+            curv_b.to_bits(),
+            material.shear_modulus.to_bits(),
+            material.poisson_ratio.to_bits(),
+        ];
+        let kept = self.entries.iter().flatten().find(|(bits, _)| *bits == key);
+        if let Some((_, shape)) = kept {
+            return Ok(*shape);
+        }
+        let shape = HertzShape::new(curv_a, curv_b, material)?;
+        self.entries[self.next] = Some((key, shape));
+        self.next = (self.next + 1) % MEMO_ENTRIES;
+        Ok(shape)
+    }
+}
+
 impl HertzEllipse {
     /// Hertz ellipse from the principal relative curvatures A (x), B (y) in 1/m and force N ≥ 0 (N).
     ///
@@ -467,6 +506,32 @@ mod tests {
         let e = HertzEllipse::from_curvatures(1.0, 3.0, 0.0, &Material::steel()).unwrap();
         assert_eq!((e.a, e.b, e.approach, e.max_pressure), (0.0, 0.0, 0.0, 0.0));
         assert!((e.m / 1.486 - 1.0).abs() < 0.005);
+    }
+
+    #[test]
+    fn memo_returns_the_solved_shape_of_exactly_these_curvatures_and_material() {
+        let steel = Material::steel();
+        let softer = Material {
+            shear_modulus: 0.5 * steel.shear_modulus,
+            ..steel
+        };
+        let mut memo = HertzShapeMemo::default();
+        // More distinct contacts than entries, then each again: old ones are solved anew.
+        for round in 0..2 {
+            for k in 0..=MEMO_ENTRIES {
+                let curv_b = 1.5 + k as f64;
+                for material in [steel, softer] {
+                    let kept = memo.shape(0.8, curv_b, &material).unwrap();
+                    let solved = HertzShape::new(0.8, curv_b, &material).unwrap();
+                    assert_eq!(kept.ellipse(9.0e4), solved.ellipse(9.0e4), "round {round}");
+                    assert_eq!(kept.hertz_constant(), solved.hertz_constant());
+                }
+            }
+        }
+        assert!(matches!(
+            memo.shape(0.8, -1.0, &steel),
+            Err(HertzError::NonHertzian { .. })
+        ));
     }
 
     #[test]

@@ -27,6 +27,7 @@
 //! tread carries its load over its whole width with the contact angle turning across it; its
 //! creep forces from the law's strip forces at the reference point.
 
+use std::cell::Cell;
 use std::rc::Rc;
 
 use nalgebra::Vector3;
@@ -37,6 +38,7 @@ use crate::contact::geometry::{
 };
 use crate::contact::kinematics::{axle_direction, wheelset_centre, WheelsetVelocity};
 use crate::contact::non_elliptic::wheel_patches;
+use crate::contact::normal::hertz::HertzShapeMemo;
 use crate::contact::normal::Material;
 use crate::contact::patch::{PatchLoad, WheelsetContactModel};
 use crate::contact::tangential::choice::{CreepLawChoice, CreepLawError};
@@ -61,6 +63,8 @@ pub struct WheelRail {
     nadal_limit: Option<f64>,
 
     regularisation_speed: f64,
+    /// The Hertz shapes of the latest contact points, for points whose curvatures repeat.
+    hertz_shapes: Cell<HertzShapeMemo>,
 }
 
 impl std::fmt::Debug for WheelRail {
@@ -162,6 +166,7 @@ impl WheelRail {
             law: Rc::from(law),
             nadal_limit,
             regularisation_speed,
+            hertz_shapes: Cell::default(),
         })
     }
 
@@ -358,8 +363,9 @@ impl WheelRail {
         let mut wheel = WheelForce::default();
         let mut moment = Vector3::zeros();
         let mut lead = (f64::NEG_INFINITY, f64::NEG_INFINITY);
+        let mut shapes = self.hertz_shapes.take();
         for point in points {
-            let evaluation = model.evaluate(point, None);
+            let evaluation = model.evaluate_memoised(point, &mut shapes);
             let creepage = evaluation.kinematics.creepage;
             let mut semi_axes = [0.0; 2];
             let mut normal_force = 0.0;
@@ -392,6 +398,7 @@ impl WheelRail {
                 wheel.creepage = creepage;
             }
         }
+        self.hertz_shapes.set(shapes);
         (wheel, moment)
     }
 
