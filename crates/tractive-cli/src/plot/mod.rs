@@ -107,12 +107,36 @@ pub fn write_figure_set(
     out_dir: &Path,
 ) -> Result<Vec<PathBuf>, PlotError> {
     prepare(out_dir)?;
+    let figures: Vec<(&str, Figure)> = specs
+        .iter()
+        .filter_map(|spec| Some((spec.stem, Figure::gather(spec, runs)?)))
+        .collect();
+    // The figures are independent: each of the machine's cores draws every k-th of them.
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let threads = cores.clamp(1, figures.len().max(1));
+    let mut drawn: Vec<(usize, Result<Vec<PathBuf>, PlotError>)> = std::thread::scope(|scope| {
+        let figures = &figures;
+        let workers: Vec<_> = (0..threads)
+            .map(|first| {
+                scope.spawn(move || {
+                    let mine = figures.iter().enumerate().skip(first).step_by(threads);
+                    mine.map(|(i, (stem, figure))| (i, write_drawing(figure, out_dir, stem)))
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        workers
+            .into_iter()
+            .flat_map(|w| {
+                w.join()
+                    .unwrap_or_else(|panic| std::panic::resume_unwind(panic))
+            })
+            .collect()
+    });
+    drawn.sort_by_key(|(i, _)| *i);
     let mut written = Vec::new();
-    for spec in specs {
-        let Some(figure) = Figure::gather(spec, runs) else {
-            continue;
-        };
-        written.extend(write_drawing(&figure, out_dir, spec.stem)?);
+    for (_, paths) in drawn {
+        written.extend(paths?);
     }
     Ok(written)
 }
