@@ -438,8 +438,12 @@ mod tests {
         listed
     }
 
-    /// Body accelerations of `vehicle` settled at rest, then displaced by `shift`.
-    fn accelerations(s: &Scenario, shift: impl Fn(&mut VehicleState)) -> Vec<[f64; 6]> {
+    /// The vehicle of `s` settled at rest, displaced by `shift` and evaluated there without
+    /// drive torques.
+    fn evaluated(
+        s: &Scenario,
+        shift: impl Fn(&mut VehicleState),
+    ) -> (MultibodyVehicle, VehicleEvaluation) {
         let mut vehicle = from_scenario(s).unwrap();
         let mut state = settle(&mut vehicle, &StraightTrack, 0.0).unwrap();
         shift(&mut state);
@@ -451,7 +455,12 @@ mod tests {
         };
         let mut out = VehicleEvaluation::default();
         vehicle.evaluate(&StraightTrack, &state, &loads, &mut out);
-        out.rates.iter().map(|r| r.u).collect()
+        (vehicle, out)
+    }
+
+    /// Body accelerations of `vehicle` settled at rest, then displaced by `shift`.
+    fn accelerations(s: &Scenario, shift: impl Fn(&mut VehicleState)) -> Vec<[f64; 6]> {
+        evaluated(s, shift).1.rates.iter().map(|r| r.u).collect()
     }
 
     #[test]
@@ -459,16 +468,7 @@ mod tests {
         // About the axle: F_nose · arm = m g · cog_offset, the bearings carry the rest.
         let s = multibody_scenario();
         let m = s.vehicle.multibody.as_ref().unwrap();
-        let mut vehicle = from_scenario(&s).unwrap();
-        let state = settle(&mut vehicle, &StraightTrack, 0.0).unwrap();
-        let zeros = vec![0.0; vehicle.drives().len()];
-        let loads = VehicleLoads {
-            drive_torque: &zeros,
-            drive_inertia: &zeros,
-            ..VehicleLoads::default()
-        };
-        let mut out = VehicleEvaluation::default();
-        vehicle.evaluate(&StraightTrack, &state, &loads, &mut out);
+        let (vehicle, out) = evaluated(&s, |_| {});
         let weight = 1000.0 * m.motor_mass_t * crate::track::GRAVITY;
         let share = m.motor.cog_offset_m / m.nose_arm_m;
         let lift = |name: String| {
