@@ -558,7 +558,7 @@ pub(super) fn check(s: &Scenario) -> Vec<ScenarioIssue> {
     let mass_t = s.locomotive.mass_t;
     c.positive_within("locomotive.mass_t", mass_t, 1.0e3, &LOCOMOTIVE_MASS);
     let wheelsets = s.locomotive.wheelsets;
-    if !(2..=12).contains(&wheelsets) || wheelsets % 2 != 0 {
+    if !wheelsets_allowed(wheelsets) {
         c.fail(
             "locomotive.wheelsets",
             "must be an even number from 2 to 12 (two equal groups of motors)",
@@ -1064,6 +1064,12 @@ fn check_control(c: &mut Checker, s: &Scenario) {
     }
 }
 
+/// Whether a locomotive may have `wheelsets` wheelsets: an even number from 2 to 12, two
+/// equal groups of motors.
+pub(super) fn wheelsets_allowed(wheelsets: usize) -> bool {
+    (2..=12).contains(&wheelsets) && wheelsets % 2 == 0
+}
+
 #[cfg(test)]
 mod tests {
     use crate::scenario::{Scenario, ScenarioError};
@@ -1275,6 +1281,14 @@ mod tests {
                 ""
             );
         }
+        // The multibody vehicle's bodies are not listed for a count that is refused (listing
+        // them overflowed, a fuzz case).
+        let huge = i64::MAX;
+        let msg = issues_of(&format!("[locomotive]\nwheelsets = {huge}"));
+        assert!(
+            msg.contains(&format!("locomotive.wheelsets: {rule}, got {huge}")),
+            "{msg}"
+        );
     }
 
     #[test]

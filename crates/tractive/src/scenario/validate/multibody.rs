@@ -226,10 +226,14 @@ fn check_motors(c: &mut Checker, m: &MultibodyVehicleData, powered: bool) {
 /// The listed elements: bodies that exist and differ, finite non-negative coefficients, and
 /// something to act with.
 fn check_elements(c: &mut Checker, m: &MultibodyVehicleData, wheelsets: usize) {
-    let names = m.body_names(wheelsets);
+    // With a wheelset count that is refused the bodies are unknown: no names to check.
+    let names = super::wheelsets_allowed(wheelsets).then(|| m.body_names(wheelsets));
     for (i, e) in m.elements.iter().enumerate() {
         let p = format!("vehicle.multibody.elements[{i}]");
         for (k, name) in e.between.iter().enumerate() {
+            let Some(names) = &names else {
+                break;
+            };
             if !names.contains(name) {
                 c.fail(
                     &format!("{p}.between[{k}]"),
