@@ -1269,6 +1269,17 @@ mod tests {
     }
 
     #[test]
+    fn a_coupler_far_above_the_rail_is_refused() {
+        // At 16 m the drawbar's pull lifts the front of the vehicle off its rails (a fuzz case).
+        let msg = issues_of("[vehicle.multibody]\ncoupler_height_m = 16.0");
+        assert_eq!(
+            msg,
+            "vehicle.multibody.coupler_height_m: coupler height must be in (0, 3] m (buffers and \
+             couplers stand about 1.06 m above the rail), got 16"
+        );
+    }
+
+    #[test]
     fn odd_or_out_of_range_wheelset_counts_are_rejected() {
         let rule = "must be an even number from 2 to 12 (two equal groups of motors)";
         for n in [0, 3, 14] {

@@ -1,7 +1,17 @@
 //! The rules of the multibody vehicle's data (`vehicle.multibody`, `vehicle.held_speed_kmh`).
 
-use super::Checker;
+use super::{Checker, Limit};
 use crate::scenario::{MultibodyVehicleData, Scenario};
+
+/// Height of the coupler above the rail: (0, 3] m.
+const COUPLER_HEIGHT: Limit = Limit {
+    quantity: "coupler height",
+    min: 0.0,
+    min_allowed: false,
+    max: 3.0,
+    display_unit: ("m", 1.0),
+    reason: "buffers and couplers stand about 1.06 m above the rail",
+};
 
 /// The multibody vehicle's data, read only with `vehicle.model = "multibody"`.
 pub(super) fn check(c: &mut Checker, s: &Scenario) {
@@ -66,7 +76,12 @@ pub(super) fn check(c: &mut Checker, s: &Scenario) {
     }
     check_motors(c, m, s.vehicle.held_speed_kmh.is_none());
     c.positive(&format!("{p}.bogie_wheelbase_m"), m.bogie_wheelbase_m);
-    c.positive(&format!("{p}.coupler_height_m"), m.coupler_height_m);
+    c.positive_within(
+        &format!("{p}.coupler_height_m"),
+        m.coupler_height_m,
+        1.0,
+        &COUPLER_HEIGHT,
+    );
     c.non_negative(&format!("{p}.coupler_distance_m"), m.coupler_distance_m);
     if c.finite(&format!("{p}.pivot_distance_m"), m.pivot_distance_m)
         && m.pivot_distance_m <= m.bogie_wheelbase_m
