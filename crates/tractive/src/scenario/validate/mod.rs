@@ -1269,6 +1269,25 @@ mod tests {
     }
 
     #[test]
+    fn multibody_values_far_beyond_any_vehicle_are_refused_with_their_paths() {
+        // Fuzz cases: each ran to its end with an energy imbalance.
+        let msg = issues_of(
+            "[vehicle.multibody.wheelset]\ninertia_kgm2 = [1.0e135, 230.0, 1200.0]\n\
+             [vehicle.multibody.primary]\nlateral_semi_spacing_m = 852.0\n\
+             [vehicle.multibody.secondary]\ndamping_n_s_per_m = [0.0, 30.0e3, 4.0e16]\n",
+        );
+        for expected in [
+            "vehicle.multibody.wheelset.inertia_kgm2[0]: moment of inertia must be in (0, \
+             100000000] kg·m²",
+            "vehicle.multibody.primary.lateral_semi_spacing_m: half spacing must be in (0, 2] m",
+            "vehicle.multibody.secondary.damping_n_s_per_m[2]: damping must be in [0, \
+             100000000] N·s/m",
+        ] {
+            assert!(msg.contains(expected), "{expected}\nnot in\n{msg}");
+        }
+    }
+
+    #[test]
     fn a_coupler_far_above_the_rail_is_refused() {
         // At 16 m the drawbar's pull lifts the front of the vehicle off its rails (a fuzz case).
         let msg = issues_of("[vehicle.multibody]\ncoupler_height_m = 16.0");

@@ -3,6 +3,66 @@
 use super::{Checker, Limit};
 use crate::scenario::{MultibodyVehicleData, Scenario};
 
+/// Mass of a carbody, bogie frame or wheelset: (0, 200] t.
+const BODY_MASS: Limit = Limit {
+    quantity: "body mass",
+    min: 0.0,
+    min_allowed: false,
+    max: 200.0e3,
+    display_unit: ("t", 1.0e-3),
+    reason: "the heaviest carbodies have about 120 t",
+};
+
+/// Principal inertia of a body: (0, 10⁸] kg·m².
+const BODY_INERTIA: Limit = Limit {
+    quantity: "moment of inertia",
+    min: 0.0,
+    min_allowed: false,
+    max: 1.0e8,
+    display_unit: ("kg·m²", 1.0),
+    reason: "a 30 m carbody of 120 t has about 10⁷ kg·m² in pitch and yaw",
+};
+
+/// Height of a centre of gravity or a spring above the rail: [0, 5] m.
+const HEIGHT: Limit = Limit {
+    quantity: "height above the rail",
+    min: 0.0,
+    min_allowed: true,
+    max: 5.0,
+    display_unit: ("m", 1.0),
+    reason: "no loading gauge reaches 5 m above the rail",
+};
+
+/// Half the lateral spacing of a pair of springs: (0, 2] m.
+const SEMI_SPACING: Limit = Limit {
+    quantity: "half spacing",
+    min: 0.0,
+    min_allowed: false,
+    max: 2.0,
+    display_unit: ("m", 1.0),
+    reason: "half the widest loading gauge is about 1.7 m",
+};
+
+/// Stiffness of a suspension spring in one direction: [0, 10¹⁰] N/m.
+const SPRING_STIFFNESS: Limit = Limit {
+    quantity: "spring stiffness",
+    min: 0.0,
+    min_allowed: true,
+    max: 1.0e10,
+    display_unit: ("N/m", 1.0),
+    reason: "suspension springs are 10⁵ to 10⁸ N/m",
+};
+
+/// Damping of a suspension damper in one direction: [0, 10⁸] N·s/m.
+const DAMPING: Limit = Limit {
+    quantity: "damping",
+    min: 0.0,
+    min_allowed: true,
+    max: 1.0e8,
+    display_unit: ("N·s/m", 1.0),
+    reason: "suspension dampers are 10³ to 10⁶ N·s/m",
+};
+
 /// Height of the coupler above the rail: (0, 3] m.
 const COUPLER_HEIGHT: Limit = Limit {
     quantity: "coupler height",
@@ -66,12 +126,17 @@ pub(super) fn check(c: &mut Checker, s: &Scenario) {
         ("wheelset", m.wheelset.mass_t, m.wheelset.inertia_kgm2, None),
     ];
     for (name, mass, inertia, height) in bodies {
-        c.positive(&format!("{p}.{name}.mass_t"), mass);
+        c.positive_within(&format!("{p}.{name}.mass_t"), mass, 1e3, &BODY_MASS);
         for (i, v) in inertia.iter().enumerate() {
-            c.positive(&format!("{p}.{name}.inertia_kgm2[{i}]"), *v);
+            c.positive_within(
+                &format!("{p}.{name}.inertia_kgm2[{i}]"),
+                *v,
+                1.0,
+                &BODY_INERTIA,
+            );
         }
         if let Some(h) = height {
-            c.positive(&format!("{p}.{name}.cog_height_m"), h);
+            c.positive_within(&format!("{p}.{name}.cog_height_m"), h, 1.0, &HEIGHT);
         }
     }
     check_motors(c, m, s.vehicle.held_speed_kmh.is_none());
@@ -93,16 +158,25 @@ pub(super) fn check(c: &mut Checker, s: &Scenario) {
         );
     }
     for (name, spring) in [("primary", &m.primary), ("secondary", &m.secondary)] {
-        c.positive(
+        c.positive_within(
             &format!("{p}.{name}.lateral_semi_spacing_m"),
             spring.lateral_semi_spacing_m,
+            1.0,
+            &SEMI_SPACING,
         );
-        c.non_negative(&format!("{p}.{name}.height_m"), spring.height_m);
+        c.non_negative_within(
+            &format!("{p}.{name}.height_m"),
+            spring.height_m,
+            1.0,
+            &HEIGHT,
+        );
         for (i, v) in spring.stiffness_n_per_m.iter().enumerate() {
-            c.non_negative(&format!("{p}.{name}.stiffness_n_per_m[{i}]"), *v);
+            let path = format!("{p}.{name}.stiffness_n_per_m[{i}]");
+            c.non_negative_within(&path, *v, 1.0, &SPRING_STIFFNESS);
         }
         for (i, v) in spring.damping_n_s_per_m.iter().enumerate() {
-            c.non_negative(&format!("{p}.{name}.damping_n_s_per_m[{i}]"), *v);
+            let path = format!("{p}.{name}.damping_n_s_per_m[{i}]");
+            c.non_negative_within(&path, *v, 1.0, &DAMPING);
         }
     }
     c.non_negative(
