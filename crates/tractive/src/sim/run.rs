@@ -334,24 +334,11 @@ impl<S: RowSink> Runner<S> {
         let x = self.system.probe().measure(&self.y).position;
         let (wheelset, at_mm) = (bound.wheelset, bound.lateral.abs() * 1e3);
         let when = format!("at t = {:.2} s, chainage {x:.1} m", self.t);
-        self.findings.problems.push(if bound.fold {
-            format!(
-                "wheelset {wheelset} pressed past its flange contact to {at_mm:.2} mm from its \
-                 rails' centre {when}: there the rigid contact of this wheel and rail folds \
-                 (the only pose without overlap has the wheelset lifted onto its flange), which \
-                 the contact table cannot carry; the run stopped there, and its results end at \
-                 that point (the curve is too tight or the speed too high for a contact table \
-                 on these profiles: with vehicle.multibody.contact_search = \"online\" and \
-                 contact_normal = \"semi_hertzian\" the flange's own patch carries the \
-                 wheelset on past the fold)"
-            )
-        } else {
-            format!(
-                "wheelset {wheelset} reached the edge of its contact table ({at_mm:.1} mm from \
-                 its rails' centre, vehicle.multibody.contact_range_mm) {when}: flange climbing \
-                 or derailment; the run stopped there, and its results end at that point"
-            )
-        });
+        self.findings.problems.push(format!(
+            "wheelset {wheelset} reached the edge of its contact table ({at_mm:.1} mm from its \
+             rails' centre, vehicle.multibody.contact_range_mm) {when}: flange climbing or \
+             derailment; the run stopped there, and its results end at that point"
+        ));
     }
 
     /// The solver failed during the run: it stops at its last accepted point, and says why;

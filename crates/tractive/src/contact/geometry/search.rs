@@ -221,13 +221,25 @@ impl<'a> ContactGeometry<'a> {
 
     /// All contact points (local distance minima with gap below [`REPORT_GAP`]) of both wheels.
     pub fn search(&self, pose: &WheelsetPose) -> WheelsetContacts {
-        let left = self.side(&Frame::new(pose, self.nominal_radius));
-        let mut right = self.side(&Frame::new(&pose.mirrored(), self.nominal_radius));
-        right.map(|p| {
-            p.side = Side::Right;
-            p.position[1] = -p.position[1];
-        });
-        WheelsetContacts { left, right }
+        WheelsetContacts {
+            left: self.search_wheel(pose, Side::Left),
+            right: self.search_wheel(pose, Side::Right),
+        }
+    }
+
+    /// The contact points of one wheel, as [`ContactGeometry::search`] finds them.
+    pub fn search_wheel(&self, pose: &WheelsetPose, side: Side) -> WheelContacts {
+        match side {
+            Side::Left => self.side(&Frame::new(pose, self.nominal_radius)),
+            Side::Right => {
+                let mut right = self.side(&Frame::new(&pose.mirrored(), self.nominal_radius));
+                right.map(|p| {
+                    p.side = Side::Right;
+                    p.position[1] = -p.position[1];
+                });
+                right
+            }
+        }
     }
 
     /// The undeformed separation of `side`'s wheel from its rail at wheel profile y `s`

@@ -38,8 +38,9 @@ const UNITS: [(&str, &str); 6] = [
 
 /// Where each wheelset sits against the lateral range its contact can carry, for the run's
 /// derailment event: margin = min over wheelsets of the distance from y − y_rails to the
-/// range's bound (m). The bound is the table's edge or, nearer the centre, a fold of the
-/// rigid contact ([`crate::contact::geometry::ContactTable::folds`]).
+/// range's bound (m). The bound is the table's edge or, for a table contact without flange
+/// patches, nearer the centre, a fold of the rigid contact
+/// ([`crate::contact::geometry::ContactTable::folds`]).
 #[derive(Debug, Clone)]
 pub struct ContactWatch {
     /// State-vector index of the reference chainage.
@@ -48,8 +49,6 @@ pub struct ContactWatch {
     lateral: Vec<(usize, f64)>,
     /// Lateral range relative to the rails (m).
     range: (f64, f64),
-    /// Whether the lower and the upper bound of `range` is a fold (else the table's edge).
-    folds: [bool; 2],
     track: Rc<TrackGeometry>,
 }
 
@@ -60,8 +59,6 @@ pub struct RangeBound {
     pub wheelset: usize,
     /// The bound, relative to the rails' centre (m).
     pub lateral: f64,
-    /// Whether it is a fold of the rigid contact (else the table's edge).
-    pub fold: bool,
 }
 
 impl ContactWatch {
@@ -74,7 +71,6 @@ impl ContactWatch {
             RangeBound {
                 wheelset: 0,
                 lateral: 0.0,
-                fold: false,
             },
         );
         for (j, &(index, x)) in self.lateral.iter().enumerate() {
@@ -99,7 +95,6 @@ impl ContactWatch {
                     RangeBound {
                         wheelset: j + 1,
                         lateral,
-                        fold: self.folds[side],
                     },
                 );
             }
@@ -221,8 +216,9 @@ impl Multibody {
             .collect();
         let contact = self.vehicle.contact();
         let (lo, hi) = contact.table().range();
-        // The online search measures each pose itself; the table's points fold.
-        let (below, above) = match contact.searches_online() {
+        // The online search measures each pose itself, as the flange patches do past the
+        // table's folds; the table's points alone fold.
+        let (below, above) = match contact.carries_flanges() {
             true => (None, None),
             false => contact.folds(),
         };
@@ -230,7 +226,6 @@ impl Multibody {
             position: layout.index(self.position),
             lateral,
             range: (below.unwrap_or(lo), above.unwrap_or(hi)),
-            folds: [below.is_some(), above.is_some()],
             track: Rc::clone(&self.track),
         }
     }

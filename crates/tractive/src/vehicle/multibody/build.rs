@@ -272,7 +272,8 @@ pub fn wheel_rail_profiles() -> Result<WheelRailProfiles, ProfileError> {
 
 /// The contact of the scenario's wheelsets: S1002 on UIC60 1:40, standard gauge, the
 /// locomotive's wheel radius, the adhesion section's Polach law, points from the table (over
-/// yaw too, with `contact_table_yaws_mrad`) or searched online.
+/// yaw too, with `contact_table_yaws_mrad`; semi-Hertzian patches for a wheel pressed to its
+/// flange past the table's fold) or searched online.
 fn contact(s: &Scenario, m: &MultibodyVehicleData) -> Result<WheelRail, MultibodyBuildError> {
     let radius = s.locomotive.wheel_diameter_m / 2.0;
     let WheelRailProfiles { wheel, rail } = wheel_rail_profiles()?;
@@ -291,13 +292,18 @@ fn contact(s: &Scenario, m: &MultibodyVehicleData) -> Result<WheelRail, Multibod
         law,
         s.adhesion.regularisation_speed_m_s,
     )?;
+    let flanges = geometry.clone().into_owned();
     Ok(match m.contact_search {
-        ContactSearch::Table if m.contact_table_yaws_mrad.is_empty() => contact,
+        ContactSearch::Table if m.contact_table_yaws_mrad.is_empty() => {
+            contact.with_semi_hertzian_flanges(flanges, DEFAULT_SEMI_HERTZ_STRIPS)
+        }
         ContactSearch::Table => {
             let yaws: Vec<f64> = m.contact_table_yaws_mrad.iter().map(|y| y * 1e-3).collect();
             let step = m.contact_step_mm * 1e-3;
             let tables = YawContactTable::from_geometry(&geometry, &yaws, -range, range, step)?;
-            contact.with_yaw_table(tables)
+            contact
+                .with_yaw_table(tables)
+                .with_semi_hertzian_flanges(flanges, DEFAULT_SEMI_HERTZ_STRIPS)
         }
         ContactSearch::Online => {
             let contact = contact.with_online_search(geometry.into_owned());

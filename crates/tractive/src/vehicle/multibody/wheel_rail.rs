@@ -54,6 +54,8 @@ pub struct WheelRail {
     online: Option<Rc<ContactGeometry<'static>>>,
     /// With the online search: semi-Hertzian patches of this many strips per span, not Hertz.
     semi_hertz_strips: Option<usize>,
+    /// With the table: semi-Hertzian patches for a wheel pressed towards its flange.
+    flanges: Option<FlangePatches>,
     nominal_radius: f64,
     material: Material,
     choice: CreepLawChoice,
@@ -77,6 +79,23 @@ impl std::fmt::Debug for WheelRail {
             .finish()
     }
 }
+
+/// Semi-Hertzian patches searched online for a wheel of a table contact pressed towards its
+/// flange, where the table's points fold ([`WheelRail::with_semi_hertzian_flanges`]).
+#[derive(Debug, Clone)]
+struct FlangePatches {
+    geometry: Rc<ContactGeometry<'static>>,
+    strips: usize,
+    /// Per wheel (left, right): its lateral position towards its own rail, ±y (m), from which
+    /// the table's contact blends into the patches and at which the patches alone carry it.
+    blend: [(f64, f64); 2],
+}
+
+/// How far short of the rigid contact's fold a wheel's table contact begins to blend into its
+/// semi-Hertzian patches, and how far short of it the patches alone carry it (m) \[est\]: the
+/// table's points hold up to the fold, and both agree in the throat before it (within 3 % in
+/// normal force at 5.8 mm on the S1002 and UIC60 1:40).
+pub const FLANGE_BLEND_BEFORE_FOLD: (f64, f64) = (0.5e-3, 0.2e-3);
 
 /// Flange angle of Nadal's flange-climb limit, 70° (rad) \[est: the S1002's flange flank
 /// angle as commonly quoted; its steepest contact angle on UIC60 1:40, where the flange
@@ -160,6 +179,7 @@ impl WheelRail {
             yaw_table: None,
             online: None,
             semi_hertz_strips: None,
+            flanges: None,
             nominal_radius,
             material,
             choice,
@@ -232,6 +252,33 @@ impl WheelRail {
         }
     }
 
+    /// The same table contact with semi-Hertzian patches of `strips` strips per rigid-overlap
+    /// span, searched online in `geometry` (the profiles the table was built from), for a wheel
+    /// pressed towards its flange: from [`FLANGE_BLEND_BEFORE_FOLD`] short of the fold of the
+    /// rigid contact on that wheel's side the wheel's table point blends linearly into them,
+    /// which carry it alone from the second distance on. A side without a fold keeps the table.
+    pub fn with_semi_hertzian_flanges(self, geometry: ContactGeometry<'static>, strips: usize) -> Self {
+        let (below, above) = self.folds();
+        let (start, full) = FLANGE_BLEND_BEFORE_FOLD;
+        let blend = |fold: Option<f64>| {
+            fold.map_or((f64::INFINITY, f64::INFINITY), |f| (f.abs() - start, f.abs() - full))
+        };
+        Self {
+            flanges: Some(FlangePatches {
+                geometry: Rc::new(geometry),
+                strips,
+                blend: [blend(above), blend(below)],
+            }),
+            ..self
+        }
+    }
+
+    /// Whether the contact carries a wheel past the fold of the rigid contact (searched online,
+    /// or with semi-Hertzian patches on the flanges).
+    pub fn carries_flanges(&self) -> bool {
+        self.online.is_some() || self.flanges.is_some()
+    }
+
     /// The same contact with semi-Hertzian patches of `strips` strips per rigid-overlap span
     /// instead of a Hertz ellipse per point (the points searched online: call after
     /// [`WheelRail::with_online_search`]; without it the table's points stay Hertzian).
@@ -260,11 +307,6 @@ impl WheelRail {
             wheel.force.y
         };
         towards_field / wheel.force.z / limit
-    }
-
-    /// Whether the contact points are searched online.
-    pub fn searches_online(&self) -> bool {
-        self.online.is_some()
     }
 
     /// Nominal rolling radius r₀ (m).
@@ -324,8 +366,24 @@ impl WheelRail {
         for (k, side) in [Side::Left, Side::Right].into_iter().enumerate() {
             let (wheel, moment) = match &found {
                 None => {
-                    let point = self.contact_point(&sample, k, side, pose);
-                    self.wheel_force(&model, std::iter::once(&point), centre)
+                    let table = || {
+                        let point = self.contact_point(&sample, k, side, pose);
+                        self.wheel_force(&model, std::iter::once(&point), centre)
+                    };
+                    match self.flange_share(k, side, pose) {
+                        None => table(),
+                        Some((flanges, share)) => {
+                            let points = flanges.geometry.search_wheel(pose, side);
+                            let geometry = flanges.geometry.as_ref();
+                            let strips = flanges.strips;
+                            let patches = self
+                                .semi_hertzian_wheel(&model, geometry, side, &points, strips, centre)?;
+                            match share < 1.0 {
+                                true => blend_wheels(table(), patches, share),
+                                false => patches,
+                            }
+                        }
+                    }
                 }
                 Some((geometry, contacts)) => {
                     let points = if k == 0 {
@@ -349,6 +407,20 @@ impl WheelRail {
             wrench.wheels[k] = wheel;
         }
         Ok(wrench)
+    }
+
+    /// The flange patches and their share w of wheel `k`'s contact in `pose`: zero up to the
+    /// start of its blend, rising linearly to one at its end (`None` while w is zero).
+    fn flange_share(
+        &self,
+        k: usize,
+        side: Side,
+        pose: &WheelsetPose,
+    ) -> Option<(&FlangePatches, f64)> {
+        let flanges = self.flanges.as_ref()?;
+        let (start, full) = flanges.blend[k];
+        let share = ((side.sign() * pose.lateral - start) / (full - start)).clamp(0.0, 1.0);
+        (share > 0.0).then_some((flanges, share))
     }
 
     /// One wheel's contact from its `points`: the patches' forces summed, the moment
@@ -503,6 +575,26 @@ impl WheelRail {
             penetration,
         }
     }
+}
+
+/// Two evaluations of one wheel's contact, (1 − w) a + w b in its forces, moments and powers;
+/// its geometry, ellipse and creepages those of the one with the larger share.
+fn blend_wheels(
+    a: (WheelForce, Vector3<f64>),
+    b: (WheelForce, Vector3<f64>),
+    w: f64,
+) -> (WheelForce, Vector3<f64>) {
+    let ((p, pm), (q, qm)) = (a, b);
+    let mix = |x: f64, y: f64| (1.0 - w) * x + w * y;
+    let lead = if w < 0.5 { p } else { q };
+    let wheel = WheelForce {
+        normal_force: mix(p.normal_force, q.normal_force),
+        flange_normal_force: mix(p.flange_normal_force, q.flange_normal_force),
+        force: p.force * (1.0 - w) + q.force * w,
+        friction_power: mix(p.friction_power, q.friction_power),
+        ..lead
+    };
+    (wheel, pm * (1.0 - w) + qm * w)
 }
 
 /// Stations sampled between two neighbouring contact points to tell whether the wheel and rail
