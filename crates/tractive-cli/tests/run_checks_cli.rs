@@ -195,9 +195,10 @@ fn the_streamed_time_series_has_every_row_and_the_plots_are_drawn() {
 }
 
 #[test]
-fn a_wheelset_pressed_past_its_flange_stops_the_run_writing_its_results_and_exits_1() {
-    // The coach at 110 km/h into R300 on the contact table: its leading wheelset runs past
-    // the fold of the rigid contact after about 4.9 s.
+fn a_wheelset_at_the_edge_of_its_contact_table_stops_the_run_writing_its_results_and_exits_1() {
+    // The coach at 110 km/h into R300 on a contact table of ±6.2 mm: its leading wheelset,
+    // pressed towards its flange, reaches the table's edge (after about 1.9 s) before its
+    // flange carries it.
     let dir = tempfile::tempdir().unwrap();
     let scenario = concat!(
         env!("CARGO_MANIFEST_DIR"),
@@ -206,18 +207,17 @@ fn a_wheelset_pressed_past_its_flange_stops_the_run_writing_its_results_and_exit
     let o = Command::new(env!("CARGO_BIN_EXE_tractive"))
         .args(["run", scenario, "--quiet", "--out"])
         .arg(dir.path())
-        .args(["--set", "vehicle.multibody.contact_search=table"])
-        .args(["--set", "vehicle.multibody.contact_normal=hertz"])
+        .args(["--set", "vehicle.multibody.contact_range_mm=6.2"])
         .args(["--set", "simulation.duration_s=6"])
         .output()
         .expect("the binary starts");
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
-    let cause = "wheelset 1 pressed past its flange contact to 6.30 mm from its rails' centre";
+    let cause = "wheelset 1 reached the edge of its contact table (6.2 mm from its rails' centre";
     assert!(stderr(&o).contains(cause), "{}", stderr(&o));
     let s = summary(dir.path());
     assert!(s["problems"][0].as_str().unwrap().starts_with(cause), "{s}");
     let end = s["end_time_s"].as_f64().unwrap();
-    assert!(end > 4.0 && end < 6.0, "{end}");
+    assert!(end > 1.0 && end < 6.0, "{end}");
     // The time series runs up to the stop.
     let csv = std::fs::read_to_string(dir.path().join("timeseries.csv")).unwrap();
     let last: f64 = csv

@@ -107,80 +107,72 @@ fn coach_in_r300(kmh: f64, seconds: f64, settings: &[&str]) -> Simulation {
 }
 
 #[test]
-fn on_its_flange_roots_in_r300_the_coach_runs_on_and_closes_its_energy_balance() {
-    // At 80 km/h, 0.99 m/s² uncompensated: the leading wheelsets run out to their flange
-    // roots, 6.26 mm, just short of the fold (6.30 mm), and stay there. The holding work pays
-    // for the creep in the curve and the rails' lift along the cant ramp: the balance closes to
-    // 1e-3 (2e-4 measured over 12 s; 4.4e-3 before the ramp's leaning normals).
-    let sim = coach_in_r300(80.0, 12.0, &[]);
-    assert!(
-        sim.findings.problems.is_empty(),
-        "{:?}",
-        sim.findings.problems
-    );
-    let worst = (1..=4)
-        .flat_map(|j| column(&sim, &format!("y_w{j}")))
-        .fold(0.0, |m: f64, y| m.max(y.abs()));
-    assert!((6.0..6.3).contains(&worst), "largest |y| {worst} mm");
-    let residual = sim.energy.relative_residual();
-    assert!(residual.abs() < 1e-3, "{residual:.2e}: {:?}", sim.energy);
-}
-
-#[test]
-fn pressed_past_its_flange_in_a_tight_curve_the_coach_stops_and_names_the_cause() {
-    // R300 with 100 mm of cant at 110 km/h: 2.1 m/s² uncompensated, the leading wheelsets
-    // pressed beyond the fold of the rigid contact of S1002 on UIC60 1:40 (6.30 mm for the
-    // coach's wheels). At 80 km/h (0.99 m/s²) they run on their flange roots at 6.26 mm.
-    let sim = coach_in_r300(110.0, 12.0, &[]);
-    assert!(sim.end_time < 12.0, "ran to {} s", sim.end_time);
-    let problem = sim.findings.problems.join("; ");
-    assert!(
-        problem.contains("pressed past its flange contact"),
-        "{problem}"
-    );
-    assert!(
-        problem.contains("rigid contact of this wheel and rail folds"),
-        "{problem}"
-    );
-    // It stopped at the fold, not at the table's edge ±10 mm.
-    let worst = (1..=4)
-        .flat_map(|j| column(&sim, &format!("y_w{j}")))
-        .fold(0.0, |m: f64, y| m.max(y.abs()));
-    assert!((5.5..7.0).contains(&worst), "largest |y| {worst} mm");
-}
-
-#[test]
-fn past_the_fold_on_semi_hertzian_patches_the_coach_runs_on_its_flange() {
-    // The shipped scenario: the same 110 km/h in R300 that stops the table's coach at the fold,
-    // searched online with semi-Hertzian patches; the leading outer wheels carry their flange
-    // patches, below Nadal's limit, and the holding work pays for the creep and the rails'
-    // lift within the run's own 1e-3.
+fn past_the_fold_the_tables_flange_patches_carry_the_coach_as_the_online_search_does() {
+    // The shipped scenario: 110 km/h into R300 with 100 mm of cant, 2.1 m/s² uncompensated,
+    // the leading wheelsets pressed past the fold of the rigid contact of S1002 on UIC60 1:40
+    // (6.30 mm for the coach's wheels). The table carries each leading outer wheel on its
+    // semi-Hertzian flange patches there; the online search puts every wheel on such patches.
+    // Both carry the flanges below Nadal's limit, the holding work pays for the creep and the
+    // rails' lift within the run's own 1e-3, and they agree.
     let text = include_str!("../../../scenarios/coach_mbench_r300.toml");
-    let s =
-        Scenario::from_sources(Some(("coach_mbench_r300.toml".into(), text)), &[]).expect("valid");
-    let sim = simulate(&s, &mut |_| {}).expect("runs");
-    assert_eq!(sim.end_time, 12.0);
-    assert!(
-        sim.findings.problems.is_empty(),
-        "{:?}",
-        sim.findings.problems
-    );
-    for j in [1, 3] {
-        let flange = column(&sim, &format!("N_flange_{j}R"));
-        let last_second = &flange[flange.len() - 100..];
+    let run = |set: &[&str]| {
+        let set: Vec<String> = set.iter().map(|s| s.to_string()).collect();
+        let s = Scenario::from_sources(Some(("coach_mbench_r300.toml".into(), text)), &set)
+            .expect("valid");
+        simulate(&s, &mut |_| {}).expect("runs")
+    };
+    let table = run(&[]);
+    let online = run(&[
+        "vehicle.multibody.contact_search=online",
+        "vehicle.multibody.contact_normal=semi_hertzian",
+    ]);
+    let mut flange_means = Vec::new();
+    for sim in [&table, &online] {
+        assert_eq!(sim.end_time, 12.0);
         assert!(
-            last_second.iter().all(|&n| n > 30e3),
-            "wheelset {j}: flange normal force {:?} N",
-            last_second
-                .iter()
-                .fold(f64::INFINITY, |m: f64, n| m.min(*n))
+            sim.findings.problems.is_empty(),
+            "{:?}",
+            sim.findings.problems
+        );
+        for j in [1, 3] {
+            let flange = column(sim, &format!("N_flange_{j}R"));
+            let last_second = &flange[flange.len() - 100..];
+            assert!(
+                last_second.iter().all(|&n| n > 30e3),
+                "wheelset {j}: flange normal force down to {:.0} N",
+                last_second
+                    .iter()
+                    .fold(f64::INFINITY, |m: f64, n| m.min(*n))
+            );
+            flange_means.push(last_second.iter().sum::<f64>() / last_second.len() as f64);
+        }
+        let climb = Summary::of("coach", 12.0, sim).peak_flange_climb_ratio;
+        assert!(climb > 0.0 && climb < 1.0, "Y/Q over Nadal's limit {climb}");
+        let residual = sim.energy.relative_residual();
+        assert!(residual.abs() < 1e-3, "{residual:.2e}: {:?}", sim.energy);
+    }
+    // The leading outer flanges' mean normal forces over the last second, and the peak Y/Q,
+    // agree within 5 %: the other wheels differ between the table's Hertz ellipses and the
+    // patches by a few per cent in their creep forces, which the flanges balance (measured:
+    // 0.06 % and 4.2 % in flange force, 0.1 % in Y/Q).
+    for j in 0..2 {
+        let (a, b) = (flange_means[j], flange_means[j + 2]);
+        println!(
+            "wheelset {}: flange {a:.0} N on the table, {b:.0} N online",
+            2 * j + 1
+        );
+        assert!(
+            (a / b - 1.0).abs() < 0.05,
+            "flange {a:.0} N on the table, {b:.0} N online"
         );
     }
-    // 0.44 measured: Y/Q stays well below Nadal's limit at the flange's contact angle.
-    let climb = Summary::of("coach", 12.0, &sim).peak_flange_climb_ratio;
-    assert!(climb > 0.0 && climb < 1.0, "Y/Q over Nadal's limit {climb}");
-    let residual = sim.energy.relative_residual();
-    assert!(residual.abs() < 1e-3, "{residual:.2e}: {:?}", sim.energy);
+    let climb = |sim: &Simulation| Summary::of("coach", 12.0, sim).peak_flange_climb_ratio;
+    let (a, b) = (climb(&table), climb(&online));
+    println!("Y/Q over Nadal's limit {a:.3} on the table, {b:.3} online");
+    assert!(
+        (a / b - 1.0).abs() < 0.05,
+        "Y/Q ratio {a:.3} on the table, {b:.3} online"
+    );
 }
 
 #[test]

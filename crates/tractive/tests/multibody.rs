@@ -452,9 +452,12 @@ fn with_bump_stops_and_bogie_restraints_the_curve_run_changes_and_closes_its_ene
 }
 
 #[test]
-fn in_r600_on_semi_hertzian_patches_the_leading_wheelsets_run_on_their_flanges() {
-    // The shipped scenario: the start-up into R = 600 m with 100 mm of cant, which the contact
-    // table cannot carry (its wheelsets press into the fold). Through the curve's body the
+fn in_r600_on_semi_hertzian_flange_patches_the_leading_wheelsets_run_on_their_flanges() {
+    // The shipped scenario: the start-up into R = 600 m with 100 mm of cant, whose leading
+    // wheelsets press past the fold of the rigid contact, where the table's points no longer
+    // hold and each such wheel runs on the semi-Hertzian patches of an online search (the
+    // same within 4 % in lateral force and 2 % in Y/Q as with every wheel searched online,
+    // README). Through the curve's body the
     // leading wheelset of each bogie runs on its outer (right) flange, the trailing ones on
     // their treads; Y/Q stays below Nadal's limit and the energy balance closes.
     let sim = ready(

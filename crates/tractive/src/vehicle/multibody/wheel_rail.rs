@@ -16,6 +16,13 @@
 //! the table's range takes its outermost slice), so that the yaw moves the contact points
 //! forward and back and changes their angles and radii as the rigid contact at that yaw does.
 //!
+//! Past the table's fold the rigid pose is lifted onto the flange, and its points no longer
+//! describe a wheel pressed against the flange, where this conformal pair touches over one wide
+//! overlap from the throat up the flank. With flange patches
+//! ([`WheelRail::with_semi_hertzian_flanges`]) such a wheel is carried by the semi-Hertzian
+//! patches of an online search instead (below), blended linearly from its table point short of
+//! the fold; every other wheel keeps its table point.
+//!
 //! With the online search ([`WheelRail::with_online_search`]) the table only bounds the
 //! lateral range: every local minimum of the wheel–rail distance at the wheelset's own pose
 //! (lateral, vertical, roll and yaw) is a contact point with the penetration δ the search
@@ -93,8 +100,9 @@ struct FlangePatches {
 
 /// How far short of the rigid contact's fold a wheel's table contact begins to blend into its
 /// semi-Hertzian patches, and how far short of it the patches alone carry it (m) \[est\]: the
-/// table's points hold up to the fold, and both agree in the throat before it (within 3 % in
-/// normal force at 5.8 mm on the S1002 and UIC60 1:40).
+/// table's points hold up to the fold, and both agree in the throat before it (within 1.3 % of
+/// the normal force over the blend on the S1002 and UIC60 1:40: test
+/// `a_table_contact_blends_into_semi_hertzian_flange_patches_without_a_jump`).
 pub const FLANGE_BLEND_BEFORE_FOLD: (f64, f64) = (0.5e-3, 0.2e-3);
 
 /// Flange angle of Nadal's flange-climb limit, 70° (rad) \[est: the S1002's flange flank
@@ -257,11 +265,17 @@ impl WheelRail {
     /// pressed towards its flange: from [`FLANGE_BLEND_BEFORE_FOLD`] short of the fold of the
     /// rigid contact on that wheel's side the wheel's table point blends linearly into them,
     /// which carry it alone from the second distance on. A side without a fold keeps the table.
-    pub fn with_semi_hertzian_flanges(self, geometry: ContactGeometry<'static>, strips: usize) -> Self {
+    pub fn with_semi_hertzian_flanges(
+        self,
+        geometry: ContactGeometry<'static>,
+        strips: usize,
+    ) -> Self {
         let (below, above) = self.folds();
         let (start, full) = FLANGE_BLEND_BEFORE_FOLD;
         let blend = |fold: Option<f64>| {
-            fold.map_or((f64::INFINITY, f64::INFINITY), |f| (f.abs() - start, f.abs() - full))
+            fold.map_or((f64::INFINITY, f64::INFINITY), |f| {
+                (f.abs() - start, f.abs() - full)
+            })
         };
         Self {
             flanges: Some(FlangePatches {
@@ -376,8 +390,9 @@ impl WheelRail {
                             let points = flanges.geometry.search_wheel(pose, side);
                             let geometry = flanges.geometry.as_ref();
                             let strips = flanges.strips;
-                            let patches = self
-                                .semi_hertzian_wheel(&model, geometry, side, &points, strips, centre)?;
+                            let patches = self.semi_hertzian_wheel(
+                                &model, geometry, side, &points, strips, centre,
+                            )?;
                             match share < 1.0 {
                                 true => blend_wheels(table(), patches, share),
                                 false => patches,
