@@ -292,10 +292,12 @@ fn contact(s: &Scenario, m: &MultibodyVehicleData) -> Result<WheelRail, Multibod
         law,
         s.adhesion.regularisation_speed_m_s,
     )?;
-    let flanges = geometry.clone().into_owned();
+    // The table's own copy of the profiles for its flange patches (the online search owns
+    // `geometry` itself).
+    let flanges = || geometry.clone().into_owned();
     Ok(match m.contact_search {
         ContactSearch::Table if m.contact_table_yaws_mrad.is_empty() => {
-            contact.with_semi_hertzian_flanges(flanges, DEFAULT_SEMI_HERTZ_STRIPS)
+            contact.with_semi_hertzian_flanges(flanges(), DEFAULT_SEMI_HERTZ_STRIPS)
         }
         ContactSearch::Table => {
             let yaws: Vec<f64> = m.contact_table_yaws_mrad.iter().map(|y| y * 1e-3).collect();
@@ -303,7 +305,7 @@ fn contact(s: &Scenario, m: &MultibodyVehicleData) -> Result<WheelRail, Multibod
             let tables = YawContactTable::from_geometry(&geometry, &yaws, -range, range, step)?;
             contact
                 .with_yaw_table(tables)
-                .with_semi_hertzian_flanges(flanges, DEFAULT_SEMI_HERTZ_STRIPS)
+                .with_semi_hertzian_flanges(flanges(), DEFAULT_SEMI_HERTZ_STRIPS)
         }
         ContactSearch::Online => {
             let contact = contact.with_online_search(geometry.into_owned());
