@@ -296,11 +296,16 @@ fn through_a_canted_curve_the_leading_wheelset_runs_out_and_comes_back() {
 fn held_at_speed_into_a_canted_curve_the_holding_work_pays_for_the_creep_and_the_resistance() {
     // At 60 km/h through a 40 m clothoid with its cant ramp into R1000 with 60 mm of cant, the
     // only energy put in is the holding force's, a few hundred kJ over 8 s; it goes to running
-    // resistance and to creep (some 5 kW in the curve, the leading wheelsets on their flange
-    // roots). The balance closes to 1e-5 of it (5e-6 measured): the normal forces do no work
+    // resistance and to creep (some 5 kW in the curve, the leading wheelsets 5.1 mm out, on
+    // tread and flange root). The balance closes to 1e-4 of it: the normal forces do no work
     // on the yawed wheelsets, the spin takes the rails' torque about the axle, the energy is
     // counted in absolute velocities (before those three: 2.8e-2), and along the cant ramp
     // the rails' rising and falling heads lean their normal forces back (without that: 5e-4).
+    // On their table points alone the leading wheels closed it to 5e-6; on the semi-Hertzian
+    // patches that carry them now it is 3.1e-5 (fully online 8.4e-5), wandering within ±20 J
+    // over 4, 8 and 16 s (−1.1e-4, −3.1e-5, +1.4e-5) without drifting, the size of the
+    // contacts' elastic energy (some 4 J a wheel at 100 kN), which the balance does not count;
+    // which part of the patches' forces it comes from is not yet known.
     let text = "\
 name = \"EU07 held at 60 km/h into a canted curve\"
 [simulation]
@@ -315,7 +320,7 @@ held_speed_kmh = 60.0
     let e = &sim.energy;
     assert!(e.creep_losses > 1e4, "{e:?}");
     assert!(
-        e.relative_residual().abs() < 1e-5,
+        e.relative_residual().abs() < 1e-4,
         "residual {:.2e}: {e:?}",
         e.relative_residual()
     );

@@ -3,7 +3,9 @@
 
 use crate::contact::profile::{Profile, TrackGauge, WheelsetDims};
 
-use super::contact_point::{PrincipalCurvatures, Side, WheelsetContacts, WheelsetPose};
+use super::contact_point::{
+    PrincipalCurvatures, Side, WheelContacts, WheelsetContacts, WheelsetPose,
+};
 use super::layout::GeometryError;
 use super::rigid::active;
 use super::search::ContactGeometry;
@@ -192,6 +194,36 @@ impl ContactTable {
             .rev()
             .find(|w| w[1].lateral <= 0.0 && jumps(&w[1], &w[0]))
             .map(|w| w[0].lateral);
+        (below, above)
+    }
+
+    /// The lateral displacements (m) nearest the centre on each side (below, above) at which the
+    /// wheel towards whose flange the wheelset has moved (the right one below, the left one
+    /// above) has a second contact point within `gap` (m) of touching, towards its flange from
+    /// the deepest point and leaning more steeply than it by more than `angle_step` (rad):
+    /// where a loaded wheel begins to bear on its tread and its flange root at once, as the
+    /// S1002 does on the UIC60. `None` on a side without one.
+    pub fn second_contacts(&self, gap: f64, angle_step: f64) -> (Option<f64>, Option<f64>) {
+        let second = |wheel: &WheelContacts| {
+            wheel.deepest().is_some_and(|deepest| {
+                wheel.iter().any(|p| {
+                    p.wheel_y < deepest.wheel_y
+                        && p.contact_angle - deepest.contact_angle > angle_step
+                        && deepest.penetration - p.penetration < gap
+                })
+            })
+        };
+        let lateral = |i: usize| self.samples[i].lateral;
+        let nodes = 0..self.samples.len();
+        let above = nodes
+            .clone()
+            .filter(|&i| lateral(i) >= 0.0 && second(&self.contacts[i].left))
+            .map(lateral)
+            .reduce(f64::min);
+        let below = nodes
+            .filter(|&i| lateral(i) <= 0.0 && second(&self.contacts[i].right))
+            .map(lateral)
+            .reduce(f64::max);
         (below, above)
     }
 

@@ -433,6 +433,39 @@ fn the_rigid_contact_of_s1002_on_uic60_folds_at_the_flange_and_a_cone_does_not()
 }
 
 #[test]
+fn the_s1002_touches_its_flange_root_from_4_15_mm_and_a_cone_never() {
+    // On the UIC60 1:40 the S1002 moved 4.15 mm towards its flange has a second distance
+    // minimum on its flange root (wheel y −27.4 mm, 15° against the tread point's 6°) 0.11 mm
+    // from touching, where there was none 50 µm closer to the centre; the two tread points of
+    // the centred wheelset (2° apart) do not count. At 4.80 mm the root takes over as the
+    // deepest point.
+    let t = s1002_table(&WheelsetDims::default(), 0.008, 5e-5);
+    let (gap, step) = (0.3e-3, 5f64.to_radians());
+    let (Some(below), Some(above)) = t.second_contacts(gap, step) else {
+        panic!("no second contact: {:?}", t.second_contacts(gap, step));
+    };
+    assert!(
+        (above - 0.00415).abs() < 1e-9,
+        "second contact from {above}"
+    );
+    assert!((below + above).abs() < 1e-9, "from {below} and {above}");
+    let centred = t.contacts()[t.samples().len() / 2].left;
+    assert!(centred.len() == 2, "{centred:?}");
+    // A closer gap moves the onset out to where the root's gap has closed to it.
+    let (_, Some(closer)) = t.second_contacts(0.05e-3, step) else {
+        panic!("no second contact within 0.05 mm");
+    };
+    assert!(
+        (0.0045..0.0047).contains(&closer),
+        "within 0.05 mm from {closer}"
+    );
+    assert_eq!(
+        cone_table(0.05, 0.3).second_contacts(gap, step),
+        (None, None)
+    );
+}
+
+#[test]
 fn the_s1002_flange_crest_is_the_far_end_of_its_70_degree_flank() {
     let (w, r) = s1002_uic60();
     let g = ContactGeometry::new(&w, &r, &TrackGauge::default(), &WheelsetDims::default()).unwrap();

@@ -51,10 +51,17 @@ impl YawContactTable {
     /// The folds of the rigid contact nearest the centre on each side over every slice (see
     /// [`ContactTable::folds`]): the innermost below and above (m).
     pub fn folds(&self) -> (Option<f64>, Option<f64>) {
-        let folds: Vec<_> = self.slices.iter().map(ContactTable::folds).collect();
-        let below = folds.iter().filter_map(|f| f.0).reduce(f64::max);
-        let above = folds.iter().filter_map(|f| f.1).reduce(f64::min);
-        (below, above)
+        innermost(self.slices.iter().map(ContactTable::folds))
+    }
+
+    /// The second contacts nearest the centre on each side over every slice (see
+    /// [`ContactTable::second_contacts`]): the innermost below and above (m).
+    pub fn second_contacts(&self, gap: f64, angle_step: f64) -> (Option<f64>, Option<f64>) {
+        innermost(
+            self.slices
+                .iter()
+                .map(|s| s.second_contacts(gap, angle_step)),
+        )
     }
 
     /// The sample at lateral displacement y (m) and yaw ψ (rad), bilinear between the grid
@@ -73,6 +80,17 @@ impl YawContactTable {
         let above = self.slices[k].at(y)?;
         Some(TableSample::lerp(&below, &above, (yaw - w0) / (w1 - w0)))
     }
+}
+
+/// Of lateral positions (below, above) found per slice, the innermost on each side (m).
+fn innermost(
+    found: impl Iterator<Item = (Option<f64>, Option<f64>)>,
+) -> (Option<f64>, Option<f64>) {
+    let (below, above): (Vec<_>, Vec<_>) = found.unzip();
+    (
+        below.into_iter().flatten().reduce(f64::max),
+        above.into_iter().flatten().reduce(f64::min),
+    )
 }
 
 #[cfg(test)]

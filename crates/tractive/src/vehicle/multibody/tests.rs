@@ -1019,37 +1019,40 @@ fn in_a_steady_curve_the_rails_do_on_each_wheelset_the_work_its_creep_dissipates
 }
 
 #[test]
-fn a_table_contact_blends_into_semi_hertzian_flange_patches_without_a_jump() {
-    // Wheelset 1 pressed left towards its flange, 5.5…6.1 mm every 10 µm, 0.1 mm below the
-    // rigid pose: the left wheel's table point blends into its semi-Hertzian patches from 5.65
-    // to 5.95 mm (the fold is at 6.15 mm), past which the patches alone carry it, as the online
-    // semi-Hertzian contact does; the right wheel keeps its table point. Over the blend the two
-    // agree within 1.5 % of the normal force (1.3 % measured); short of 5.3 mm, where the S1002
-    // touches on tread and root at once, the table's one point carries 40 % less than the
-    // patch over both, as it always has.
+fn a_table_contact_blends_into_semi_hertzian_patches_without_a_jump() {
+    // Wheelset 1 pressed left towards its flange, 3.5…6.1 mm every 10 µm, 0.1 mm below the
+    // rigid pose. The S1002's flange root first comes within 0.3 mm of touching at 4.15 mm
+    // (test `the_s1002_touches_its_flange_root_from_4_15_mm_and_a_cone_never`), so the left
+    // wheel's table point blends into its semi-Hertzian patches from 3.65 to 3.95 mm, past
+    // which the patches alone carry it through the tread and root contact up to the flange, as
+    // the online semi-Hertzian contact does; the right wheel keeps its table point. Over the
+    // blend the two agree within 1.5 % of the normal force.
     let r0 = 0.625;
     let hybrid = contact(r0).with_semi_hertzian_flanges(placed_profiles(r0), 100);
     let semi = contact_searched(r0, true, POLACH_DRY).with_semi_hertzian_patches(100);
     let velocity = drifting_at_20_m_s();
     let (mut forces, mut references) = (Vec::new(), Vec::new());
     let (mut worst_off, mut alone) = (0.0f64, 0);
-    for i in 0..=60 {
-        let lateral = 0.0055 + i as f64 * 1e-5;
+    for i in 0..=260 {
+        let lateral = 0.0035 + i as f64 * 1e-5;
         let pose = pressed_in(&hybrid, lateral, 0.0);
         let a = hybrid.wrench(&pose, &velocity).unwrap();
         let b = semi.wrench(&pose, &velocity).unwrap();
         let (left, reference) = (&a.wheels[0], &b.wheels[0]);
         let off = (left.force - reference.force).norm() / reference.normal_force;
-        if lateral >= 0.00595 {
+        if lateral >= 0.00395 {
             alone += 1;
             assert!(off < 1e-9, "{off:.2e} off at {:.2} mm", lateral * 1e3);
         } else {
             worst_off = worst_off.max(off);
         }
-        forces.push(left.force);
-        references.push(reference.force);
+        if lateral < 0.0041 {
+            forces.push(left.force);
+            references.push(reference.force);
+        }
     }
-    // A jump in the blend would be a step of the force far above the patches' own steps.
+    // A jump in the blend would be a step of the force far above the patches' own steps
+    // there.
     let largest_step = |f: &[Vector3<f64>]| {
         f.windows(2)
             .map(|w| (w[1] - w[0]).norm())
@@ -1057,7 +1060,7 @@ fn a_table_contact_blends_into_semi_hertzian_flange_patches_without_a_jump() {
     };
     let (step, own) = (largest_step(&forces), largest_step(&references));
     println!("table off the patches by {worst_off:.2e} of N; largest step {step:.0} N, the patches' {own:.0} N");
-    assert!(alone > 10, "{alone} poses on the patches alone");
+    assert!(alone > 200, "{alone} poses on the patches alone");
     assert!(
         worst_off < 0.015,
         "the table is off the patches by {worst_off:.2e} of N"

@@ -16,12 +16,14 @@
 //! the table's range takes its outermost slice), so that the yaw moves the contact points
 //! forward and back and changes their angles and radii as the rigid contact at that yaw does.
 //!
-//! Past the table's fold the rigid pose is lifted onto the flange, and its points no longer
-//! describe a wheel pressed against the flange, where this conformal pair touches over one wide
-//! overlap from the throat up the flank. With flange patches
+//! One table point per wheel describes a wheel that touches its rail in one place. Moved
+//! towards its flange, the S1002 on the UIC60 1:40 touches on its tread and its flange root at
+//! once, the two spans soon merging into one wide conformal overlap; past the table's fold the
+//! rigid pose is lifted onto the flange and its points mean nothing. With flange patches
 //! ([`WheelRail::with_semi_hertzian_flanges`]) such a wheel is carried by the semi-Hertzian
 //! patches of an online search instead (below), blended linearly from its table point short of
-//! the fold; every other wheel keeps its table point.
+//! the first lateral position at which its rigid contact has a second point close to touching
+//! (or the fold); every other wheel keeps its table point.
 //!
 //! With the online search ([`WheelRail::with_online_search`]) the table only bounds the
 //! lateral range: every local minimum of the wheel–rail distance at the wheelset's own pose
@@ -34,7 +36,7 @@
 //! tread carries its load over its whole width with the contact angle turning across it; its
 //! creep forces from the law's strip forces at the reference point.
 
-use std::cell::Cell;
+use std::cell::{Cell, RefCell};
 use std::rc::Rc;
 
 use nalgebra::Vector3;
@@ -74,6 +76,75 @@ pub struct WheelRail {
     regularisation_speed: f64,
     /// The Hertz shapes of the latest contact points, for points whose curvatures repeat.
     hertz_shapes: Cell<HertzShapeMemo>,
+    /// The latest wrenches, each with the pose and velocity it was evaluated at.
+    recent: RefCell<RecentWrenches>,
+}
+
+/// Wrenches kept for poses and velocities that repeat: a finite-difference column of the
+/// Jacobian moves at most one of a vehicle's wheelsets and leaves the others' inputs unchanged
+/// to the bit, so with two entries per wheelset the others' wrenches are found again.
+const RECENT_WRENCHES: usize = 8;
+
+/// One wheelset's wrench and the inputs it came from.
+#[derive(Debug, Clone, Copy)]
+struct Evaluated {
+    pose: WheelsetPose,
+    velocity: WheelsetVelocity,
+    wrench: WheelsetWrench,
+}
+
+/// The latest [`RECENT_WRENCHES`] evaluations, each with the count of the call that last used
+/// it; a new one replaces the least recently used.
+#[derive(Debug, Clone, Default)]
+struct RecentWrenches {
+    kept: [Option<(Evaluated, u64)>; RECENT_WRENCHES],
+    calls: u64,
+}
+
+impl RecentWrenches {
+    /// The kept wrench of `pose` and `velocity`, if there is one.
+    fn find(&mut self, pose: &WheelsetPose, velocity: &WheelsetVelocity) -> Option<WheelsetWrench> {
+        self.calls += 1;
+        let calls = self.calls;
+        self.kept.iter_mut().flatten().find_map(|(e, used)| {
+            e.of(pose, velocity).then(|| {
+                *used = calls;
+                e.wrench
+            })
+        })
+    }
+
+    /// Keeps `evaluated` in an empty slot or in that of the least recently used one.
+    fn keep(&mut self, evaluated: Evaluated) {
+        let calls = self.calls;
+        if let Some(slot) = self
+            .kept
+            .iter_mut()
+            .min_by_key(|k| k.map_or(0, |(_, used)| used))
+        {
+            *slot = Some((evaluated, calls));
+        }
+    }
+}
+
+impl Evaluated {
+    /// Whether `pose` and `velocity` are this evaluation's to the bit.
+    fn of(&self, pose: &WheelsetPose, velocity: &WheelsetVelocity) -> bool {
+        let (p, v) = (&self.pose, &self.velocity);
+        let inputs = [
+            (p.lateral, pose.lateral),
+            (p.vertical, pose.vertical),
+            (p.roll, pose.roll),
+            (p.yaw, pose.yaw),
+            (v.forward, velocity.forward),
+            (v.lateral, velocity.lateral),
+            (v.rolling, velocity.rolling),
+            (v.yaw_rate, velocity.yaw_rate),
+            (v.vertical, velocity.vertical),
+            (v.roll_rate, velocity.roll_rate),
+        ];
+        inputs.iter().all(|(a, b)| a.to_bits() == b.to_bits())
+    }
 }
 
 impl std::fmt::Debug for WheelRail {
@@ -98,12 +169,26 @@ struct FlangePatches {
     blend: [(f64, f64); 2],
 }
 
-/// How far short of the rigid contact's fold a wheel's table contact begins to blend into its
-/// semi-Hertzian patches, and how far short of it the patches alone carry it (m) \[est\]: the
-/// table's points hold up to the fold, and both agree in the throat before it (within 1.3 % of
-/// the normal force over the blend on the S1002 and UIC60 1:40: test
+/// How far short of its onset (a second contact point within [`SECOND_CONTACT_GAP`], or the
+/// rigid contact's fold, whichever is nearer the centre) a wheel's table contact begins to
+/// blend into its semi-Hertzian patches, and how far short of it the patches alone carry it
+/// (m) \[est\]: one table point holds while the wheel touches in one place, and both agree
+/// there (within 1.3 % of the normal force over the blend on the S1002 and UIC60 1:40: test
 /// `a_table_contact_blends_into_semi_hertzian_flange_patches_without_a_jump`).
-pub const FLANGE_BLEND_BEFORE_FOLD: (f64, f64) = (0.5e-3, 0.2e-3);
+pub const PATCH_BLEND_BEFORE_ONSET: (f64, f64) = (0.5e-3, 0.2e-3);
+
+/// A second contact point of a wheel's rigid contact within this gap of touching makes the
+/// wheel a two-point contact (m) \[est\]: a loaded wheel presses some 0.1 mm into its rail
+/// (Hertz at 100 kN on the S1002 tread), so a point this close bears under a wheel load
+/// several times the static one.
+pub const SECOND_CONTACT_GAP: f64 = 0.3e-3;
+
+/// A second contact point counts as the flange root's when its contact angle is steeper than
+/// the deepest point's by more than this, 5° (rad) \[est\]: points leaning alike share one
+/// patch of a conformal tread (the S1002's two tread points on the UIC60 1:40 near the centre
+/// differ by 2°), the tread and the root differ by 9° on the S1002 where the root first
+/// touches.
+pub const SECOND_CONTACT_ANGLE_STEP: f64 = 5.0 * std::f64::consts::PI / 180.0;
 
 /// Flange angle of Nadal's flange-climb limit, 70° (rad) \[est: the S1002's flange flank
 /// angle as commonly quoted; its steepest contact angle on UIC60 1:40, where the flange
@@ -195,6 +280,7 @@ impl WheelRail {
             nadal_limit,
             regularisation_speed,
             hertz_shapes: Cell::default(),
+            recent: RefCell::default(),
         })
     }
 
@@ -213,6 +299,18 @@ impl WheelRail {
         match &self.yaw_table {
             Some(tables) => tables.folds(),
             None => self.table.folds(),
+        }
+    }
+
+    /// The lateral displacements nearest the centre, below and above (m), from which the wheel
+    /// towards whose flange the wheelset has moved has a second contact point on its flange
+    /// root within [`SECOND_CONTACT_GAP`] of touching, over every yaw of the table
+    /// ([`ContactTable::second_contacts`]).
+    pub fn second_contacts(&self) -> (Option<f64>, Option<f64>) {
+        let (gap, step) = (SECOND_CONTACT_GAP, SECOND_CONTACT_ANGLE_STEP);
+        match &self.yaw_table {
+            Some(tables) => tables.second_contacts(gap, step),
+            None => self.table.second_contacts(gap, step),
         }
     }
 
@@ -262,26 +360,37 @@ impl WheelRail {
 
     /// The same table contact with semi-Hertzian patches of `strips` strips per rigid-overlap
     /// span, searched online in `geometry` (the profiles the table was built from), for a wheel
-    /// pressed towards its flange: from [`FLANGE_BLEND_BEFORE_FOLD`] short of the fold of the
-    /// rigid contact on that wheel's side the wheel's table point blends linearly into them,
+    /// pressed towards its flange: from [`PATCH_BLEND_BEFORE_ONSET`] short of the onset on that
+    /// wheel's side (a second contact point within [`SECOND_CONTACT_GAP`] or the fold of the
+    /// rigid contact) the wheel's table point blends linearly into them,
     /// which carry it alone from the second distance on. A side without a fold keeps the table.
     pub fn with_semi_hertzian_flanges(
         self,
         geometry: ContactGeometry<'static>,
         strips: usize,
     ) -> Self {
-        let (below, above) = self.folds();
-        let (start, full) = FLANGE_BLEND_BEFORE_FOLD;
-        let blend = |fold: Option<f64>| {
-            fold.map_or((f64::INFINITY, f64::INFINITY), |f| {
-                (f.abs() - start, f.abs() - full)
-            })
+        let folds = self.folds();
+        let seconds = self.second_contacts();
+        let (start, full) = PATCH_BLEND_BEFORE_ONSET;
+        // The distance from the centre at which a wheel leaves its one table point behind.
+        let onset = |fold: Option<f64>, second: Option<f64>| {
+            [fold, second]
+                .into_iter()
+                .flatten()
+                .map(f64::abs)
+                .reduce(f64::min)
+        };
+        let blend = |onset: Option<f64>| {
+            onset.map_or((f64::INFINITY, f64::INFINITY), |f| (f - start, f - full))
         };
         Self {
             flanges: Some(FlangePatches {
                 geometry: Rc::new(geometry),
                 strips,
-                blend: [blend(above), blend(below)],
+                blend: [
+                    blend(onset(folds.1, seconds.1)),
+                    blend(onset(folds.0, seconds.0)),
+                ],
             }),
             ..self
         }
@@ -353,8 +462,27 @@ impl WheelRail {
     }
 
     /// The wrench of the rails on a wheelset in `pose` moving at `velocity`, both relative to
-    /// the rails (see the module docs for the equations).
+    /// the rails (see the module docs for the equations); the kept one for inputs that repeat.
     pub fn wrench(
+        &self,
+        pose: &WheelsetPose,
+        velocity: &WheelsetVelocity,
+    ) -> Result<WheelsetWrench, ContactLoss> {
+        let mut recent = self.recent.borrow_mut();
+        if let Some(kept) = recent.find(pose, velocity) {
+            return Ok(kept);
+        }
+        let wrench = self.evaluate(pose, velocity)?;
+        recent.keep(Evaluated {
+            pose: *pose,
+            velocity: *velocity,
+            wrench,
+        });
+        Ok(wrench)
+    }
+
+    /// The wrench of the rails on a wheelset, evaluated (see [`WheelRail::wrench`]).
+    fn evaluate(
         &self,
         pose: &WheelsetPose,
         velocity: &WheelsetVelocity,
