@@ -152,9 +152,10 @@ fn past_the_fold_the_tables_flange_patches_carry_the_coach_as_the_online_search_
         assert!(residual.abs() < 1e-3, "{residual:.2e}: {:?}", sim.energy);
     }
     // The leading outer flanges' mean normal forces over the last second, and the peak Y/Q,
-    // agree within 5 %: the other wheels differ between the table's Hertz ellipses and the
-    // patches by a few per cent in their creep forces, which the flanges balance (measured:
-    // 0.06 % and 4.2 % in flange force, 0.1 % in Y/Q).
+    // agree within 1 %: every wheel from the onset of its tread and root contact on rides on
+    // the same patches as online, the others on their table points (measured: 0.02 % and
+    // 0.002 % in flange force, 0.2 % in Y/Q; 0.06 %, 4.2 % and 0.1 % while the patches took
+    // over only short of the fold).
     for j in 0..2 {
         let (a, b) = (flange_means[j], flange_means[j + 2]);
         println!(
@@ -162,7 +163,7 @@ fn past_the_fold_the_tables_flange_patches_carry_the_coach_as_the_online_search_
             2 * j + 1
         );
         assert!(
-            (a / b - 1.0).abs() < 0.05,
+            (a / b - 1.0).abs() < 0.01,
             "flange {a:.0} N on the table, {b:.0} N online"
         );
     }
@@ -170,7 +171,7 @@ fn past_the_fold_the_tables_flange_patches_carry_the_coach_as_the_online_search_
     let (a, b) = (climb(&table), climb(&online));
     println!("Y/Q over Nadal's limit {a:.3} on the table, {b:.3} online");
     assert!(
-        (a / b - 1.0).abs() < 0.05,
+        (a / b - 1.0).abs() < 0.01,
         "Y/Q ratio {a:.3} on the table, {b:.3} online"
     );
 }
