@@ -303,9 +303,10 @@ fn held_at_speed_into_a_canted_curve_the_holding_work_pays_for_the_creep_and_the
     // the rails' rising and falling heads lean their normal forces back (without that: 5e-4).
     // On their table points alone the leading wheels closed it to 5e-6; on the semi-Hertzian
     // patches that carry them now it is 3.1e-5 (fully online 8.4e-5), wandering within ±20 J
-    // over 4, 8 and 16 s (−1.1e-4, −3.1e-5, +1.4e-5) without drifting, the size of the
-    // contacts' elastic energy (some 4 J a wheel at 100 kN), which the balance does not count;
-    // which part of the patches' forces it comes from is not yet known.
+    // over 4, 8 and 16 s (−1.1e-4, −3.1e-5, +1.4e-5) without drifting: where tread and root
+    // share one patch its normal forces have no potential, and a closed cycle of ±0.1 mm by
+    // ±0.04 mm gives 0.44 J (test `semi_hertzian_normal_forces_do_no_work_around_a_cycle_…`
+    // in the library).
     let text = "\
 name = \"EU07 held at 60 km/h into a canted curve\"
 [simulation]

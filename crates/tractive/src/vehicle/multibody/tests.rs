@@ -1070,3 +1070,94 @@ fn a_table_contact_blends_into_semi_hertzian_patches_without_a_jump() {
         "a step of {step:.0} N against the patches' {own:.0} N"
     );
 }
+
+/// The work of the left wheel's semi-Hertzian normal forces on a wheelset carried around a
+/// rectangle of ±`half` (lateral, vertical; m) about `lateral` and 0.1 mm below the rigid
+/// pose, at its rigid roll: ∮ (F_y dy + F_z dz) by the trapezoidal rule over `n` steps a side
+/// (J), and the largest normal force on the way (N).
+fn patch_loop_work(
+    geometry: &ContactGeometry<'_>,
+    table: &ContactTable,
+    lateral: f64,
+    half: (f64, f64),
+    n: usize,
+) -> (f64, f64) {
+    use crate::contact::geometry::Side;
+    use crate::contact::non_elliptic::wheel_patches;
+    let rigid = table.at(lateral).unwrap();
+    let (y0, z0) = (lateral, rigid.vertical - 1e-4);
+    let force = |y: f64, z: f64| {
+        let pose = WheelsetPose {
+            lateral: y,
+            vertical: z,
+            roll: rigid.roll,
+            yaw: 0.0,
+        };
+        let points = geometry.search_wheel(&pose, Side::Left);
+        let patches = wheel_patches(
+            geometry,
+            &pose,
+            Side::Left,
+            &points,
+            100,
+            &Material::steel(),
+        )
+        .unwrap();
+        let centre = Vector3::new(0.0, y, geometry.nominal_radius() + z);
+        patches.iter().fold((Vector3::zeros(), 0.0), |(f, n), p| {
+            (f + p.normal_wrench(&centre).0, n + p.patch.normal_force)
+        })
+    };
+    let (dy, dz) = half;
+    let corners = [
+        (y0 - dy, z0 - dz),
+        (y0 + dy, z0 - dz),
+        (y0 + dy, z0 + dz),
+        (y0 - dy, z0 + dz),
+        (y0 - dy, z0 - dz),
+    ];
+    let (mut work, mut largest) = (0.0, 0.0f64);
+    for side in corners.windows(2) {
+        let ((ya, za), (yb, zb)) = (side[0], side[1]);
+        let step = Vector3::new(0.0, yb - ya, zb - za) / n as f64;
+        let mut previous = force(ya, za).0;
+        for i in 1..=n {
+            let s = i as f64 / n as f64;
+            let (f, normal) = force(ya + s * (yb - ya), za + s * (zb - za));
+            work += 0.5 * (previous + f).dot(&step);
+            largest = largest.max(normal);
+            previous = f;
+        }
+    }
+    (work, largest)
+}
+
+#[test]
+fn semi_hertzian_normal_forces_do_no_work_around_a_cycle_on_one_tread_patch_and_little_on_tread_and_root(
+) {
+    // A wheelset carried around a closed rectangle of ±0.1 mm lateral and ±0.04 mm vertical
+    // motion gets back the work its wheel's normal forces did on the way if they derive from
+    // an elastic potential, as Hertz's do. On one tread patch (3 mm out) the semi-Hertzian
+    // ones do, to 1e-5 of N·2Δz (measured 6.5e-5 J against 13.1 J). Where tread and flange root
+    // share one patch (4.7 and 5.2 mm) they do not: the method fits the strip pressures to
+    // Hertz's over the patch as a whole, which has a potential only where the patch is nearly
+    // Hertzian, and the cycle gives 0.44 J, 2.3 % and 3.2 % of N·2Δz; a wheelset vibrating there gains or loses that
+    // per cycle, which is the wandering of the energy balance where the leading wheels run on
+    // tread and root (test `held_at_speed_into_a_canted_curve_…` in tests/multibody.rs).
+    let geometry = placed_profiles(0.625);
+    let table = ContactTable::from_geometry(&geometry, -0.008, 0.008, 5e-5).unwrap();
+    let half = (1e-4, 4e-5);
+    let (work, normal) = patch_loop_work(&geometry, &table, 0.003, half, 400);
+    let scale = normal * 2.0 * half.1;
+    println!("3.0 mm: {work:.2e} J of {scale:.1} J");
+    assert!(work.abs() < 1e-5 * scale, "{work:.2e} J of {scale:.1} J");
+    for lateral in [0.0047, 0.0052] {
+        let (work, normal) = patch_loop_work(&geometry, &table, lateral, half, 400);
+        let scale = normal * 2.0 * half.1;
+        println!("{:.1} mm: {work:.3} J of {scale:.1} J", lateral * 1e3);
+        assert!(
+            work.abs() > 1e-3 * scale && work.abs() < 0.05 * scale,
+            "{work:.3} J of {scale:.1} J"
+        );
+    }
+}
