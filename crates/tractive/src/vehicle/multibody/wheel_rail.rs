@@ -363,7 +363,7 @@ impl WheelRail {
     /// pressed towards its flange: from [`PATCH_BLEND_BEFORE_ONSET`] short of the onset on that
     /// wheel's side (a second contact point within [`SECOND_CONTACT_GAP`] or the fold of the
     /// rigid contact) the wheel's table point blends linearly into them,
-    /// which carry it alone from the second distance on. A side without a fold keeps the table.
+    /// which carry it alone from the second distance on. A side with neither keeps the table.
     pub fn with_semi_hertzian_flanges(
         self,
         geometry: ContactGeometry<'static>,
