@@ -163,7 +163,8 @@ pub fn wheel_patches(
     material: &Material,
 ) -> Result<Vec<WheelPatch>, SemiHertzError> {
     let mut out = Vec::new();
-    let gap = |y: f64| geometry.separation_at(pose, side, y).separation;
+    let separation = geometry.separation_along(pose, side);
+    let gap = |y: f64| separation(y).separation;
     let open = |g: f64| g.is_nan() || g >= 0.0;
     let steps = (WINDOW / COARSE_SPACING) as usize;
     // Wheel profile y of the open stations bounding each span, in order.

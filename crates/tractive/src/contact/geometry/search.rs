@@ -242,14 +242,19 @@ impl<'a> ContactGeometry<'a> {
         }
     }
 
-    /// The undeformed separation of `side`'s wheel from its rail at wheel profile y `s`
-    /// (clamped to the profile), as [`ContactGeometry::separation`] gives it.
-    pub fn separation_at(&self, pose: &WheelsetPose, side: Side, s: f64) -> SeparationSample {
+    /// The undeformed separation of `side`'s wheel from its rail at any wheel profile y
+    /// (clamped to the profile), as [`ContactGeometry::separation`] gives it, the wheel placed
+    /// in `pose` once for all the stations asked.
+    pub fn separation_along(
+        &self,
+        pose: &WheelsetPose,
+        side: Side,
+    ) -> impl Fn(f64) -> SeparationSample + '_ {
         let frame = match side {
             Side::Left => Frame::new(pose, self.nominal_radius),
             Side::Right => Frame::new(&pose.mirrored(), self.nominal_radius),
         };
-        self.sample(&frame, side, s)
+        move |s| self.sample(&frame, side, s)
     }
 
     fn sample(&self, frame: &Frame, side: Side, s: f64) -> SeparationSample {
