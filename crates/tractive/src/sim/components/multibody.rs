@@ -38,9 +38,8 @@ const UNITS: [(&str, &str); 6] = [
 
 /// Where each wheelset sits against the lateral range its contact can carry, for the run's
 /// derailment event: margin = min over wheelsets of the distance from y − y_rails to the
-/// range's bound (m). The bound is the table's edge or, for a table contact without flange
-/// patches, nearer the centre, a fold of the rigid contact
-/// ([`crate::contact::geometry::ContactTable::folds`]).
+/// range's bound (m), the range the contact carries
+/// ([`crate::vehicle::multibody::wheel_rail::WheelRail::carried_range`]).
 #[derive(Debug, Clone)]
 pub struct ContactWatch {
     /// State-vector index of the reference chainage.
@@ -214,18 +213,10 @@ impl Multibody {
                 Some((layout.index((*q)?), self.vehicle.bodies()[w].centre.x))
             })
             .collect();
-        let contact = self.vehicle.contact();
-        let (lo, hi) = contact.table().range();
-        // The online search measures each pose itself, as the flange patches do past the
-        // table's folds; the table's points alone fold.
-        let (below, above) = match contact.carries_flanges() {
-            true => (None, None),
-            false => contact.folds(),
-        };
         ContactWatch {
             position: layout.index(self.position),
             lateral,
-            range: (below.unwrap_or(lo), above.unwrap_or(hi)),
+            range: self.vehicle.contact().carried_range(),
             track: Rc::clone(&self.track),
         }
     }

@@ -159,7 +159,8 @@ impl std::fmt::Debug for WheelRail {
 }
 
 /// Semi-Hertzian patches searched online for a wheel of a table contact pressed towards its
-/// flange, where the table's points fold ([`WheelRail::with_semi_hertzian_flanges`]).
+/// flange, from where it touches on tread and root at once or, sooner, where the table's points
+/// fold ([`WheelRail::with_semi_hertzian_flanges`]).
 #[derive(Debug, Clone)]
 struct FlangePatches {
     geometry: Rc<ContactGeometry<'static>>,
@@ -173,8 +174,8 @@ struct FlangePatches {
 /// rigid contact's fold, whichever is nearer the centre) a wheel's table contact begins to
 /// blend into its semi-Hertzian patches, and how far short of it the patches alone carry it
 /// (m) \[est\]: one table point holds while the wheel touches in one place, and both agree
-/// there (within 1.3 % of the normal force over the blend on the S1002 and UIC60 1:40: test
-/// `a_table_contact_blends_into_semi_hertzian_flange_patches_without_a_jump`).
+/// there (within 0.5 % of the normal force over the blend on the S1002 and UIC60 1:40: test
+/// `a_table_contact_blends_into_semi_hertzian_patches_without_a_jump`).
 pub const PATCH_BLEND_BEFORE_ONSET: (f64, f64) = (0.5e-3, 0.2e-3);
 
 /// A second contact point of a wheel's rigid contact within this gap of touching makes the
@@ -295,7 +296,7 @@ impl WheelRail {
 
     /// The lateral displacements at which the rigid contact folds nearest the centre, below
     /// and above (m), over every yaw of the table ([`ContactTable::folds`]).
-    pub fn folds(&self) -> (Option<f64>, Option<f64>) {
+    fn folds(&self) -> (Option<f64>, Option<f64>) {
         match &self.yaw_table {
             Some(tables) => tables.folds(),
             None => self.table.folds(),
@@ -396,10 +397,16 @@ impl WheelRail {
         }
     }
 
-    /// Whether the contact carries a wheel past the fold of the rigid contact (searched online,
-    /// or with semi-Hertzian patches on the flanges).
-    pub fn carries_flanges(&self) -> bool {
-        self.online.is_some() || self.flanges.is_some()
+    /// The lateral range relative to the rails that the contact carries, below and above (m):
+    /// the table's, narrowed to the folds of the rigid contact where the table's points alone
+    /// carry the wheels (no online search and no semi-Hertzian patches to carry them past).
+    pub fn carried_range(&self) -> (f64, f64) {
+        let (lo, hi) = self.table.range();
+        if self.online.is_some() || self.flanges.is_some() {
+            return (lo, hi);
+        }
+        let (below, above) = self.folds();
+        (below.unwrap_or(lo), above.unwrap_or(hi))
     }
 
     /// The same contact with semi-Hertzian patches of `strips` strips per rigid-overlap span
